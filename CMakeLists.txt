@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.25)
+project(isotrace VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(ISOTRACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ISOTRACE_WERROR "Treat warnings as errors" OFF)
+
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
+if(ISOTRACE_WERROR)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Werror>)
+endif()
+if(ISOTRACE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- Dependencies (Debian 12 / Ubuntu 24.04 packages: scripts/packages.txt) ---
+find_package(Threads REQUIRED)            # before glslang: its OSDependent target needs it
+find_package(glslang CONFIG REQUIRED)
+find_package(OpenEXR 3.1 CONFIG REQUIRED)
+find_package(tomlplusplus CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(glfw3 CONFIG REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# The CUDA path needs NVRTC and cuda.h only (no nvcc, no GPU): libcuda is loaded at run time.
+find_package(CUDAToolkit QUIET)
+set(ISOTRACE_HAVE_CUDA OFF)
+if(CUDAToolkit_FOUND AND TARGET CUDA::nvrtc AND EXISTS "${CUDAToolkit_INCLUDE_DIRS}/cuda.h")
+  set(ISOTRACE_HAVE_CUDA ON)
+endif()
+message(STATUS "isotrace: CUDA path ${ISOTRACE_HAVE_CUDA}")
+
+# glad2 generates the GL 4.5 core loader at build time; --reproducible keeps it offline.
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+set(GLAD_DIR "${CMAKE_BINARY_DIR}/glad")
+add_custom_command(
+  OUTPUT "${GLAD_DIR}/src/gl.c" "${GLAD_DIR}/include/glad/gl.h"
+  COMMAND "${GLAD_EXECUTABLE}" --reproducible --quiet --api gl:core=4.5 --extensions ""
+          --out-path "${GLAD_DIR}" c
+  COMMENT "glad: generating the GL 4.5 core loader"
+  VERBATIM)
+add_library(glad STATIC "${GLAD_DIR}/src/gl.c")
+target_include_directories(glad PUBLIC "${GLAD_DIR}/include")
+set_target_properties(glad PROPERTIES C_VISIBILITY_PRESET hidden)
+
+enable_testing()
+
+add_subdirectory(common)
+add_subdirectory(shader_path)
+if(ISOTRACE_HAVE_CUDA)
+  add_subdirectory(cuda_path)
+endif()
+add_subdirectory(compare)
+add_subdirectory(tests)

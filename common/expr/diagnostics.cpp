@@ -1,0 +1,40 @@
+// Errors that show where in the expression the problem is.
+#include <string>
+
+#include "common/expr/ast.h"
+
+namespace isotrace::expr {
+
+Error expression_error(std::string_view what, std::string_view text, int offset,
+                       const SourceLocation& where) {
+  const std::size_t at = std::min(text.size(), static_cast<std::size_t>(std::max(0, offset)));
+  // Text from a multi-line TOML string: show only the line with the problem.
+  std::size_t line_start = 0;
+  int newlines = 0;
+  for (std::size_t i = 0; i < at; ++i) {
+    if (text[i] == '\n') {
+      line_start = i + 1;
+      ++newlines;
+    }
+  }
+  std::size_t line_end = text.find('\n', line_start);
+  if (line_end == std::string_view::npos) line_end = text.size();
+  std::string line(text.substr(line_start, line_end - line_start));
+  for (char& c : line)
+    if (c == '\t' || c == '\r') c = ' ';  // one column each, so the caret stays aligned
+
+  std::string message(what);
+  message += "\n  " + line + "\n  " + std::string(at - line_start, ' ') + "^";
+
+  SourceLocation loc = where;
+  const int column_in_line = static_cast<int>(at - line_start);
+  if (newlines == 0) {
+    loc.column = where.column > 0 ? where.column + column_in_line : column_in_line + 1;
+  } else {
+    loc.column = column_in_line + 1;
+    if (loc.line > 0) loc.line += newlines;
+  }
+  return Error(std::move(message), std::move(loc));
+}
+
+}  // namespace isotrace::expr

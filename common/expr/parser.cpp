@@ -1,0 +1,241 @@
+// Recursive descent over the grammar, loosest binding first:
+//   sum     := product (('+' | '-') product)*
+//   product := unary (('*' | '/') unary | implicit)*     implicit: "4x", "2(x+1)" after a number
+//   unary   := ('-' | '+') unary | power
+//   power   := primary ('^' unary)?                       right-associative; -x^2 = -(x^2)
+//   primary := number | name | name '(' sum (',' sum)* ')' | '(' sum ')'
+#include <optional>
+#include <utility>
+#include <string>
+
+#include "common/expr/ast.h"
+#include "common/expr/lexer.h"
+#include "common/expr/suggest.h"
+
+namespace isotrace::expr {
+
+namespace {
+
+// Deeper trees are refused: every later pass recurses over the tree, and a bound here keeps
+// them all far from the stack's limit.
+constexpr int kMaxDepth = 1000;
+
+std::optional<Op> function_named(std::string_view name) {
+#define ISOTRACE_OP_FUNCTION(op, spelling, arity, cost)                          \
+  if (arity > 0 && std::string_view(spelling) == name && name.size() > 1) return Op::op;
+  ISOTRACE_EXPR_OPS(ISOTRACE_OP_FUNCTION)
+#undef ISOTRACE_OP_FUNCTION
+  return std::nullopt;
+}
+
+class Parser {
+ public:
+  Parser(std::string_view text, const std::vector<std::string>& params, const SourceLocation& where)
+      : text_(text), params_(params), where_(where), tokens_(tokenize(text, where)) {}
+
+  std::unique_ptr<Ast> parse_all() {
+    if (peek().kind == TokenKind::end) fail("empty expression", peek().offset);
+    auto root = sum(0);
+    check_height(*root);
+    if (peek().kind == TokenKind::rparen) fail("unbalanced ')': no '(' to close", peek().offset);
+    if (peek().kind != TokenKind::end)
+      fail("unexpected " + describe(peek()) + " after a complete expression", peek().offset);
+    return root;
+  }
+
+ private:
+  const Token& peek() const { return tokens_[pos_]; }
+  const Token& next() { return tokens_[pos_++]; }
+  bool accept(TokenKind kind) {
+    if (peek().kind != kind) return false;
+    ++pos_;
+    return true;
+  }
+  [[noreturn]] void fail(const std::string& what, int offset) const {
+    throw expression_error(what, text_, offset, where_);
+  }
+  static std::string describe(const Token& t) {
+    if (t.kind == TokenKind::number || t.kind == TokenKind::identifier)
+      return "'" + std::string(t.text) + "'";
+    return std::string(token_kind_name(t.kind));
+  }
+  // Long chains (a+b+c+...) build deep trees without deep recursion here, so the tree's own
+  // height is checked too, without recursion.
+  void check_height(const Ast& root) const {
+    std::vector<std::pair<const Ast*, int>> stack{{&root, 1}};
+    while (!stack.empty()) {
+      auto [n, depth] = stack.back();
+      stack.pop_back();
+      check_depth(depth, n->offset);
+      for (const auto& a : n->args) stack.push_back({a.get(), depth + 1});
+    }
+  }
+  void check_depth(int depth, int offset) const {
+    if (depth > kMaxDepth)
+      fail("expression nested too deeply (more than " + std::to_string(kMaxDepth) + " levels)",
+           offset);
+  }
+
+  static std::unique_ptr<Ast> node(Op op, int offset, std::unique_ptr<Ast> a,
+                                   std::unique_ptr<Ast> b = nullptr) {
+    auto n = std::make_unique<Ast>();
+    n->op = op;
+    n->offset = offset;
+    n->args.push_back(std::move(a));
+    if (b) n->args.push_back(std::move(b));
+    return n;
+  }
+
+  std::unique_ptr<Ast> sum(int depth) {
+    check_depth(depth, peek().offset);
+    auto left = product(depth + 1);
+    for (;;) {
+      const Token& t = peek();
+      if (t.kind != TokenKind::plus && t.kind != TokenKind::minus) return left;
+      next();
+      left = node(t.kind == TokenKind::plus ? Op::add : Op::sub, t.offset, std::move(left),
+                  product(depth + 1));
+    }
+  }
+
+  std::unique_ptr<Ast> product(int depth) {
+    auto left = unary(depth + 1);
+    for (;;) {
+      const Token& t = peek();
+      const bool after_number = tokens_[pos_ - 1].kind == TokenKind::number;
+      if (t.kind == TokenKind::star || t.kind == TokenKind::slash) {
+        next();
+        left = node(t.kind == TokenKind::star ? Op::mul : Op::div, t.offset, std::move(left),
+                    unary(depth + 1));
+      } else if (after_number && (t.kind == TokenKind::identifier || t.kind == TokenKind::lparen)) {
+        // "4x", "2(x+1)" and "x^2y" as in written mathematics: only directly after a number.
+        left = node(Op::mul, t.offset, std::move(left), unary(depth + 1));
+      } else {
+        return left;
+      }
+    }
+  }
+
+  std::unique_ptr<Ast> unary(int depth) {
+    check_depth(depth, peek().offset);
+    const Token& t = peek();
+    if (t.kind == TokenKind::minus) {
+      next();
+      return node(Op::neg, t.offset, unary(depth + 1));
+    }
+    if (t.kind == TokenKind::plus) {
+      next();
+      return unary(depth + 1);
+    }
+    return power(depth + 1);
+  }
+
+  std::unique_ptr<Ast> power(int depth) {
+    auto base = primary(depth + 1);
+    const Token& t = peek();
+    if (t.kind != TokenKind::caret) return base;
+    next();
+    return node(Op::pow, t.offset, std::move(base), unary(depth + 1));
+  }
+
+  std::unique_ptr<Ast> primary(int depth) {
+    check_depth(depth, peek().offset);
+    const Token& t = next();
+    switch (t.kind) {
+      case TokenKind::number: {
+        auto n = std::make_unique<Ast>();
+        n->value = t.value;
+        n->offset = t.offset;
+        return n;
+      }
+      case TokenKind::identifier:
+        if (peek().kind == TokenKind::lparen) return call(t, depth);
+        return variable(t);
+      case TokenKind::lparen: {
+        auto inner = sum(depth + 1);
+        if (!accept(TokenKind::rparen))
+          fail("expected ')' to close the '(' at column " + std::to_string(t.offset + 1) +
+                   ", found " + describe(peek()),
+               peek().offset);
+        return inner;
+      }
+      case TokenKind::end:
+        fail("expression ends where a number, a name or '(' was expected", t.offset);
+      default:
+        fail("expected a number, a name or '(', found " + describe(t), t.offset);
+    }
+  }
+
+  std::unique_ptr<Ast> call(const Token& name, int depth) {
+    const std::optional<Op> op = function_named(name.text);
+    if (!op) {
+      std::string what = "unknown function '" + std::string(name.text) + "'";
+      fail(what + suggestion(name.text, params_, /*functions_first=*/true), name.offset);
+    }
+    const int arity = op_info(*op).arity;
+    next();  // '('
+    auto n = std::make_unique<Ast>();
+    n->op = *op;
+    n->offset = name.offset;
+    if (peek().kind != TokenKind::rparen) {
+      for (int i = 0; i <= arity; ++i) {  // one argument past arity is enough to reject the call
+        n->args.push_back(sum(depth + 1));
+        if (!accept(TokenKind::comma)) break;
+      }
+    }
+    if (static_cast<int>(n->args.size()) != arity)
+      fail(std::string(name.text) + " takes " + std::to_string(arity) + " argument" +
+               (arity == 1 ? "" : "s") + ", got " +
+               (static_cast<int>(n->args.size()) > arity ? "more"
+                                                         : std::to_string(n->args.size())),
+           name.offset);
+    if (!accept(TokenKind::rparen))
+      fail("expected ')' to close the call of " + std::string(name.text) + ", found " +
+               describe(peek()),
+           peek().offset);
+    return n;
+  }
+
+  std::unique_ptr<Ast> variable(const Token& t) {
+    auto n = std::make_unique<Ast>();
+    n->offset = t.offset;
+    for (std::size_t i = 0; i < params_.size(); ++i) {
+      if (params_[i] == t.text) {
+        n->op = Op::param;
+        n->index = static_cast<int>(i);
+        return n;
+      }
+    }
+    for (int i = 0; i < 3; ++i) {
+      if (input_name(static_cast<Input>(i)) == t.text) {
+        n->op = Op::input;
+        n->index = i;
+        return n;
+      }
+    }
+    if (t.text == "pi") {
+      n->value = 3.14159265358979323846;
+      return n;
+    }
+    if (function_named(t.text))
+      fail("'" + std::string(t.text) + "' is a function: write " + std::string(t.text) + "(...)",
+           t.offset);
+    fail("unknown name '" + std::string(t.text) + "'" + suggestion(t.text, params_, false),
+         t.offset);
+  }
+
+  std::string_view text_;
+  const std::vector<std::string>& params_;
+  const SourceLocation& where_;
+  std::vector<Token> tokens_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Ast> parse(std::string_view text, const std::vector<std::string>& params,
+                           const SourceLocation& where) {
+  return Parser(text, params, where).parse_all();
+}
+
+}  // namespace isotrace::expr

@@ -1,0 +1,59 @@
+// The lowered form of an expression: straight-line SSA code. Instruction i defines value v_i
+// from earlier values only; identical sub-expressions appear once. Both emitters (GLSL, CUDA)
+// print these lines and both evaluators (float, double) run them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "common/expr/ops.h"
+
+namespace isotrace::expr {
+
+struct Instr {
+  Op op = Op::constant;
+  int a = -1;          // first operand (index of an earlier instruction), -1 if none
+  int b = -1;          // second operand, -1 if none
+  double value = 0.0;  // Op::constant
+  int index = -1;      // Op::input: int(Input); Op::param: index into the plan's parameters
+};
+
+struct OpCounts {
+  int add_mul = 0;
+  int div = 0;
+  int sqrt = 0;
+  int transcendental = 0;
+  int other = 0;  // abs, min, max, floor, sign
+  int total() const { return add_mul + div + sqrt + transcendental + other; }
+};
+
+struct Program {
+  std::vector<Instr> code;
+  std::vector<int> outputs;               // indices into code
+  std::vector<std::string> output_names;  // e.g. {"f"}, {"f", "df_dt"}, {"gx", "gy", "gz"}
+
+  // Operations executed by one evaluation of all outputs (constants, inputs, params are free).
+  OpCounts op_counts() const;
+  // True when any instruction reads the ray direction (dx, dy, dz).
+  bool reads_direction() const;
+};
+
+// Runs a Program. Holds its scratch space so a hot loop allocates nothing.
+// Instantiated for float (what the GPU paths compute) and double.
+template <class R>
+class Evaluator {
+ public:
+  explicit Evaluator(const Program& program);
+  // inputs: x y z dx dy dz (kInputCount values); params: the plan's parameter values;
+  // outputs: program.outputs.size() values.
+  void run(const R* inputs, const R* params, R* outputs);
+
+ private:
+  const Program* program_;
+  std::vector<R> values_;
+};
+
+extern template class Evaluator<float>;
+extern template class Evaluator<double>;
+
+}  // namespace isotrace::expr

@@ -1,0 +1,30 @@
+// Everything the later stages need of one implicit surface's expression: the simplified
+// expression, its symbolic derivatives, and three SSA programs (f; f with df/dt; grad f).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/error.h"
+#include "common/expr/program.h"
+
+namespace isotrace::expr {
+
+struct SurfaceCode {
+  std::string source;      // as written in the scene
+  std::string simplified;  // f after constant folding and algebraic simplification
+  std::string df_dx, df_dy, df_dz, df_dt;  // simplified derivatives, printed
+  Program f;       // outputs {"f"}; reads x y z
+  Program f_dfdt;  // outputs {"f", "df_dt"}; reads x y z dx dy dz; df/dt = grad f . d
+  Program grad;    // outputs {"gx", "gy", "gz"}
+};
+
+// Parses, simplifies and differentiates `text`. `params` are the names an expression may use
+// besides x, y, z (their index in this list is Instr::index). Errors are isotrace::Error whose
+// message shows the expression with a caret under the offending column; `where` locates the
+// expression's text in its file (the column is added to it).
+SurfaceCode compile_surface(std::string_view text, const std::vector<std::string>& params,
+                            const SourceLocation& where = {});
+
+}  // namespace isotrace::expr

@@ -1,0 +1,144 @@
+#include "common/plan.h"
+
+#include <cstdio>
+
+#include "common/march/method_names.h"
+
+namespace isotrace {
+namespace {
+
+std::string number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+std::string vec3(const Vec3d& v) {
+  return "[" + number(v[0]) + ", " + number(v[1]) + ", " + number(v[2]) + "]";
+}
+
+}  // namespace
+
+bool Plan::has_implicit() const {
+  for (const auto& s : surfaces)
+    if (s.surface.kind == Surface::Kind::implicit) return true;
+  return false;
+}
+
+std::vector<std::string> Plan::param_names() const {
+  std::vector<std::string> names;
+  for (const auto& p : params) names.push_back(p.name);
+  return names;
+}
+
+std::vector<float> Plan::param_values() const {
+  std::vector<float> values;
+  for (const auto& p : params) values.push_back(float(p.value));
+  return values;
+}
+
+std::map<std::string, std::string> Plan::options() const {
+  std::map<std::string, std::string> o;
+  o["scene"] = scene_name;
+  o["scene.path"] = scene_path;
+  o["image.width"] = std::to_string(image.width);
+  o["image.height"] = std::to_string(image.height);
+  o["camera.eye"] = vec3(camera.eye);
+  o["camera.target"] = vec3(camera.target);
+  o["camera.up"] = vec3(camera.up);
+  o["camera.fov_y"] = number(camera.fov_y);
+  o["march.step"] = number(march.step);
+  o["march.test"] = std::string(name_of(march.test));
+  o["march.refine"] = std::string(name_of(march.refine));
+  o["march.tolerance"] = number(march.tolerance);
+  o["march.max_refine"] = std::to_string(march.max_refine);
+  o["march.max_steps"] = std::to_string(march.max_steps);
+  o["march.max_split"] = std::to_string(march.max_split);
+  o["march.validity_shrink"] = number(march.validity_shrink);
+  o["shading.shadows"] = shading.shadows ? "true" : "false";
+  for (const auto& p : params) o["params." + p.name] = number(p.value);
+  for (size_t i = 0; i < surfaces.size(); ++i) {
+    const Surface& s = surfaces[i].surface;
+    const std::string key = "surface[" + std::to_string(i) + "]";
+    switch (s.kind) {
+      case Surface::Kind::implicit: o[key] = "f = " + s.f; break;
+      case Surface::Kind::sphere:
+        o[key] = "sphere center " + vec3(s.center) + " radius " + number(s.radius);
+        break;
+      case Surface::Kind::plane:
+        o[key] = "plane normal " + vec3(s.normal) + " offset " + number(s.offset);
+        break;
+    }
+  }
+  return o;
+}
+
+Plan make_plan(const Scene& scene) {
+  if (scene.surfaces.empty())
+    throw Error("a scene needs at least one [[surface]]", {scene.path, 0, 0}, "surface");
+  if (int(scene.surfaces.size()) > kMaxSurfaces)
+    throw Error("at most " + std::to_string(kMaxSurfaces) + " surfaces are supported, got " +
+                    std::to_string(scene.surfaces.size()),
+                scene.surfaces[kMaxSurfaces].where, "surface");
+  if (int(scene.lights.size()) > kMaxLights)
+    throw Error("at most " + std::to_string(kMaxLights) + " lights are supported",
+                {scene.path, 0, 0}, "light");
+  if (int(scene.params.size()) > kMaxParams)
+    throw Error("at most " + std::to_string(kMaxParams) + " params are supported",
+                {scene.path, 0, 0}, "params");
+
+  Plan plan;
+  plan.scene_name = scene.name;
+  plan.scene_path = scene.path;
+  plan.camera = scene.camera;
+  plan.image = scene.image;
+  plan.march = scene.march;
+  plan.shading = scene.shading;
+  plan.lights = scene.lights;
+  plan.params = scene.params;
+  const std::vector<std::string> names = plan.param_names();
+  for (const Surface& s : scene.surfaces) {
+    PlannedSurface planned{s, {}};
+    if (s.kind == Surface::Kind::implicit) {
+      try {
+        planned.code = expr::compile_surface(s.f, names, s.f_where);
+      } catch (const Error& e) {
+        // Keep the expression's own location and message; name the surface as the key.
+        throw Error(e.message(), e.where(), s.name + ".f");
+      }
+    }
+    plan.surfaces.push_back(std::move(planned));
+  }
+  return plan;
+}
+
+void apply_overrides(Scene& scene, const Overrides& o) {
+  if (o.width > 0) scene.image.width = o.width;
+  if (o.height > 0) scene.image.height = o.height;
+  if (o.step > 0) scene.march.step = o.step;
+  if (o.tolerance > 0) scene.march.tolerance = o.tolerance;
+  if (!o.test.empty()) {
+    auto t = parse_interval_test(o.test);
+    if (!t) throw Error("unknown interval test '" + o.test + "' (expected one of: " +
+                            joined(interval_test_names()) + ")",
+                        {}, "--test");
+    scene.march.test = *t;
+  }
+  if (!o.refine.empty()) {
+    auto r = parse_refiner(o.refine);
+    if (!r)
+      throw Error("unknown refiner '" + o.refine + "' (expected one of: " +
+                    joined(refiner_names()) + ")",
+                {},
+                  "--refine");
+    scene.march.refine = *r;
+  }
+}
+
+}  // namespace isotrace

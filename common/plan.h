@@ -1,0 +1,62 @@
+// A Plan is what one scene needs, decided once: its surfaces with their compiled expressions,
+// the interval test and refiner, the shading features, and the parameters that become
+// uniforms. Every path renders from a Plan; none of them reads the scene file.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/expr/surface_code.h"
+#include "common/scene/scene.h"
+
+namespace isotrace {
+
+struct PlannedSurface {
+  Surface surface;         // as loaded (kind, bounds, sphere/plane data, material, name)
+  expr::SurfaceCode code;  // implicit surfaces only; empty programs otherwise
+};
+
+struct Plan {
+  std::string scene_name;
+  std::string scene_path;
+  Camera camera;
+  ImageSize image;
+  MarchOptions march;
+  Shading shading;
+  std::vector<Light> lights;
+  std::vector<Param> params;  // index = Instr::index of Op::param
+  std::vector<PlannedSurface> surfaces;
+
+  // Only the Taylor test reads df/dt; no other part of a plan needs the derivative along
+  // the ray, so a sign-test plan generates no derivative code at all.
+  bool needs_df_dt() const { return march.test == IntervalTest::taylor; }
+  bool needs_shadows() const { return shading.shadows && !lights.empty(); }
+  bool has_implicit() const;
+
+  std::vector<std::string> param_names() const;
+  std::vector<float> param_values() const;
+
+  // Every option that decides the picture, as text: written into image headers and reports,
+  // so a result can be reproduced from its file alone.
+  std::map<std::string, std::string> options() const;
+};
+
+// Limits of the fixed-size device-side scene description (march_core.h).
+inline constexpr int kMaxSurfaces = 16;
+inline constexpr int kMaxLights = 8;
+inline constexpr int kMaxParams = 32;
+
+// Compiles every implicit surface's expression. Expression errors are reported against the
+// scene: file, line and column of the offending character inside the `f` string.
+Plan make_plan(const Scene& scene);
+
+// Flags from the command line that override [march] and [image].
+struct Overrides {
+  int width = 0, height = 0;  // 0: keep
+  double step = 0, tolerance = 0;
+  std::string test, refine;   // empty: keep
+};
+void apply_overrides(Scene& scene, const Overrides& o);
+
+}  // namespace isotrace

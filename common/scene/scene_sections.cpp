@@ -1,0 +1,145 @@
+#include "common/scene/scene_sections.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <sstream>
+
+#include "common/march/method_names.h"
+#include "common/scene/key_suggestion.h"
+
+namespace isotrace {
+namespace {
+
+std::string number_text(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+double length(const Vec3d& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+Vec3d cross(const Vec3d& a, const Vec3d& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+bool is_identifier(const std::string& name) {
+  if (name.empty() || !(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_'))
+    return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
+}
+
+}  // namespace
+
+void require_positive(const TomlTable& table, std::string_view key, double value) {
+  if (!(value > 0.0)) table.fail(key, "must be positive, got " + number_text(value));
+}
+
+void require_non_negative(const TomlTable& table, std::string_view key, double value) {
+  if (value < 0.0) table.fail(key, "must not be negative, got " + number_text(value));
+}
+
+void require_non_negative(const TomlTable& table, std::string_view key, const Vec3d& value) {
+  for (double v : value)
+    if (v < 0.0) table.fail(key, "components must not be negative, got " + number_text(v));
+}
+
+void require_in_range(const TomlTable& table, std::string_view key, int value, int lo, int hi) {
+  if (value < lo || value > hi)
+    table.fail(key, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) +
+                        ", got " + std::to_string(value));
+}
+
+void read_camera(const TomlTable& table, Camera& camera) {
+  table.require_known_keys({"eye", "target", "up", "fov_y"});
+  table.read("eye", camera.eye);
+  table.read("target", camera.target);
+  table.read("up", camera.up);
+  if (table.read("fov_y", camera.fov_y) && !(camera.fov_y > 0.0 && camera.fov_y < 180.0))
+    table.fail("fov_y", "must lie strictly between 0 and 180 degrees, got " +
+                            number_text(camera.fov_y));
+  // A degenerate basis would give NaN directions for every pixel; say so here instead.
+  const Vec3d forward{camera.target[0] - camera.eye[0], camera.target[1] - camera.eye[1],
+                      camera.target[2] - camera.eye[2]};
+  if (length(forward) < 1e-12)
+    table.fail(table.has("target") ? "target" : "eye", "eye and target coincide");
+  if (length(camera.up) < 1e-12) table.fail("up", "must not be the zero vector");
+  if (length(cross(forward, camera.up)) < 1e-9 * length(forward) * length(camera.up))
+    table.fail(table.has("up") ? "up" : "target", "up is parallel to the view direction");
+}
+
+void read_image(const TomlTable& table, ImageSize& image) {
+  table.require_known_keys({"width", "height"});
+  // The cap keeps a typo such as 12800000 from becoming a multi-gigabyte allocation.
+  constexpr int kMaxSide = 16384;
+  if (table.read("width", image.width)) require_in_range(table, "width", image.width, 1, kMaxSide);
+  if (table.read("height", image.height))
+    require_in_range(table, "height", image.height, 1, kMaxSide);
+}
+
+void read_params(const TomlTable& table, std::vector<Param>& params) {
+  // Every key is a parameter name, so there is no list of known keys to check against.
+  const std::vector<std::string> names = table.unknown_keys({});
+  for (const std::string& name : names) {
+    if (!is_identifier(name))
+      table.fail(name, "parameter names must be identifiers (letters, digits, _)");
+    if (name == "x" || name == "y" || name == "z")
+      table.fail(name, "'" + name + "' is a coordinate variable and cannot be a parameter");
+    Param param{name, 0.0};
+    table.read(name, param.value);
+    params.push_back(param);
+  }
+}
+
+void read_march(const TomlTable& table, MarchOptions& march) {
+  table.require_known_keys({"step", "test", "refine", "tolerance", "max_refine", "max_steps",
+                            "max_split", "validity_shrink"});
+  if (table.read("step", march.step)) require_positive(table, "step", march.step);
+  if (table.read("tolerance", march.tolerance))
+    require_positive(table, "tolerance", march.tolerance);
+  std::string name;
+  if (table.read("test", name)) {
+    auto test = parse_interval_test(name);
+    if (!test)
+      table.fail("test", "unknown interval test '" + name + "'; expected one of: " +
+                             join_names(interval_test_names()) +
+                             did_you_mean(name, interval_test_names()));
+    march.test = *test;
+  }
+  if (table.read("refine", name)) {
+    auto refiner = parse_refiner(name);
+    if (!refiner)
+      table.fail("refine", "unknown refiner '" + name + "'; expected one of: " +
+                               join_names(refiner_names()) + did_you_mean(name, refiner_names()));
+    march.refine = *refiner;
+  }
+  // Upper caps bound the work per ray whatever the file says (every loop bounded).
+  if (table.read("max_refine", march.max_refine))
+    require_in_range(table, "max_refine", march.max_refine, 1, 1000);
+  if (table.read("max_steps", march.max_steps))
+    require_in_range(table, "max_steps", march.max_steps, 1, 1000000);
+  if (table.read("max_split", march.max_split))
+    require_in_range(table, "max_split", march.max_split, 0, 20);
+  if (table.read("validity_shrink", march.validity_shrink) &&
+      !(march.validity_shrink > 0.0 && march.validity_shrink < 1.0))
+    table.fail("validity_shrink", "must lie strictly between 0 and 1, got " +
+                                      number_text(march.validity_shrink));
+}
+
+void read_shading(const TomlTable& table, Shading& shading) {
+  table.require_known_keys({"background", "ambient", "shadows"});
+  if (table.read("background", shading.background))
+    require_non_negative(table, "background", shading.background);
+  if (table.read("ambient", shading.ambient)) require_non_negative(table, "ambient", shading.ambient);
+  table.read("shadows", shading.shadows);
+}
+
+void read_light(const TomlTable& table, Light& light) {
+  table.require_known_keys({"position", "color"});
+  table.read("position", light.position);
+  if (table.read("color", light.color)) require_non_negative(table, "color", light.color);
+}
+
+}  // namespace isotrace

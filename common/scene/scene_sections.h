@@ -1,0 +1,30 @@
+// The readers of each part of a scene file, one per TOML table. Each checks its keys, types and
+// ranges and fills the model's fields, leaving the defaults of scene.h where the file is silent.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "common/scene/scene.h"
+#include "common/scene/toml_table.h"
+
+namespace isotrace {
+
+void read_camera(const TomlTable& table, Camera& camera);
+void read_image(const TomlTable& table, ImageSize& image);
+void read_params(const TomlTable& table, std::vector<Param>& params);
+void read_march(const TomlTable& table, MarchOptions& march);
+void read_shading(const TomlTable& table, Shading& shading);
+void read_light(const TomlTable& table, Light& light);
+
+// One [[surface]] table; `index` names it "surface[index]" unless it has a name. `text` is the
+// whole file, needed to find where the f string's characters start inside its quotes.
+Surface read_surface(const TomlTable& table, int index, std::string_view text);
+
+// Shared range checks: each fails at `key` with a message saying what was expected.
+void require_positive(const TomlTable& table, std::string_view key, double value);
+void require_non_negative(const TomlTable& table, std::string_view key, double value);
+void require_non_negative(const TomlTable& table, std::string_view key, const Vec3d& value);
+void require_in_range(const TomlTable& table, std::string_view key, int value, int lo, int hi);
+
+}  // namespace isotrace

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The README's two commands. `demo`: set up, build, run the main job on the default scene.
+# `test`: set up, build, run the whole test suite through CTest.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+
+what="${1:-}"
+case "$what" in
+  demo | test) ;;
+  *) echo "usage: scripts/dev.sh demo|test" >&2; exit 2 ;;
+esac
+
+bash scripts/setup.sh
+jobs="$(nproc 2>/dev/null || echo 2)"
+cmake --preset default
+cmake --build --preset default -j "$jobs"
+
+if [[ "$what" == test ]]; then
+  ctest --preset default -j "$jobs"
+else
+  mkdir -p out
+  ./build/default/compare/isotrace check scenes/default.toml
+  ./build/default/compare/isotrace render scenes/default.toml --path cpu -o out/default.exr
+  ./build/default/compare/isotrace render scenes/default.toml --path cpu -o out/default.png
+fi
