@@ -34,7 +34,6 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # The CUDA path needs NVRTC and cuda.h only (no nvcc, no GPU): libcuda is loaded at run time.
 find_package(CUDAToolkit QUIET)

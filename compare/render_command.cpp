@@ -1,4 +1,4 @@
-#include "common/image/image_io.h"
+#include "common/image/image_file.h"
 #include "compare/commands.h"
 
 namespace isotrace {

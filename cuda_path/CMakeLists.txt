@@ -1,8 +1,32 @@
 # cuda_path/: NVRTC compile of the generated kernel, driver-API launch, events, interop.
-# Built only when NVRTC and cuda.h are found; libcuda itself is loaded at run time.
+# Built only when NVRTC and cuda.h are found; libcuda itself is loaded at run time (dlopen),
+# so the same binary starts on a machine without the NVIDIA driver.
+
+# --- The marching core as text (isotrace_core_source) ---
+# NVRTC must compile the very headers the cpu path compiles. This step embeds the exact bytes
+# of every header under common/march/ into a generated .cpp at build time (re-run whenever a
+# header changes; a new header is picked up by the glob). It lives here, beside its only user,
+# and is its own library so that the cpu path does not depend on it.
+file(GLOB ISOTRACE_CORE_HEADERS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/common/march/*.h")
+set(ISOTRACE_CORE_SOURCE_CPP "${CMAKE_CURRENT_BINARY_DIR}/generated/core_source.cpp")
+add_custom_command(
+  OUTPUT "${ISOTRACE_CORE_SOURCE_CPP}"
+  COMMAND "${CMAKE_COMMAND}" "-DROOT=${PROJECT_SOURCE_DIR}"
+          "-DOUTPUT=${ISOTRACE_CORE_SOURCE_CPP}" "-DHEADERS=${ISOTRACE_CORE_HEADERS}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/embed_core_source.cmake"
+  DEPENDS ${ISOTRACE_CORE_HEADERS} "${CMAKE_CURRENT_SOURCE_DIR}/embed_core_source.cmake"
+  COMMENT "Embedding common/march/*.h for NVRTC"
+  VERBATIM)
+add_library(isotrace_core_source STATIC "${ISOTRACE_CORE_SOURCE_CPP}")
+target_include_directories(isotrace_core_source PUBLIC "${PROJECT_SOURCE_DIR}")
+
+# --- The CUDA path ---
 file(GLOB_RECURSE ISOTRACE_CUDA_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_library(isotrace_cuda STATIC ${ISOTRACE_CUDA_SOURCES})
-target_include_directories(isotrace_cuda PRIVATE ${CUDAToolkit_INCLUDE_DIRS})
-target_link_libraries(isotrace_cuda PUBLIC isotrace_common PRIVATE CUDA::nvrtc ${CMAKE_DL_LIBS})
+# cuda.h is public: driver_api.h exposes the driver's types to the path and its tests.
+target_include_directories(isotrace_cuda PUBLIC ${CUDAToolkit_INCLUDE_DIRS})
+target_link_libraries(isotrace_cuda
+  PUBLIC isotrace_common isotrace_core_source
+  PRIVATE CUDA::nvrtc ${CMAKE_DL_LIBS})
 target_compile_definitions(isotrace_cuda PUBLIC ISOTRACE_HAVE_CUDA=1)

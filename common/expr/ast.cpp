@@ -28,12 +28,17 @@ enum Precedence { kSum = 1, kProduct = 2, kUnary = 3, kPower = 4, kAtom = 5 };
 int precedence(const Ast& n) {
   switch (n.op) {
     case Op::add:
-    case Op::sub: return kSum;
+    case Op::sub:
+      return kSum;
     case Op::mul:
-    case Op::div: return kProduct;
-    case Op::neg: return kUnary;
-    case Op::pow: return n.args.empty() ? kAtom : kPower;
-    default: return kAtom;
+    case Op::div:
+      return kProduct;
+    case Op::neg:
+      return kUnary;
+    case Op::pow:
+      return n.args.empty() ? kAtom : kPower;
+    default:
+      return kAtom;
   }
 }
 
@@ -53,14 +58,21 @@ void print_child(const Ast& child, int min_precedence, const std::vector<std::st
 
 void print(const Ast& n, const std::vector<std::string>& params, std::string& out) {
   switch (n.op) {
-    case Op::constant: out += format_number(n.value); return;
-    case Op::input: out += input_name(static_cast<Input>(n.index)); return;
-    case Op::param: out += params.at(static_cast<std::size_t>(n.index)); return;
+    case Op::constant:
+      out += format_number(n.value);
+      return;
+    case Op::input:
+      out += input_name(static_cast<Input>(n.index));
+      return;
+    case Op::param:
+      out += params.at(static_cast<std::size_t>(n.index));
+      return;
     case Op::neg:
       out += '-';
       print_child(*n.args[0], kUnary, params, out);
       return;
-    default: break;
+    default:
+      break;
   }
   if (is_infix(n.op) && n.args.size() == 2) {
     const int p = precedence(n);
@@ -74,8 +86,8 @@ void print(const Ast& n, const std::vector<std::string>& params, std::string& ou
     out += symbol;
     out += p == kSum ? " " : "";
     // A negated right operand reads better bracketed: a*(-b), a - (-b).
-    print_child(*n.args[1], n.args[1]->op == Op::neg && n.op != Op::pow ? kAtom : right_min,
-                params, out);
+    print_child(*n.args[1], n.args[1]->op == Op::neg && n.op != Op::pow ? kAtom : right_min, params,
+                out);
     return;
   }
   out += op_info(n.op).spelling;

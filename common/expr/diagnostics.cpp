@@ -1,7 +1,9 @@
 // Errors that show where in the expression the problem is.
+#include <algorithm>
 #include <string>
 
 #include "common/expr/ast.h"
+#include "common/expr/text.h"
 
 namespace isotrace::expr {
 
@@ -23,8 +25,8 @@ Error expression_error(std::string_view what, std::string_view text, int offset,
   for (char& c : line)
     if (c == '\t' || c == '\r') c = ' ';  // one column each, so the caret stays aligned
 
-  std::string message(what);
-  message += "\n  " + line + "\n  " + std::string(at - line_start, ' ') + "^";
+  const std::string caret = std::string(at - line_start, ' ') + '^';
+  std::string message = cat({what, "\n  ", line, "\n  ", caret});
 
   SourceLocation loc = where;
   const int column_in_line = static_cast<int>(at - line_start);

@@ -11,6 +11,7 @@
 
 #include "common/expr/ast.h"
 #include "common/expr/program.h"
+#include "common/expr/semantics.h"
 
 namespace isotrace::expr {
 
@@ -49,6 +50,8 @@ class Graph {
 
  private:
   NodeId intern(const Node& n);
+  NodeId make(Op op, NodeId a, NodeId b = -1);  // interns without simplifying
+  bool negative_multiple(NodeId id) const;  // c * x with c < 0: a - c*x reads better as a + |c|*x
   NodeId simplify_add(NodeId a, NodeId b);
   NodeId simplify_sub(NodeId a, NodeId b);
   NodeId simplify_mul(NodeId a, NodeId b);
@@ -66,11 +69,6 @@ class Graph {
   std::vector<Node> nodes_;
   std::unordered_map<Node, NodeId, KeyHash, KeyEq> interned_;
 };
-
-// The value of `op` applied to a and b (b ignored for unary ops), in R. This one function is
-// the semantics of every op: the evaluators and the constant folder both call it.
-template <class R>
-R apply_op(Op op, R a, R b);
 
 // d(root)/d(wrt) for wrt in {x, y, z}, built (and so simplified) in the same graph.
 NodeId derivative(Graph& g, NodeId root, Input wrt);

@@ -7,14 +7,21 @@
 #include <string>
 
 #include "common/expr/ast.h"
+#include "common/expr/text.h"
 
 namespace isotrace::expr {
 
 namespace {
 
-bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+bool is_ident_start(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+}
+bool is_ident_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+bool is_digit(char c) {
+  return std::isdigit(static_cast<unsigned char>(c)) != 0;
+}
 
 // Length of the number starting at text[i]: digits [. digits] [e [+-] digits].
 std::size_t scan_number(std::string_view text, std::size_t i, const SourceLocation& where) {
@@ -28,8 +35,8 @@ std::size_t scan_number(std::string_view text, std::size_t i, const SourceLocati
     std::size_t k = j + 1;
     if (k < text.size() && (text[k] == '+' || text[k] == '-')) ++k;
     if (k >= text.size() || !is_digit(text[k]))
-      throw expression_error("malformed number: exponent without digits", text,
-                             static_cast<int>(i), where);
+      throw expression_error("malformed number: exponent without digits", text, static_cast<int>(i),
+                             where);
     while (k < text.size() && is_digit(text[k])) ++k;
     j = k;
   }
@@ -55,8 +62,7 @@ std::vector<Token> tokenize(std::string_view text, const SourceLocation& where) 
       t.text = text.substr(i, n);
       t.value = std::strtod(std::string(t.text).c_str(), nullptr);
       if (!std::isfinite(t.value))
-        throw expression_error("number too large: '" + std::string(t.text) + "'", text,
-                               t.offset, where);
+        throw expression_error(cat({"number too large: '", t.text, "'"}), text, t.offset, where);
       i += n;
     } else if (is_ident_start(c)) {
       std::size_t j = i;
@@ -66,14 +72,30 @@ std::vector<Token> tokenize(std::string_view text, const SourceLocation& where) 
       i = j;
     } else {
       switch (c) {
-        case '+': t.kind = TokenKind::plus; break;
-        case '-': t.kind = TokenKind::minus; break;
-        case '*': t.kind = TokenKind::star; break;
-        case '/': t.kind = TokenKind::slash; break;
-        case '^': t.kind = TokenKind::caret; break;
-        case '(': t.kind = TokenKind::lparen; break;
-        case ')': t.kind = TokenKind::rparen; break;
-        case ',': t.kind = TokenKind::comma; break;
+        case '+':
+          t.kind = TokenKind::plus;
+          break;
+        case '-':
+          t.kind = TokenKind::minus;
+          break;
+        case '*':
+          t.kind = TokenKind::star;
+          break;
+        case '/':
+          t.kind = TokenKind::slash;
+          break;
+        case '^':
+          t.kind = TokenKind::caret;
+          break;
+        case '(':
+          t.kind = TokenKind::lparen;
+          break;
+        case ')':
+          t.kind = TokenKind::rparen;
+          break;
+        case ',':
+          t.kind = TokenKind::comma;
+          break;
         default:
           throw expression_error(std::string("unexpected character '") + c + "'", text,
                                  static_cast<int>(i), where);
@@ -91,17 +113,28 @@ std::vector<Token> tokenize(std::string_view text, const SourceLocation& where) 
 
 std::string_view token_kind_name(TokenKind kind) {
   switch (kind) {
-    case TokenKind::number: return "a number";
-    case TokenKind::identifier: return "a name";
-    case TokenKind::plus: return "'+'";
-    case TokenKind::minus: return "'-'";
-    case TokenKind::star: return "'*'";
-    case TokenKind::slash: return "'/'";
-    case TokenKind::caret: return "'^'";
-    case TokenKind::lparen: return "'('";
-    case TokenKind::rparen: return "')'";
-    case TokenKind::comma: return "','";
-    case TokenKind::end: return "the end of the expression";
+    case TokenKind::number:
+      return "a number";
+    case TokenKind::identifier:
+      return "a name";
+    case TokenKind::plus:
+      return "'+'";
+    case TokenKind::minus:
+      return "'-'";
+    case TokenKind::star:
+      return "'*'";
+    case TokenKind::slash:
+      return "'/'";
+    case TokenKind::caret:
+      return "'^'";
+    case TokenKind::lparen:
+      return "'('";
+    case TokenKind::rparen:
+      return "')'";
+    case TokenKind::comma:
+      return "','";
+    case TokenKind::end:
+      return "the end of the expression";
   }
   return "?";
 }

@@ -9,7 +9,19 @@
 
 namespace isotrace::expr {
 
-enum class TokenKind { number, identifier, plus, minus, star, slash, caret, lparen, rparen, comma, end };
+enum class TokenKind {
+  number,
+  identifier,
+  plus,
+  minus,
+  star,
+  slash,
+  caret,
+  lparen,
+  rparen,
+  comma,
+  end
+};
 
 struct Token {
   TokenKind kind = TokenKind::end;

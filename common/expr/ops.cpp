@@ -17,8 +17,12 @@ constexpr std::array<std::string_view, kInputCount> kInputNames = {"x", "y", "z"
 
 }  // namespace
 
-const OpInfo& op_info(Op op) { return kOpTable[static_cast<int>(op)]; }
+const OpInfo& op_info(Op op) {
+  return kOpTable[static_cast<int>(op)];
+}
 
-std::string_view input_name(Input in) { return kInputNames[static_cast<int>(in)]; }
+std::string_view input_name(Input in) {
+  return kInputNames[static_cast<int>(in)];
+}
 
 }  // namespace isotrace::expr

@@ -5,12 +5,13 @@
 //   power   := primary ('^' unary)?                       right-associative; -x^2 = -(x^2)
 //   primary := number | name | name '(' sum (',' sum)* ')' | '(' sum ')'
 #include <optional>
-#include <utility>
 #include <string>
+#include <utility>
 
 #include "common/expr/ast.h"
 #include "common/expr/lexer.h"
 #include "common/expr/suggest.h"
+#include "common/expr/text.h"
 
 namespace isotrace::expr {
 
@@ -21,7 +22,7 @@ namespace {
 constexpr int kMaxDepth = 1000;
 
 std::optional<Op> function_named(std::string_view name) {
-#define ISOTRACE_OP_FUNCTION(op, spelling, arity, cost)                          \
+#define ISOTRACE_OP_FUNCTION(op, spelling, arity, cost) \
   if (arity > 0 && std::string_view(spelling) == name && name.size() > 1) return Op::op;
   ISOTRACE_EXPR_OPS(ISOTRACE_OP_FUNCTION)
 #undef ISOTRACE_OP_FUNCTION
@@ -39,7 +40,7 @@ class Parser {
     check_height(*root);
     if (peek().kind == TokenKind::rparen) fail("unbalanced ')': no '(' to close", peek().offset);
     if (peek().kind != TokenKind::end)
-      fail("unexpected " + describe(peek()) + " after a complete expression", peek().offset);
+      fail(cat({"unexpected ", describe(peek()), " after a complete expression"}), peek().offset);
     return root;
   }
 
@@ -51,12 +52,16 @@ class Parser {
     ++pos_;
     return true;
   }
+  // The column in the file of the character at `offset` (for messages that name a second place).
+  int column_of(int offset) const {
+    return where_.column > 0 ? where_.column + offset : offset + 1;
+  }
   [[noreturn]] void fail(const std::string& what, int offset) const {
     throw expression_error(what, text_, offset, where_);
   }
   static std::string describe(const Token& t) {
     if (t.kind == TokenKind::number || t.kind == TokenKind::identifier)
-      return "'" + std::string(t.text) + "'";
+      return cat({"'", t.text, "'"});
     return std::string(token_kind_name(t.kind));
   }
   // Long chains (a+b+c+...) build deep trees without deep recursion here, so the tree's own
@@ -72,7 +77,7 @@ class Parser {
   }
   void check_depth(int depth, int offset) const {
     if (depth > kMaxDepth)
-      fail("expression nested too deeply (more than " + std::to_string(kMaxDepth) + " levels)",
+      fail(cat({"expression nested too deeply (more than ", std::to_string(kMaxDepth), " levels)"}),
            offset);
   }
 
@@ -154,23 +159,24 @@ class Parser {
       case TokenKind::lparen: {
         auto inner = sum(depth + 1);
         if (!accept(TokenKind::rparen))
-          fail("expected ')' to close the '(' at column " + std::to_string(t.offset + 1) +
-                   ", found " + describe(peek()),
+          fail(cat({"expected ')' to close the '(' at column ", std::to_string(column_of(t.offset)),
+                    ", found ", describe(peek())}),
                peek().offset);
         return inner;
       }
       case TokenKind::end:
         fail("expression ends where a number, a name or '(' was expected", t.offset);
       default:
-        fail("expected a number, a name or '(', found " + describe(t), t.offset);
+        fail(cat({"expected a number, a name or '(', found ", describe(t)}), t.offset);
     }
   }
 
   std::unique_ptr<Ast> call(const Token& name, int depth) {
     const std::optional<Op> op = function_named(name.text);
     if (!op) {
-      std::string what = "unknown function '" + std::string(name.text) + "'";
-      fail(what + suggestion(name.text, params_, /*functions_first=*/true), name.offset);
+      fail(cat({"unknown function '", name.text, "'",
+                suggestion(name.text, params_, /*functions_first=*/true)}),
+           name.offset);
     }
     const int arity = op_info(*op).arity;
     next();  // '('
@@ -178,20 +184,16 @@ class Parser {
     n->op = *op;
     n->offset = name.offset;
     if (peek().kind != TokenKind::rparen) {
-      for (int i = 0; i <= arity; ++i) {  // one argument past arity is enough to reject the call
+      do {
         n->args.push_back(sum(depth + 1));
-        if (!accept(TokenKind::comma)) break;
-      }
+      } while (accept(TokenKind::comma));
     }
     if (static_cast<int>(n->args.size()) != arity)
-      fail(std::string(name.text) + " takes " + std::to_string(arity) + " argument" +
-               (arity == 1 ? "" : "s") + ", got " +
-               (static_cast<int>(n->args.size()) > arity ? "more"
-                                                         : std::to_string(n->args.size())),
+      fail(cat({name.text, " takes ", std::to_string(arity),
+                arity == 1 ? " argument" : " arguments", ", got ", std::to_string(n->args.size())}),
            name.offset);
     if (!accept(TokenKind::rparen))
-      fail("expected ')' to close the call of " + std::string(name.text) + ", found " +
-               describe(peek()),
+      fail(cat({"expected ')' to close the call of ", name.text, ", found ", describe(peek())}),
            peek().offset);
     return n;
   }
@@ -218,10 +220,8 @@ class Parser {
       return n;
     }
     if (function_named(t.text))
-      fail("'" + std::string(t.text) + "' is a function: write " + std::string(t.text) + "(...)",
-           t.offset);
-    fail("unknown name '" + std::string(t.text) + "'" + suggestion(t.text, params_, false),
-         t.offset);
+      fail(cat({"'", t.text, "' is a function: write ", t.text, "(...)"}), t.offset);
+    fail(cat({"unknown name '", t.text, "'", suggestion(t.text, params_, false)}), t.offset);
   }
 
   std::string_view text_;

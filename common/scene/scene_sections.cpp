@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <sstream>
+#include <stdexcept>
 
 #include "common/march/method_names.h"
 #include "common/scene/key_suggestion.h"
@@ -11,13 +11,9 @@
 namespace isotrace {
 namespace {
 
-std::string number_text(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
+double length(const Vec3d& v) {
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
 }
-
-double length(const Vec3d& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
 Vec3d cross(const Vec3d& a, const Vec3d& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
@@ -32,6 +28,31 @@ bool is_identifier(const std::string& name) {
 }
 
 }  // namespace
+
+const std::vector<SectionKeys>& section_keys() {
+  static const std::vector<SectionKeys> sections = {
+      {"camera", "[camera]", {"eye", "target", "up", "fov_y"}},
+      {"image", "[image]", {"width", "height"}},
+      {"march",
+       "[march]",
+       {"step", "test", "refine", "tolerance", "max_refine", "max_steps", "max_split",
+        "validity_shrink"}},
+      {"shading", "[shading]", {"background", "ambient", "shadows"}},
+      {"light", "[[light]]", {"position", "color"}},
+      {"surface",
+       "[[surface]]",
+       {"kind", "name", "material", "f", "bounds", "center", "radius", "normal", "offset"}},
+      {"bounds", "a surface's bounds", {"center", "radius", "min", "max"}},
+      {"material", "a surface's material", {"color", "diffuse", "specular", "shininess"}},
+  };
+  return sections;
+}
+
+const std::vector<std::string>& keys_of(std::string_view section) {
+  for (const SectionKeys& s : section_keys())
+    if (s.name == section) return s.keys;
+  throw std::logic_error("no key list for section " + std::string(section));
+}
 
 void require_positive(const TomlTable& table, std::string_view key, double value) {
   if (!(value > 0.0)) table.fail(key, "must be positive, got " + number_text(value));
@@ -53,13 +74,13 @@ void require_in_range(const TomlTable& table, std::string_view key, int value, i
 }
 
 void read_camera(const TomlTable& table, Camera& camera) {
-  table.require_known_keys({"eye", "target", "up", "fov_y"});
+  table.require_known_keys(keys_of("camera"));
   table.read("eye", camera.eye);
   table.read("target", camera.target);
   table.read("up", camera.up);
   if (table.read("fov_y", camera.fov_y) && !(camera.fov_y > 0.0 && camera.fov_y < 180.0))
-    table.fail("fov_y", "must lie strictly between 0 and 180 degrees, got " +
-                            number_text(camera.fov_y));
+    table.fail("fov_y",
+               "must lie strictly between 0 and 180 degrees, got " + number_text(camera.fov_y));
   // A degenerate basis would give NaN directions for every pixel; say so here instead.
   const Vec3d forward{camera.target[0] - camera.eye[0], camera.target[1] - camera.eye[1],
                       camera.target[2] - camera.eye[2]};
@@ -71,7 +92,7 @@ void read_camera(const TomlTable& table, Camera& camera) {
 }
 
 void read_image(const TomlTable& table, ImageSize& image) {
-  table.require_known_keys({"width", "height"});
+  table.require_known_keys(keys_of("image"));
   // The cap keeps a typo such as 12800000 from becoming a multi-gigabyte allocation.
   constexpr int kMaxSide = 16384;
   if (table.read("width", image.width)) require_in_range(table, "width", image.width, 1, kMaxSide);
@@ -94,8 +115,7 @@ void read_params(const TomlTable& table, std::vector<Param>& params) {
 }
 
 void read_march(const TomlTable& table, MarchOptions& march) {
-  table.require_known_keys({"step", "test", "refine", "tolerance", "max_refine", "max_steps",
-                            "max_split", "validity_shrink"});
+  table.require_known_keys(keys_of("march"));
   if (table.read("step", march.step)) require_positive(table, "step", march.step);
   if (table.read("tolerance", march.tolerance))
     require_positive(table, "tolerance", march.tolerance);
@@ -103,8 +123,8 @@ void read_march(const TomlTable& table, MarchOptions& march) {
   if (table.read("test", name)) {
     auto test = parse_interval_test(name);
     if (!test)
-      table.fail("test", "unknown interval test '" + name + "'; expected one of: " +
-                             join_names(interval_test_names()) +
+      table.fail("test", "unknown interval test '" + name +
+                             "'; expected one of: " + join_names(interval_test_names()) +
                              did_you_mean(name, interval_test_names()));
     march.test = *test;
   }
@@ -124,20 +144,21 @@ void read_march(const TomlTable& table, MarchOptions& march) {
     require_in_range(table, "max_split", march.max_split, 0, 20);
   if (table.read("validity_shrink", march.validity_shrink) &&
       !(march.validity_shrink > 0.0 && march.validity_shrink < 1.0))
-    table.fail("validity_shrink", "must lie strictly between 0 and 1, got " +
-                                      number_text(march.validity_shrink));
+    table.fail("validity_shrink",
+               "must lie strictly between 0 and 1, got " + number_text(march.validity_shrink));
 }
 
 void read_shading(const TomlTable& table, Shading& shading) {
-  table.require_known_keys({"background", "ambient", "shadows"});
+  table.require_known_keys(keys_of("shading"));
   if (table.read("background", shading.background))
     require_non_negative(table, "background", shading.background);
-  if (table.read("ambient", shading.ambient)) require_non_negative(table, "ambient", shading.ambient);
+  if (table.read("ambient", shading.ambient))
+    require_non_negative(table, "ambient", shading.ambient);
   table.read("shadows", shading.shadows);
 }
 
 void read_light(const TomlTable& table, Light& light) {
-  table.require_known_keys({"position", "color"});
+  table.require_known_keys(keys_of("light"));
   table.read("position", light.position);
   if (table.read("color", light.color)) require_non_negative(table, "color", light.color);
 }

@@ -2,6 +2,7 @@
 // ranges and fills the model's fields, leaving the defaults of scene.h where the file is silent.
 #pragma once
 
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -9,6 +10,16 @@
 #include "common/scene/toml_table.h"
 
 namespace isotrace {
+
+// The keys each table takes, written once: the readers check against them and the top level
+// uses them to say where a stray key belongs.
+struct SectionKeys {
+  std::string name;    // "march"
+  std::string header;  // "[march]", "[[light]]"
+  std::vector<std::string> keys;
+};
+const std::vector<SectionKeys>& section_keys();
+const std::vector<std::string>& keys_of(std::string_view section);
 
 void read_camera(const TomlTable& table, Camera& camera);
 void read_image(const TomlTable& table, ImageSize& image);

@@ -1,6 +1,6 @@
 // [[surface]] tables: implicit surfaces with their bounds, analytic spheres and planes.
+#include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "common/scene/key_suggestion.h"
 #include "common/scene/scene_sections.h"
@@ -20,12 +20,6 @@ const std::vector<std::string>& kind_keys(Surface::Kind kind) {
   return keys[int(kind)];
 }
 
-std::string number_text(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 // A key of another kind ("radius" on an implicit surface) gets a message naming that kind,
 // since the fix is usually a missing `kind = ...` line, not a typo.
 void check_surface_keys(const TomlTable& table, Surface::Kind kind) {
@@ -37,9 +31,11 @@ void check_surface_keys(const TomlTable& table, Surface::Kind kind) {
   for (size_t other = 0; other < kind_names().size(); ++other) {
     const auto& keys = kind_keys(Surface::Kind(other));
     if (std::find(keys.begin(), keys.end(), key) != keys.end())
-      table.fail(key, "'" + key + "' belongs to kind = \"" + kind_names()[other] +
-                          "\" surfaces, but this surface is " + kind_names()[int(kind)] +
-                          "; keys here: " + join_names(known));
+      throw Error("'" + key + "' belongs to kind = \"" + kind_names()[other] +
+                      "\" surfaces, but this surface is " + kind_names()[int(kind)] +
+                      " (is kind = \"" + kind_names()[other] +
+                      "\" missing?); keys here: " + join_names(known),
+                  table.key_where(key), table.key_path(key));
   }
   table.require_known_keys(known);  // throws with "did you mean"
 }
@@ -69,7 +65,7 @@ SourceLocation expression_start(const TomlTable& table, std::string_view key,
 }
 
 void read_bounds(const TomlTable& table, Bounds& bounds) {
-  table.require_known_keys({"center", "radius", "min", "max"});
+  table.require_known_keys(keys_of("bounds"));
   const bool sphere = table.has("center") || table.has("radius");
   const bool box = table.has("min") || table.has("max");
   if (sphere && box)
@@ -89,12 +85,11 @@ void read_bounds(const TomlTable& table, Bounds& bounds) {
   for (int axis = 0; axis < 3; ++axis)
     if (!(bounds.min[axis] < bounds.max[axis]))
       table.fail("max", std::string("must exceed min on every axis; on ") + "xyz"[axis] + ": " +
-                            number_text(bounds.max[axis]) + " <= " +
-                            number_text(bounds.min[axis]));
+                            number_text(bounds.max[axis]) + " <= " + number_text(bounds.min[axis]));
 }
 
 void read_material(const TomlTable& table, Material& material) {
-  table.require_known_keys({"color", "diffuse", "specular", "shininess"});
+  table.require_known_keys(keys_of("material"));
   if (table.read("color", material.color)) require_non_negative(table, "color", material.color);
   if (table.read("diffuse", material.diffuse))
     require_non_negative(table, "diffuse", material.diffuse);
@@ -156,9 +151,15 @@ Surface read_surface(const TomlTable& table, int index, std::string_view text) {
     table.fail("name", "must not be empty");
   if (auto material = table.table("material")) read_material(*material, surface.material);
   switch (surface.kind) {
-    case Surface::Kind::implicit: read_implicit(table, surface, text); break;
-    case Surface::Kind::sphere: read_sphere(table, surface); break;
-    case Surface::Kind::plane: read_plane(table, surface); break;
+    case Surface::Kind::implicit:
+      read_implicit(table, surface, text);
+      break;
+    case Surface::Kind::sphere:
+      read_sphere(table, surface);
+      break;
+    case Surface::Kind::plane:
+      read_plane(table, surface);
+      break;
   }
   return surface;
 }

@@ -10,12 +10,6 @@
 namespace isotrace {
 namespace {
 
-std::string format_number(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 [[noreturn]] void fail_at(const toml::node& node, const std::string& file, const std::string& key,
                           const std::string& message) {
   throw Error(message, location_of(node.source(), file), key);
@@ -32,7 +26,7 @@ double number_of(const toml::node& node, const std::string& file, const std::str
   else
     fail_at(node, file, key, "expected a number, got " + describe_type(node));
   if (!std::isfinite(value))
-    fail_at(node, file, key, "expected a finite number, got " + format_number(value));
+    fail_at(node, file, key, "expected a finite number, got " + number_text(value));
   return value;
 }
 
@@ -43,22 +37,38 @@ bool before(const toml::source_region& a, const toml::source_region& b) {
 
 }  // namespace
 
+std::string number_text(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 SourceLocation location_of(const toml::source_region& region, const std::string& file) {
   return SourceLocation{file, int(region.begin.line), int(region.begin.column)};
 }
 
 std::string describe_type(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a floating-point number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "nothing";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a floating-point number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "nothing";
   }
 }
 
@@ -69,14 +79,26 @@ std::string TomlTable::key_path(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
 }
 
-SourceLocation TomlTable::where() const { return location_of(table_->source(), *file_); }
+SourceLocation TomlTable::where() const {
+  return location_of(table_->source(), *file_);
+}
 
 SourceLocation TomlTable::where(std::string_view key) const {
   const toml::node* n = node(key);
   return n ? location_of(n->source(), *file_) : where();
 }
 
-const toml::node* TomlTable::node(std::string_view key) const { return table_->get(key); }
+SourceLocation TomlTable::key_where(std::string_view key) const {
+  for (auto&& [k, v] : *table_) {
+    (void)v;
+    if (k.str() == key) return location_of(k.source(), *file_);
+  }
+  return where();
+}
+
+const toml::node* TomlTable::node(std::string_view key) const {
+  return table_->get(key);
+}
 
 std::vector<std::string> TomlTable::unknown_keys(const std::vector<std::string>& known) const {
   std::vector<const toml::key*> found;
@@ -85,8 +107,9 @@ std::vector<std::string> TomlTable::unknown_keys(const std::vector<std::string>&
     if (std::find(known.begin(), known.end(), key.str()) == known.end()) found.push_back(&key);
   }
   // toml::table is ordered by name; report in file order so the first error is the first line.
-  std::sort(found.begin(), found.end(),
-            [](const toml::key* a, const toml::key* b) { return before(a->source(), b->source()); });
+  std::sort(found.begin(), found.end(), [](const toml::key* a, const toml::key* b) {
+    return before(a->source(), b->source());
+  });
   std::vector<std::string> names;
   for (const toml::key* key : found) names.emplace_back(key->str());
   return names;
@@ -96,17 +119,16 @@ void TomlTable::require_known_keys(const std::vector<std::string>& known) const 
   const std::vector<std::string> unknown = unknown_keys(known);
   if (unknown.empty()) return;
   const std::string& name = unknown.front();
-  const std::string where_in = path_.empty() ? "at the top level" : "in " + path_;
+  // "[march]" for a table of the file, the dotted path for one inside a surface.
+  const bool section = path_.find_first_of(".[") == std::string::npos;
+  const std::string where_in = path_.empty() ? "at the top level"
+                               : section     ? "in [" + path_ + "]"
+                                             : "in " + path_;
   std::string message = "unknown key '" + name + "' " + where_in;
   const std::string suggestion = did_you_mean(name, known);
   message += suggestion.empty() ? "; known keys: " + join_names(known) : suggestion;
   // Point at the key itself, which is where the typo is.
-  const toml::key* key = nullptr;
-  for (auto&& [k, v] : *table_) {
-    (void)v;
-    if (k.str() == name) key = &k;
-  }
-  throw Error(message, location_of(key->source(), *file_), key_path(name));
+  throw Error(message, key_where(name), key_path(name));
 }
 
 bool TomlTable::read(std::string_view key, double& out) const {
@@ -126,10 +148,10 @@ bool TomlTable::read(std::string_view key, int& out) const {
     value = f->get();
   else
     fail(key, "expected an integer, got " + describe_type(*n));
-  if (value != std::floor(value)) fail(key, "expected an integer, got " + format_number(value));
+  if (value != std::floor(value)) fail(key, "expected an integer, got " + number_text(value));
   if (value < double(std::numeric_limits<int>::min()) ||
       value > double(std::numeric_limits<int>::max()))
-    fail(key, "integer " + format_number(value) + " is out of range");
+    fail(key, "integer " + number_text(value) + " is out of range");
   out = int(value);
   return true;
 }
@@ -178,13 +200,14 @@ std::vector<TomlTable> TomlTable::tables(std::string_view key) const {
   if (!n) return out;
   auto array = n->as_array();
   if (!array)
-    fail(key, "expected an array of tables ([[" + std::string(key) + "]]), got " +
-                  describe_type(*n));
+    fail(key,
+         "expected an array of tables ([[" + std::string(key) + "]]), got " + describe_type(*n));
   for (size_t i = 0; i < array->size(); ++i) {
     const std::string element = key_path(key) + "[" + std::to_string(i) + "]";
     auto t = array->get(i)->as_table();
-    if (!t) fail_at(*array->get(i), *file_, element, "expected a table, got " +
-                                                          describe_type(*array->get(i)));
+    if (!t)
+      fail_at(*array->get(i), *file_, element,
+              "expected a table, got " + describe_type(*array->get(i)));
     out.emplace_back(*t, element, *file_);
   }
   return out;
@@ -194,6 +217,8 @@ void TomlTable::fail(std::string_view key, const std::string& message) const {
   throw Error(message, where(key), key_path(key));
 }
 
-void TomlTable::fail(const std::string& message) const { throw Error(message, where(), path_); }
+void TomlTable::fail(const std::string& message) const {
+  throw Error(message, where(), path_);
+}
 
 }  // namespace isotrace

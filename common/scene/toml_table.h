@@ -22,8 +22,9 @@ class TomlTable {
 
   const std::string& path() const { return path_; }
   std::string key_path(std::string_view key) const;
-  SourceLocation where() const;                    // of the table itself
-  SourceLocation where(std::string_view key) const;  // of the value under key, else the table
+  SourceLocation where() const;                          // of the table itself
+  SourceLocation where(std::string_view key) const;      // of the value under key, else the table
+  SourceLocation key_where(std::string_view key) const;  // of the key itself, else the table
   const toml::node* node(std::string_view key) const;
   bool has(std::string_view key) const { return node(key) != nullptr; }
 
@@ -56,6 +57,9 @@ class TomlTable {
 
 // SourceLocation of a toml++ source region's start.
 SourceLocation location_of(const toml::source_region& region, const std::string& file);
+
+// A number as a message shows it: 0.3, 1e-05, 180.
+std::string number_text(double value);
 
 // "a string", "an integer", ... for "expected X, got Y" messages.
 std::string describe_type(const toml::node& node);

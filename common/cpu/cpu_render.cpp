@@ -1,0 +1,97 @@
+#include "common/cpu/cpu_render.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <thread>
+#include <vector>
+
+#include "common/cpu/expr_surfaces.h"
+#include "common/device_scene.h"
+#include "common/march/march_core.h"
+#include "common/march/method_dispatch.h"
+
+namespace isotrace {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+int thread_count(const CpuRenderOptions& options, int rows) {
+  int n = options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
+  return std::clamp(n, 1, std::max(rows, 1));
+}
+
+// Writes one core result into the frame's channels.
+template <class R>
+void store(Frame& frame, size_t k, const core::PixelResult<R>& px) {
+  for (int c = 0; c < 4; ++c) frame.rgba[4 * k + c] = float(px.rgba[c]);
+  frame.z[k] = float(px.t);
+  frame.nx[k] = float(px.normal.x);
+  frame.ny[k] = float(px.normal.y);
+  frame.nz[k] = float(px.normal.z);
+  frame.steps[k] = px.evals;
+  frame.invalid[k] = px.invalid;
+}
+
+// Waits for the workers to finish the rows, printing "cpu: 45% ..." with a carriage return
+// once the frame has taken more than a second (short renders stay quiet).
+void watch_progress(const std::atomic<int>& rows_done, int rows, bool enabled) {
+  const auto start = Clock::now();
+  bool printed = false;
+  while (rows_done.load() < rows) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const double s = std::chrono::duration<double>(Clock::now() - start).count();
+    if (enabled && s > 1.0) {
+      const int done = rows_done.load();
+      std::fprintf(stderr, "\rcpu: %3d%% (%d/%d rows, %.1f s)", 100 * done / rows, done, rows, s);
+      printed = true;
+    }
+  }
+  if (printed) {
+    const double s = std::chrono::duration<double>(Clock::now() - start).count();
+    std::fprintf(stderr, "\rcpu: 100%% (%d/%d rows, %.1f s)\n", rows, rows, s);
+  }
+}
+
+}  // namespace
+
+template <class R>
+Frame render_frame(const Plan& plan, const CpuRenderOptions& options) {
+  const core::SceneData<R> scene =
+      make_scene_data<R>(plan, SceneDataOptions{options.highlight_invalid});
+  const int width = scene.width, height = scene.height;
+  Frame frame(width, height);
+  frame.metadata = plan.options();
+  frame.metadata["path"] = "cpu";
+  frame.metadata["cpu.precision"] = sizeof(R) == sizeof(float) ? "float" : "double";
+  frame.metadata["highlight_invalid"] = options.highlight_invalid ? "true" : "false";
+
+  // The evaluators are built here, before any thread starts, so that an error is thrown on the
+  // caller's thread; each worker then owns one set and allocates nothing per pixel.
+  const int n = thread_count(options, height);
+  std::vector<ExprSurfaces<R>> surfaces;
+  surfaces.reserve(size_t(n));
+  for (int t = 0; t < n; ++t) surfaces.emplace_back(plan);
+
+  std::atomic<int> next_row{0}, rows_done{0};
+  with_methods(plan.march.test, plan.march.refine, [&]<IntervalTest T, Refiner F>() {
+    auto worker = [&](const ExprSurfaces<R>& s) {
+      for (int j = next_row++; j < height; j = next_row++) {
+        for (int i = 0; i < width; ++i)
+          store(frame, frame.index(i, j), core::render_pixel<T, F>(scene, s, i, j));
+        ++rows_done;
+      }
+    };
+    std::vector<std::thread> threads;
+    for (int t = 0; t < n; ++t) threads.emplace_back(worker, std::cref(surfaces[size_t(t)]));
+    watch_progress(rows_done, height, options.progress);
+    for (auto& th : threads) th.join();
+  });
+  return frame;
+}
+
+template Frame render_frame<float>(const Plan&, const CpuRenderOptions&);
+template Frame render_frame<double>(const Plan&, const CpuRenderOptions&);
+
+}  // namespace isotrace

@@ -1,0 +1,23 @@
+// Renders a whole Frame with the marching core on the host, multi-threaded over rows.
+#pragma once
+
+#include "common/image/frame.h"
+#include "common/plan.h"
+
+namespace isotrace {
+
+struct CpuRenderOptions {
+  int threads = 0;                 // 0: std::thread::hardware_concurrency()
+  bool progress = true;            // a progress line on stderr once a frame takes over a second
+  bool highlight_invalid = false;  // paint rays that met an invalid root first magenta
+};
+
+// One frame of the plan's image size. R = float is the cpu path (the GPU's arithmetic);
+// R = double marches in double and rounds only the stored channels. Throws isotrace::Error.
+template <class R>
+Frame render_frame(const Plan& plan, const CpuRenderOptions& options = {});
+
+extern template Frame render_frame<float>(const Plan&, const CpuRenderOptions&);
+extern template Frame render_frame<double>(const Plan&, const CpuRenderOptions&);
+
+}  // namespace isotrace

@@ -1,0 +1,54 @@
+#include "common/cpu/expr_surfaces.h"
+
+#include <string>
+
+#include "common/error.h"
+
+namespace isotrace {
+
+template <class R>
+ExprSurfaces<R>::ExprSurfaces(const Plan& plan) : surfaces_(plan.surfaces.size()) {
+  for (const Param& p : plan.params) params_.push_back(R(p.value));
+  if (params_.empty()) params_.push_back(R(0));  // data() of an empty vector may be null
+  for (size_t k = 0; k < plan.surfaces.size(); ++k) {
+    const PlannedSurface& s = plan.surfaces[k];
+    if (s.surface.kind != Surface::Kind::implicit) continue;
+    const expr::SurfaceCode& code = s.code;
+    if (code.f.outputs.size() != 1 || code.grad.outputs.size() != 3)
+      throw Error("surface " + s.surface.name + " has no compiled expression", s.surface.where,
+                  s.surface.name + ".f");
+    surfaces_[k].f.emplace(code.f);
+    surfaces_[k].grad.emplace(code.grad);
+    if (code.f_dfdt.outputs.size() == 2) surfaces_[k].f_dfdt.emplace(code.f_dfdt);
+  }
+}
+
+template <class R>
+R ExprSurfaces<R>::f(int k, core::Vec3<R> p) const {
+  const R in[expr::kInputCount] = {p.x, p.y, p.z, R(0), R(0), R(0)};
+  R out[1];
+  surfaces_[k].f->run(in, params_.data(), out);
+  return out[0];
+}
+
+template <class R>
+R ExprSurfaces<R>::f_dfdt(int k, core::Vec3<R> p, core::Vec3<R> d, R& df_dt) const {
+  const R in[expr::kInputCount] = {p.x, p.y, p.z, d.x, d.y, d.z};
+  R out[2];
+  surfaces_[k].f_dfdt->run(in, params_.data(), out);
+  df_dt = out[1];
+  return out[0];
+}
+
+template <class R>
+core::Vec3<R> ExprSurfaces<R>::grad(int k, core::Vec3<R> p) const {
+  const R in[expr::kInputCount] = {p.x, p.y, p.z, R(0), R(0), R(0)};
+  R out[3];
+  surfaces_[k].grad->run(in, params_.data(), out);
+  return core::Vec3<R>{out[0], out[1], out[2]};
+}
+
+template class ExprSurfaces<float>;
+template class ExprSurfaces<double>;
+
+}  // namespace isotrace

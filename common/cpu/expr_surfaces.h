@@ -1,0 +1,39 @@
+// The surfaces of a Plan as the marching core's S parameter (march_core.h), evaluated on the
+// host by the SSA interpreter. The float instantiation rounds every operation to float, as the
+// GPU paths do; double serves tests and reference experiments.
+//
+// Not thread-safe: the evaluators keep scratch space so that a hot loop allocates nothing, and
+// the core's const calls write into it. Build one ExprSurfaces per thread.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "common/expr/program.h"
+#include "common/march/vec.h"
+#include "common/plan.h"
+
+namespace isotrace {
+
+template <class R>
+class ExprSurfaces {
+ public:
+  // Keeps pointers into `plan`, which must outlive this object.
+  explicit ExprSurfaces(const Plan& plan);
+
+  R f(int k, core::Vec3<R> p) const;
+  R f_dfdt(int k, core::Vec3<R> p, core::Vec3<R> d, R& df_dt) const;
+  core::Vec3<R> grad(int k, core::Vec3<R> p) const;
+
+ private:
+  struct Programs {
+    std::optional<expr::Evaluator<R>> f, f_dfdt, grad;
+  };
+  mutable std::vector<Programs> surfaces_;  // index k; empty programs for analytic surfaces
+  std::vector<R> params_;
+};
+
+extern template class ExprSurfaces<float>;
+extern template class ExprSurfaces<double>;
+
+}  // namespace isotrace

@@ -1,0 +1,135 @@
+#include "common/device_scene.h"
+
+#include <cmath>
+#include <string>
+
+namespace isotrace {
+
+static_assert(core::kMaxSurfaces == kMaxSurfaces, "march core and plan disagree on surfaces");
+static_assert(core::kMaxLights == kMaxLights, "march core and plan disagree on lights");
+
+namespace {
+
+Vec3d sub(const Vec3d& a, const Vec3d& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+Vec3d cross(const Vec3d& a, const Vec3d& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double norm(const Vec3d& a) {
+  return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+}
+Vec3d scaled(const Vec3d& a, double s) {
+  return {a[0] * s, a[1] * s, a[2] * s};
+}
+
+template <class R>
+core::Vec3<R> vec(const Vec3d& a) {
+  return core::Vec3<R>{R(a[0]), R(a[1]), R(a[2])};
+}
+
+// The camera basis of DESIGN.md "Camera and pixels", computed in double and rounded once.
+template <class R>
+core::CameraData<R> camera_data(const Plan& plan) {
+  const Camera& c = plan.camera;
+  const Vec3d view = sub(c.target, c.eye);
+  if (!(norm(view) > 0.0))
+    throw Error("camera eye and target coincide", {plan.scene_path, 0, 0}, "camera.target");
+  const Vec3d forward = scaled(view, 1.0 / norm(view));
+  const Vec3d side = cross(forward, c.up);
+  if (!(norm(side) > 0.0))
+    throw Error("camera up is parallel to the view direction", {plan.scene_path, 0, 0},
+                "camera.up");
+  const Vec3d right = scaled(side, 1.0 / norm(side));
+  const Vec3d up = cross(right, forward);
+  const double pi = 3.14159265358979323846;
+  return core::CameraData<R>{vec<R>(c.eye), vec<R>(forward), vec<R>(right), vec<R>(up),
+                             R(std::tan(0.5 * c.fov_y * pi / 180.0))};
+}
+
+template <class R>
+core::MaterialData<R> material_data(const Material& m) {
+  return core::MaterialData<R>{vec<R>(m.color), R(m.diffuse), R(m.specular), R(m.shininess)};
+}
+
+template <class R>
+core::SurfaceData<R> surface_data(const Plan& plan, const PlannedSurface& planned) {
+  const Surface& s = planned.surface;
+  core::SurfaceData<R> d{};
+  d.material = material_data<R>(s.material);
+  switch (s.kind) {
+    case Surface::Kind::implicit:
+      d.kind = core::kSurfaceImplicit;
+      d.bounds_kind = s.bounds.kind == Bounds::Kind::box ? core::kBoundsBox : core::kBoundsSphere;
+      d.bounds_center = vec<R>(s.bounds.center);
+      d.bounds_radius = R(s.bounds.radius);
+      d.box_min = vec<R>(s.bounds.min);
+      d.box_max = vec<R>(s.bounds.max);
+      break;
+    case Surface::Kind::sphere:
+      d.kind = core::kSurfaceSphere;
+      d.center = vec<R>(s.center);
+      d.radius = R(s.radius);
+      break;
+    case Surface::Kind::plane: {
+      // The core wants a unit normal (it is the shading normal too); scaling the offset by the
+      // same factor keeps the plane where the file put it.
+      const double len = norm(s.normal);
+      if (!(len > 0.0))
+        throw Error("plane normal must not be zero",
+                    s.where.file.empty() ? SourceLocation{plan.scene_path, 0, 0} : s.where,
+                    s.name + ".normal");
+      d.kind = core::kSurfacePlane;
+      d.normal = vec<R>(scaled(s.normal, 1.0 / len));
+      d.offset = R(s.offset / len);
+      break;
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+template <class R>
+core::SceneData<R> make_scene_data(const Plan& plan, const SceneDataOptions& options) {
+  const SourceLocation file{plan.scene_path, 0, 0};
+  if (int(plan.surfaces.size()) > core::kMaxSurfaces)
+    throw Error("at most " + std::to_string(core::kMaxSurfaces) + " surfaces are supported", file,
+                "surface");
+  if (int(plan.lights.size()) > core::kMaxLights)
+    throw Error("at most " + std::to_string(core::kMaxLights) + " lights are supported", file,
+                "light");
+  const MarchOptions& m = plan.march;
+  if (m.max_split < 0 || m.max_split > core::kMaxSplitDepth)
+    throw Error("max_split must lie in [0, " + std::to_string(core::kMaxSplitDepth) + "], got " +
+                    std::to_string(m.max_split),
+                file, "march.max_split");
+  if (plan.image.width <= 0 || plan.image.height <= 0)
+    throw Error("image size must be positive", file, "image");
+
+  core::SceneData<R> d{};
+  d.camera = camera_data<R>(plan);
+  d.width = plan.image.width;
+  d.height = plan.image.height;
+  // Shadow rays start 100 tolerances off the surface: far enough to clear the root the hit
+  // came from (known to within one tolerance) and float noise in f there, near enough not
+  // to step over a thin occluder.
+  d.march =
+      core::MarchData<R>{R(m.step),    R(m.tolerance), R(m.validity_shrink), R(100.0 * m.tolerance),
+                         m.max_refine, m.max_steps,    m.max_split};
+  d.background = vec<R>(plan.shading.background);
+  d.ambient = R(plan.shading.ambient);
+  d.shadows = plan.needs_shadows() ? 1 : 0;
+  d.highlight_invalid = options.highlight_invalid ? 1 : 0;
+  d.light_count = int(plan.lights.size());
+  for (int i = 0; i < d.light_count; ++i)
+    d.lights[i] = core::LightData<R>{vec<R>(plan.lights[i].position), vec<R>(plan.lights[i].color)};
+  d.surface_count = int(plan.surfaces.size());
+  for (int k = 0; k < d.surface_count; ++k) d.surfaces[k] = surface_data<R>(plan, plan.surfaces[k]);
+  return d;
+}
+
+template core::SceneData<float> make_scene_data<float>(const Plan&, const SceneDataOptions&);
+template core::SceneData<double> make_scene_data<double>(const Plan&, const SceneDataOptions&);
+
+}  // namespace isotrace

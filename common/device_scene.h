@@ -1,0 +1,25 @@
+// Builds the marching core's fixed-size scene description (core::SceneData, march_core.h) from a
+// Plan. Every path that runs the core (cpu now, cuda next) fills it here, so that the camera
+// basis, the march constants and the surface data are derived once, the same way for all.
+#pragma once
+
+#include "common/march/scene_data.h"
+#include "common/plan.h"
+
+namespace isotrace {
+
+// What a render asks for beyond the plan.
+struct SceneDataOptions {
+  bool highlight_invalid = false;  // --highlight-invalid: paint invalid-first rays magenta
+};
+
+// Throws isotrace::Error when the plan exceeds the core's fixed limits.
+// Instantiated for float (the rendering paths) and double (tests, reference experiments).
+template <class R>
+core::SceneData<R> make_scene_data(const Plan& plan, const SceneDataOptions& options = {});
+
+extern template core::SceneData<float> make_scene_data<float>(const Plan&, const SceneDataOptions&);
+extern template core::SceneData<double> make_scene_data<double>(const Plan&,
+                                                                const SceneDataOptions&);
+
+}  // namespace isotrace

@@ -1,0 +1,34 @@
+// The whole front end for one surface: parse, build the simplified DAG, differentiate, lower.
+// f, its gradient and df/dt live in one graph, so f_dfdt reuses f's sub-expressions.
+#include "common/expr/surface_code.h"
+
+#include "common/expr/graph.h"
+
+namespace isotrace::expr {
+
+SurfaceCode compile_surface(std::string_view text, const std::vector<std::string>& params,
+                            const SourceLocation& where) {
+  const std::unique_ptr<Ast> ast = parse(text, params, where);
+  Graph g;
+  const NodeId f = g.from_ast(*ast);
+  const NodeId gx = derivative(g, f, Input::x);
+  const NodeId gy = derivative(g, f, Input::y);
+  const NodeId gz = derivative(g, f, Input::z);
+  // Along the ray o + t d: df/dt = grad f . d.
+  const NodeId dt = g.add(g.add(g.mul(gx, g.input(Input::dx)), g.mul(gy, g.input(Input::dy))),
+                          g.mul(gz, g.input(Input::dz)));
+
+  SurfaceCode sc;
+  sc.source = std::string(text);
+  sc.simplified = print_node(g, f, params);
+  sc.df_dx = print_node(g, gx, params);
+  sc.df_dy = print_node(g, gy, params);
+  sc.df_dz = print_node(g, gz, params);
+  sc.df_dt = print_node(g, dt, params);
+  sc.f = lower(g, {f}, {"f"});
+  sc.f_dfdt = lower(g, {f, dt}, {"f", "df_dt"});
+  sc.grad = lower(g, {gx, gy, gz}, {"gx", "gy", "gz"});
+  return sc;
+}
+
+}  // namespace isotrace::expr

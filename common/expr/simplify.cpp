@@ -1,0 +1,172 @@
+// Constant folding and algebraic identities, applied as each node is built. Every rule keeps
+// the value (up to rounding when constants are combined), except x*0 -> 0 and x/x -> 1, which
+// differ only where x is infinite, NaN or zero: places a marcher cannot use anyway.
+// Nodes are copied, not referenced, below: building a node may grow the node vector.
+#include <cmath>
+#include <utility>
+
+#include "common/expr/graph.h"
+
+namespace isotrace::expr {
+
+namespace {
+
+bool commutative(Op op) {
+  return op == Op::add || op == Op::mul || op == Op::min || op == Op::max;
+}
+
+// Largest integer exponent expanded into multiplications (by squaring, so at most ~34 of them).
+constexpr double kMaxExpandedExponent = 65536.0;
+
+}  // namespace
+
+bool Graph::negative_multiple(NodeId id) const {
+  const Node& n = node(id);
+  return n.op == Op::mul && is_constant(n.a) && node(n.a).value < 0.0;
+}
+
+NodeId Graph::apply(Op op, NodeId a, NodeId b) {
+  const bool binary = op_info(op).arity == 2;
+  if (is_constant(a) && (!binary || is_constant(b)))
+    return constant(apply_op<double>(op, node(a).value, binary ? node(b).value : 0.0));
+  // One order for commutative operands, constant first, so that a+b and b+a are one node and
+  // the rules below only look for constants on the left.
+  if (commutative(op) && (is_constant(b) || (!is_constant(a) && b < a))) std::swap(a, b);
+  switch (op) {
+    case Op::add:
+      return simplify_add(a, b);
+    case Op::sub:
+      return simplify_sub(a, b);
+    case Op::mul:
+      return simplify_mul(a, b);
+    case Op::div:
+      return simplify_div(a, b);
+    case Op::neg:
+      return simplify_neg(a);
+    case Op::pow:
+      return simplify_pow(a, b);
+    case Op::abs:
+      if (node(a).op == Op::neg) return apply(Op::abs, node(a).a);
+      if (node(a).op == Op::abs) return a;
+      return make(op, a);
+    case Op::min:
+    case Op::max:
+      if (a == b) return a;
+      return make(op, a, b);
+    case Op::floor:
+    case Op::sign:
+      if (node(a).op == op) return a;  // floor and sign are idempotent
+      return make(op, a);
+    default:
+      return make(op, a, b);
+  }
+}
+
+NodeId Graph::simplify_add(NodeId a, NodeId b) {
+  if (is_constant(a, 0.0)) return b;
+  const Node na = node(a);
+  const Node nb = node(b);
+  if (nb.op == Op::neg) return sub(a, nb.a);
+  if (na.op == Op::neg) return sub(b, na.a);
+  if (a == b) return mul(constant(2.0), a);  // exact: x + x == 2 * x
+  if (negative_multiple(b)) return sub(a, mul(constant(-node(nb.a).value), nb.b));
+  if (negative_multiple(a)) return sub(b, mul(constant(-node(na.a).value), na.b));
+  if (na.op == Op::constant && (nb.op == Op::add || nb.op == Op::sub) && is_constant(nb.a)) {
+    const NodeId c = constant(na.value + node(nb.a).value);  // c1 + (c2 +- x)
+    return apply(nb.op, c, nb.b);
+  }
+  return make(Op::add, a, b);
+}
+
+NodeId Graph::simplify_sub(NodeId a, NodeId b) {
+  if (is_constant(b, 0.0)) return a;
+  if (is_constant(a, 0.0)) return neg(b);
+  if (a == b) return constant(0.0);
+  const Node na = node(a);
+  const Node nb = node(b);
+  if (nb.op == Op::neg) return add(a, nb.a);
+  if (negative_multiple(b)) return add(a, mul(constant(-node(nb.a).value), nb.b));
+  if (na.op == Op::neg) return neg(add(na.a, b));
+  if (nb.op == Op::constant && (na.op == Op::add || na.op == Op::sub) && is_constant(na.a))
+    return apply(na.op, constant(node(na.a).value - nb.value), na.b);  // (c1 +- x) - c2
+  if (na.op == Op::constant && nb.op == Op::sub && is_constant(nb.a))  // c1 - (c2 - x)
+    return add(constant(na.value - node(nb.a).value), nb.b);
+  if (na.op == Op::constant && nb.op == Op::add && is_constant(nb.a))  // c1 - (c2 + x)
+    return sub(constant(na.value - node(nb.a).value), nb.b);
+  return make(Op::sub, a, b);
+}
+
+NodeId Graph::simplify_mul(NodeId a, NodeId b) {
+  const Node na = node(a);
+  const Node nb = node(b);
+  if (na.op == Op::constant) {
+    if (na.value == 0.0) return a;
+    if (na.value == 1.0) return b;
+    if (na.value == -1.0) return neg(b);
+    if ((nb.op == Op::mul || nb.op == Op::div) &&
+        is_constant(nb.a))  // c1 * (c2 * x), c1 * (c2 / x)
+      return apply(nb.op, constant(na.value * node(nb.a).value), nb.b);
+    if (nb.op == Op::neg) return mul(constant(-na.value), nb.a);
+    return make(Op::mul, a, b);
+  }
+  if (na.op == Op::neg && nb.op == Op::neg) return mul(na.a, nb.a);
+  if (na.op == Op::neg) return neg(mul(na.a, b));
+  if (nb.op == Op::neg) return neg(mul(a, nb.a));
+  // Constant factors move outward, where they meet and fold: 2*(u*(2*x)) -> 4*(u*x).
+  if (nb.op == Op::mul && is_constant(nb.a)) return mul(nb.a, mul(a, nb.b));
+  if (na.op == Op::mul && is_constant(na.a)) return mul(na.a, mul(na.b, b));
+  return make(Op::mul, a, b);
+}
+
+NodeId Graph::simplify_div(NodeId a, NodeId b) {
+  const Node na = node(a);
+  const Node nb = node(b);
+  if (is_constant(b, 1.0)) return a;
+  if (is_constant(b, -1.0)) return neg(a);
+  if (is_constant(a, 0.0)) return a;
+  if (a == b) return constant(1.0);
+  if (nb.op == Op::constant) {
+    int exponent = 0;
+    // Dividing by a power of two is exactly multiplying by its inverse, and a multiply is
+    // several times cheaper than a divide on a GPU.
+    const double mantissa = std::fabs(std::frexp(nb.value, &exponent));
+    if (mantissa == 0.5 && std::isfinite(1.0 / nb.value)) return mul(constant(1.0 / nb.value), a);
+  }
+  if (na.op == Op::neg && nb.op == Op::neg) return div(na.a, nb.a);
+  if (na.op == Op::neg) return neg(div(na.a, b));
+  if (nb.op == Op::neg) return neg(div(a, nb.a));
+  return make(Op::div, a, b);
+}
+
+NodeId Graph::simplify_neg(NodeId a) {
+  const Node na = node(a);
+  if (na.op == Op::neg) return na.a;
+  if (na.op == Op::sub) return sub(na.b, na.a);
+  if ((na.op == Op::mul || na.op == Op::div) && is_constant(na.a))
+    return apply(na.op, constant(-node(na.a).value), na.b);
+  return make(Op::neg, a);
+}
+
+NodeId Graph::simplify_pow(NodeId a, NodeId b) {
+  if (is_constant(a, 1.0)) return a;
+  const Node nb = node(b);
+  if (nb.op == Op::constant) {
+    const double n = nb.value;
+    // Integer powers become products: exact for negative bases, where GLSL's pow is undefined.
+    if (n == std::floor(n) && std::fabs(n) <= kMaxExpandedExponent)
+      return integer_power(a, static_cast<long>(n));
+    if (n == 0.5) return apply(Op::sqrt, a);
+  }
+  return make(Op::pow, a, b);
+}
+
+NodeId Graph::integer_power(NodeId a, long n) {
+  if (n == 0) return constant(1.0);
+  if (n < 0) return div(constant(1.0), integer_power(a, -n));
+  if (n == 1) return a;
+  if (n % 2 == 1) return mul(integer_power(a, n - 1), a);
+  const NodeId half = integer_power(a, n / 2);
+  return mul(half, half);
+}
+
+}  // namespace isotrace::expr

@@ -1,0 +1,60 @@
+#include "common/image/atomic_file.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <system_error>
+
+#include "common/error.h"
+
+namespace isotrace {
+
+namespace fs = std::filesystem;
+
+std::string temporary_name_for(const std::string& path) {
+  // The pid and a counter keep concurrent writers (threads or processes) of the same target
+  // from sharing a temporary file.
+  static std::atomic<unsigned> counter{0};
+  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+}
+
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string& temp_path)>& write) {
+  if (path.empty()) throw Error("no output file name given");
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw Error("cannot write: directory '" + dir.string() + "' does not exist", {path});
+  }
+  if (fs::is_directory(target, ec)) {
+    throw Error("cannot write: a directory of that name exists", {path});
+  }
+
+  const std::string temp = temporary_name_for(path);
+  auto discard = [&] {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+  };
+  try {
+    write(temp);
+  } catch (const Error& e) {
+    discard();
+    // Errors from the writer may name the temporary file; the user knows only `path`.
+    throw Error(e.message(), {path}, e.key());
+  } catch (const std::exception& e) {
+    discard();
+    throw Error(std::string("cannot write: ") + e.what(), {path});
+  } catch (...) {
+    discard();
+    throw Error("cannot write: unknown failure", {path});
+  }
+  fs::rename(temp, target, ec);
+  if (ec) {
+    discard();
+    throw Error("cannot write: rename from temporary file failed: " + ec.message(), {path});
+  }
+}
+
+}  // namespace isotrace

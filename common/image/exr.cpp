@@ -1,0 +1,135 @@
+#include "common/image/exr.h"
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <ImfStringAttribute.h>
+
+#include <limits>
+
+#include "common/error.h"
+#include "common/image/atomic_file.h"
+#include "common/image/frame_check.h"
+
+namespace isotrace {
+
+namespace {
+
+// OpenEXR stores attribute names of at most 255 characters (with the long-names flag).
+constexpr size_t kMaxAttributeName = 255;
+// A corrupt header must not make the reader allocate without bound: 2^28 pixels is 16K x 16K.
+constexpr int64_t kMaxPixels = int64_t(1) << 28;
+
+// One scalar channel of a Frame: its EXR name, pixel type and buffer.
+struct ScalarChannel {
+  const char* name;
+  Imf::PixelType type;
+  char* base;
+  double fill;  // what a reader assumes when the file lacks the channel
+};
+
+std::vector<ScalarChannel> scalar_channels(Frame& f) {
+  const double inf = std::numeric_limits<double>::infinity();
+  auto fp = [](std::vector<float>& v) { return v.empty() ? nullptr : reinterpret_cast<char*>(v.data()); };
+  auto up = [](std::vector<uint32_t>& v) {
+    return v.empty() ? nullptr : reinterpret_cast<char*>(v.data());
+  };
+  return {{"Z", Imf::FLOAT, fp(f.z), inf},          {"N.X", Imf::FLOAT, fp(f.nx), 0.0},
+          {"N.Y", Imf::FLOAT, fp(f.ny), 0.0},       {"N.Z", Imf::FLOAT, fp(f.nz), 0.0},
+          {"steps", Imf::UINT, up(f.steps), 0.0},   {"invalid", Imf::UINT, up(f.invalid), 0.0}};
+}
+
+size_t pixel_size(Imf::PixelType t) { return t == Imf::UINT ? sizeof(uint32_t) : sizeof(float); }
+
+// Inserts every channel of `f` into `fb`, laid out for the data window `dw`.
+void describe_frame(Frame& f, const Imath::Box2i& dw, Imf::FrameBuffer& fb) {
+  const size_t w = size_t(f.width);
+  const char* rgba_names[4] = {"R", "G", "B", "A"};
+  for (int c = 0; c < 4; ++c) {
+    char* base = reinterpret_cast<char*>(f.rgba.data() + c);
+    fb.insert(rgba_names[c], Imf::Slice::Make(Imf::FLOAT, base, dw, 4 * sizeof(float),
+                                              4 * sizeof(float) * w, 1, 1, c == 3 ? 1.0 : 0.0));
+  }
+  for (const ScalarChannel& ch : scalar_channels(f)) {
+    if (!ch.base) continue;
+    const size_t ps = pixel_size(ch.type);
+    fb.insert(ch.name, Imf::Slice::Make(ch.type, ch.base, dw, ps, ps * w, 1, 1, ch.fill));
+  }
+}
+
+}  // namespace
+
+void write_exr(const Frame& frame, const std::string& path) {
+  check_frame_buffers(frame, path);
+  Imf::Header header(frame.width, frame.height);
+  header.compression() = Imf::ZIP_COMPRESSION;
+  const size_t prefix_size = std::string(kExrMetadataPrefix).size();
+  for (const auto& [key, value] : frame.metadata) {
+    const std::string name = kExrMetadataPrefix + key;
+    if (key.empty() || name.size() > kMaxAttributeName) {
+      throw Error("metadata key '" + key + "' cannot be an EXR attribute name (1 to " +
+                      std::to_string(kMaxAttributeName - prefix_size) + " characters)",
+                  {path});
+    }
+    header.insert(name, Imf::StringAttribute(value));
+  }
+  // The writer never changes the pixels; OpenEXR's Slice wants non-const pointers.
+  Frame& pixels = const_cast<Frame&>(frame);
+  header.channels().insert("R", Imf::Channel(Imf::FLOAT));
+  header.channels().insert("G", Imf::Channel(Imf::FLOAT));
+  header.channels().insert("B", Imf::Channel(Imf::FLOAT));
+  header.channels().insert("A", Imf::Channel(Imf::FLOAT));
+  for (const ScalarChannel& ch : scalar_channels(pixels)) {
+    if (ch.base) header.channels().insert(ch.name, Imf::Channel(ch.type));
+  }
+  write_atomically(path, [&](const std::string& temp) {
+    Imf::FrameBuffer fb;
+    describe_frame(pixels, header.dataWindow(), fb);
+    Imf::OutputFile file(temp.c_str(), header);
+    file.setFrameBuffer(fb);
+    file.writePixels(frame.height);
+  });
+}
+
+Frame read_exr(const std::string& path) {
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imf::Header& header = file.header();
+    for (const char* needed : {"R", "G", "B"}) {
+      if (!header.channels().findChannel(needed)) {
+        throw Error(std::string("EXR has no '") + needed + "' channel; expected R G B [A Z ...]",
+                    {path});
+      }
+    }
+    const Imath::Box2i dw = header.dataWindow();
+    const int64_t width = int64_t(dw.max.x) - dw.min.x + 1, height = int64_t(dw.max.y) - dw.min.y + 1;
+    if (width <= 0 || height <= 0 || width * height > kMaxPixels) {
+      throw Error("EXR data window " + std::to_string(width) + "x" + std::to_string(height) +
+                      " is empty or larger than this reader accepts",
+                  {path});
+    }
+    Frame frame{int(width), int(height)};
+    Imf::FrameBuffer fb;
+    describe_frame(frame, dw, fb);
+    file.setFrameBuffer(fb);
+    file.readPixels(dw.min.y, dw.max.y);
+
+    const std::string prefix = kExrMetadataPrefix;
+    for (auto it = header.begin(); it != header.end(); ++it) {
+      const std::string name = it.name();
+      const auto* text = dynamic_cast<const Imf::StringAttribute*>(&it.attribute());
+      if (text && name.compare(0, prefix.size(), prefix) == 0) {
+        frame.metadata[name.substr(prefix.size())] = text->value();
+      }
+    }
+    return frame;
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(std::string("cannot read EXR: ") + e.what(), {path});
+  }
+}
+
+}  // namespace isotrace

@@ -1,0 +1,25 @@
+// Primary rays, exactly as DESIGN.md "Camera and pixels" defines them, so that every path
+// shoots the same ray through pixel (i, j): i counts columns from the left, j rows from the top.
+#pragma once
+
+#include "common/march/scene_data.h"
+
+namespace isotrace::core {
+
+template <class R>
+struct Ray {
+  Vec3<R> origin;
+  Vec3<R> dir;  // unit length; t is distance from the origin
+};
+
+template <class R>
+ISOTRACE_HD inline Ray<R> primary_ray(const CameraData<R>& cam, int width, int height, int i,
+                                      int j) {
+  const R w = R(width);
+  const R h = R(height);
+  const R sx = (R(2) * (R(i) + R(0.5)) / w - R(1)) * cam.tan_half_fov_y * w / h;
+  const R sy = (R(1) - R(2) * (R(j) + R(0.5)) / h) * cam.tan_half_fov_y;
+  return Ray<R>{cam.eye, normalize(cam.forward + sx * cam.right + sy * cam.up)};
+}
+
+}  // namespace isotrace::core

@@ -1,0 +1,166 @@
+#include "cuda_path/cuda_path.h"
+
+#include <array>
+#include <chrono>
+
+#include "common/device_scene.h"
+#include "common/error.h"
+#include "cuda_path/device_context.h"
+#include "cuda_path/kernel_source.h"
+
+namespace isotrace::cuda {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// The kernel's FrameBuffers is seven device pointers; the host passes DeviceFrame by value.
+static_assert(sizeof(DeviceFrame) == 7 * sizeof(unsigned long long));
+static_assert(sizeof(CUdeviceptr) == sizeof(unsigned long long));
+
+// The device memory of one frame, one buffer per channel, in the layout Frame uses on the
+// host, so that readback is one copy per channel with no conversion.
+struct FrameBuffersOnDevice {
+  DeviceBuffer rgba, z, nx, ny, nz, steps, invalid;
+
+  FrameBuffersOnDevice(const DeviceContext& ctx, size_t n)
+      : rgba(ctx, n * 4 * sizeof(float)),
+        z(ctx, n * sizeof(float)),
+        nx(ctx, n * sizeof(float)),
+        ny(ctx, n * sizeof(float)),
+        nz(ctx, n * sizeof(float)),
+        steps(ctx, n * sizeof(uint32_t)),
+        invalid(ctx, n * sizeof(uint32_t)) {}
+
+  DeviceFrame pointers() const {
+    return {rgba.ptr(), z.ptr(), nx.ptr(), ny.ptr(), nz.ptr(), steps.ptr(), invalid.ptr()};
+  }
+
+  void download(Frame& f) const {
+    const size_t n = f.pixel_count();
+    rgba.download(f.rgba.data(), n * 4 * sizeof(float));
+    z.download(f.z.data(), n * sizeof(float));
+    nx.download(f.nx.data(), n * sizeof(float));
+    ny.download(f.ny.data(), n * sizeof(float));
+    nz.download(f.nz.data(), n * sizeof(float));
+    steps.download(f.steps.data(), n * sizeof(uint32_t));
+    invalid.download(f.invalid.data(), n * sizeof(uint32_t));
+  }
+};
+
+}  // namespace
+
+CompileOptions compile_options(const CudaOptions& options, const std::string& arch) {
+  CompileOptions c;
+  c.arch = arch;
+  c.fast_math = options.fast_math;
+  c.line_info = options.line_info;
+  c.no_cache = options.no_cache;
+  c.cache_dir = options.cache_dir;
+  return c;
+}
+
+std::optional<std::string> CudaPath::unavailable_reason() { return Driver::unavailable_reason(); }
+
+CudaPath::CudaPath(CudaOptions options)
+    : options_(std::move(options)), context_(std::make_unique<DeviceContext>(options_.device)) {}
+
+CudaPath::~CudaPath() {
+  // Modules belong to the context: unload them while it is still retained and current.
+  try {
+    context_->make_current();
+  } catch (const Error&) {  // nothing useful to do in a destructor
+  }
+  modules_.clear();
+}
+
+std::string CudaPath::device() const { return context_->name(); }
+
+std::string CudaPath::arch() const {
+  return options_.arch.empty() ? arch_for(context_->cc_major(), context_->cc_minor())
+                               : options_.arch;
+}
+
+const Module& CudaPath::module_for(const Plan& plan) {
+  const Clock::time_point t0 = Clock::now();
+  const KernelSource source = generate_kernel_source(plan);
+  const CompileOptions copts = compile_options(options_, arch());
+  const CompiledKernel compiled = compile_kernel(source, copts);
+  auto it = modules_.find(compiled.cache_key);
+  if (it == modules_.end())
+    it = modules_.emplace(compiled.cache_key, std::make_unique<Module>(*context_, compiled.cubin))
+             .first;
+  last_compile_ = {copts.arch, compiled.options, compiled.cache_key, compiled.from_cache,
+                   ms_between(t0, Clock::now())};
+  return *it->second;
+}
+
+RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
+  const int width = plan.image.width, height = plan.image.height;
+  if (width <= 0 || height <= 0)
+    throw Error("cuda: image size " + std::to_string(width) + "x" + std::to_string(height) +
+                    " has no pixels",
+                {plan.scene_path, 0, 0}, "image");
+  context_->make_current();
+  const Driver& d = context_->driver();
+  const Module& module = module_for(plan);
+
+  // Scene and parameters go to __constant__ memory: moving a parameter re-uploads 128 bytes
+  // and recompiles nothing.
+  const core::SceneData<float> scene =
+      make_scene_data<float>(plan, SceneDataOptions{plan.shading.highlight_invalid});
+  module.upload_global(kSceneSymbol, &scene, sizeof scene);
+  std::array<float, kMaxParams> params{};
+  const std::vector<float> values = plan.param_values();
+  for (size_t i = 0; i < values.size() && i < params.size(); ++i) params[i] = values[i];
+  module.upload_global(kParamsSymbol, params.data(), sizeof params);
+
+  RenderResult result;
+  result.frame.resize(width, height);
+  const FrameBuffersOnDevice buffers(*context_, result.frame.pixel_count());
+  DeviceFrame pointers = buffers.pointers();
+  void* args[] = {&pointers};
+  const CUfunction kernel = module.function(kKernelName);
+  const unsigned grid_x = unsigned((width + kBlockWidth - 1) / kBlockWidth);
+  const unsigned grid_y = unsigned((height + kBlockHeight - 1) / kBlockHeight);
+  const auto launch = [&] {
+    ISOTRACE_CU(d, cuLaunchKernel(kernel, grid_x, grid_y, 1, kBlockWidth, kBlockHeight, 1, 0,
+                                  nullptr, args, nullptr));
+  };
+
+  // A fault inside the kernel (bad address, trap) is reported by the next synchronising
+  // call; synchronising after every frame pins it to that frame and names the call.
+  for (int w = 0; w < request.warmup; ++w) {
+    launch();
+    ISOTRACE_CU(d, cuCtxSynchronize());
+  }
+  const Event start(*context_), stop(*context_);
+  const int frames = request.frames > 0 ? request.frames : 1;
+  result.times.gpu_ms.reserve(size_t(frames));
+  result.times.wall_ms.reserve(size_t(frames));
+  for (int f = 0; f < frames; ++f) {
+    const Clock::time_point t0 = Clock::now();
+    start.record();
+    launch();
+    stop.record();
+    const float gpu_ms = stop.elapsed_since(start);
+    ISOTRACE_CU(d, cuCtxSynchronize());
+    buffers.download(result.frame);
+    result.times.wall_ms.push_back(ms_between(t0, Clock::now()));
+    result.times.gpu_ms.push_back(double(gpu_ms));
+  }
+
+  result.frame.metadata = plan.options();
+  result.frame.metadata["path"] = name();
+  result.frame.metadata["device"] = device();
+  result.frame.metadata["cuda.arch"] = last_compile_.arch;
+  result.frame.metadata["cuda.fast_math"] = options_.fast_math ? "true" : "false";
+  result.frame.metadata["cuda.nvrtc"] = nvrtc_version();
+  result.frame.metadata["cuda.driver"] = std::to_string(d.version());
+  return result;
+}
+
+}  // namespace isotrace::cuda

@@ -1,0 +1,68 @@
+// The `cuda` path: the plan's kernel generated as CUDA C++, compiled by NVRTC (cached), and
+// launched through the driver API, one thread per pixel. Frames are timed on the GPU with an
+// event pair around each launch and on the host from launch to the end of readback.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "common/path.h"
+#include "cuda_path/nvrtc_compiler.h"
+
+namespace isotrace::cuda {
+
+class DeviceContext;
+class Module;
+
+struct CudaOptions {
+  bool fast_math = false;  // --use_fast_math (GLSL's sin/cos on NVIDIA are the fast ones too)
+  bool no_cache = false;   // compile afresh, and store nothing
+  std::string arch;        // e.g. "sm_90"; empty: the device's own compute capability
+  bool line_info = true;   // -lineinfo, for compute-sanitizer and profilers
+  int device = 0;          // device ordinal
+  std::filesystem::path cache_dir;  // empty: ModuleCache::default_directory()
+};
+
+// What the last render compiled, for reports and tests.
+struct CompileInfo {
+  std::string arch;
+  std::vector<std::string> options;
+  std::string cache_key;
+  bool from_cache = false;
+  double compile_ms = 0.0;  // generation + NVRTC (or cache read) + module load
+};
+
+class CudaPath : public Path {
+ public:
+  // Why the cuda path cannot run here ("libcuda.so.1 not found", "no CUDA device", ...), or
+  // nullopt. Builds nothing; cheap after the first call.
+  static std::optional<std::string> unavailable_reason();
+
+  // Retains the device's primary context. Throws isotrace::Error "cuda: unavailable (...)".
+  explicit CudaPath(CudaOptions options = {});
+  ~CudaPath() override;
+
+  std::string name() const override { return "cuda"; }
+  std::string device() const override;  // the device's name, e.g. "NVIDIA H100 80GB HBM3"
+  RenderResult render(const Plan& plan, const RenderRequest& request) override;
+
+  const CompileInfo& last_compile() const { return last_compile_; }
+  // The architecture kernels are compiled for: options.arch, else the device's.
+  std::string arch() const;
+
+ private:
+  const Module& module_for(const Plan& plan);
+
+  CudaOptions options_;
+  std::unique_ptr<DeviceContext> context_;
+  std::map<std::string, std::unique_ptr<Module>> modules_;  // by cache key: loaded once
+  CompileInfo last_compile_;
+};
+
+// CompileOptions for `options` and architecture `arch`.
+CompileOptions compile_options(const CudaOptions& options, const std::string& arch);
+
+}  // namespace isotrace::cuda

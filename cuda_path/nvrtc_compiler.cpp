@@ -1,0 +1,215 @@
+#include "cuda_path/nvrtc_compiler.h"
+
+#include <dlfcn.h>
+#include <nvrtc.h>
+
+#include <atomic>
+#include <mutex>
+#include <regex>
+#include <sstream>
+
+#include "common/error.h"
+#include "cuda_path/core_source.h"
+#include "cuda_path/module_cache.h"
+
+namespace isotrace::cuda {
+namespace {
+
+std::atomic<int> compile_count{0};
+
+// Every NVRTC call goes through here: a failure names the call and NVRTC's reason.
+void check_nvrtc(nvrtcResult result, const char* call) {
+  if (result == NVRTC_SUCCESS) return;
+  std::string message = std::string("NVRTC: ") + call + " failed: " + nvrtcGetErrorString(result);
+  if (result == NVRTC_ERROR_BUILTIN_OPERATION_FAILURE)
+    message += " (is libnvrtc-builtins.so on LD_LIBRARY_PATH or beside libnvrtc?)";
+  throw Error(message, {}, "cuda");
+}
+#define ISOTRACE_NVRTC(call) check_nvrtc((call), #call)
+
+// libnvrtc dlopens libnvrtc-builtins by its soname, searching neither our RUNPATH nor its own
+// folder (API-NOTES B5(b)). Loading it first from libnvrtc's own folder makes that dlopen find
+// the library already in the process, wherever the bundle or toolkit lives. If this fails,
+// NVRTC's own search (LD_LIBRARY_PATH, ld.so.cache) still gets its chance.
+void preload_nvrtc_builtins() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    Dl_info info{};
+    if (!dladdr(reinterpret_cast<void*>(&nvrtcVersion), &info) || !info.dli_fname) return;
+    int major = 0, minor = 0;
+    if (nvrtcVersion(&major, &minor) != NVRTC_SUCCESS) return;
+    const std::filesystem::path dir = std::filesystem::path(info.dli_fname).parent_path();
+    const std::string name =
+        "libnvrtc-builtins.so." + std::to_string(major) + "." + std::to_string(minor);
+    dlopen((dir / name).c_str(), RTLD_NOW | RTLD_GLOBAL);  // leaked on purpose: NVRTC keeps it
+  });
+}
+
+// Owns one nvrtcProgram, so that every throw below releases it.
+struct Program {
+  nvrtcProgram handle = nullptr;
+  Program() = default;
+  Program(const Program&) = delete;
+  Program& operator=(const Program&) = delete;
+  ~Program() {
+    if (handle) nvrtcDestroyProgram(&handle);
+  }
+};
+
+std::string program_log(nvrtcProgram prog) {
+  size_t size = 0;
+  ISOTRACE_NVRTC(nvrtcGetProgramLogSize(prog, &size));
+  std::string log(size, '\0');
+  if (size > 0) ISOTRACE_NVRTC(nvrtcGetProgramLog(prog, log.data()));
+  while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+  return log;
+}
+
+// Line `line` (1-based) of `text`, or empty.
+std::string line_of(std::string_view text, int line) {
+  size_t begin = 0;
+  for (int i = 1; i < line; ++i) {
+    begin = text.find('\n', begin);
+    if (begin == std::string_view::npos) return {};
+    ++begin;
+  }
+  size_t end = text.find('\n', begin);
+  return std::string(text.substr(begin, end == std::string_view::npos ? end : end - begin));
+}
+
+// NVRTC's log, with every "file(LINE): error" followed by the line it points at, so the user
+// sees the generated code (or the core's) without opening anything.
+std::string quote_log(const std::string& log, const KernelSource& source) {
+  static const std::regex located(R"(^(.+)\((\d+)\): (error|warning))");
+  std::istringstream in(log);
+  std::string out, line;
+  int quoted = 0;
+  for (int n = 0; std::getline(in, line) && n < 400; ++n) {  // bounded: logs can be huge
+    out += "  " + line + "\n";
+    std::smatch m;
+    if (quoted >= 20 || !std::regex_search(line, m, located)) continue;
+    const std::string file = m[1];
+    const int number = std::stoi(m[2]);
+    std::string text;
+    if (file == source.file_name) {
+      text = line_of(source.text, number);
+    } else {
+      for (const EmbeddedFile& f : core_source_files())
+        if (file == f.name) text = line_of(f.view(), number);
+    }
+    if (!text.empty()) {
+      out += "      " + std::to_string(number) + " | " + text + "\n";
+      ++quoted;
+    }
+  }
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  return out;
+}
+
+}  // namespace
+
+int nvrtc_compile_count() { return compile_count.load(); }
+
+std::string nvrtc_version() {
+  int major = 0, minor = 0;
+  ISOTRACE_NVRTC(nvrtcVersion(&major, &minor));
+  return std::to_string(major) + "." + std::to_string(minor);
+}
+
+std::vector<int> nvrtc_supported_archs() {
+  int n = 0;
+  ISOTRACE_NVRTC(nvrtcGetNumSupportedArchs(&n));
+  std::vector<int> archs(size_t(n > 0 ? n : 0));
+  if (n > 0) ISOTRACE_NVRTC(nvrtcGetSupportedArchs(archs.data()));
+  return archs;
+}
+
+std::string arch_for(int cc_major, int cc_minor) {
+  return "sm_" + std::to_string(cc_major) + std::to_string(cc_minor);
+}
+
+std::vector<std::string> nvrtc_options(const CompileOptions& options) {
+  std::vector<std::string> o = {"--gpu-architecture=" + options.arch, "-std=c++17",
+                                "-default-device"};
+  if (options.fast_math) o.push_back("--use_fast_math");
+  if (options.line_info) o.push_back("-lineinfo");
+  return o;
+}
+
+std::string cache_key(const KernelSource& source, const CompileOptions& options) {
+  std::vector<std::string_view> parts;
+  const std::string version = nvrtc_version();
+  const std::vector<std::string> opts = nvrtc_options(options);
+  parts.push_back("isotrace-cuda-module-v1");
+  parts.push_back(version);
+  for (const std::string& o : opts) parts.push_back(o);
+  parts.push_back(source.file_name);
+  parts.push_back(source.text);
+  for (const EmbeddedFile& f : core_source_files()) {
+    parts.push_back(f.name);
+    parts.push_back(f.view());
+  }
+  return content_hash(parts);
+}
+
+CompiledKernel compile_kernel(const KernelSource& source, const CompileOptions& options) {
+  // Check the architecture first: NVRTC's own message for a bad one is an opaque option error.
+  const std::vector<int> archs = nvrtc_supported_archs();
+  bool supported = false;
+  std::string names;
+  for (int a : archs) {
+    supported |= options.arch == "sm_" + std::to_string(a);
+    names += (names.empty() ? "sm_" : ", sm_") + std::to_string(a);
+  }
+  if (!supported)
+    throw Error("NVRTC " + nvrtc_version() + " cannot target '" + options.arch +
+                    "' (expected one of: " + names + ")",
+                {}, "--arch");
+
+  CompiledKernel result;
+  result.options = nvrtc_options(options);
+  result.cache_key = cache_key(source, options);
+  const ModuleCache cache(options.cache_dir.empty() ? ModuleCache::default_directory()
+                                                    : options.cache_dir);
+  if (!options.no_cache) {
+    if (auto cubin = cache.load(result.cache_key)) {
+      result.cubin = std::move(*cubin);
+      result.from_cache = true;
+      return result;
+    }
+  }
+
+  preload_nvrtc_builtins();
+  std::vector<const char*> header_texts, header_names;
+  for (const EmbeddedFile& f : core_source_files()) {
+    header_texts.push_back(f.text);
+    header_names.push_back(f.name);
+  }
+  Program prog;
+  ISOTRACE_NVRTC(nvrtcCreateProgram(&prog.handle, source.text.c_str(), source.file_name.c_str(),
+                                    int(header_texts.size()), header_texts.data(),
+                                    header_names.data()));
+  std::vector<const char*> argv;
+  for (const std::string& o : result.options) argv.push_back(o.c_str());
+  ++compile_count;
+  const nvrtcResult compiled = nvrtcCompileProgram(prog.handle, int(argv.size()), argv.data());
+  result.log = program_log(prog.handle);
+  if (compiled == NVRTC_ERROR_COMPILATION)
+    throw Error("NVRTC could not compile the generated CUDA kernel of scene '" +
+                    source.scene_name + "' (" + options.arch + "):\n" +
+                    quote_log(result.log, source),
+                {source.scene_path, 0, 0}, "cuda");
+  ISOTRACE_NVRTC(compiled);
+
+  size_t size = 0;
+  ISOTRACE_NVRTC(nvrtcGetCUBINSize(prog.handle, &size));
+  if (size == 0)
+    throw Error("NVRTC produced no CUBIN for '" + options.arch + "' (a virtual architecture?)",
+                {}, "--arch");
+  result.cubin.resize(size);
+  ISOTRACE_NVRTC(nvrtcGetCUBIN(prog.handle, result.cubin.data()));
+  if (!options.no_cache) cache.store(result.cache_key, result.cubin);
+  return result;
+}
+
+}  // namespace isotrace::cuda

@@ -1,0 +1,56 @@
+#include "shader_path/gl_check.h"
+
+#include <cstdio>
+
+#include "common/error.h"
+
+namespace isotrace::gl {
+
+std::string error_name(GLenum error) {
+  switch (error) {
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    case GL_STACK_UNDERFLOW: return "GL_STACK_UNDERFLOW";
+    case GL_STACK_OVERFLOW: return "GL_STACK_OVERFLOW";
+    default: {
+      char text[32];
+      std::snprintf(text, sizeof text, "GL error 0x%04x", unsigned(error));
+      return text;
+    }
+  }
+}
+
+void check_error(const char* call, const char* file, int line) {
+  GLenum first = glGetError();
+  if (first == GL_NO_ERROR) return;
+  // A context can hold several pending flags; clear them all so the next check starts clean.
+  // The bound keeps a lost context (which may report errors forever) from hanging us.
+  for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
+  }
+  throw Error(error_name(first) + " after " + call, SourceLocation{file, line, 0}, "gl");
+}
+
+std::string shader_log(GLuint shader) {
+  GLint length = 0;
+  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+  if (length <= 1) return {};
+  std::string log(size_t(length), '\0');
+  glGetShaderInfoLog(shader, length, nullptr, log.data());
+  log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
+  return log;
+}
+
+std::string program_log(GLuint program) {
+  GLint length = 0;
+  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+  if (length <= 1) return {};
+  std::string log(size_t(length), '\0');
+  glGetProgramInfoLog(program, length, nullptr, log.data());
+  log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
+  return log;
+}
+
+}  // namespace isotrace::gl

@@ -1,0 +1,38 @@
+// Every GL call goes through ISOTRACE_GL, which reads glGetError right after it and throws an
+// isotrace::Error naming the call, its file:line and the GL error. A GL error left unread would
+// surface much later against an innocent call, so no call escapes the check.
+#pragma once
+
+#include <glad/gl.h>
+
+#include <string>
+#include <type_traits>
+
+namespace isotrace::gl {
+
+// Throws isotrace::Error when glGetError reports anything (every pending error is drained).
+void check_error(const char* call, const char* file, int line);
+
+// "GL_INVALID_OPERATION" for 0x0502, and so on.
+std::string error_name(GLenum error);
+
+template <class F>
+auto checked(F&& call, const char* text, const char* file, int line) {
+  if constexpr (std::is_void_v<decltype(call())>) {
+    call();
+    check_error(text, file, line);
+  } else {
+    auto result = call();
+    check_error(text, file, line);
+    return result;
+  }
+}
+
+// The info logs of a shader and of a program (empty when the driver wrote none).
+std::string shader_log(GLuint shader);
+std::string program_log(GLuint program);
+
+}  // namespace isotrace::gl
+
+// Works for calls with and without a result: `GLuint q = ISOTRACE_GL(glCreateShader(t));`.
+#define ISOTRACE_GL(call) ::isotrace::gl::checked([&] { return call; }, #call, __FILE__, __LINE__)

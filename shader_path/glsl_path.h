@@ -1,0 +1,55 @@
+// The `glsl` and `glsl-compute` paths (DESIGN.md "Paths"): the scene's generated GLSL marcher as
+// a fragment shader over a full-screen triangle (Singh style) or as a compute shader, headless
+// through EGL (the NVIDIA GPU, or Mesa's llvmpipe) or OSMesa. Both fill the same Frame as the
+// cpu path, and time every frame on the GPU (timestamp queries) and on the host (wall time with
+// readback).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "common/path.h"
+#include "shader_path/gl_context.h"
+#include "shader_path/glsl_emitter.h"
+
+namespace isotrace {
+
+struct GlslPathOptions {
+  glsl::Variant variant = glsl::Variant::fragment;
+  gl::Backend backend = gl::Backend::automatic;  // --gl auto|egl|osmesa
+  bool highlight_invalid = false;                // paint invalid-first rays magenta
+  int timer_depth = 8;                           // frames between a query and its read
+};
+
+class GlslPath : public Path {
+ public:
+  // Opens the GL context at once, so that device() can name the renderer. Throws
+  // isotrace::Error with one line saying why when no back end gives GL 4.5 core.
+  explicit GlslPath(GlslPathOptions options = {});
+  ~GlslPath() override;
+
+  std::string name() const override;    // "glsl" or "glsl-compute"
+  std::string device() const override;  // GL_RENDERER, e.g. "NVIDIA H100 80GB HBM3/PCIe/SSE2"
+  // Generates, validates (glslang) and compiles the plan's shader when it differs from the last
+  // one (a parameter or camera change alone recompiles nothing), then renders request.warmup +
+  // request.frames frames, reading each back; returns the last. gpu_ms: timestamp queries around
+  // the draw or dispatch; wall_ms: the host's time for the frame including the readback.
+  RenderResult render(const Plan& plan, const RenderRequest& request) override;
+
+  const gl::Context& context() const { return *context_; }
+  // The source of the program last built (empty before the first render).
+  std::string last_shader_source() const;
+
+ private:
+  struct GlState;  // program, render targets, vertex array: GL objects of context_
+  GlslPathOptions options_;
+  std::unique_ptr<gl::Context> context_;
+  std::unique_ptr<GlState> gl_;
+};
+
+// Why a GLSL path cannot run with this back end here, or nullopt when it can. Opens (and closes)
+// a context once per back end and remembers the answer, so later calls are free.
+std::optional<std::string> glsl_unavailable_reason(gl::Backend backend);
+
+}  // namespace isotrace

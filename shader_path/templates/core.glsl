@@ -1,0 +1,150 @@
+// ---- core.glsl: the small math, the types and the closed-form geometry of the marching core.
+// Mirrors common/march/core_math.h, vec.h, camera.h, geometry.h function for function (same
+// names, same order of operations), so that this path computes what the cpu path computes.
+
+float infinity() { return uintBitsToFloat(0x7F800000u); }
+
+// core_math.h writes is_nan as x != x; GLSL compilers may fold that comparison away, while
+// isnan() is specified to survive, so the builtin stands in for it here.
+bool is_nan(float x) { return isnan(x); }
+
+// Zero and NaN count as not negative, so a sign change means one end strictly below zero.
+bool negative(float x) { return x < 0.0; }
+bool sign_change(float fa, float fb) { return negative(fa) != negative(fb); }
+
+// A zero (or NaN) vector stays zero instead of becoming NaN (vec.h).
+vec3 normalize_safe(vec3 a) {
+  float len = sqrt(dot(a, a));
+  if (!(len > 0.0)) return vec3(0.0);
+  return a * (1.0 / len);
+}
+
+vec3 along(vec3 o, vec3 d, float t) { return vec3(o.x + t * d.x, o.y + t * d.y, o.z + t * d.z); }
+
+struct Ray {
+  vec3 origin;
+  vec3 dir;  // unit length; t is distance from the origin
+};
+
+// DESIGN.md "Camera and pixels": i counts columns from the left, j rows from the top.
+Ray primary_ray(int width, int height, int i, int j) {
+  float w = float(width);
+  float h = float(height);
+  float sx = (2.0 * (float(i) + 0.5) / w - 1.0) * iso_tan_half_fov_y * w / h;
+  float sy = (1.0 - 2.0 * (float(j) + 0.5) / h) * iso_tan_half_fov_y;
+  return Ray(iso_eye, normalize_safe(iso_forward + sx * iso_right + sy * iso_up));
+}
+
+// A parameter range [t0, t1] of a ray; empty when !(t0 <= t1).
+struct Span {
+  float t0;
+  float t1;
+};
+bool span_empty(Span s) { return !(s.t0 <= s.t1); }
+
+// Both roots of |o + t d - c|^2 = r^2 for unit d, near one first (geometry.h: the
+// discriminant from the perpendicular part, the second root as c / q, to avoid cancellation).
+Span sphere_roots(vec3 o, vec3 d, vec3 center, float radius) {
+  vec3 oc = o - center;
+  float b = dot(oc, d);
+  vec3 perp = oc - b * d;
+  float disc = radius * radius - dot(perp, perp);
+  if (!(disc >= 0.0)) return Span(1.0, 0.0);
+  float c = dot(oc, oc) - radius * radius;
+  float q = -b - (b >= 0.0 ? 1.0 : -1.0) * sqrt(disc);
+  if (q == 0.0) return Span(0.0, 0.0);
+  float r1 = c / q;
+  float r2 = q;
+  return Span(min(r1, r2), max(r1, r2));
+}
+
+float intersect_sphere(vec3 o, vec3 d, vec3 center, float radius, float t_min) {
+  Span s = sphere_roots(o, d, center, radius);
+  if (span_empty(s)) return infinity();
+  if (s.t0 >= t_min) return s.t0;
+  if (s.t1 >= t_min) return s.t1;
+  return infinity();
+}
+
+float intersect_plane(vec3 o, vec3 d, vec3 n, float offset, float t_min) {
+  float denom = dot(n, d);
+  if (denom == 0.0) return infinity();
+  float t = (offset - dot(n, o)) / denom;
+  return t >= t_min ? t : infinity();
+}
+
+Span clip_sphere(vec3 o, vec3 d, vec3 center, float radius) {
+  Span s = sphere_roots(o, d, center, radius);
+  if (span_empty(s) || s.t1 < 0.0) return Span(1.0, 0.0);
+  s.t0 = max(s.t0, 0.0);
+  return s;
+}
+
+// A direction component of exactly zero is handled apart: 0 * inf would be NaN.
+bool clip_slab(float o, float d, float lo, float hi, inout Span s) {
+  if (d == 0.0) return o >= lo && o <= hi;
+  float inv = 1.0 / d;
+  float ta = (lo - o) * inv;
+  float tb = (hi - o) * inv;
+  s.t0 = max(s.t0, min(ta, tb));
+  s.t1 = min(s.t1, max(ta, tb));
+  return true;
+}
+
+Span clip_box(vec3 o, vec3 d, vec3 lo, vec3 hi) {
+  Span s = Span(0.0, infinity());
+  Span none = Span(1.0, 0.0);
+  if (!clip_slab(o.x, d.x, lo.x, hi.x, s)) return none;
+  if (!clip_slab(o.y, d.y, lo.y, hi.y, s)) return none;
+  if (!clip_slab(o.z, d.z, lo.z, hi.z, s)) return none;
+  return s;
+}
+
+Span clip_to_bounds(int k, vec3 o, vec3 d) {
+  if (SURFACES[k].bounds_kind == BOUNDS_BOX) {
+    return clip_box(o, d, SURFACES[k].box_min, SURFACES[k].box_max);
+  }
+  return clip_sphere(o, d, SURFACES[k].bounds_center, SURFACES[k].bounds_radius);
+}
+
+// f at one point of the ray, and df/dt there when the interval test reads it (0 otherwise).
+struct Sample {
+  float t;
+  float f;
+  float df;
+};
+
+// A bracket [lo, hi] across which f changes sign (or both ends 0 once a root was hit exactly).
+struct Bracket {
+  float lo;
+  float hi;
+  float f_lo;
+  float f_hi;
+};
+
+struct Refined {
+  Bracket bracket;  // the final bracket
+  float t;          // the refiner's estimate of the root, inside the bracket
+  int iterations;
+};
+
+// f along the ray as a function of t, for the refiners; counts every evaluation (RayFunction).
+float ray_f(int k, Ray ray, float t, inout uint evals) {
+  ++evals;
+  return surface_f(k, along(ray.origin, ray.dir, t));
+}
+
+// Keeps the half of the bracket that still changes sign; a point outside it changes nothing.
+// An exact zero collapses the bracket onto that point (refiners.h).
+void narrow(inout Bracket br, float p, float fp) {
+  if (!(p > br.lo && p < br.hi)) return;
+  if (fp == 0.0) {
+    br = Bracket(p, p, fp, fp);
+  } else if (sign_change(br.f_lo, fp)) {
+    br.hi = p;
+    br.f_hi = fp;
+  } else {
+    br.lo = p;
+    br.f_lo = fp;
+  }
+}

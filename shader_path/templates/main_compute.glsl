@@ -1,0 +1,19 @@
+// ---- main_compute.glsl: the `glsl-compute` path, the same marcher as a compute shader writing
+// the same textures as the fragment path's render targets (as images), so both read back alike.
+// 8x8 tiles: neighbouring rays take nearly the same march, which keeps a tile's invocations in
+// step; the grid covers the image and the invocations past its edge return at once.
+
+layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+layout(binding = 0, rgba32f) uniform writeonly image2D o_rgba;
+layout(binding = 1, rgba32f) uniform writeonly image2D o_normal_t;
+layout(binding = 2, rg32ui) uniform writeonly uimage2D o_counts;
+
+void main() {
+  ivec2 px = ivec2(gl_GlobalInvocationID.xy);
+  if (px.x >= iso_size.x || px.y >= iso_size.y) return;
+  // Texel row r holds image row j = r (top first), as in the fragment path.
+  PixelResult r = render_pixel(px.x, px.y);
+  imageStore(o_rgba, px, r.rgba);
+  imageStore(o_normal_t, px, vec4(r.normal, r.t));
+  imageStore(o_counts, px, uvec4(r.evals, r.invalid, 0u, 0u));
+}

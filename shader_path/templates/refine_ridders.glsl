@@ -1,0 +1,30 @@
+// ---- refine_ridders.glsl: the `ridders` refiner (refiners.h; Numerical Recipes, zriddr).
+// Each step evaluates the midpoint m, then the root x of the exponential fit through lo, m, hi;
+// the bracket keeps the tightest sign change among them, so it at least halves each step while x
+// converges quadratically. A rounded x outside the bracket (or NaN) is dropped.
+
+Refined refine(int k, Ray ray, Bracket br, float tol, int max_iter, inout uint evals) {
+  float t = 0.5 * (br.lo + br.hi);
+  int it = 0;
+  while (it < max_iter && br.hi - br.lo > tol) {
+    float lo = br.lo;
+    float f_lo = br.f_lo;
+    float f_hi = br.f_hi;
+    float m = 0.5 * (br.lo + br.hi);
+    if (!(m > br.lo && m < br.hi)) break;
+    ++it;
+    float fm = ray_f(k, ray, m, evals);
+    t = m;
+    narrow(br, m, fm);
+    if (fm == 0.0) break;
+    float s = sqrt(fm * fm - f_lo * f_hi);
+    if (!(s > 0.0)) continue;
+    float x = m + (m - lo) * ((f_lo >= f_hi ? 1.0 : -1.0) * fm / s);
+    if (!(x > br.lo && x < br.hi)) continue;
+    float fx = ray_f(k, ray, x, evals);
+    t = x;
+    narrow(br, x, fx);
+    if (fx == 0.0) break;
+  }
+  return Refined(br, t, it);
+}

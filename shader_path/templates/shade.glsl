@@ -1,0 +1,68 @@
+// ---- shade.glsl: step 8 and 9 of common/march/march_core.h with common/march/shade.h:
+// ambient plus Lambert + Blinn-Phong per light, shadow rays only where the scene asks for them,
+// the invalid-root highlight, and the per-pixel result.
+
+// The normal turned towards the viewer. Frames store the unflipped normal; only shading needs
+// the facing side. (GLSL's own faceforward() takes its arguments the other way round.)
+vec3 face_forward(vec3 n, vec3 dir) { return dot(n, dir) > 0.0 ? -n : n; }
+
+vec3 blinn_phong(MaterialData mat, vec3 light_color, vec3 n, vec3 l, vec3 v) {
+  float n_dot_l = dot(n, l);
+  if (!(n_dot_l > 0.0)) return vec3(0.0);
+  vec3 h = normalize_safe(l + v);
+  float n_dot_h = max(dot(n, h), 0.0);
+  float specular = mat.specular * pow(n_dot_h, mat.shininess);
+  vec3 diffuse = (mat.diffuse * n_dot_l) * mat.color;
+  return light_color * (diffuse + vec3(specular, specular, specular));
+}
+
+vec3 invalid_highlight() { return vec3(1.0, 0.0, 1.0); }
+
+// The colour of a hit at p on surface k, seen along dir, with facing normal n.
+vec3 shade_hit(int k, vec3 p, vec3 n, vec3 dir, inout uint evals) {
+  MaterialData mat = SURFACES[k].material;
+  vec3 color = AMBIENT * mat.color;
+  vec3 v = -dir;
+  for (int li = 0; li < LIGHT_COUNT; ++li) {
+    vec3 to_light = iso_light_position[li] - p;
+    float dist = sqrt(dot(to_light, to_light));
+    if (!(dist > 0.0)) continue;
+    vec3 l = to_light * (1.0 / dist);
+    if (!(dot(n, l) > 0.0)) continue;  // behind the surface: no light, and no shadow ray
+    // @splice shadow_test
+    color += blinn_phong(mat, iso_light_color[li], n, l, v);
+  }
+  return color;
+}
+
+struct PixelResult {
+  vec4 rgba;
+  float t;       // +inf: no hit
+  vec3 normal;   // unit, unflipped; 0 where no hit
+  uint evals;    // evaluations of f and f_dfdt, shadow rays included
+  uint invalid;  // invalid roots met
+};
+
+// Steps 2 to 9 for one ray.
+PixelResult render_ray(Ray ray) {
+  PixelResult outp;
+  outp.evals = 0u;
+  Hit hit = trace_ray(ray, infinity(), outp.evals);
+  outp.t = hit.t;
+  outp.invalid = hit.invalid;
+  vec3 color = BACKGROUND;
+  outp.normal = vec3(0.0);
+  if (hit.surface >= 0) {
+    vec3 p = along(ray.origin, ray.dir, hit.t);
+    outp.normal = surface_normal(hit.surface, p);
+    vec3 n = face_forward(outp.normal, ray.dir);
+    color = shade_hit(hit.surface, p, n, ray.dir, outp.evals);
+  }
+  if (iso_highlight_invalid != 0 && hit.first_invalid_t < hit.t) color = invalid_highlight();
+  outp.rgba = vec4(color, 1.0);
+  return outp;
+}
+
+PixelResult render_pixel(int i, int j) {
+  return render_ray(primary_ray(iso_size.x, iso_size.y, i, j));
+}

@@ -1,0 +1,10 @@
+    // ---- shadow_test.glsl, spliced into shade_hit only for scenes with shadows = true: a
+    // shadow ray from the hit, offset along the facing normal, traced to light li with the same
+    // test and refiner; any hit before the light puts the point in shadow.
+    {
+      vec3 o = p + MARCH_SHADOW_BIAS * n;
+      vec3 to = iso_light_position[li] - o;
+      float reach = sqrt(dot(to, to));
+      Ray shadow = Ray(o, to * (1.0 / reach));
+      if (trace_ray(shadow, reach, evals).surface >= 0) continue;
+    }

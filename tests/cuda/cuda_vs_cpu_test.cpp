@@ -1,0 +1,138 @@
+// On a GPU: the cuda path renders the poster scenes as the cpu path does (the same marching
+// core, float arithmetic on both sides), with and without fast math. Skips where there is no
+// CUDA driver or device, saying why.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "common/cpu/cpu_path.h"
+#include "cuda_path/cuda_path.h"
+#include "cuda_path/nvrtc_compiler.h"
+#include "cuda_test_support.h"
+
+namespace isotrace::cuda {
+namespace {
+
+#define ISOTRACE_SKIP_WITHOUT_GPU()                                                \
+  do {                                                                             \
+    if (auto why = CudaPath::unavailable_reason()) GTEST_SKIP() << "no CUDA driver: " << *why; \
+  } while (0)
+
+Plan poster_plan(const std::string& name, int width, int height) {
+  Scene scene = load_scene((cuda_test::source_root() / "scenes/poster" / name).string());
+  scene.image = {width, height};
+  return make_plan(scene);
+}
+
+struct Agreement {
+  size_t pixels = 0, mismatched_hits = 0, both_hit = 0;
+  double median_dz = 0.0, max_dz = 0.0, median_dn = 0.0;
+  double mismatch_fraction() const { return pixels ? double(mismatched_hits) / double(pixels) : 0; }
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+Agreement compare(const Frame& a, const Frame& b) {
+  Agreement out;
+  out.pixels = a.pixel_count();
+  std::vector<double> dz, dn;
+  for (size_t k = 0; k < a.pixel_count(); ++k) {
+    if (a.hit(k) != b.hit(k)) ++out.mismatched_hits;
+    if (!a.hit(k) || !b.hit(k)) continue;
+    ++out.both_hit;
+    const double d = std::abs(double(a.z[k]) - double(b.z[k]));
+    dz.push_back(d);
+    out.max_dz = std::max(out.max_dz, d);
+    dn.push_back(std::sqrt(std::pow(a.nx[k] - b.nx[k], 2) + std::pow(a.ny[k] - b.ny[k], 2) +
+                           std::pow(a.nz[k] - b.nz[k], 2)));
+  }
+  out.median_dz = median(dz);
+  out.median_dn = median(dn);
+  return out;
+}
+
+struct Case {
+  std::string scene;
+  bool fast_math;
+};
+
+class CudaVsCpu : public ::testing::TestWithParam<Case> {};
+
+TEST_P(CudaVsCpu, HitMaskAndDepthAgreeAt320x180) {
+  ISOTRACE_SKIP_WITHOUT_GPU();
+  const Plan plan = poster_plan(GetParam().scene, 320, 180);
+  const Frame cpu = CpuPath().render(plan, {}).frame;
+  CudaOptions options;
+  options.fast_math = GetParam().fast_math;
+  CudaPath cuda(options);
+  const RenderResult gpu = cuda.render(plan, RenderRequest{1, 3});
+  ASSERT_EQ(gpu.frame.width, 320);
+  ASSERT_EQ(gpu.frame.height, 180);
+  ASSERT_EQ(gpu.times.gpu_ms.size(), 3u);
+
+  const Agreement agree = compare(cpu, gpu.frame);
+  std::printf("%s fast_math=%d on %s: hit mismatches %zu of %zu (%.4f %%), both hit %zu, "
+              "median |dZ| %.3g, max |dZ| %.3g, median |dN| %.3g, gpu %.3f ms\n",
+              GetParam().scene.c_str(), int(GetParam().fast_math), cuda.device().c_str(),
+              agree.mismatched_hits, agree.pixels, 100.0 * agree.mismatch_fraction(),
+              agree.both_hit, agree.median_dz, agree.max_dz, agree.median_dn,
+              gpu.times.gpu_ms.back());
+  RecordProperty("hit_mismatch_percent", std::to_string(100.0 * agree.mismatch_fraction()));
+  RecordProperty("median_abs_dz", std::to_string(agree.median_dz));
+  EXPECT_GT(agree.both_hit, agree.pixels / 20) << "the scene should fill part of the frame";
+  EXPECT_LE(agree.mismatch_fraction(), 0.001);
+  EXPECT_LE(agree.median_dz, 1e-4);
+  EXPECT_LE(agree.median_dn, 1e-2);
+  for (double ms : gpu.times.gpu_ms) EXPECT_GT(ms, 0.0);
+  for (size_t f = 0; f < gpu.times.gpu_ms.size(); ++f)
+    EXPECT_GE(gpu.times.wall_ms[f], gpu.times.gpu_ms[f]) << "wall time includes the kernel";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Poster, CudaVsCpu,
+    ::testing::Values(Case{"torus.toml", false}, Case{"torus.toml", true},
+                      Case{"blobby.toml", false}, Case{"blobby.toml", true},
+                      Case{"three-spheres.toml", false}, Case{"three-spheres.toml", true}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      std::string name = info.param.scene.substr(0, info.param.scene.find('.'));
+      std::replace(name.begin(), name.end(), '-', '_');
+      return name + (info.param.fast_math ? "_fast_math" : "_precise");
+    });
+
+TEST(CudaPathOnGpu, MovingAParameterRecompilesNothingAndMovesTheSurface) {
+  ISOTRACE_SKIP_WITHOUT_GPU();
+  Plan plan = poster_plan("torus.toml", 160, 90);
+  CudaPath cuda;
+  const Frame before = cuda.render(plan, {}).frame;
+  const int compiles = nvrtc_compile_count();
+  ASSERT_EQ(plan.params[0].name, "R");
+  plan.params[0].value = 0.8;  // a smaller ring
+  const Frame after = cuda.render(plan, {}).frame;
+  EXPECT_EQ(nvrtc_compile_count(), compiles);
+  size_t changed = 0;
+  for (size_t k = 0; k < before.pixel_count(); ++k) changed += before.hit(k) != after.hit(k);
+  EXPECT_GT(changed, before.pixel_count() / 100) << "the new R did not reach the kernel";
+  // And the cpu path agrees on the moved surface.
+  const Agreement agree = compare(CpuPath().render(plan, {}).frame, after);
+  EXPECT_LE(agree.mismatch_fraction(), 0.001);
+}
+
+TEST(CudaPathOnGpu, FrameMetadataNamesTheDeviceAndTheMathMode) {
+  ISOTRACE_SKIP_WITHOUT_GPU();
+  CudaOptions options;
+  options.fast_math = true;
+  CudaPath cuda(options);
+  const RenderResult r = cuda.render(poster_plan("three-spheres.toml", 64, 36), {});
+  EXPECT_EQ(r.frame.metadata.at("device"), cuda.device());
+  EXPECT_EQ(r.frame.metadata.at("cuda.fast_math"), "true");
+  EXPECT_EQ(r.frame.metadata.at("cuda.arch"), cuda.arch());
+}
+
+}  // namespace
+}  // namespace isotrace::cuda

@@ -1,0 +1,129 @@
+// The generated source in both dialects.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "common/codegen/emit.h"
+#include "common/expr/surface_code.h"
+
+namespace isotrace::codegen {
+namespace {
+
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+const std::vector<std::string> kParams = {"R", "r"};
+
+TEST(Emit, GlslSurfaceFunctionsHaveStableSignatures) {
+  const auto sc = expr::compile_surface("R*x*y + sin(z)", kParams);
+  const std::string src = emit_surface_functions(sc, 2, glsl_dialect(), kParams, true);
+  EXPECT_TRUE(contains(src, "float f_2(vec3 p) {\n")) << src;
+  EXPECT_TRUE(contains(src, "float f_dfdt_2(vec3 p, vec3 d, out float df_dt) {\n")) << src;
+  EXPECT_TRUE(contains(src, "vec3 grad_f_2(vec3 p) {\n")) << src;
+  EXPECT_TRUE(contains(src, " = sin(p.z);\n")) << src;
+  EXPECT_TRUE(contains(src, " = cos(p.z);\n")) << src;
+  EXPECT_TRUE(contains(src, "u_R * p.x;\n")) << src;
+  EXPECT_TRUE(contains(src, "  df_dt = v")) << src;
+  EXPECT_TRUE(contains(src, "  return vec3(")) << src;
+  EXPECT_TRUE(contains(src, "// Surface 2: f = R*x*y + sin(z)\n")) << src;
+}
+
+TEST(Emit, CudaSurfaceFunctionsUseFloatFunctionsAndTheParamsArray) {
+  const auto sc = expr::compile_surface("R*x*y + sin(z) + abs(x)", kParams);
+  const std::string src = emit_surface_functions(sc, 0, cuda_dialect(), kParams, true);
+  EXPECT_TRUE(contains(src, "__device__ inline float f_0(Vec3f p, const float* params) {\n"));
+  EXPECT_TRUE(contains(
+      src,
+      "__device__ inline float f_dfdt_0(Vec3f p, Vec3f d, float& df_dt, const float* params) {\n"));
+  EXPECT_TRUE(contains(src, "__device__ inline Vec3f grad_f_0(Vec3f p, const float* params) {\n"));
+  EXPECT_TRUE(contains(src, " = sinf(p.z);\n")) << src;
+  EXPECT_TRUE(contains(src, " = fabsf(p.x);\n")) << src;
+  EXPECT_TRUE(contains(src, "params[0] * p.x;\n")) << src;
+  EXPECT_TRUE(contains(src, "(p.x > 0.0f ? 1.0f : (p.x < 0.0f ? -1.0f : 0.0f))")) << src;  // sign
+  EXPECT_TRUE(contains(src, "  return Vec3f{")) << src;
+  EXPECT_FALSE(contains(src, "= sin(")) << "double-precision call in CUDA code:\n" << src;
+}
+
+TEST(Emit, NoDfDtCodeWhenNotRequested) {
+  const auto sc = expr::compile_surface("x^2 + y^2 + z^2 - 1", kParams);
+  for (const Dialect* d : {&glsl_dialect(), &cuda_dialect()}) {
+    const std::string src = emit_surface_functions(sc, 0, *d, kParams, false);
+    EXPECT_FALSE(contains(src, "df_dt")) << src;
+    EXPECT_FALSE(contains(src, "f_dfdt")) << src;
+    EXPECT_FALSE(contains(src, "d.x")) << src;
+  }
+}
+
+// Every statement defines a new name and reads only names defined above it.
+void expect_well_formed(const std::string& src) {
+  std::set<std::string> defined;
+  std::istringstream lines(src);
+  std::string line;
+  const std::regex statement(R"(^  float (v\d+) = (.*);$)");
+  const std::regex value(R"(\bv\d+\b)");
+  while (std::getline(lines, line)) {
+    if (line.find(" {") != std::string::npos) defined.clear();  // a new function
+    std::smatch m;
+    if (!std::regex_match(line, m, statement)) continue;
+    const std::string rhs = m[2];
+    for (auto it = std::sregex_iterator(rhs.begin(), rhs.end(), value);
+         it != std::sregex_iterator(); ++it)
+      EXPECT_TRUE(defined.count(it->str())) << it->str() << " used before it is defined: " << line;
+    EXPECT_TRUE(defined.insert(m[1]).second) << "defined twice: " << line;
+  }
+}
+
+TEST(Emit, EveryFunctionOfTheLanguageIsEmittedWellFormed) {
+  const char* text =
+      "pow(1 + x^2, y) + sin(x) + cos(y) + tan(z) + asin(0.5*x) + acos(0.5*y) + atan(z) + "
+      "atan2(y, x) + exp(x) + log(1 + y^2) + sqrt(1 + z^2) + abs(x) + min(x, y) + max(y, z) + "
+      "floor(x) + sign(y) - x/(1 + R^2)";
+  const auto sc = expr::compile_surface(text, kParams);
+  const std::string glsl = emit_surface_functions(sc, 0, glsl_dialect(), kParams, true);
+  const std::string cuda = emit_surface_functions(sc, 0, cuda_dialect(), kParams, true);
+  for (const char* fn : {"pow(", "sin(", "cos(", "tan(", "asin(", "acos(", "atan(", "exp(", "log(",
+                         "sqrt(", "abs(", "min(", "max(", "floor(", "sign("})
+    EXPECT_TRUE(contains(glsl, std::string(" ") + fn)) << fn;
+  EXPECT_TRUE(contains(glsl, "atan(p.y, p.x)"));
+  for (const char* fn :
+       {"powf(", "sinf(", "cosf(", "tanf(", "asinf(", "acosf(", "atanf(", "atan2f(", "expf(",
+        "logf(", "sqrtf(", "fabsf(", "fminf(", "fmaxf(", "floorf("})
+    EXPECT_TRUE(contains(cuda, fn)) << fn;
+  expect_well_formed(glsl);
+  expect_well_formed(cuda);
+}
+
+TEST(Emit, LiteralsRoundTripFloatAndAlwaysLookLikeFloats) {
+  EXPECT_EQ(format_literal(1.5, glsl_dialect()), "1.5");
+  EXPECT_EQ(format_literal(1.5, cuda_dialect()), "1.5f");
+  EXPECT_EQ(format_literal(2.0, glsl_dialect()), "2.0");
+  EXPECT_EQ(format_literal(2.0, cuda_dialect()), "2.0f");
+  EXPECT_EQ(format_literal(0.1, glsl_dialect()), "0.1");
+  EXPECT_EQ(format_literal(1e-20, cuda_dialect()), "1e-20f");
+  EXPECT_EQ(format_literal(-2.0, glsl_dialect()), "(-2.0)");
+  EXPECT_EQ(format_literal(1.0 / 0.0, glsl_dialect()), "uintBitsToFloat(0x7F800000u)");
+  for (double v : {1.0 / 3.0, 3.14159265358979, 6.02214076e23, 1.17549435e-38}) {
+    const std::string s = format_literal(v, glsl_dialect());
+    EXPECT_EQ(std::strtof(s.c_str(), nullptr), static_cast<float>(v)) << s;
+  }
+}
+
+TEST(Emit, GlslParametersAreUniformsAndCudaNeedsNoDeclarations) {
+  EXPECT_EQ(emit_param_declarations(glsl_dialect(), kParams),
+            "uniform float u_R;\nuniform float u_r;\n");
+  EXPECT_EQ(emit_param_declarations(cuda_dialect(), kParams), "");
+  EXPECT_EQ(&dialect_named("cuda"), &cuda_dialect());
+  EXPECT_THROW(dialect_named("hlsl"), Error);
+}
+
+TEST(Emit, RefusesAProgramThatReadsTheDirectionWithoutTakingIt) {
+  const auto sc = expr::compile_surface("x*y", kParams);
+  EXPECT_THROW(emit_function(sc.f_dfdt, glsl_dialect(), {"bad", false, 1}, kParams), Error);
+}
+
+}  // namespace
+}  // namespace isotrace::codegen

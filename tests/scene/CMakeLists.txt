@@ -1,0 +1,4 @@
+isotrace_add_gtest(isotrace_scene_tests LABEL cpu
+  SOURCES bad_scenes_test.cpp scene_files_test.cpp loader_test.cpp key_suggestion_test.cpp
+          robustness_test.cpp
+  LIBS isotrace_scene)
