@@ -30,8 +30,15 @@ class Error : public std::runtime_error {
     std::string out;
     if (!where_.file.empty()) {
       out += where_.file;
-      if (where_.line > 0) out += ":" + std::to_string(where_.line);
-      if (where_.column > 0) out += ":" + std::to_string(where_.column);
+      // Appended piecewise: GCC 12 warns (-Wrestrict, a false positive) on ":" + to_string.
+      if (where_.line > 0) {
+        out += ':';
+        out += std::to_string(where_.line);
+      }
+      if (where_.column > 0) {
+        out += ':';
+        out += std::to_string(where_.column);
+      }
       out += ": ";
     }
     if (!key_.empty()) out += key_ + ": ";

@@ -29,7 +29,9 @@ constexpr Sample kViridis[] = {
 };
 constexpr int kSamples = int(sizeof kViridis / sizeof kViridis[0]);
 
-uint8_t code(double v) { return uint8_t(std::lround(255.0 * std::clamp(v, 0.0, 1.0))); }
+uint8_t code(double v) {
+  return uint8_t(std::lround(255.0 * std::clamp(v, 0.0, 1.0)));
+}
 
 }  // namespace
 

@@ -23,9 +23,7 @@ struct AbsAccumulator {
     max = std::max(max, d);
     ++n;
   }
-  ChannelError result(const char* name) const {
-    return {name, n, n ? sum / double(n) : 0.0, max};
-  }
+  ChannelError result(const char* name) const { return {name, n, n ? sum / double(n) : 0.0, max}; }
 };
 
 void check_comparable(const Frame& a, const Frame& b) {
@@ -39,7 +37,9 @@ void check_comparable(const Frame& a, const Frame& b) {
   if (a.z.empty() || b.z.empty()) throw Error("frames need a Z channel to be compared");
 }
 
-bool has_normals(const Frame& f) { return !f.nx.empty() && !f.ny.empty() && !f.nz.empty(); }
+bool has_normals(const Frame& f) {
+  return !f.nx.empty() && !f.ny.empty() && !f.nz.empty();
+}
 
 }  // namespace
 
@@ -123,8 +123,8 @@ FrameDiff diff_frames(const Frame& a, const Frame& b, const DiffOptions& options
   if (steps) d.channels.push_back(steps_err.result("steps"));
 
   d.rgb_rmse = std::sqrt(squares / (3.0 * double(d.pixels)));
-  d.psnr_db = d.rgb_rmse > 0 ? -20.0 * std::log10(d.rgb_rmse)
-                             : std::numeric_limits<double>::infinity();
+  d.psnr_db =
+      d.rgb_rmse > 0 ? -20.0 * std::log10(d.rgb_rmse) : std::numeric_limits<double>::infinity();
   d.over_threshold_share = double(d.over_threshold) / double(d.pixels);
   d.hit_mismatches = d.only_a + d.only_b;
   d.hit_mismatch_share = double(d.hit_mismatches) / double(d.pixels);

@@ -41,8 +41,8 @@ struct FrameDiff {
 
   // Clamped linear RGB, all pixels, all three channels.
   double rgb_rmse = 0;
-  double psnr_db = 0;   // 20 log10(1 / rmse): +inf when the colour is identical; check
-                        // colour_identical() before printing (JSON has no infinity)
+  double psnr_db = 0;  // 20 log10(1 / rmse): +inf when the colour is identical; check
+                       // colour_identical() before printing (JSON has no infinity)
   double rgb_max_abs = 0;
   size_t over_threshold = 0;  // pixels with some channel over options.colour_threshold
   double over_threshold_share = 0;

@@ -14,9 +14,9 @@ namespace {
 
 constexpr Rgb8 kLegendBackground{24, 24, 24};
 constexpr Rgb8 kLabelColour{232, 232, 232};
-constexpr int kMargin = 4;       // around the bar
+constexpr int kMargin = 4;  // around the bar
 constexpr int kBarHeight = 10;
-constexpr int kLabelScale = 2;   // 3x5 glyphs drawn 6x10
+constexpr int kLabelScale = 2;  // 3x5 glyphs drawn 6x10
 constexpr int kBarTop = kMargin;
 constexpr int kLabelTop = kBarTop + kBarHeight + 3;
 
@@ -64,7 +64,8 @@ Rgb8Image heatmap(const std::vector<float>& values, int width, int height, Heatm
   }
   const int bar_left = kMargin, bar_right = width - kMargin;
   for (int x = bar_left; x < bar_right; ++x) {
-    const double t = bar_right - 1 > bar_left ? double(x - bar_left) / (bar_right - 1 - bar_left) : 0;
+    const double t =
+        bar_right - 1 > bar_left ? double(x - bar_left) / (bar_right - 1 - bar_left) : 0;
     fill_rect(image, x, height + kBarTop, x + 1, height + kBarTop + kBarHeight, viridis(t));
   }
   const std::string lo = label(scale.lo), hi = label(scale.hi);

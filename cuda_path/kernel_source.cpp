@@ -58,6 +58,10 @@ KernelSource generate_kernel_source(const Plan& plan) {
   std::string src = header_comment(plan);
   src += "\n#include \"common/march/march_core.h\"\n\n";
   src += "using isotrace::core::Vec3f;\n\n";
+  src += "// The interval test and refiner are template arguments of the core: this kernel holds\n";
+  src += "// the code of these two only.\n";
+  src += "constexpr isotrace::IntervalTest kTest = " + test + ";\n";
+  src += "constexpr isotrace::Refiner kRefine = " + refine + ";\n\n";
 
   std::string f_cases, dfdt_cases, grad_cases;
   for (size_t k = 0; k < plan.surfaces.size(); ++k) {
@@ -107,8 +111,7 @@ KernelSource generate_kernel_source(const Plan& plan) {
   src += "  if (i >= scene.width || j >= scene.height) return;\n";
   src += "  const SceneSurfaces surfaces{" + std::string(kParamsSymbol) + "};\n";
   src += "  const isotrace::core::PixelResult<float> px =\n";
-  src += "      isotrace::core::render_pixel<" + test + ", " + refine +
-         ">(scene, surfaces, i, j);\n";
+  src += "      isotrace::core::render_pixel<kTest, kRefine>(scene, surfaces, i, j);\n";
   src += "  const unsigned idx = unsigned(j) * unsigned(scene.width) + unsigned(i);\n";
   src += "  out.rgba[idx] = make_float4(px.rgba[0], px.rgba[1], px.rgba[2], px.rgba[3]);\n";
   src += "  out.z[idx] = px.t;\n";

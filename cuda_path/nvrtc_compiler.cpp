@@ -77,17 +77,28 @@ std::string line_of(std::string_view text, int line) {
   return std::string(text.substr(begin, end == std::string_view::npos ? end : end - begin));
 }
 
-// NVRTC's log, with every "file(LINE): error" followed by the line it points at, so the user
-// sees the generated code (or the core's) without opening anything.
+std::string trimmed(const std::string& s) {
+  const size_t a = s.find_first_not_of(" \t");
+  if (a == std::string::npos) return {};
+  return s.substr(a, s.find_last_not_of(" \t") - a + 1);
+}
+
+// NVRTC's log, with every "file(LINE): error" followed by the numbered line it points at
+// (generated code or the core's), so the user sees the code without opening anything. NVRTC
+// usually echoes the line with a caret itself; then the number is added to its echo instead.
 std::string quote_log(const std::string& log, const KernelSource& source) {
   static const std::regex located(R"(^(.+)\((\d+)\): (error|warning))");
-  std::istringstream in(log);
-  std::string out, line;
-  int quoted = 0;
-  for (int n = 0; std::getline(in, line) && n < 400; ++n) {  // bounded: logs can be huge
-    out += "  " + line + "\n";
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(log);
+    std::string line;
+    while (lines.size() < 400 && std::getline(in, line)) lines.push_back(line);  // bounded
+  }
+  std::string out;
+  for (size_t n = 0; n < lines.size(); ++n) {
+    out += "  " + lines[n] + "\n";
     std::smatch m;
-    if (quoted >= 20 || !std::regex_search(line, m, located)) continue;
+    if (!std::regex_search(lines[n], m, located)) continue;
     const std::string file = m[1];
     const int number = std::stoi(m[2]);
     std::string text;
@@ -97,9 +108,18 @@ std::string quote_log(const std::string& log, const KernelSource& source) {
       for (const EmbeddedFile& f : core_source_files())
         if (file == f.name) text = line_of(f.view(), number);
     }
-    if (!text.empty()) {
-      out += "      " + std::to_string(number) + " | " + text + "\n";
-      ++quoted;
+    if (trimmed(text).empty()) continue;
+    const std::string numbered = "  " + std::to_string(number) + " | ";
+    if (n + 1 < lines.size() && trimmed(lines[n + 1]) == trimmed(text)) {
+      // NVRTC's echo and its caret line: prefix both so the caret stays under its column.
+      out += numbered + lines[n + 1] + "\n";
+      if (n + 2 < lines.size() && trimmed(lines[n + 2]) == "^") {
+        out += std::string(numbered.size(), ' ') + lines[n + 2] + "\n";
+        ++n;
+      }
+      ++n;
+    } else {
+      out += numbered + text + "\n";
     }
   }
   while (!out.empty() && out.back() == '\n') out.pop_back();

@@ -120,9 +120,11 @@ void GlProgram::set_uniforms(const core::SceneData<float>& sd, const Plan& plan)
   const GLint tan_half = location("iso_tan_half_fov_y");
   if (tan_half >= 0) ISOTRACE_GL(glProgramUniform1f(program_, tan_half, sd.camera.tan_half_fov_y));
   for (int i = 0; i < sd.light_count; ++i) {
-    const std::string n = "[" + std::to_string(i) + "]";
-    v3(("iso_light_position" + n).c_str(), sd.lights[i].position);
-    v3(("iso_light_color" + n).c_str(), sd.lights[i].color);
+    // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "lit" + std::string chains.
+    std::string index = "[";
+    index.append(std::to_string(i)).append("]");
+    v3(std::string("iso_light_position").append(index).c_str(), sd.lights[i].position);
+    v3(std::string("iso_light_color").append(index).c_str(), sd.lights[i].color);
   }
   const GLint highlight = location("iso_highlight_invalid");
   if (highlight >= 0) ISOTRACE_GL(glProgramUniform1i(program_, highlight, sd.highlight_invalid));

@@ -60,6 +60,7 @@ RenderResult GlslPath::render(const Plan& plan, const RenderRequest& request) {
     st.program.reset();
     st.program = std::make_unique<glsl::GlProgram>(plan, options_.variant);
     st.source = source;
+    ++programs_built_;
   }
   const int width = plan.image.width, height = plan.image.height;
   if (!st.targets || st.targets->width() != width || st.targets->height() != height) {

@@ -40,12 +40,15 @@ class GlslPath : public Path {
   const gl::Context& context() const { return *context_; }
   // The source of the program last built (empty before the first render).
   std::string last_shader_source() const;
+  // How many programs this path has compiled: a parameter or camera change leaves it alone.
+  int programs_built() const { return programs_built_; }
 
  private:
   struct GlState;  // program, render targets, vertex array: GL objects of context_
   GlslPathOptions options_;
   std::unique_ptr<gl::Context> context_;
   std::unique_ptr<GlState> gl_;
+  int programs_built_ = 0;
 };
 
 // Why a GLSL path cannot run with this back end here, or nullopt when it can. Opens (and closes)

@@ -38,17 +38,18 @@ void store(Frame& frame, size_t k, const core::PixelResult<R>& px) {
 // once the frame has taken more than a second (short renders stay quiet).
 void watch_progress(const std::atomic<int>& rows_done, int rows, bool enabled) {
   const auto start = Clock::now();
-  bool printed = false;
+  int shown = -1;  // the percentage on the line, -1 before the first
   while (rows_done.load() < rows) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     const double s = std::chrono::duration<double>(Clock::now() - start).count();
-    if (enabled && s > 1.0) {
-      const int done = rows_done.load();
-      std::fprintf(stderr, "\rcpu: %3d%% (%d/%d rows, %.1f s)", 100 * done / rows, done, rows, s);
-      printed = true;
+    const int done = rows_done.load();
+    const int percent = 100 * done / rows;
+    if (enabled && s > 1.0 && percent != shown) {
+      std::fprintf(stderr, "\rcpu: %3d%% (%d/%d rows, %.1f s)", percent, done, rows, s);
+      shown = percent;
     }
   }
-  if (printed) {
+  if (shown >= 0) {
     const double s = std::chrono::duration<double>(Clock::now() - start).count();
     std::fprintf(stderr, "\rcpu: 100%% (%d/%d rows, %.1f s)\n", rows, rows, s);
   }

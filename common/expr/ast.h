@@ -25,6 +25,11 @@ struct Ast {
 std::unique_ptr<Ast> parse(std::string_view text, const std::vector<std::string>& params,
                            const SourceLocation& where = {});
 
+// True for the names that already mean something in an expression (x y z, pi, the function
+// names): a scene parameter may not take one. The scene loader checks this at the [params] key;
+// compile_surface refuses such a parameter list too.
+bool is_reserved_name(std::string_view name);
+
 // Prints a tree so that parse(print_ast(t)) gives the same tree: the fewest parentheses that
 // keep the structure, numbers with enough digits to read back exactly.
 std::string print_ast(const Ast& node, const std::vector<std::string>& params);

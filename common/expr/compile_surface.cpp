@@ -3,11 +3,18 @@
 #include "common/expr/surface_code.h"
 
 #include "common/expr/graph.h"
+#include "common/expr/text.h"
 
 namespace isotrace::expr {
 
 SurfaceCode compile_surface(std::string_view text, const std::vector<std::string>& params,
                             const SourceLocation& where) {
+  for (const std::string& name : params)
+    if (is_reserved_name(name))
+      throw Error(cat({"parameter name '", name,
+                       "' is reserved: x, y, z, pi and the function names mean something in "
+                       "expressions"}),
+                  where);
   const std::unique_ptr<Ast> ast = parse(text, params, where);
   Graph g;
   const NodeId f = g.from_ast(*ast);

@@ -201,17 +201,17 @@ class Parser {
   std::unique_ptr<Ast> variable(const Token& t) {
     auto n = std::make_unique<Ast>();
     n->offset = t.offset;
-    for (std::size_t i = 0; i < params_.size(); ++i) {
-      if (params_[i] == t.text) {
-        n->op = Op::param;
-        n->index = static_cast<int>(i);
-        return n;
-      }
-    }
     for (int i = 0; i < 3; ++i) {
       if (input_name(static_cast<Input>(i)) == t.text) {
         n->op = Op::input;
         n->index = i;
+        return n;
+      }
+    }
+    for (std::size_t i = 0; i < params_.size(); ++i) {
+      if (params_[i] == t.text) {
+        n->op = Op::param;
+        n->index = static_cast<int>(i);
         return n;
       }
     }
@@ -232,6 +232,10 @@ class Parser {
 };
 
 }  // namespace
+
+bool is_reserved_name(std::string_view name) {
+  return name == "x" || name == "y" || name == "z" || name == "pi" || function_named(name);
+}
 
 std::unique_ptr<Ast> parse(std::string_view text, const std::vector<std::string>& params,
                            const SourceLocation& where) {

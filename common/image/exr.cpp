@@ -32,16 +32,20 @@ struct ScalarChannel {
 
 std::vector<ScalarChannel> scalar_channels(Frame& f) {
   const double inf = std::numeric_limits<double>::infinity();
-  auto fp = [](std::vector<float>& v) { return v.empty() ? nullptr : reinterpret_cast<char*>(v.data()); };
+  auto fp = [](std::vector<float>& v) {
+    return v.empty() ? nullptr : reinterpret_cast<char*>(v.data());
+  };
   auto up = [](std::vector<uint32_t>& v) {
     return v.empty() ? nullptr : reinterpret_cast<char*>(v.data());
   };
-  return {{"Z", Imf::FLOAT, fp(f.z), inf},          {"N.X", Imf::FLOAT, fp(f.nx), 0.0},
-          {"N.Y", Imf::FLOAT, fp(f.ny), 0.0},       {"N.Z", Imf::FLOAT, fp(f.nz), 0.0},
-          {"steps", Imf::UINT, up(f.steps), 0.0},   {"invalid", Imf::UINT, up(f.invalid), 0.0}};
+  return {{"Z", Imf::FLOAT, fp(f.z), inf},        {"N.X", Imf::FLOAT, fp(f.nx), 0.0},
+          {"N.Y", Imf::FLOAT, fp(f.ny), 0.0},     {"N.Z", Imf::FLOAT, fp(f.nz), 0.0},
+          {"steps", Imf::UINT, up(f.steps), 0.0}, {"invalid", Imf::UINT, up(f.invalid), 0.0}};
 }
 
-size_t pixel_size(Imf::PixelType t) { return t == Imf::UINT ? sizeof(uint32_t) : sizeof(float); }
+size_t pixel_size(Imf::PixelType t) {
+  return t == Imf::UINT ? sizeof(uint32_t) : sizeof(float);
+}
 
 // Inserts every channel of `f` into `fb`, laid out for the data window `dw`.
 void describe_frame(Frame& f, const Imath::Box2i& dw, Imf::FrameBuffer& fb) {
@@ -104,7 +108,8 @@ Frame read_exr(const std::string& path) {
       }
     }
     const Imath::Box2i dw = header.dataWindow();
-    const int64_t width = int64_t(dw.max.x) - dw.min.x + 1, height = int64_t(dw.max.y) - dw.min.y + 1;
+    const int64_t width = int64_t(dw.max.x) - dw.min.x + 1,
+                  height = int64_t(dw.max.y) - dw.min.y + 1;
     if (width <= 0 || height <= 0 || width * height > kMaxPixels) {
       throw Error("EXR data window " + std::to_string(width) + "x" + std::to_string(height) +
                       " is empty or larger than this reader accepts",

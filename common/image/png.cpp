@@ -21,7 +21,9 @@ double linear_to_srgb(double v) {
   return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
 }
 
-uint8_t linear_to_srgb8(double v) { return uint8_t(std::lround(255.0 * linear_to_srgb(v))); }
+uint8_t linear_to_srgb8(double v) {
+  return uint8_t(std::lround(255.0 * linear_to_srgb(v)));
+}
 
 Rgb8Image srgb_preview(const Frame& frame) {
   Rgb8Image image(frame.width, frame.height);
@@ -73,8 +75,8 @@ Rgb8Image read_png_rgb8(const std::string& path) {
   png.format = PNG_FORMAT_RGB;
   Rgb8Image image(int(png.width), int(png.height));
   const png_color black{0, 0, 0};
-  const int ok = png_image_finish_read(&png, &black, image.pixels.data(), png_int_32(3 * png.width),
-                                       nullptr);
+  const int ok =
+      png_image_finish_read(&png, &black, image.pixels.data(), png_int_32(3 * png.width), nullptr);
   const std::string message = png.message;
   png_image_free(&png);
   if (!ok) throw Error("cannot read PNG: " + message, {path});

@@ -19,8 +19,7 @@ struct Rgb8Image {
   std::vector<uint8_t> pixels;  // 3 bytes a pixel, rows top first, no padding
 
   Rgb8Image() = default;
-  Rgb8Image(int w, int h, Rgb8 fill = {})
-      : width(w), height(h), pixels(size_t(w) * size_t(h) * 3) {
+  Rgb8Image(int w, int h, Rgb8 fill = {}) : width(w), height(h), pixels(size_t(w) * size_t(h) * 3) {
     for (size_t k = 0; k < pixels.size(); k += 3) {
       pixels[k] = fill.r;
       pixels[k + 1] = fill.g;

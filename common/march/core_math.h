@@ -14,49 +14,51 @@
 
 namespace isotrace::core {
 
-// One overload per precision, so templated code calls core::sqrt(x) for either R.
+// One overload per precision, so templated code calls core_sqrt(x) for either R. The names
+// carry a prefix on purpose: a kernel that says `using namespace isotrace::core` and calls
+// sqrt(x) must still get CUDA's ::sqrt without an ambiguous overload (seen with nvcc, whose
+// math_functions.hpp calls sqrt unqualified).
 #if defined(__CUDA_ARCH__)
-ISOTRACE_HD inline float sqrt(float x) {
+ISOTRACE_HD inline float core_sqrt(float x) {
   return sqrtf(x);
 }
-ISOTRACE_HD inline double sqrt(double x) {
+ISOTRACE_HD inline double core_sqrt(double x) {
   return ::sqrt(x);
 }
-ISOTRACE_HD inline float abs(float x) {
+ISOTRACE_HD inline float core_abs(float x) {
   return fabsf(x);
 }
-ISOTRACE_HD inline double abs(double x) {
+ISOTRACE_HD inline double core_abs(double x) {
   return ::fabs(x);
 }
-ISOTRACE_HD inline float pow(float x, float y) {
+ISOTRACE_HD inline float core_pow(float x, float y) {
   return powf(x, y);
 }
-ISOTRACE_HD inline double pow(double x, double y) {
+ISOTRACE_HD inline double core_pow(double x, double y) {
   return ::pow(x, y);
 }
 #else
-ISOTRACE_HD inline float sqrt(float x) {
+ISOTRACE_HD inline float core_sqrt(float x) {
   return __builtin_sqrtf(x);
 }
-ISOTRACE_HD inline double sqrt(double x) {
+ISOTRACE_HD inline double core_sqrt(double x) {
   return __builtin_sqrt(x);
 }
-ISOTRACE_HD inline float abs(float x) {
+ISOTRACE_HD inline float core_abs(float x) {
   return __builtin_fabsf(x);
 }
-ISOTRACE_HD inline double abs(double x) {
+ISOTRACE_HD inline double core_abs(double x) {
   return __builtin_fabs(x);
 }
-ISOTRACE_HD inline float pow(float x, float y) {
+ISOTRACE_HD inline float core_pow(float x, float y) {
   return __builtin_powf(x, y);
 }
-ISOTRACE_HD inline double pow(double x, double y) {
+ISOTRACE_HD inline double core_pow(double x, double y) {
   return __builtin_pow(x, y);
 }
 #endif
 
-// +infinity without <limits>: 1/0 is exact IEEE arithmetic and folds to a constant; the
-// volatile-free division is fine because both operands are literals of type R.
+// +infinity without <limits>: 1/0 is exact in IEEE arithmetic and folds to a constant.
 template <class R>
 ISOTRACE_HD inline R infinity() {
   return R(1) / R(0);
@@ -70,18 +72,18 @@ ISOTRACE_HD inline bool is_nan(R x) {
 }
 
 template <class R>
-ISOTRACE_HD inline R min(R a, R b) {
+ISOTRACE_HD inline R core_min(R a, R b) {
   return b < a ? b : a;
 }
 
 template <class R>
-ISOTRACE_HD inline R max(R a, R b) {
+ISOTRACE_HD inline R core_max(R a, R b) {
   return a < b ? b : a;
 }
 
 template <class R>
-ISOTRACE_HD inline R clamp(R x, R lo, R hi) {
-  return min(max(x, lo), hi);
+ISOTRACE_HD inline R core_clamp(R x, R lo, R hi) {
+  return core_min(core_max(x, lo), hi);
 }
 
 // The sign convention of every bracket: a value is "negative" or it is not. Zero and NaN count

@@ -17,7 +17,7 @@ struct Span {
 // Both roots of |o + t d - c|^2 = r^2 for unit d, near one first; empty when the line misses.
 // The discriminant is r^2 - |oc_perp|^2 rather than b^2 - c, and the second root is c / q
 // (Ray Tracing Gems, ch. 7): b^2 - c cancels catastrophically in float for a small or distant
-// sphere, and -b + sqrt(disc) cancels for the near root.
+// sphere, and -b + core_sqrt(disc) cancels for the near root.
 template <class R>
 ISOTRACE_HD inline Span<R> sphere_roots(Vec3<R> o, Vec3<R> d, Vec3<R> center, R radius) {
   const Vec3<R> oc = o - center;
@@ -26,11 +26,11 @@ ISOTRACE_HD inline Span<R> sphere_roots(Vec3<R> o, Vec3<R> d, Vec3<R> center, R 
   const R disc = radius * radius - dot(perp, perp);
   if (!(disc >= R(0))) return Span<R>{R(1), R(0)};
   const R c = dot(oc, oc) - radius * radius;
-  const R q = -b - (b >= R(0) ? R(1) : R(-1)) * sqrt(disc);
+  const R q = -b - (b >= R(0) ? R(1) : R(-1)) * core_sqrt(disc);
   if (q == R(0)) return Span<R>{R(0), R(0)};  // grazing exactly at the origin
   const R r1 = c / q;
   const R r2 = q;
-  return Span<R>{min(r1, r2), max(r1, r2)};
+  return Span<R>{core_min(r1, r2), core_max(r1, r2)};
 }
 
 // The first t >= t_min where the ray meets the sphere, or +inf.
@@ -57,7 +57,7 @@ template <class R>
 ISOTRACE_HD inline Span<R> clip_sphere(Vec3<R> o, Vec3<R> d, Vec3<R> center, R radius) {
   Span<R> s = sphere_roots(o, d, center, radius);
   if (s.empty() || s.t1 < R(0)) return Span<R>{R(1), R(0)};
-  s.t0 = max(s.t0, R(0));
+  s.t0 = core_max(s.t0, R(0));
   return s;
 }
 
@@ -69,8 +69,8 @@ ISOTRACE_HD inline bool clip_slab(R o, R d, R lo, R hi, Span<R>& s) {
   const R inv = R(1) / d;
   const R ta = (lo - o) * inv;
   const R tb = (hi - o) * inv;
-  s.t0 = max(s.t0, min(ta, tb));
-  s.t1 = min(s.t1, max(ta, tb));
+  s.t0 = core_max(s.t0, core_min(ta, tb));
+  s.t1 = core_min(s.t1, core_max(ta, tb));
   return true;
 }
 

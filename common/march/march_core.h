@@ -21,17 +21,17 @@
 //     planes are solved in closed form (geometry.h); an implicit surface is marched over its
 //     bounds clipped to [0, best], so a later surface never searches beyond a nearer hit.
 //  3. March (march_surface). The bounds (sphere or box) give [t0, t1], t0 >= 0. Intervals
-//     [a, b], b = min(a + step, t1), at most max_steps of them. f (or f and df/dt, for the Taylor
-//     test) is evaluated once per interval end, each evaluation counted.
+//     [a, b], b = core_min(a + step, t1), at most max_steps of them. f (or f and df/dt, for the
+//     Taylor test) is evaluated once per interval end, each evaluation counted.
 //  4. Bracket (find_bracket). A sign change of f across [a, b] is the bracket. Otherwise, if the
 //     interval test fires, [a, b] is split depth-first, left half first (nearer the eye, so the
 //     first root is found first), applying the same test to the halves, down to max_split levels
 //     (an explicit stack of at most kMaxSplitDepth + 1 entries). The first sub-interval with a
 //     sign change is the bracket; none means no root in [a, b].
-//  5. Refine (refine_root). The refiner narrows the bracket to width min(tolerance, w0 / 16),
+//  5. Refine (refine_root). The refiner narrows the bracket to width core_min(tolerance, w0 / 16),
 //     w0 its start width, under max_refine iterations. The /16 makes a bracket that starts
 //     narrow shrink a few more times anyway, so that the validity check can see the trend.
-//  6. Validity. Let F = max(|f(lo)|, |f(hi)|) over the bracket ends. The root is invalid when
+//  6. Validity. Let F = core_max(|f(lo)|, |f(hi)|) over the bracket ends. The root is invalid when
 //     f is NaN at an end, or F at the end of refinement > validity_shrink * F at its start: a
 //     pole makes |f| grow as the bracket closes on it, a jump keeps it constant, a genuine root
 //     makes it fall with the bracket width. (|f| / |grad f| alone would be fooled by a pole.)
@@ -110,7 +110,7 @@ ISOTRACE_HD inline bool find_bracket(const S& s, int k, Ray<R> ray, Sample<R> a,
   // Depth-first with the right half pushed first: the stack never holds more than one pending
   // right half per level, hence depth + 1 entries.
   Pending stack[kMaxSplitDepth + 1];
-  const int depth_cap = clamp(max_split, 0, kMaxSplitDepth);
+  const int depth_cap = core_clamp(max_split, 0, kMaxSplitDepth);
   int top = 0;
   stack[top++] = Pending{a, b, 0};
   while (top > 0) {
@@ -136,10 +136,10 @@ struct RootVerdict {
 // Steps 5 and 6: refine the bracket, then decide whether f really vanishes there.
 template <Refiner REFINE, class R, class Fn>
 ISOTRACE_HD inline RootVerdict<R> refine_root(const Fn& fn, Bracket<R> br, const MarchData<R>& m) {
-  const R start = max(abs(br.f_lo), abs(br.f_hi));
-  const R tol = min(m.tolerance, (br.hi - br.lo) / R(16));
+  const R start = core_max(core_abs(br.f_lo), core_abs(br.f_hi));
+  const R tol = core_min(m.tolerance, (br.hi - br.lo) / R(16));
   const Refined<R> r = RefinerRule<REFINE>::refine(fn, br, tol, m.max_refine);
-  const R end = max(abs(r.bracket.f_lo), abs(r.bracket.f_hi));
+  const R end = core_max(core_abs(r.bracket.f_lo), core_abs(r.bracket.f_hi));
   const bool finite = !is_nan(r.bracket.f_lo) && !is_nan(r.bracket.f_hi) && !is_nan(start);
   return RootVerdict<R>{r.t, finite && end <= m.validity_shrink * start};
 }
@@ -158,14 +158,14 @@ ISOTRACE_HD inline SurfaceRoot<R> march_surface(const SceneData<R>& sc, const S&
                                                 Ray<R> ray, R t_max, unsigned& evals) {
   SurfaceRoot<R> out{infinity<R>(), 0u, infinity<R>()};
   Span<R> span = clip_to_bounds(sc.surfaces[k], ray.origin, ray.dir);
-  span.t1 = min(span.t1, t_max);
+  span.t1 = core_min(span.t1, t_max);
   if (span.empty()) return out;
 
   const MarchData<R>& m = sc.march;
   const RayFunction<R, S> fn{&s, k, ray, &evals};
   Sample<R> a = sample_at<TEST>(s, k, ray, span.t0, evals);
   for (int i = 0; i < m.max_steps && a.t < span.t1; ++i) {
-    const Sample<R> b = sample_at<TEST>(s, k, ray, min(a.t + m.step, span.t1), evals);
+    const Sample<R> b = sample_at<TEST>(s, k, ray, core_min(a.t + m.step, span.t1), evals);
     Bracket<R> br;
     if (find_bracket<TEST>(s, k, ray, a, b, m.max_split, evals, br)) {
       const RootVerdict<R> root = refine_root<REFINE>(fn, br, m);
@@ -206,7 +206,7 @@ ISOTRACE_HD inline Hit<R> trace_ray(const SceneData<R>& sc, const S& s, Ray<R> r
       const SurfaceRoot<R> root = march_surface<TEST, REFINE>(sc, s, k, ray, hit.t, evals);
       t = root.t;
       hit.invalid += root.invalid;
-      hit.first_invalid_t = min(hit.first_invalid_t, root.first_invalid_t);
+      hit.first_invalid_t = core_min(hit.first_invalid_t, root.first_invalid_t);
     }
     if (t < hit.t) {
       hit.t = t;

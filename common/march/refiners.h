@@ -63,7 +63,7 @@ struct RefinerRule<Refiner::bisection> {
 
 // `ridders`: Ridders' method (Numerical Recipes, zriddr). Each step evaluates the midpoint m,
 // then the root of the exponential fit through (lo, m, hi): x = m + (m - lo) sign(f_lo - f_hi)
-// f_m / sqrt(f_m^2 - f_lo f_hi), which lies inside the bracket. The bracket keeps the tightest
+// f_m / core_sqrt(f_m^2 - f_lo f_hi), which lies inside the bracket. The bracket keeps the tightest
 // sign change among lo, m, x, hi, so it at least halves each step while x converges
 // quadratically. A rounded x outside the bracket (or NaN from a NaN f) is dropped, and the step
 // is a plain bisection.
@@ -88,7 +88,7 @@ struct RefinerRule<Refiner::ridders> {
       t = m;
       narrow(br, m, fm);
       if (fm == R(0)) break;
-      const R s = sqrt(fm * fm - f_lo * f_hi);
+      const R s = core_sqrt(fm * fm - f_lo * f_hi);
       if (!(s > R(0))) continue;
       const R x = m + (m - lo) * ((f_lo >= f_hi ? R(1) : R(-1)) * fm / s);
       if (!(x >= br.lo && x <= br.hi)) continue;  // outside (rounding) or NaN: bisection only
@@ -98,7 +98,7 @@ struct RefinerRule<Refiner::ridders> {
         narrow(br, x, fx);
         if (fx == R(0)) break;
       }
-      if (have_prev && abs(x - x_prev) <= tol && br.hi - br.lo > tol) {
+      if (have_prev && core_abs(x - x_prev) <= tol && br.hi - br.lo > tol) {
         const R probe = x - br.lo < br.hi - x ? x + R(0.5) * tol : x - R(0.5) * tol;
         if (probe > br.lo && probe < br.hi) narrow(br, probe, fn(probe));
       }

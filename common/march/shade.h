@@ -21,8 +21,8 @@ ISOTRACE_HD inline Vec3<R> blinn_phong(const MaterialData<R>& mat, Vec3<R> light
   const R n_dot_l = dot(n, l);
   if (!(n_dot_l > R(0))) return Vec3<R>{R(0), R(0), R(0)};
   const Vec3<R> h = normalize(l + v);
-  const R n_dot_h = max(dot(n, h), R(0));
-  const R specular = mat.specular * pow(n_dot_h, mat.shininess);
+  const R n_dot_h = core_max(dot(n, h), R(0));
+  const R specular = mat.specular * core_pow(n_dot_h, mat.shininess);
   const Vec3<R> diffuse = (mat.diffuse * n_dot_l) * mat.color;
   return light_color * (diffuse + Vec3<R>{specular, specular, specular});
 }

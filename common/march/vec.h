@@ -56,7 +56,7 @@ ISOTRACE_HD inline Vec3<R> cross(Vec3<R> a, Vec3<R> b) {
 }
 template <class R>
 ISOTRACE_HD inline R length(Vec3<R> a) {
-  return sqrt(dot(a, a));
+  return core_sqrt(dot(a, a));
 }
 // A zero (or NaN) vector stays zero instead of becoming NaN: a degenerate gradient then shades
 // as ambient only, which is visible but harmless.

@@ -11,8 +11,8 @@ namespace isotrace::stats {
 
 struct BootstrapOptions {
   int resamples = 2000;
-  double confidence = 0.95;        // two-sided, percentile method
-  uint64_t seed = 0x15070ACEull;   // any fixed value; printed with the result
+  double confidence = 0.95;       // two-sided, percentile method
+  uint64_t seed = 0x15070ACEull;  // any fixed value; printed with the result
 };
 
 struct RatioEstimate {

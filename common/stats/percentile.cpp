@@ -26,6 +26,8 @@ double percentile(std::vector<double> values, double q) {
   return percentile_sorted(values, q);
 }
 
-double median(std::vector<double> values) { return percentile(std::move(values), 0.5); }
+double median(std::vector<double> values) {
+  return percentile(std::move(values), 0.5);
+}
 
 }  // namespace isotrace::stats

@@ -107,7 +107,8 @@ Span clip_to_bounds(int k, vec3 o, vec3 d) {
   return clip_sphere(o, d, SURFACES[k].bounds_center, SURFACES[k].bounds_radius);
 }
 
-// f at one point of the ray, and df/dt there when the interval test reads it (0 otherwise).
+// f at one point of the ray, and its slope along the ray when the interval test reads it
+// (0 otherwise).
 struct Sample {
   float t;
   float f;

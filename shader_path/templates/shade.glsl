@@ -39,7 +39,7 @@ struct PixelResult {
   vec4 rgba;
   float t;       // +inf: no hit
   vec3 normal;   // unit, unflipped; 0 where no hit
-  uint evals;    // evaluations of f and f_dfdt, shadow rays included
+  uint evals;    // evaluations of f (with or without its slope), shadow rays included
   uint invalid;  // invalid roots met
 };
 

@@ -1,5 +1,5 @@
 // ---- test_sign.glsl: the `sign` interval test (interval_tests.h). A root may lie in [a, b]
-// only where f changes sign; the samples carry f alone, so this shader never computes df/dt.
+// only where f changes sign; the samples carry f alone, so this shader never computes a slope.
 
 Sample sample_at(int k, Ray ray, float t, inout uint evals) {
   ++evals;

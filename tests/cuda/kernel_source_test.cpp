@@ -32,7 +32,7 @@ TEST(KernelSource, SignTestKernelContainsNoDerivativeCode) {
     EXPECT_FALSE(contains(sign, derivative)) << derivative;
   // Normals still need the gradient.
   EXPECT_TRUE(contains(sign, "grad_f_0("));
-  EXPECT_TRUE(contains(sign, "isotrace::IntervalTest::sign"));
+  EXPECT_TRUE(contains(sign, "kTest = isotrace::IntervalTest::sign;"));
 }
 
 TEST(KernelSource, RunTimeValuesLeaveTheKernelAndItsCacheKeyUnchanged) {
@@ -82,8 +82,9 @@ TEST(KernelSource, BrokenExpressionFailsWithTheScenesErrorBeforeNvrtcRuns) {
   } catch (const Error& e) {
     EXPECT_EQ(e.where().file, path);
     EXPECT_EQ(e.where().line, 4);
-    // Column of the stray '*' in the file: `f = "` is 5 characters, the '*' the 12th of f.
-    EXPECT_EQ(e.where().column, 5 + 12);
+    // The column of the stray '*' in the file's line 4.
+    const std::string line4 = "f = \"x^2 + y^2 + * z - 1\"";
+    EXPECT_EQ(e.where().column, int(line4.find('*')) + 1) << e.format();
     EXPECT_TRUE(contains(e.key(), ".f")) << e.key();
   }
   EXPECT_EQ(nvrtc_compile_count(), before) << "NVRTC was called for a scene that cannot plan";
@@ -105,10 +106,13 @@ TEST(KernelSource, NvrtcErrorIsReportedAgainstTheSceneWithTheGeneratedLineQuoted
     EXPECT_TRUE(contains(e.message(), "scene.cu(" + std::to_string(bad_line) + ")"))
         << e.message();
     // The quoted generated line, with its number.
-    EXPECT_TRUE(contains(e.message(), std::to_string(bad_line) +
-                                          " | __device__ float broken() { return "
-                                          "undeclared_name_in_generated_code; }"))
-        << e.message();
+    const std::string& m = e.message();
+    const size_t quote = m.find(std::to_string(bad_line) + " | ");
+    ASSERT_NE(quote, std::string::npos) << m;
+    const std::string quoted = m.substr(quote, m.find('\n', quote) - quote);
+    EXPECT_TRUE(contains(quoted, "__device__ float broken() { return "
+                                 "undeclared_name_in_generated_code; }"))
+        << m;
   }
 }
 

@@ -64,7 +64,7 @@ double v_at(const double* p) {
   return 0.25 * p[1] - 0.2 * p[0] * p[2] + 0.5 * kParamValues[1] * kParamValues[1];
 }
 
-TEST(Derivatives, EveryOperationHasADerivativeCase) {
+TEST(SymbolicDerivatives, EveryOperationHasADerivativeCase) {
   const auto c = cases();
 #define ISOTRACE_OP_CHECK(name, spelling, arity, cost)                 \
   if (arity > 0) {                                                     \
@@ -74,7 +74,7 @@ TEST(Derivatives, EveryOperationHasADerivativeCase) {
 #undef ISOTRACE_OP_CHECK
 }
 
-TEST(Derivatives, EveryOperationMatchesCentralDifferences) {
+TEST(SymbolicDerivatives, EveryOperationMatchesCentralDifferences) {
   constexpr double h = 1e-5;
   for (const auto& [op, c] : cases()) {
     const SurfaceCode sc = compile_surface(c.text, kParams);
@@ -125,7 +125,7 @@ TEST(Derivatives, EveryOperationMatchesCentralDifferences) {
   }
 }
 
-TEST(Derivatives, TorusGradientMatchesTheHandDerivedOne) {
+TEST(SymbolicDerivatives, TorusGradientMatchesTheHandDerivedOne) {
   // f = (q + R^2 - r^2)^2 - 4 R^2 (x^2 + z^2), q = x^2 + y^2 + z^2:
   // df/dx = 4x (q + R^2 - r^2) - 8 R^2 x, df/dy = 4y (q + R^2 - r^2).
   const SurfaceCode sc = compile_surface("(x^2+y^2+z^2+R^2-r^2)^2 - 4*R^2*(x^2+z^2)", {"R", "r"});
@@ -141,7 +141,7 @@ TEST(Derivatives, TorusGradientMatchesTheHandDerivedOne) {
   }
 }
 
-TEST(Derivatives, ConstantDirectionsGiveZeroAndNoWork) {
+TEST(SymbolicDerivatives, ConstantDirectionsGiveZeroAndNoWork) {
   const SurfaceCode sc = compile_surface("x^2 + sin(y)", {});
   EXPECT_EQ(sc.df_dz, "0");
   EXPECT_EQ(sc.df_dx, "2*x");

@@ -18,7 +18,7 @@ bool contains(const std::string& s, const std::string& part) {
 
 const std::vector<std::string> kParams = {"R", "r"};
 
-TEST(Emit, GlslSurfaceFunctionsHaveStableSignatures) {
+TEST(CodegenEmit, GlslSurfaceFunctionsHaveStableSignatures) {
   const auto sc = expr::compile_surface("R*x*y + sin(z)", kParams);
   const std::string src = emit_surface_functions(sc, 2, glsl_dialect(), kParams, true);
   EXPECT_TRUE(contains(src, "float f_2(vec3 p) {\n")) << src;
@@ -32,7 +32,7 @@ TEST(Emit, GlslSurfaceFunctionsHaveStableSignatures) {
   EXPECT_TRUE(contains(src, "// Surface 2: f = R*x*y + sin(z)\n")) << src;
 }
 
-TEST(Emit, CudaSurfaceFunctionsUseFloatFunctionsAndTheParamsArray) {
+TEST(CodegenEmit, CudaSurfaceFunctionsUseFloatFunctionsAndTheParamsArray) {
   const auto sc = expr::compile_surface("R*x*y + sin(z) + abs(x)", kParams);
   const std::string src = emit_surface_functions(sc, 0, cuda_dialect(), kParams, true);
   EXPECT_TRUE(contains(src, "__device__ inline float f_0(Vec3f p, const float* params) {\n"));
@@ -48,7 +48,7 @@ TEST(Emit, CudaSurfaceFunctionsUseFloatFunctionsAndTheParamsArray) {
   EXPECT_FALSE(contains(src, "= sin(")) << "double-precision call in CUDA code:\n" << src;
 }
 
-TEST(Emit, NoDfDtCodeWhenNotRequested) {
+TEST(CodegenEmit, NoDfDtCodeWhenNotRequested) {
   const auto sc = expr::compile_surface("x^2 + y^2 + z^2 - 1", kParams);
   for (const Dialect* d : {&glsl_dialect(), &cuda_dialect()}) {
     const std::string src = emit_surface_functions(sc, 0, *d, kParams, false);
@@ -77,7 +77,7 @@ void expect_well_formed(const std::string& src) {
   }
 }
 
-TEST(Emit, EveryFunctionOfTheLanguageIsEmittedWellFormed) {
+TEST(CodegenEmit, EveryFunctionOfTheLanguageIsEmittedWellFormed) {
   const char* text =
       "pow(1 + x^2, y) + sin(x) + cos(y) + tan(z) + asin(0.5*x) + acos(0.5*y) + atan(z) + "
       "atan2(y, x) + exp(x) + log(1 + y^2) + sqrt(1 + z^2) + abs(x) + min(x, y) + max(y, z) + "
@@ -97,7 +97,7 @@ TEST(Emit, EveryFunctionOfTheLanguageIsEmittedWellFormed) {
   expect_well_formed(cuda);
 }
 
-TEST(Emit, LiteralsRoundTripFloatAndAlwaysLookLikeFloats) {
+TEST(CodegenEmit, LiteralsRoundTripFloatAndAlwaysLookLikeFloats) {
   EXPECT_EQ(format_literal(1.5, glsl_dialect()), "1.5");
   EXPECT_EQ(format_literal(1.5, cuda_dialect()), "1.5f");
   EXPECT_EQ(format_literal(2.0, glsl_dialect()), "2.0");
@@ -112,7 +112,7 @@ TEST(Emit, LiteralsRoundTripFloatAndAlwaysLookLikeFloats) {
   }
 }
 
-TEST(Emit, GlslParametersAreUniformsAndCudaNeedsNoDeclarations) {
+TEST(CodegenEmit, GlslParametersAreUniformsAndCudaNeedsNoDeclarations) {
   EXPECT_EQ(emit_param_declarations(glsl_dialect(), kParams),
             "uniform float u_R;\nuniform float u_r;\n");
   EXPECT_EQ(emit_param_declarations(cuda_dialect(), kParams), "");
@@ -120,7 +120,7 @@ TEST(Emit, GlslParametersAreUniformsAndCudaNeedsNoDeclarations) {
   EXPECT_THROW(dialect_named("hlsl"), Error);
 }
 
-TEST(Emit, RefusesAProgramThatReadsTheDirectionWithoutTakingIt) {
+TEST(CodegenEmit, RefusesAProgramThatReadsTheDirectionWithoutTakingIt) {
   const auto sc = expr::compile_surface("x*y", kParams);
   EXPECT_THROW(emit_function(sc.f_dfdt, glsl_dialect(), {"bad", false, 1}, kParams), Error);
 }

@@ -102,6 +102,15 @@ TEST(ExpressionErrors, DeepNestingIsRefusedInsteadOfOverflowingTheStack) {
   EXPECT_NE(error_of(chain).message().find("nested too deeply"), std::string::npos);
 }
 
+TEST(ExpressionErrors, ParameterNamedLikeAVariableOrFunctionIsRefused) {
+  EXPECT_TRUE(is_reserved_name("x"));
+  EXPECT_TRUE(is_reserved_name("atan2"));
+  EXPECT_TRUE(is_reserved_name("pi"));
+  EXPECT_FALSE(is_reserved_name("R"));
+  EXPECT_THROW(compile_surface("x + 1", {"R", "x"}), Error);
+  EXPECT_THROW(compile_surface("x + 1", {"sin"}), Error);
+}
+
 TEST(ExpressionErrors, FormatGivesFileLineColumnThenTheMessage) {
   const Error e = error_of("sine(x)", {"scenes/a.toml", 7, 5});
   EXPECT_EQ(e.format().substr(0, 42), "scenes/a.toml:7:5: unknown function 'sine'");

@@ -12,7 +12,7 @@ namespace {
 
 const char* kTorus = "(x^2+y^2+z^2+R^2-r^2)^2 - 4*R^2*(x^2+z^2)";
 
-TEST(Evaluator, FloatComputesInFloatPrecision) {
+TEST(ExprEvaluator, FloatComputesInFloatPrecision) {
   // 1 + 1e-8 is 1 in float and not in double: the float evaluator must not widen.
   const SurfaceCode sc = compile_surface("x + 1e-8", {});
   const float in_f[kInputCount] = {1, 0, 0, 0, 0, 0};
@@ -25,7 +25,7 @@ TEST(Evaluator, FloatComputesInFloatPrecision) {
   EXPECT_EQ(out_d, 1.0 + 1e-8);
 }
 
-TEST(Evaluator, FloatAgreesWithDoubleToFloatPrecision) {
+TEST(ExprEvaluator, FloatAgreesWithDoubleToFloatPrecision) {
   const std::vector<std::string> params = {"R", "r"};
   const double pd[] = {1.0, 0.4};
   const float pf[] = {1.0f, 0.4f};
@@ -64,7 +64,7 @@ TEST(Evaluator, FloatAgreesWithDoubleToFloatPrecision) {
   }
 }
 
-TEST(OpCounts, TorusCountsEveryMultiplyAndAddOnce) {
+TEST(ExprOpCounts, TorusCountsEveryMultiplyAndAddOnce) {
   // x*x y*y z*z R*R r*r (5), three adds and a subtract for the inner sum (4), its square (1),
   // x^2 + z^2 reusing x*x and z*z (1), R^2 * that (1), 4 * that (1), the outer subtract (1).
   const SurfaceCode sc = compile_surface(kTorus, {"R", "r"});
@@ -76,7 +76,7 @@ TEST(OpCounts, TorusCountsEveryMultiplyAndAddOnce) {
   EXPECT_LT(sc.f_dfdt.op_counts().total(), c.total() + sc.grad.op_counts().total() + 5);
 }
 
-TEST(OpCounts, CountsByKindAndSharedWorkOnce) {
+TEST(ExprOpCounts, CountsByKindAndSharedWorkOnce) {
   OpCounts c = compile_surface("sqrt(x^2 + y^2) - 1", {}).f.op_counts();
   EXPECT_EQ(c.add_mul, 4);
   EXPECT_EQ(c.sqrt, 1);
@@ -88,7 +88,7 @@ TEST(OpCounts, CountsByKindAndSharedWorkOnce) {
   EXPECT_EQ(c.total(), 9);
 }
 
-TEST(Program, ReadsDirectionOnlyForDfDt) {
+TEST(ExprProgram, ReadsDirectionOnlyForDfDt) {
   const SurfaceCode sc = compile_surface(kTorus, {"R", "r"});
   EXPECT_FALSE(sc.f.reads_direction());
   EXPECT_FALSE(sc.grad.reads_direction());
@@ -97,7 +97,7 @@ TEST(Program, ReadsDirectionOnlyForDfDt) {
   EXPECT_EQ(sc.grad.output_names, (std::vector<std::string>{"gx", "gy", "gz"}));
 }
 
-TEST(Program, OperandsAlwaysComeBeforeTheirUse) {
+TEST(ExprProgram, OperandsAlwaysComeBeforeTheirUse) {
   const SurfaceCode sc = compile_surface(kTorus, {"R", "r"});
   for (const Program* p : {&sc.f, &sc.f_dfdt, &sc.grad}) {
     for (std::size_t i = 0; i < p->code.size(); ++i) {
@@ -111,7 +111,7 @@ TEST(Program, OperandsAlwaysComeBeforeTheirUse) {
   }
 }
 
-TEST(Program, ListingNamesEveryValueAndOutput) {
+TEST(ExprProgram, ListingNamesEveryValueAndOutput) {
   const SurfaceCode sc = compile_surface("R*x^2 + 1.5", {"R"});
   EXPECT_EQ(print_program(sc.f, {"R"}),
             "v0 = param R\n"

@@ -22,7 +22,7 @@ double value_of(const std::string& text) {
   return test::eval_ast(*parse(text, kParams), in, params);
 }
 
-TEST(Parser, UnaryMinusBindsLooserThanPowerAsInMathematics) {
+TEST(ExprParser, UnaryMinusBindsLooserThanPowerAsInMathematics) {
   expect_same_tree("-x^2", "-(x^2)");
   expect_same_tree("-x*y", "(-x)*y");
   expect_same_tree("x*-y", "x*(-y)");
@@ -31,14 +31,14 @@ TEST(Parser, UnaryMinusBindsLooserThanPowerAsInMathematics) {
   EXPECT_EQ(value_of("(-2)^2"), 4.0);
 }
 
-TEST(Parser, PowerIsRightAssociativeAndTakesASignedExponent) {
+TEST(ExprParser, PowerIsRightAssociativeAndTakesASignedExponent) {
   expect_same_tree("x^y^z", "x^(y^z)");
   expect_same_tree("2^-x^2", "2^(-(x^2))");
   EXPECT_EQ(value_of("2^3^2"), 512.0);
   EXPECT_EQ(value_of("2^-1"), 0.5);
 }
 
-TEST(Parser, ProductsBindTighterThanSumsAndBothAreLeftAssociative) {
+TEST(ExprParser, ProductsBindTighterThanSumsAndBothAreLeftAssociative) {
   expect_same_tree("x + y*z", "x + (y*z)");
   expect_same_tree("x - y - z", "(x - y) - z");
   expect_same_tree("x / y / z", "(x / y) / z");
@@ -48,14 +48,14 @@ TEST(Parser, ProductsBindTighterThanSumsAndBothAreLeftAssociative) {
   EXPECT_DOUBLE_EQ(value_of("1 - 2 - 3"), -4.0);
 }
 
-TEST(Parser, NumberDirectlyBeforeANameOrBracketMultiplies) {
+TEST(ExprParser, NumberDirectlyBeforeANameOrBracketMultiplies) {
   expect_same_tree("4x", "4*x");
   expect_same_tree("4x^2", "4*(x^2)");
   expect_same_tree("2(x + 1)", "2*(x + 1)");
   expect_same_tree("sin(4x) - cos(4y)", "sin(4*x) - cos(4*y)");
 }
 
-TEST(Parser, ReadsEveryNumberForm) {
+TEST(ExprParser, ReadsEveryNumberForm) {
   EXPECT_EQ(value_of("1"), 1.0);
   EXPECT_EQ(value_of("1.5"), 1.5);
   EXPECT_EQ(value_of("1e-3"), 1e-3);
@@ -65,7 +65,7 @@ TEST(Parser, ReadsEveryNumberForm) {
   EXPECT_DOUBLE_EQ(value_of("pi"), 3.14159265358979323846);
 }
 
-TEST(Parser, ResolvesVariablesParametersAndFunctions) {
+TEST(ExprParser, ResolvesVariablesParametersAndFunctions) {
   EXPECT_EQ(value_of("x + y + z"), 1.5);
   EXPECT_EQ(value_of("R - r"), 0.75);
   EXPECT_DOUBLE_EQ(value_of("atan2(1, 1)"), std::atan(1.0));
@@ -74,7 +74,7 @@ TEST(Parser, ResolvesVariablesParametersAndFunctions) {
   EXPECT_DOUBLE_EQ(value_of("sqrt(z^2) + exp(log(z))"), 6.0);
 }
 
-TEST(Printer, PrintedTreesParseBackToTheSameTree) {
+TEST(ExprPrinter, PrintedTreesParseBackToTheSameTree) {
   const char* cases[] = {
       "(x^2+y^2+z^2+R^2-r^2)^2 - 4*R^2*(x^2+z^2)",
       "x^2 + y^2 + z^2 + sin(4x) - cos(4y) + sin(4z) - 1",
@@ -103,7 +103,7 @@ TEST(Printer, PrintedTreesParseBackToTheSameTree) {
   }
 }
 
-TEST(Printer, RandomTreesRoundTrip) {
+TEST(ExprPrinter, RandomTreesRoundTrip) {
   test::RandomExpression gen(7);
   const std::vector<std::string> params = {"a", "b"};
   for (int i = 0; i < 300; ++i) {
@@ -115,7 +115,7 @@ TEST(Printer, RandomTreesRoundTrip) {
   }
 }
 
-TEST(Printer, NumbersPrintShortestAndReadBackExactly) {
+TEST(ExprPrinter, NumbersPrintShortestAndReadBackExactly) {
   EXPECT_EQ(format_number(2.0), "2");
   EXPECT_EQ(format_number(0.1), "0.1");
   EXPECT_EQ(format_number(1.0 / 3.0), "0.3333333333333333");

@@ -20,7 +20,7 @@ int count_ops(const Program& p, Op op) {
   return n;
 }
 
-TEST(Simplify, IdentitiesAndConstantsFold) {
+TEST(ExprSimplify, IdentitiesAndConstantsFold) {
   EXPECT_EQ(simplified("x + 0"), "x");
   EXPECT_EQ(simplified("0 + x"), "x");
   EXPECT_EQ(simplified("x*1"), "x");
@@ -42,7 +42,7 @@ TEST(Simplify, IdentitiesAndConstantsFold) {
   EXPECT_EQ(simplified("min(x, x)"), "x");
 }
 
-TEST(Simplify, IntegerExponentsBecomeProductsAndOthersStayPow) {
+TEST(ExprSimplify, IntegerExponentsBecomeProductsAndOthersStayPow) {
   SurfaceCode sc = compile_surface("x^3", {});
   EXPECT_EQ(count_ops(sc.f, Op::mul), 2);
   EXPECT_EQ(count_ops(sc.f, Op::pow), 0);
@@ -62,7 +62,7 @@ TEST(Simplify, IntegerExponentsBecomeProductsAndOthersStayPow) {
   EXPECT_EQ(test::run_double(compile_surface("x^-3", {}).f, in, nullptr), -0.125);
 }
 
-TEST(Simplify, IdenticalSubexpressionsAreOneInstruction) {
+TEST(ExprSimplify, IdenticalSubexpressionsAreOneInstruction) {
   SurfaceCode sc = compile_surface("sin(x*y)*sin(x*y) + sin(y*x) + cos(x*y)", {});
   EXPECT_EQ(count_ops(sc.f, Op::sin), 1);
   EXPECT_EQ(count_ops(sc.f, Op::cos), 1);
@@ -75,7 +75,7 @@ TEST(Simplify, IdenticalSubexpressionsAreOneInstruction) {
   EXPECT_EQ(count_ops(sc.f_dfdt, Op::exp), 1);
 }
 
-TEST(Simplify, GraphSharesNodesStructurally) {
+TEST(ExprSimplify, GraphSharesNodesStructurally) {
   Graph g;
   const NodeId x = g.input(Input::x), y = g.input(Input::y);
   const NodeId a = g.apply(Op::sin, g.add(x, y));
@@ -105,7 +105,7 @@ void expect_same_values(const std::string& text, int points, unsigned seed) {
   }
 }
 
-TEST(Simplify, KnownExpressionsKeepTheirValues) {
+TEST(ExprSimplify, KnownExpressionsKeepTheirValues) {
   for (const char* text : {
            "(x^2+y^2+z^2+a^2-b^2)^2 - 4*a^2*(x^2+z^2)",
            "x^2 + y^2 + z^2 + sin(4x) - cos(4y) + sin(4z) - 1",
@@ -119,7 +119,7 @@ TEST(Simplify, KnownExpressionsKeepTheirValues) {
     expect_same_values(text, 200, 3);
 }
 
-TEST(Simplify, RandomExpressionsKeepTheirValues) {
+TEST(ExprSimplify, RandomExpressionsKeepTheirValues) {
   test::RandomExpression gen(2024);
   for (int i = 0; i < 200; ++i) expect_same_values(gen.make(5), 50, 100 + i);
 }

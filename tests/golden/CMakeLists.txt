@@ -3,8 +3,8 @@
 # A failing case writes its heatmaps to <build>/golden-failures/ and names them in the log.
 # Regenerate the goldens with scripts/regen-golden.sh (and look at the PNGs before committing).
 #
-# Built only once the cpu path exists: the test is written against its interface.
-if(EXISTS "${PROJECT_SOURCE_DIR}/common/cpu/cpu_path.h")
+# Built only once the cpu path and the path registry exist: the test is written against them.
+if(EXISTS "${PROJECT_SOURCE_DIR}/common/cpu/cpu_path.h" AND EXISTS "${PROJECT_SOURCE_DIR}/compare/paths.h")
   isotrace_add_gtest(isotrace_golden_tests LABEL cpu
     SOURCES golden_test.cpp golden_cases.cpp
     LIBS isotrace_compare tomlplusplus::tomlplusplus)

@@ -11,7 +11,6 @@
 #include <memory>
 #include <sstream>
 
-#include "common/cpu/cpu_path.h"
 #include "common/error.h"
 #include "common/image/exr.h"
 #include "common/image/png.h"
@@ -19,6 +18,7 @@
 #include "common/scene/scene_loader.h"
 #include "compare/frame_diff.h"
 #include "compare/heatmap.h"
+#include "compare/paths.h"
 #include "golden_cases.h"
 
 namespace isotrace::golden {
@@ -42,13 +42,6 @@ std::vector<GoldenRun> all_runs() {
     std::fprintf(stderr, "%s\n", e.format().c_str());
   }
   return runs;
-}
-
-// The paths this test can build. A path not listed here is skipped with a message, so a
-// tolerances file may name a path before its code lands.
-std::unique_ptr<Path> make_path(const std::string& name) {
-  if (name == "cpu") return std::make_unique<CpuPath>();
-  return nullptr;
 }
 
 std::string summary(const FrameDiff& d) {
@@ -98,8 +91,13 @@ TEST(GoldenImageFile, ToleranceFileListsTheThreePosterScenes) {
 TEST_P(GoldenImage, RenderMatchesTheStoredGoldenWithinTolerance) {
   const GoldenRun& run = GetParam();
   const GoldenCase& c = run.golden;
-  std::unique_ptr<Path> path = make_path(run.path);
-  if (!path) GTEST_SKIP() << "path '" << run.path << "' is not built into this test";
+  // A path this machine cannot run (no GPU, no GL 4.5) is skipped with its reason, so the
+  // same tolerance file serves CI and the GPU host.
+  const PathOptions options;
+  if (auto why = unavailable_reason(run.path, options)) {
+    GTEST_SKIP() << "path '" << run.path << "' cannot run here: " << *why;
+  }
+  std::unique_ptr<Path> path = make_path(run.path, options);
 
   Scene scene = load_scene(c.scene);
   Overrides size;
@@ -129,11 +127,10 @@ TEST_P(GoldenImage, RenderMatchesTheStoredGoldenWithinTolerance) {
   }
   const std::string stale = stale_options(plan, golden);
   EXPECT_TRUE(dz_ok) << "max |dZ| " << d.abs_dz.max << " > " << tol.max_abs_dz;
-  EXPECT_TRUE(mask_ok) << "hit mismatches " << d.hit_mismatches << " > "
-                       << tol.max_hit_mismatches;
+  EXPECT_TRUE(mask_ok) << "hit mismatches " << d.hit_mismatches << " > " << tol.max_hit_mismatches;
   EXPECT_TRUE(rgb_ok) << "RGB RMSE " << d.rgb_rmse << " > " << tol.max_rgb_rmse;
-  ADD_FAILURE() << c.name << " rendered by " << run.path << " differs from tests/golden/"
-                << c.name << ".exr: " << summary(d) << "\nheatmaps: " << where
+  ADD_FAILURE() << c.name << " rendered by " << run.path << " differs from tests/golden/" << c.name
+                << ".exr: " << summary(d) << "\nheatmaps: " << where
                 << (stale.empty() ? ""
                                   : "\nthe golden was rendered with other options (" + stale +
                                         "): regenerate with scripts/regen-golden.sh if intended");

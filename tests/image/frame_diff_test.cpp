@@ -69,7 +69,7 @@ TEST(FrameDiff, ColourBeyondTheDisplayRangeIsClampedBeforeComparing) {
     c.rgba[4 * k] = 1.5f;
   }
   const FrameDiff d = diff_frames(b, c);
-  EXPECT_EQ(d.rgb_rmse, 0.0);        // both display as 1.0
+  EXPECT_EQ(d.rgb_rmse, 0.0);             // both display as 1.0
   EXPECT_EQ(d.channels[0].max_abs, 1.5);  // the raw channel error still tells
 }
 

@@ -14,7 +14,9 @@
 namespace isotrace {
 namespace {
 
-double luminance(Rgb8 c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
+double luminance(Rgb8 c) {
+  return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
+}
 
 TEST(Colormap, ViridisEndsAndMiddleMatchMatplotlib) {
   // matplotlib: viridis(0) = #440154, viridis(1) = #fde725, entry 128 = #21918c.

@@ -7,8 +7,8 @@
 #include <limits>
 
 #include "common/error.h"
-#include "common/image/image_file.h"
 #include "common/image/exr.h"
+#include "common/image/image_file.h"
 #include "common/image/png.h"
 #include "scratch_dir.h"
 
@@ -44,7 +44,7 @@ TEST(Png, PreviewIsWrittenOpaqueWithAnSrgbChunkAndReadsBackAsEncoded) {
   testing::ScratchDir dir("png");
   Frame f(3, 2);
   const float values[6][4] = {{0.5f, 0.18f, 0.001f, 0.0f}, {1, 2, -1, 0.5f}, {0, 0, 0, 1},
-                              {0.5f, 0.5f, 0.5f, 1},        {1, 1, 1, 1},    {0.18f, 0, 1, 0}};
+                              {0.5f, 0.5f, 0.5f, 1},       {1, 1, 1, 1},     {0.18f, 0, 1, 0}};
   for (size_t k = 0; k < 6; ++k) {
     for (int c = 0; c < 4; ++c) f.rgba[4 * k + c] = values[k][c];
   }
@@ -67,7 +67,8 @@ TEST(Png, Rgb8ImageRoundTripsExactly) {
   testing::ScratchDir dir("png-rgb8");
   Rgb8Image img(5, 3);
   for (int j = 0; j < 3; ++j) {
-    for (int i = 0; i < 5; ++i) img.set(i, j, Rgb8{uint8_t(50 * i), uint8_t(80 * j), uint8_t(i + j)});
+    for (int i = 0; i < 5; ++i)
+      img.set(i, j, Rgb8{uint8_t(50 * i), uint8_t(80 * j), uint8_t(i + j)});
   }
   write_png_rgb8(img, dir.file("h.png"));
   const Rgb8Image back = read_png_rgb8(dir.file("h.png"));

@@ -19,8 +19,7 @@ struct GrazingRay {
   bool grazing_bounds = true;  // false: a plain bounding sphere of radius 2
 
   Plan plan(IntervalTest test, Refiner refine) const {
-    const double bounds =
-        grazing_bounds ? std::sqrt(miss * miss + std::pow(1.5 * step, 2)) : 2.0;
+    const double bounds = grazing_bounds ? std::sqrt(miss * miss + std::pow(1.5 * step, 2)) : 2.0;
     Scene scene = scene_from_expression("x^2 + y^2 + z^2 - 1", bounds);
     scene.march.step = step;
     return make_plan(test::with_methods(scene, test, refine));
@@ -41,8 +40,7 @@ TEST(IntervalTests, TaylorTestFindsNearDoubleRootThatSignTestMisses) {
   for (Refiner refine : {Refiner::bisection, Refiner::ridders}) {
     unsigned sign_evals = 0, taylor_evals = 0;
     const auto sign = graze.trace<double>(graze.plan(IntervalTest::sign, refine), sign_evals);
-    const auto taylor =
-        graze.trace<double>(graze.plan(IntervalTest::taylor, refine), taylor_evals);
+    const auto taylor = graze.trace<double>(graze.plan(IntervalTest::taylor, refine), taylor_evals);
     EXPECT_EQ(sign.surface, -1) << "the sign test should see f > 0 at both ends of every step";
     ASSERT_EQ(taylor.surface, 0);
     EXPECT_NEAR(taylor.t, graze.first_root(), 1e-5);
@@ -51,8 +49,7 @@ TEST(IntervalTests, TaylorTestFindsNearDoubleRootThatSignTestMisses) {
 
     // The same in float, the precision the rendering paths use.
     unsigned evals_f = 0;
-    const auto taylor_f =
-        graze.trace<float>(graze.plan(IntervalTest::taylor, refine), evals_f);
+    const auto taylor_f = graze.trace<float>(graze.plan(IntervalTest::taylor, refine), evals_f);
     ASSERT_EQ(taylor_f.surface, 0);
     EXPECT_NEAR(taylor_f.t, graze.first_root(), 1e-4);
   }
@@ -62,8 +59,7 @@ TEST(IntervalTests, BothTestsFindAPlainCrossingAtTheSameRoot) {
   const GrazingRay plain{0.5, 0.3, 3.0, false};
   unsigned e1 = 0, e2 = 0;
   const auto sign = plain.trace<double>(plain.plan(IntervalTest::sign, Refiner::ridders), e1);
-  const auto taylor =
-      plain.trace<double>(plain.plan(IntervalTest::taylor, Refiner::ridders), e2);
+  const auto taylor = plain.trace<double>(plain.plan(IntervalTest::taylor, Refiner::ridders), e2);
   ASSERT_EQ(sign.surface, 0);
   ASSERT_EQ(taylor.surface, 0);
   EXPECT_NEAR(sign.t, plain.first_root(), 1e-5);

@@ -40,11 +40,9 @@ struct KnownRoot {
 };
 
 const KnownRoot kKnownRoots[] = {
-    {"x^3 - 2x - 5", [](double x) { return x * x * x - 2 * x - 5; }, 2.0, 3.0,
-     2.0945514815423265},
+    {"x^3 - 2x - 5", [](double x) { return x * x * x - 2 * x - 5; }, 2.0, 3.0, 2.0945514815423265},
     {"cos x - x", [](double x) { return std::cos(x) - x; }, 0.0, 1.0, 0.7390851332151607},
-    {"exp(10x) - 2", [](double x) { return std::exp(10 * x) - 2; }, 0.0, 1.0,
-     std::log(2.0) / 10.0},
+    {"exp(10x) - 2", [](double x) { return std::exp(10 * x) - 2; }, 0.0, 1.0, std::log(2.0) / 10.0},
     {"exp(30x) - 2 on [-1, 1]", [](double x) { return std::exp(30 * x) - 2; }, -1.0, 1.0,
      std::log(2.0) / 30.0},
 };
@@ -101,8 +99,7 @@ TEST(Refiners, BracketKeepsTheSignChangeAndShrinksOntoAPole) {
     EXPECT_LE(r.refined.bracket.hi - r.refined.bracket.lo, 1e-6);
     EXPECT_NEAR(r.refined.t, 0.0, 1e-6);
     EXPECT_TRUE(sign_change(r.refined.bracket.f_lo, r.refined.bracket.f_hi));
-    EXPECT_GT(std::fmax(std::fabs(r.refined.bracket.f_lo), std::fabs(r.refined.bracket.f_hi)),
-              1e5);
+    EXPECT_GT(std::fmax(std::fabs(r.refined.bracket.f_lo), std::fabs(r.refined.bracket.f_hi)), 1e5);
   }
 }
 

@@ -39,8 +39,8 @@ double x_at(const core::Ray<float>& ray, double t) {
 // before their first root, and rays entering through the top and front faces enter every
 // phase of the period.
 Scene tan_scene() {
-  return test::box_scene("tan(x) - 2", {-6.0, -1.0, -1.0}, {6.0, 1.0, 1.0}, {9.0, 2.5, 2.5},
-                         160, 90);
+  return test::box_scene("tan(x) - 2", {-6.0, -1.0, -1.0}, {6.0, 1.0, 1.0}, {9.0, 2.5, 2.5}, 160,
+                         90);
 }
 
 TEST(Validity, EveryTanPoleIsFlaggedInvalidAndEveryHitIsOnARealRoot) {
@@ -71,16 +71,18 @@ TEST(Validity, EveryTanPoleIsFlaggedInvalidAndEveryHitIsOnARealRoot) {
           if (std::fabs(to_root) > 1e-4) ++wrong_roots;
         }
         // Every pole the ray crossed before its hit (or inside the box, if none) is counted.
-        const int crossed = lattice_points_between(x_at(ray, span.t0), x_at(ray, t_end), pole0, kPi);
+        const int crossed =
+            lattice_points_between(x_at(ray, span.t0), x_at(ray, t_end), pole0, kPi);
         poles += crossed;
         if (int(frame.invalid[k]) != crossed) ++wrong_counts;
       }
     }
-    std::printf("tan(x)-2 %-6s + %-9s: %ld rays through the box, %ld hits (worst |x - root| %.2g), "
-                "%ld poles crossed, %ld pixels with a wrong invalid count\n",
-                m.test == IntervalTest::sign ? "sign" : "taylor",
-                m.refine == Refiner::bisection ? "bisection" : "ridders", passes, hits, worst_x,
-                poles, wrong_counts);
+    std::printf(
+        "tan(x)-2 %-6s + %-9s: %ld rays through the box, %ld hits (worst |x - root| %.2g), "
+        "%ld poles crossed, %ld pixels with a wrong invalid count\n",
+        m.test == IntervalTest::sign ? "sign" : "taylor",
+        m.refine == Refiner::bisection ? "bisection" : "ridders", passes, hits, worst_x, poles,
+        wrong_counts);
     EXPECT_GT(hits, passes / 2);
     EXPECT_GT(poles, passes / 4) << "the scene must put poles in front of most hits";
     EXPECT_EQ(wrong_roots, 0);
@@ -91,10 +93,10 @@ TEST(Validity, EveryTanPoleIsFlaggedInvalidAndEveryHitIsOnARealRoot) {
 TEST(Validity, FloorJumpGivesInvalidRootsOnlyAndIsHighlighted) {
   // floor(x) - 0.5 changes sign only at x = 1, by a jump: no root anywhere.
   for (const Methods& m : kAllMethods) {
-    const Plan plan = make_plan(test::with_methods(
-        test::box_scene("floor(x) - 0.5", {-3.0, -1.0, -1.0}, {3.0, 1.0, 1.0}, {6.0, 2.0, 2.5},
-                        160, 90),
-        m.test, m.refine));
+    const Plan plan =
+        make_plan(test::with_methods(test::box_scene("floor(x) - 0.5", {-3.0, -1.0, -1.0},
+                                                     {3.0, 1.0, 1.0}, {6.0, 2.0, 2.5}, 160, 90),
+                                     m.test, m.refine));
     const Frame frame = render_frame<float>(plan, {.progress = false, .highlight_invalid = true});
     const CpuTracer<float> tracer(plan);
     const core::SurfaceData<float>& box = tracer.scene().surfaces[0];

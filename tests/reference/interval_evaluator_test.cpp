@@ -28,6 +28,13 @@ Box random_box(std::mt19937_64& rng, double range) {
   return {one(), one(), one()};
 }
 
+// Point k of n + 1 spread over x, ends exact: lo + width * k / n can round past hi, and a point
+// outside the box is not one the result has to enclose.
+double grid_point(Interval x, int k, int n) {
+  if (k == n) return x.hi;
+  return std::min(x.hi, x.lo + x.width() * k / n);
+}
+
 // Checks f over `boxes` random boxes; returns the number of enclosure failures.
 int check_program(const std::string& text, double range, int boxes, unsigned seed) {
   const std::vector<std::string> params = {"R", "r"};
@@ -48,9 +55,8 @@ int check_program(const std::string& text, double range, int boxes, unsigned see
     for (int i = 0; i <= kGrid; ++i)
       for (int j = 0; j <= kGrid; ++j)
         for (int k = 0; k <= kGrid; ++k) {
-          const double p[expr::kInputCount] = {b.x.lo + b.x.width() * i / kGrid,
-                                               b.y.lo + b.y.width() * j / kGrid,
-                                               b.z.lo + b.z.width() * k / kGrid, 0, 0, 0};
+          const double p[expr::kInputCount] = {grid_point(b.x, i, kGrid), grid_point(b.y, j, kGrid),
+                                               grid_point(b.z, k, kGrid), 0, 0, 0};
           double v = 0;
           pe.run(p, param_values, &v);
           const bool ok = std::isfinite(v) ? out.may_contain(v) : out.maybe_undefined();

@@ -34,7 +34,8 @@ Interval random_interval(std::mt19937_64& rng, double range, double max_width) {
 
 std::vector<double> samples(Interval x, int n) {
   std::vector<double> s{x.lo, x.hi};
-  for (int k = 1; k < n; ++k) s.push_back(x.lo + (x.hi - x.lo) * k / n);
+  // Clamped: lo + width * k / n can round past hi, and a point outside x need not be enclosed.
+  for (int k = 1; k < n; ++k) s.push_back(std::min(x.hi, x.lo + (x.hi - x.lo) * k / n));
   return s;
 }
 
@@ -264,13 +265,21 @@ TEST(IntervalOps, ArithmeticBoundsEncloseTheExactResult) {
     const double p = a * b, e = std::fma(a, b, -p);
     const Interval r = mul(IntervalValue::point(a), IntervalValue::point(b)).hull();
     EXPECT_TRUE(r.lo <= p && p <= r.hi);
-    if (e > 0) EXPECT_GT(r.hi, p);
-    if (e < 0) EXPECT_LT(r.lo, p);
+    if (e > 0) {
+      EXPECT_GT(r.hi, p);
+    }
+    if (e < 0) {
+      EXPECT_LT(r.lo, p);
+    }
     // Two-sum: the exact error of a sum.
     const double s = a + b, bb = s - a, err = (a - (s - bb)) + (b - bb);
     const Interval rs = add(IntervalValue::point(a), IntervalValue::point(b)).hull();
-    if (err > 0) EXPECT_GT(rs.hi, s);
-    if (err < 0) EXPECT_LT(rs.lo, s);
+    if (err > 0) {
+      EXPECT_GT(rs.hi, s);
+    }
+    if (err < 0) {
+      EXPECT_LT(rs.lo, s);
+    }
   }
 }
 

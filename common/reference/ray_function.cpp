@@ -1,0 +1,64 @@
+#include "common/reference/ray_function.h"
+
+#include "common/interval/rounding.h"
+
+namespace isotrace::reference {
+
+using interval::down;
+using interval::kArithmeticUlps;
+using interval::up;
+
+namespace {
+
+// o + t d over t in [t.lo, t.hi] for one coordinate, outward: the product is rounded once and
+// the sum once, each widened by an ulp.
+Interval coordinate(double o, double d, Interval t) {
+  const double a = d >= 0.0 ? t.lo * d : t.hi * d;
+  const double b = d >= 0.0 ? t.hi * d : t.lo * d;
+  const double lo = down(o + down(a, kArithmeticUlps), kArithmeticUlps);
+  const double hi = up(o + up(b, kArithmeticUlps), kArithmeticUlps);
+  return {lo, hi};
+}
+
+}  // namespace
+
+RayFunction::RayFunction(const expr::SurfaceCode& code, const double* params)
+    : f_(code.f), f_dfdt_(code.f_dfdt), grad_(code.grad), params_(params) {}
+
+void RayFunction::set_ray(const std::array<double, 3>& origin, const std::array<double, 3>& dir) {
+  origin_ = origin;
+  dir_ = dir;
+  // The direction enters df/dt = grad f . d as exact doubles: the ray is the one through these
+  // very numbers.
+  for (int k = 0; k < 3; ++k) inputs_[3 + k] = IntervalValue::point(dir[k]);
+}
+
+void RayFunction::load_point(Interval t) {
+  for (int k = 0; k < 3; ++k) inputs_[k] = IntervalValue(coordinate(origin_[k], dir_[k], t));
+}
+
+IntervalValue RayFunction::f(Interval t) {
+  load_point(t);
+  IntervalValue out;
+  f_.run(inputs_, params_, &out);
+  ++evaluations_;
+  return out;
+}
+
+void RayFunction::f_dfdt(Interval t, IntervalValue& f, IntervalValue& df_dt) {
+  load_point(t);
+  IntervalValue out[2];
+  f_dfdt_.run(inputs_, params_, out);
+  ++evaluations_;
+  f = out[0];
+  df_dt = out[1];
+}
+
+std::array<double, 3> RayFunction::gradient(double t) {
+  load_point(Interval::point(t));
+  IntervalValue g[3];
+  grad_.run(inputs_, params_, g);
+  return {g[0].hull().mid(), g[1].hull().mid(), g[2].hull().mid()};
+}
+
+}  // namespace isotrace::reference

@@ -1,0 +1,194 @@
+// What the generated GLSL holds: every scene's shader is valid GLSL in both variants and with
+// both tests; a sign-test shader has no derivative code; a scene without shadows has no shadow
+// ray; parameters and the camera are uniforms while the plan's constants are baked in; and a
+// broken surface is reported against the scene, not as a raw log.
+#include <gtest/gtest.h>
+
+#include "common/codegen/emit.h"
+#include "common/error.h"
+#include "glsl_test_support.h"
+#include "shader_path/glsl_emitter.h"
+#include "shader_path/glsl_validate.h"
+
+namespace isotrace::glsl {
+namespace {
+
+using glsl_test::contains;
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(GlslEmitter, EveryShaderOfEverySceneIsValidGlslInBothVariantsWithBothTests) {
+  const auto files = glsl_test::scene_files();
+  ASSERT_GE(files.size(), 3u) << "no scenes under " << glsl_test::source_root() / "scenes";
+  int checked = 0;
+  for (const auto& file : files) {
+    Plan plan = make_plan(load_scene(file.string()));
+    for (IntervalTest test : {IntervalTest::sign, IntervalTest::taylor}) {
+      plan.march.test = test;
+      for (Variant variant : {Variant::fragment, Variant::compute}) {
+        const ShaderSource source = emit_shader(plan, variant);
+        const Validation v = validate(source.text(), stage_of(variant));
+        EXPECT_TRUE(v.ok) << file << " " << name_of(variant) << " test " << int(test) << ":\n"
+                          << v.log;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, int(files.size()) * 4);
+  EXPECT_TRUE(validate(emit_fullscreen_vertex_shader().text(), Stage::vertex).ok);
+}
+
+TEST(GlslEmitter, SignTestShaderContainsNoDerivativeCode) {
+  Plan plan = glsl_test::plan_of("scenes/poster/torus.toml");
+  plan.march.test = IntervalTest::taylor;
+  const std::string taylor = emit_shader(plan, Variant::compute).text();
+  plan.march.test = IntervalTest::sign;
+  const std::string sign = emit_shader(plan, Variant::compute).text();
+  // The Taylor shader is the control: it has what the sign shader must not.
+  EXPECT_TRUE(contains(taylor, "f_dfdt_0("));
+  EXPECT_TRUE(contains(taylor, "df_dt"));
+  for (const char* derivative : {"f_dfdt", "df_dt", "df/dt", "vec3 d)"})
+    EXPECT_FALSE(contains(sign, derivative)) << derivative;
+  EXPECT_TRUE(contains(sign, "grad_f_0("));  // normals still need the gradient
+}
+
+TEST(GlslEmitter, SceneWithoutShadowsHasNoShadowRay) {
+  const Plan plain = glsl_test::plan_of("scenes/poster/torus.toml");
+  ASSERT_FALSE(plain.needs_shadows());
+  const Plan shadowed = glsl_test::plan_of("scenes/examples/rounded-cube-shadows.toml");
+  ASSERT_TRUE(shadowed.needs_shadows());
+  for (Variant variant : {Variant::fragment, Variant::compute}) {
+    const std::string without = emit_shader(plain, variant).text();
+    const std::string with = emit_shader(shadowed, variant).text();
+    // trace_ray: its definition and the primary ray's call; a shadow ray is a third.
+    EXPECT_EQ(count(without, "trace_ray("), 2u);
+    EXPECT_EQ(count(with, "trace_ray("), 3u);
+    EXPECT_FALSE(contains(without, "Ray shadow"));
+    EXPECT_TRUE(contains(with, "Ray shadow = Ray(o, to * (1.0 / reach));"));
+    EXPECT_FALSE(contains(without, "@splice"));
+  }
+}
+
+TEST(GlslEmitter, ParametersCameraAndLightsAreUniformsSoMovingThemRecompilesNothing) {
+  const Plan base = glsl_test::plan_of("scenes/poster/torus.toml");
+  const std::string text = emit_shader(base, Variant::fragment).text();
+  EXPECT_TRUE(contains(text, "uniform float u_R;"));
+  EXPECT_TRUE(contains(text, "uniform float u_r;"));
+  EXPECT_TRUE(contains(text, "uniform vec3 iso_eye;"));
+  EXPECT_TRUE(contains(text, "uniform vec3 iso_light_position[1];"));
+  Plan moved = base;
+  moved.params[0].value += 0.25;
+  moved.camera.eye = {1.0, 3.0, 5.0};
+  moved.image = {320, 180};
+  moved.lights[0].position = {-1.0, 2.0, 3.0};
+  moved.lights[0].color = {0.5, 0.5, 0.5};
+  EXPECT_EQ(emit_shader(moved, Variant::fragment).text(), text);
+}
+
+TEST(GlslEmitter, MarchConstantsAreThePlansValues) {
+  Plan plan = glsl_test::plan_of("scenes/poster/torus.toml");
+  plan.march.step = 0.125;
+  plan.march.tolerance = 3e-6;
+  plan.march.max_refine = 7;
+  plan.march.max_steps = 999;
+  plan.march.max_split = 4;
+  plan.march.validity_shrink = 0.5;
+  const std::string text = emit_shader(plan, Variant::compute).text();
+  const auto& d = codegen::glsl_dialect();
+  EXPECT_TRUE(contains(text, "const float MARCH_STEP = " + codegen::format_literal(0.125, d)));
+  EXPECT_TRUE(contains(text, "const float MARCH_TOLERANCE = " + codegen::format_literal(3e-6, d)));
+  EXPECT_TRUE(contains(text, "const float MARCH_SHADOW_BIAS = " +
+                                 codegen::format_literal(float(100.0 * 3e-6), d)));
+  EXPECT_TRUE(contains(text, "const int MARCH_MAX_REFINE = 7;"));
+  EXPECT_TRUE(contains(text, "const int MARCH_MAX_STEPS = 999;"));
+  EXPECT_TRUE(contains(text, "const int MARCH_MAX_SPLIT = 4;"));
+  EXPECT_TRUE(contains(text, "const float MARCH_VALIDITY_SHRINK = 0.5;"));
+  // The refiner is chosen at generation time: only one is in the text.
+  EXPECT_TRUE(contains(text, "refine_ridders.glsl"));
+  EXPECT_FALSE(contains(text, "refine_bisection.glsl"));
+}
+
+TEST(GlslEmitter, HeaderNamesTheSceneTheExpressionAsWrittenAndEveryOption) {
+  const Plan plan = glsl_test::plan_of("scenes/poster/torus.toml");
+  const std::string text = emit_shader(plan, Variant::fragment).text();
+  EXPECT_EQ(text.rfind("#version 450 core\n", 0), 0u);
+  EXPECT_TRUE(contains(text, "scene \"torus\""));
+  EXPECT_TRUE(contains(text, plan.surfaces[0].surface.f));
+  for (const auto& [key, value] : plan.options()) EXPECT_TRUE(contains(text, "//   " + key + " = "));
+}
+
+// A Plan whose surface code makes invalid GLSL: value v(n) reads v(n+1), defined after it.
+Plan plan_with_broken_surface(int& undefined_value) {
+  Plan plan = glsl_test::plan_of("scenes/poster/torus.toml");
+  expr::Program& f = plan.surfaces[0].code.f;
+  const int n = int(f.code.size());
+  const int result = f.outputs[0];
+  f.code.push_back(expr::Instr{expr::Op::mul, n + 1, result, 0.0, -1});
+  f.code.push_back(expr::Instr{expr::Op::add, result, result, 0.0, -1});
+  f.outputs[0] = n;
+  undefined_value = n + 1;
+  return plan;
+}
+
+TEST(GlslEmitter, InvalidGeneratedCodeIsReportedAgainstTheSurfaceWithTheOffendingLine) {
+  int undefined_value = 0;
+  const Plan plan = plan_with_broken_surface(undefined_value);
+  const Surface& surface = plan.surfaces[0].surface;
+  const std::string name = "v" + std::to_string(undefined_value);
+  for (Variant variant : {Variant::fragment, Variant::compute}) {
+    try {
+      emit_checked_shader(plan, variant);
+      ADD_FAILURE() << "glslang accepted GLSL that reads " << name << " before defining it";
+    } catch (const Error& e) {
+      const std::string text = e.format();
+      EXPECT_EQ(e.key(), surface.name + ".f") << text;
+      EXPECT_EQ(e.where().file, surface.f_where.file) << text;
+      EXPECT_GT(e.where().line, 0) << text;
+      EXPECT_TRUE(contains(text, "surface 'torus'")) << text;
+      EXPECT_TRUE(contains(text, surface.f)) << text;  // the expression as written
+      EXPECT_TRUE(contains(text, "generated line ")) << text;
+      EXPECT_TRUE(contains(text, "`  float v" + std::to_string(undefined_value - 1) + " = " +
+                                     name + " * "))
+          << text;  // the offending line itself, quoted
+      EXPECT_TRUE(contains(text, "undeclared identifier")) << text;
+      EXPECT_FALSE(contains(text, "ERROR: 0:")) << text;  // not the raw log
+      EXPECT_EQ(text.find('\n'), std::string::npos) << text;  // one line
+    }
+  }
+}
+
+TEST(GlslEmitter, SurfaceWhoseCodeCannotBeGeneratedIsReportedAgainstTheScene) {
+  Plan plan = glsl_test::plan_of("scenes/poster/torus.toml");
+  // A parameter the plan does not have: the emitter refuses before glslang is asked.
+  for (expr::Instr& in : plan.surfaces[0].code.f.code)
+    if (in.op == expr::Op::param) in.index = 7;
+  try {
+    emit_shader(plan, Variant::fragment);
+    ADD_FAILURE() << "a surface reading parameter #7 of 2 was emitted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "torus.f");
+    EXPECT_TRUE(contains(e.message(), "surface 'torus'")) << e.format();
+    EXPECT_TRUE(contains(e.message(), "no GLSL can be generated")) << e.format();
+    EXPECT_TRUE(contains(e.message(), "parameter #7")) << e.format();
+  }
+}
+
+TEST(GlslEmitter, ErrorOutsideAnySurfaceNamesTheTemplateItCameFrom) {
+  const Plan plan = glsl_test::plan_of("scenes/poster/torus.toml");
+  const ShaderSource source = emit_shader(plan, Variant::compute);
+  int line = 0;
+  for (const SourceSection& s : source.sections())
+    if (s.origin == "march.glsl") line = s.first_line + 3;
+  ASSERT_GT(line, 0);
+  const Error e = shader_error(plan, source, Variant::compute, {{line, "made-up failure"}}, "test");
+  EXPECT_TRUE(contains(e.message(), "(in march.glsl)")) << e.format();
+  EXPECT_TRUE(contains(e.message(), "`" + source.line(line) + "`")) << e.format();
+  EXPECT_EQ(e.key(), "glsl");
+}
+
+}  // namespace
+}  // namespace isotrace::glsl

@@ -1,0 +1,154 @@
+// Both GLSL variants on a CPU (Mesa's llvmpipe through EGL's device platform, and once through
+// OSMesa) against the cpu path: the poster scenes at 320x180 agree within issue 4's limits, the
+// frames are timed, a parameter moves the surface with no recompilation, and the validity
+// check marks the same invalid roots.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "glsl_agreement.h"
+#include "glsl_test_support.h"
+#include "shader_path/glsl_path.h"
+
+namespace isotrace {
+namespace {
+
+using glsl::Variant;
+
+const Frame& cpu_poster_frame(const std::string& scene) {
+  static std::map<std::string, Frame> frames;
+  auto found = frames.find(scene);
+  if (found == frames.end()) {
+    const Plan plan = glsl_test::plan_of("scenes/poster/" + scene + ".toml", 320, 180);
+    found = frames.emplace(scene, glsl_test::cpu_frame(plan)).first;
+  }
+  return found->second;
+}
+
+GlslPath& path_for(Variant variant, gl::Backend backend) {
+  // One path (one context, one program cache) per variant and back end for the whole binary.
+  static std::map<std::pair<Variant, gl::Backend>, std::unique_ptr<GlslPath>> paths;
+  auto& p = paths[{variant, backend}];
+  if (!p) p = std::make_unique<GlslPath>(GlslPathOptions{variant, backend, false, 8});
+  return *p;
+}
+
+struct Case {
+  std::string scene;
+  Variant variant;
+};
+
+class GlslOnLlvmpipe : public ::testing::TestWithParam<Case> {};
+
+TEST_P(GlslOnLlvmpipe, AgreesWithTheCpuPathAt320x180) {
+  const Plan plan = glsl_test::plan_of("scenes/poster/" + GetParam().scene + ".toml", 320, 180);
+  GlslPath& path = path_for(GetParam().variant, gl::Backend::egl);
+  const RenderResult r = path.render(plan, {});
+  glsl_test::expect_agreement(cpu_poster_frame(GetParam().scene), r.frame,
+                              path.name() + " (" + path.context().backend() + ", " +
+                                  path.device() + ") vs cpu, " + GetParam().scene);
+  EXPECT_EQ(r.frame.metadata.at("path"), path.name());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    PosterScenes, GlslOnLlvmpipe,
+    ::testing::Values(Case{"three-spheres", Variant::fragment}, Case{"torus", Variant::fragment},
+                      Case{"blobby", Variant::fragment}, Case{"three-spheres", Variant::compute},
+                      Case{"torus", Variant::compute}, Case{"blobby", Variant::compute}),
+    [](const auto& info) {
+      std::string name = info.param.scene + "_" + std::string(glsl::name_of(info.param.variant));
+      for (char& c : name)
+        if (c == '-') c = '_';
+      return name;
+    });
+
+TEST(GlslOnOsmesa, BothVariantsRenderTheTorusAsTheCpuPathDoes) {
+  const Plan plan = glsl_test::plan_of("scenes/poster/torus.toml", 320, 180);
+  for (Variant variant : {Variant::fragment, Variant::compute}) {
+    GlslPath& path = path_for(variant, gl::Backend::osmesa);
+    EXPECT_EQ(path.context().backend(), "osmesa");
+    const RenderResult r = path.render(plan, {});
+    glsl_test::expect_agreement(cpu_poster_frame("torus"), r.frame,
+                                path.name() + " (osmesa) vs cpu, torus");
+  }
+}
+
+TEST(GlslTiming, EveryMeasuredFrameHasAGpuTimeAndAWallTimeWarmUpDropped) {
+  const Plan plan = glsl_test::plan_of("scenes/poster/three-spheres.toml", 160, 90);
+  for (Variant variant : {Variant::fragment, Variant::compute}) {
+    GlslPathOptions options;
+    options.variant = variant;
+    options.backend = gl::Backend::egl;
+    options.timer_depth = 3;  // fewer slots than frames: the ring must wrap round
+    GlslPath path(options);
+    const RenderResult r = path.render(plan, RenderRequest{2, 7});
+    ASSERT_EQ(r.times.gpu_ms.size(), 7u);
+    ASSERT_EQ(r.times.wall_ms.size(), 7u);
+    for (size_t i = 0; i < 7; ++i) {
+      EXPECT_GT(r.times.gpu_ms[i], 0.0) << i;
+      EXPECT_LT(r.times.gpu_ms[i], 10000.0) << i;
+      EXPECT_GT(r.times.wall_ms[i], 0.0) << i;
+    }
+  }
+}
+
+TEST(GlslParams, MovingAParameterMovesTheSurfaceWithoutRecompiling) {
+  Plan plan = glsl_test::plan_of("scenes/poster/torus.toml", 96, 54);
+  GlslPathOptions options;
+  options.variant = Variant::compute;
+  options.backend = gl::Backend::egl;
+  GlslPath path(options);
+  const Frame thick = path.render(plan, {}).frame;
+  ASSERT_EQ(plan.params[1].name, "r");
+  plan.params[1].value = 0.2;  // a thinner tube
+  const Frame thin = path.render(plan, {}).frame;
+  EXPECT_EQ(path.programs_built(), 1);
+  size_t hits_thick = 0, hits_thin = 0;
+  for (size_t k = 0; k < thick.pixel_count(); ++k) {
+    hits_thick += thick.hit(k);
+    hits_thin += thin.hit(k);
+  }
+  EXPECT_LT(double(hits_thin), 0.75 * double(hits_thick));
+  glsl_test::expect_agreement(glsl_test::cpu_frame(plan), thin, "glsl-compute vs cpu, r = 0.2");
+}
+
+TEST(GlslValidity, InvalidRootsOfAJumpAreFlaggedAndHighlightedAsOnTheCpuPath) {
+  // floor(x) - 0.5 changes sign only at jumps: every root is invalid, none is shaded.
+  Scene scene = scene_from_expression("floor(x) - 0.5", 2.0);
+  scene.image = {96, 54};
+  const Plan plan = make_plan(scene);
+  CpuRenderOptions cpu_options;
+  cpu_options.progress = false;
+  cpu_options.highlight_invalid = true;
+  const Frame cpu = CpuPath(cpu_options).render(plan, {}).frame;
+  for (Variant variant : {Variant::fragment, Variant::compute}) {
+    GlslPathOptions options;
+    options.variant = variant;
+    options.backend = gl::Backend::egl;
+    options.highlight_invalid = true;
+    const Frame gl = GlslPath(options).render(plan, {}).frame;
+    size_t flagged_cpu = 0, flagged_gl = 0, magenta_gl = 0, shaded_gl = 0, differ = 0;
+    for (size_t k = 0; k < gl.pixel_count(); ++k) {
+      flagged_cpu += cpu.invalid[k] > 0;
+      flagged_gl += gl.invalid[k] > 0;
+      shaded_gl += gl.hit(k);
+      magenta_gl += gl.rgba[4 * k] == 1.0f && gl.rgba[4 * k + 1] == 0.0f &&
+                    gl.rgba[4 * k + 2] == 1.0f;
+      differ += (cpu.invalid[k] > 0) != (gl.invalid[k] > 0);
+    }
+    EXPECT_GT(flagged_cpu, gl.pixel_count() / 10);
+    EXPECT_EQ(shaded_gl, 0u) << "an invalid root was shaded as surface";
+    EXPECT_LE(double(differ), 1e-3 * double(gl.pixel_count()));
+    EXPECT_EQ(magenta_gl, flagged_gl);
+  }
+}
+
+TEST(GlslAvailability, EglAndOsmesaBothOfferGl45CoreHere) {
+  for (gl::Backend backend : {gl::Backend::egl, gl::Backend::osmesa}) {
+    const auto why = glsl_unavailable_reason(backend);
+    EXPECT_FALSE(why.has_value()) << gl::name_of(backend) << ": " << why.value_or("");
+  }
+}
+
+}  // namespace
+}  // namespace isotrace

@@ -1,0 +1,116 @@
+// Both GLSL variants with the NVIDIA driver (EGL's device platform on a GPU host) against the
+// cpu path: the poster scenes at 320x180 and 1920x1080 agree within issue 4's limits, and the
+// frame times at 1920x1080 and 3840x2160 are printed with the card's name. Skips, saying why,
+// where the GL renderer is not NVIDIA's.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+#include "common/stats/distribution.h"
+#include "glsl_agreement.h"
+#include "glsl_test_support.h"
+#include "shader_path/glsl_path.h"
+
+namespace isotrace {
+namespace {
+
+using glsl::Variant;
+
+// The path for a variant on the NVIDIA GPU, or nullptr with the reason in `why`.
+GlslPath* nvidia_path(Variant variant, std::string& why) {
+  static std::map<Variant, std::unique_ptr<GlslPath>> paths;
+  static std::map<Variant, std::string> reasons;
+  if (!paths.count(variant) && !reasons.count(variant)) {
+    try {
+      auto path = std::make_unique<GlslPath>(GlslPathOptions{variant, gl::Backend::egl, false, 8});
+      if (path->context().is_nvidia()) {
+        paths[variant] = std::move(path);
+      } else {
+        reasons[variant] = "the GL renderer is " + path->device() + ", not the NVIDIA driver";
+      }
+    } catch (const Error& e) {
+      reasons[variant] = e.message();
+    }
+  }
+  if (reasons.count(variant)) {
+    why = reasons[variant];
+    return nullptr;
+  }
+  return paths[variant].get();
+}
+
+#define ISOTRACE_NVIDIA_PATH_OR_SKIP(path, variant)                         \
+  std::string why_##path;                                                   \
+  GlslPath* path = nvidia_path(variant, why_##path);                        \
+  if (!path) GTEST_SKIP() << "no NVIDIA GL (needs the GPU host): " << why_##path
+
+struct Case {
+  std::string scene;
+  Variant variant;
+  int width, height;
+};
+
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  std::string name = info.param.scene + "_" + std::string(glsl::name_of(info.param.variant)) +
+                     "_" + std::to_string(info.param.width);
+  for (char& c : name)
+    if (c == '-') c = '_';
+  return name;
+}
+
+class GlslOnNvidia : public ::testing::TestWithParam<Case> {};
+
+TEST_P(GlslOnNvidia, AgreesWithTheCpuPath) {
+  ISOTRACE_NVIDIA_PATH_OR_SKIP(path, GetParam().variant);
+  const Case& c = GetParam();
+  const Plan plan = glsl_test::plan_of("scenes/poster/" + c.scene + ".toml", c.width, c.height);
+  const RenderResult r = path->render(plan, RenderRequest{1, 1});
+  glsl_test::expect_agreement(glsl_test::cpu_frame(plan), r.frame,
+                              path->name() + " (" + path->device() + ") vs cpu, " + c.scene + " " +
+                                  std::to_string(c.width) + "x" + std::to_string(c.height));
+}
+
+std::vector<Case> agreement_cases() {
+  std::vector<Case> cases;
+  for (const char* scene : {"three-spheres", "torus", "blobby"})
+    for (Variant v : {Variant::fragment, Variant::compute})
+      for (auto [w, h] : {std::pair{320, 180}, std::pair{1920, 1080}}) cases.push_back({scene, v, w, h});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(PosterScenes, GlslOnNvidia, ::testing::ValuesIn(agreement_cases()),
+                         case_name);
+
+// Not a limit but the figures issue 4 asks for: median and std of the GPU time per frame, and
+// the wall time with readback, over 100 frames after 10 of warm-up.
+class GlslFrameTimes : public ::testing::TestWithParam<Case> {};
+
+TEST_P(GlslFrameTimes, ArePrintedWithTheCardsName) {
+  ISOTRACE_NVIDIA_PATH_OR_SKIP(path, GetParam().variant);
+  const Case& c = GetParam();
+  const Plan plan = glsl_test::plan_of("scenes/poster/" + c.scene + ".toml", c.width, c.height);
+  const RenderResult r = path->render(plan, RenderRequest{10, 100});
+  ASSERT_EQ(r.times.gpu_ms.size(), 100u);
+  const stats::Distribution gpu = stats::summarize(r.times.gpu_ms);
+  const stats::Distribution wall = stats::summarize(r.times.wall_ms);
+  std::printf("FRAME-TIME %s | %s | %s | %dx%d | gpu median %.4f ms std %.4f | wall median %.3f ms "
+              "std %.3f\n",
+              path->device().c_str(), path->name().c_str(), c.scene.c_str(), c.width, c.height,
+              gpu.p50, gpu.std, wall.p50, wall.std);
+  EXPECT_GT(gpu.p50, 0.0);
+}
+
+std::vector<Case> timing_cases() {
+  std::vector<Case> cases;
+  for (const char* scene : {"three-spheres", "torus", "blobby"})
+    for (Variant v : {Variant::fragment, Variant::compute})
+      for (auto [w, h] : {std::pair{1920, 1080}, std::pair{3840, 2160}}) cases.push_back({scene, v, w, h});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(PosterScenes, GlslFrameTimes, ::testing::ValuesIn(timing_cases()),
+                         case_name);
+
+}  // namespace
+}  // namespace isotrace
