@@ -120,7 +120,7 @@ core::SceneData<R> make_scene_data(const Plan& plan, const SceneDataOptions& opt
   d.background = vec<R>(plan.shading.background);
   d.ambient = R(plan.shading.ambient);
   d.shadows = plan.needs_shadows() ? 1 : 0;
-  d.highlight_invalid = options.highlight_invalid ? 1 : 0;
+  d.highlight_invalid = plan.shading.highlight_invalid || options.highlight_invalid ? 1 : 0;
   d.light_count = int(plan.lights.size());
   for (int i = 0; i < d.light_count; ++i)
     d.lights[i] = core::LightData<R>{vec<R>(plan.lights[i].position), vec<R>(plan.lights[i].color)};

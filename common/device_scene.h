@@ -10,7 +10,9 @@ namespace isotrace {
 
 // What a render asks for beyond the plan.
 struct SceneDataOptions {
-  bool highlight_invalid = false;  // --highlight-invalid: paint invalid-first rays magenta
+  // Paint rays that met an invalid root before their first hit magenta. Also on when the
+  // plan's Shading::highlight_invalid (set by --highlight-invalid) is.
+  bool highlight_invalid = false;
 };
 
 // Throws isotrace::Error when the plan exceeds the core's fixed limits.

@@ -2,6 +2,8 @@
 
 #include <dlfcn.h>
 
+#include <cstdlib>
+
 #include "common/error.h"
 
 // Expands its argument first, so that a name cuda.h #defines is stringised as its target.
@@ -19,16 +21,20 @@ struct DriverLoader {
   DriverLoader() {
     // RTLD_LOCAL: the driver's symbols stay out of the global namespace; we reach them only
     // through the table. The handle is never closed: the driver lives as long as the process.
-    void* lib = dlopen("libcuda.so.1", RTLD_NOW | RTLD_LOCAL);
+    // $ISOTRACE_LIBCUDA names another file (a driver outside the loader's path, or the tests'
+    // stand-in driver).
+    const char* override_path = std::getenv("ISOTRACE_LIBCUDA");
+    const std::string path = override_path && *override_path ? override_path : "libcuda.so.1";
+    void* lib = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!lib) {
-      failure = "libcuda.so.1 not found";
+      failure = path + " not found";
       return;
     }
 #define ISOTRACE_CUDA_DRIVER_RESOLVE(name)                                                \
   driver.name = reinterpret_cast<decltype(driver.name)>(                                  \
       dlsym(lib, ISOTRACE_CUDA_STRINGIFY_EXPANDED(name)));                                \
   if (!driver.name) {                                                                     \
-    failure = "libcuda.so.1 lacks " ISOTRACE_CUDA_STRINGIFY_EXPANDED(name) " (driver too old)"; \
+    failure = path + " lacks " ISOTRACE_CUDA_STRINGIFY_EXPANDED(name) " (driver too old)";  \
     return;                                                                               \
   }
     ISOTRACE_CUDA_DRIVER_FUNCTIONS(ISOTRACE_CUDA_DRIVER_RESOLVE)

@@ -65,6 +65,7 @@ std::vector<Diagnostic> parse_glslang_log(std::string_view log) {
       }
     }
     while (!line.empty() && line.front() == ' ') line.remove_prefix(1);
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.remove_suffix(1);
     if (d.line == 0 && line.find("compilation errors") != std::string_view::npos) continue;
     d.message = std::string(line);
     out.push_back(std::move(d));

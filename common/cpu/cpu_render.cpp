@@ -66,7 +66,7 @@ Frame render_frame(const Plan& plan, const CpuRenderOptions& options) {
   frame.metadata = plan.options();
   frame.metadata["path"] = "cpu";
   frame.metadata["cpu.precision"] = sizeof(R) == sizeof(float) ? "float" : "double";
-  frame.metadata["highlight_invalid"] = options.highlight_invalid ? "true" : "false";
+  frame.metadata["highlight_invalid"] = scene.highlight_invalid ? "true" : "false";
 
   // The evaluators are built here, before any thread starts, so that an error is thrown on the
   // caller's thread; each worker then owns one set and allocates nothing per pixel.

@@ -18,7 +18,8 @@ namespace isotrace::expr {
 namespace {
 
 // Deeper trees are refused: every later pass recurses over the tree, and a bound here keeps
-// them all far from the stack's limit.
+// them all far from the stack's limit. `depth` below counts brackets, call arguments, signs
+// and exponents: the places where the parser itself recurses.
 constexpr int kMaxDepth = 1000;
 
 std::optional<Op> function_named(std::string_view name) {
@@ -93,28 +94,28 @@ class Parser {
 
   std::unique_ptr<Ast> sum(int depth) {
     check_depth(depth, peek().offset);
-    auto left = product(depth + 1);
+    auto left = product(depth);
     for (;;) {
       const Token& t = peek();
       if (t.kind != TokenKind::plus && t.kind != TokenKind::minus) return left;
       next();
       left = node(t.kind == TokenKind::plus ? Op::add : Op::sub, t.offset, std::move(left),
-                  product(depth + 1));
+                  product(depth));
     }
   }
 
   std::unique_ptr<Ast> product(int depth) {
-    auto left = unary(depth + 1);
+    auto left = unary(depth);
     for (;;) {
       const Token& t = peek();
       const bool after_number = tokens_[pos_ - 1].kind == TokenKind::number;
       if (t.kind == TokenKind::star || t.kind == TokenKind::slash) {
         next();
         left = node(t.kind == TokenKind::star ? Op::mul : Op::div, t.offset, std::move(left),
-                    unary(depth + 1));
+                    unary(depth));
       } else if (after_number && (t.kind == TokenKind::identifier || t.kind == TokenKind::lparen)) {
         // "4x", "2(x+1)" and "x^2y" as in written mathematics: only directly after a number.
-        left = node(Op::mul, t.offset, std::move(left), unary(depth + 1));
+        left = node(Op::mul, t.offset, std::move(left), unary(depth));
       } else {
         return left;
       }
@@ -132,11 +133,11 @@ class Parser {
       next();
       return unary(depth + 1);
     }
-    return power(depth + 1);
+    return power(depth);
   }
 
   std::unique_ptr<Ast> power(int depth) {
-    auto base = primary(depth + 1);
+    auto base = primary(depth);
     const Token& t = peek();
     if (t.kind != TokenKind::caret) return base;
     next();

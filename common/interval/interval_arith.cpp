@@ -1,44 +1,44 @@
-// + - * / and unary minus.
+// + - * / and unary minus, with directed rounding (directed.h): exact results stay exact.
 #include <cmath>
 
+#include "common/interval/directed.h"
 #include "common/interval/interval_ops.h"
 #include "common/interval/piecewise.h"
 
 namespace isotrace::interval {
 
-using detail::add_rounded;
-
 namespace {
 
-// A bound of a product. 0 * inf is taken as 0: an infinite bound only says "unbounded", and a
-// real number times exactly 0 is 0.
-double bound_product(double x, double y) { return (x == 0.0 || y == 0.0) ? 0.0 : x * y; }
+// The corners of a product or quotient, each rounded both ways; the lower bound is the least
+// of the rounded-down corners and the upper the greatest of the rounded-up ones (taking the
+// least corner first and rounding it afterwards would be wrong where two corners tie after
+// rounding but not before).
+template <class Corner>
+void corner_range(double a0, double a1, double b0, double b1, Corner corner, PieceCollector& out) {
+  const Rounded c[4] = {corner(a0, b0), corner(a0, b1), corner(a1, b0), corner(a1, b1)};
+  double lo = c[0].down, hi = c[0].up;
+  for (const Rounded& r : c) {
+    lo = std::min(lo, r.down);
+    hi = std::max(hi, r.up);
+  }
+  out.add(lo, hi);
+}
 
 void mul_piece(Interval a, Interval b, PieceCollector& out) {
-  const double p1 = bound_product(a.lo, b.lo), p2 = bound_product(a.lo, b.hi);
-  const double p3 = bound_product(a.hi, b.lo), p4 = bound_product(a.hi, b.hi);
-  add_rounded(out, std::min(std::min(p1, p2), std::min(p3, p4)),
-              std::max(std::max(p1, p2), std::max(p3, p4)));
+  corner_range(a.lo, a.hi, b.lo, b.hi, mul_rounded, out);
 }
 
 void square_piece(Interval a, PieceCollector& out) {
-  const double l2 = bound_product(a.lo, a.lo), h2 = bound_product(a.hi, a.hi);
-  if (a.lo >= 0.0) return add_rounded(out, l2, h2);
-  if (a.hi <= 0.0) return add_rounded(out, h2, l2);
-  out.add(0.0, up(std::max(l2, h2), kArithmeticUlps));  // a square is never below 0
+  if (a.lo >= 0.0) return out.add(mul_down(a.lo, a.lo), mul_up(a.hi, a.hi));
+  if (a.hi <= 0.0) return out.add(mul_down(a.hi, a.hi), mul_up(a.lo, a.lo));
+  out.add(0.0, std::max(mul_up(a.lo, a.lo), mul_up(a.hi, a.hi)));  // never below 0
 }
 
 void div_piece(Interval a, Interval b, PieceCollector& out) {
   if (b.lo > 0.0 || b.hi < 0.0) {
-    const double q[4] = {a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi};
-    double lo = kInf, hi = -kInf;
-    for (double v : q) {
-      // inf / inf: both operands already unbounded; nothing tighter is known.
-      if (v != v) return out.add(Interval::entire());
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-    return add_rounded(out, lo, hi);
+    for (double x : {a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi})
+      if (x != x) return out.add(Interval::entire());  // inf / inf: nothing tighter is known
+    return corner_range(a.lo, a.hi, b.lo, b.hi, div_rounded, out);
   }
   // The denominator may be 0: undefined there, and the quotient jumps across it.
   out.mark_undefined();
@@ -46,21 +46,19 @@ void div_piece(Interval a, Interval b, PieceCollector& out) {
   if (b.lo == 0.0 && b.hi == 0.0) return;  // x / 0 everywhere: no value at all
   if (a.contains(0.0)) return out.add(Interval::entire());
   // a is of one sign; the quotient runs off to infinity on each side of b = 0.
-  const double near = a.lo > 0.0 ? a.lo : a.hi;  // the end of a nearest to 0
   const bool positive = a.lo > 0.0;
-  if (b.hi > 0.0) {  // b in (0, b.hi]: near / b.hi, then out to +-inf
-    const double q = near / b.hi;
+  const double near = positive ? a.lo : a.hi;  // the end of a nearest to 0
+  if (b.hi > 0.0) {                            // b in (0, b.hi]: near / b.hi, then out to +-inf
     if (positive)
-      out.add(down(q, kArithmeticUlps), kInf);
+      out.add(div_down(near, b.hi), kInf);
     else
-      out.add(-kInf, up(q, kArithmeticUlps));
+      out.add(-kInf, div_up(near, b.hi));
   }
   if (b.lo < 0.0) {  // b in [b.lo, 0)
-    const double q = near / b.lo;
     if (positive)
-      out.add(-kInf, up(q, kArithmeticUlps));
+      out.add(-kInf, div_up(near, b.lo));
     else
-      out.add(down(q, kArithmeticUlps), kInf);
+      out.add(div_down(near, b.lo), kInf);
   }
 }
 
@@ -68,13 +66,13 @@ void div_piece(Interval a, Interval b, PieceCollector& out) {
 
 IntervalValue add(const IntervalValue& a, const IntervalValue& b) {
   return detail::binary(a, b, [](Interval x, Interval y, PieceCollector& out) {
-    add_rounded(out, x.lo + y.lo, x.hi + y.hi);
+    out.add(add_down(x.lo, y.lo), add_up(x.hi, y.hi));
   });
 }
 
 IntervalValue sub(const IntervalValue& a, const IntervalValue& b) {
   return detail::binary(a, b, [](Interval x, Interval y, PieceCollector& out) {
-    add_rounded(out, x.lo - y.hi, x.hi - y.lo);
+    out.add(sub_down(x.lo, y.hi), sub_up(x.hi, y.lo));
   });
 }
 

@@ -1,6 +1,7 @@
 // exp log sqrt abs min max floor sign.
 #include <cmath>
 
+#include "common/interval/directed.h"
 #include "common/interval/interval_ops.h"
 #include "common/interval/piecewise.h"
 
@@ -52,9 +53,8 @@ IntervalValue sqrt(const IntervalValue& a) {
   return detail::unary(a, [](Interval x, PieceCollector& out) {
     if (x.lo < 0.0) out.mark_undefined();
     if (x.hi < 0.0) return;
-    // IEEE sqrt is correctly rounded; sqrt(0) = 0 exactly, and a root is never below 0.
-    out.add(std::max(0.0, down(std::sqrt(std::max(x.lo, 0.0)), kArithmeticUlps)),
-            up(std::sqrt(x.hi), kArithmeticUlps));
+    // Directed (exact roots stay exact: sqrt(4) is 2, sqrt(0) is 0); never below 0.
+    out.add(std::max(0.0, sqrt_down(std::max(x.lo, 0.0))), sqrt_up(x.hi));
   });
 }
 

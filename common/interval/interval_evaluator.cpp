@@ -15,9 +15,15 @@ void IntervalEvaluator::run(const IntervalValue* inputs, const double* params,
     switch (in.op) {
       // Constants are the program's doubles, taken as exact: the surface is defined by the
       // program every path runs, not by the decimal text it was parsed from.
-      case expr::Op::constant: values_[i] = IntervalValue::point(in.value); break;
-      case expr::Op::input: values_[i] = inputs[in.index]; break;
-      case expr::Op::param: values_[i] = IntervalValue::point(params[in.index]); break;
+      case expr::Op::constant:
+        values_[i] = IntervalValue::point(in.value);
+        break;
+      case expr::Op::input:
+        values_[i] = inputs[in.index];
+        break;
+      case expr::Op::param:
+        values_[i] = IntervalValue::point(params[in.index]);
+        break;
       case expr::Op::mul:
         // CSE makes x*x one value used twice; interval multiplication cannot know that the two
         // factors are the same point, squaring can (the torus is all squares).

@@ -12,7 +12,9 @@ using detail::add_libm;
 
 namespace {
 
-bool is_integer(double v) { return std::isfinite(v) && v == std::floor(v); }
+bool is_integer(double v) {
+  return std::isfinite(v) && v == std::floor(v);
+}
 
 // x^n for an integer n != 0 on a piece that does not contain 0 (or n > 0): monotone between
 // the ends on each side of 0, so the extremes are end values, plus 0 for an even n > 0 over 0.

@@ -42,7 +42,9 @@ bool strictly_inside(Interval x, double period, double offset, double k) {
   return qlo + slack_lo < k && k < qhi - slack_hi;
 }
 
-int mod4(double k) { return static_cast<int>(((static_cast<std::int64_t>(k) % 4) + 4) % 4); }
+int mod4(double k) {
+  return static_cast<int>(((static_cast<std::int64_t>(k) % 4) + 4) % 4);
+}
 
 // sin (phase 0) or cos (phase 1): the maxima sit at k pi/2 with (k + phase) % 4 == 1, the
 // minima with (k + phase) % 4 == 3.
@@ -124,7 +126,9 @@ IntervalValue cos(const IntervalValue& a) {
   return detail::unary(a, [](Interval x, PieceCollector& out) { sincos_piece(x, 1, out); });
 }
 
-IntervalValue tan(const IntervalValue& a) { return detail::unary(a, tan_piece); }
+IntervalValue tan(const IntervalValue& a) {
+  return detail::unary(a, tan_piece);
+}
 
 IntervalValue asin(const IntervalValue& a) {
   return detail::unary(a, [](Interval x, PieceCollector& out) {
@@ -139,9 +143,8 @@ IntervalValue acos(const IntervalValue& a) {
 }
 
 IntervalValue atan(const IntervalValue& a) {
-  return detail::unary(a, [](Interval x, PieceCollector& out) {
-    add_libm(out, std::atan(x.lo), std::atan(x.hi));
-  });
+  return detail::unary(
+      a, [](Interval x, PieceCollector& out) { add_libm(out, std::atan(x.lo), std::atan(x.hi)); });
 }
 
 IntervalValue atan2(const IntervalValue& y, const IntervalValue& x) {

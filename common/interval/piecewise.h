@@ -26,11 +26,6 @@ IntervalValue binary(const IntervalValue& a, const IntervalValue& b, PieceOp op)
   return out.finish();
 }
 
-// [lo, hi] computed by a correctly rounded operation, widened outward.
-inline void add_rounded(PieceCollector& out, double lo, double hi) {
-  out.add(down(lo, kArithmeticUlps), up(hi, kArithmeticUlps));
-}
-
 // [lo, hi] computed by libm, widened outward by the assumed libm error (rounding.h).
 inline void add_libm(PieceCollector& out, double lo, double hi) {
   out.add(down(lo, kLibmUlps), up(hi, kLibmUlps));

@@ -4,7 +4,8 @@
 // number of ulps. Changing the rounding mode (fesetround) would be tighter, but compilers fold
 // and reorder floating-point code as if the mode never changed, and the libm functions are not
 // specified under directed rounding at all; stepping bounds by ulps is valid whatever the
-// compiler does with the expression that produced them.
+// compiler does with the expression that produced them. For + - * / and sqrt, directed.h does
+// better: it computes the exact rounding error and steps only when, and where, it is needed.
 #pragma once
 
 #include <bit>
@@ -36,7 +37,9 @@ inline double next_up(double x) {
 }
 
 // The next double below x. -inf and NaN stay.
-inline double next_down(double x) { return -next_up(-x); }
+inline double next_down(double x) {
+  return -next_up(-x);
+}
 
 inline double down(double x, int ulps) {
   for (int i = 0; i < ulps; ++i) x = next_down(x);

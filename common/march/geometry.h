@@ -17,7 +17,7 @@ struct Span {
 // Both roots of |o + t d - c|^2 = r^2 for unit d, near one first; empty when the line misses.
 // The discriminant is r^2 - |oc_perp|^2 rather than b^2 - c, and the second root is c / q
 // (Ray Tracing Gems, ch. 7): b^2 - c cancels catastrophically in float for a small or distant
-// sphere, and -b + core_sqrt(disc) cancels for the near root.
+// sphere, and -b + sqrt(disc) cancels for the near root.
 template <class R>
 ISOTRACE_HD inline Span<R> sphere_roots(Vec3<R> o, Vec3<R> d, Vec3<R> center, R radius) {
   const Vec3<R> oc = o - center;

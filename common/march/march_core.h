@@ -21,17 +21,17 @@
 //     planes are solved in closed form (geometry.h); an implicit surface is marched over its
 //     bounds clipped to [0, best], so a later surface never searches beyond a nearer hit.
 //  3. March (march_surface). The bounds (sphere or box) give [t0, t1], t0 >= 0. Intervals
-//     [a, b], b = core_min(a + step, t1), at most max_steps of them. f (or f and df/dt, for the
+//     [a, b], b = min(a + step, t1), at most max_steps of them. f (or f and df/dt, for the
 //     Taylor test) is evaluated once per interval end, each evaluation counted.
 //  4. Bracket (find_bracket). A sign change of f across [a, b] is the bracket. Otherwise, if the
 //     interval test fires, [a, b] is split depth-first, left half first (nearer the eye, so the
 //     first root is found first), applying the same test to the halves, down to max_split levels
 //     (an explicit stack of at most kMaxSplitDepth + 1 entries). The first sub-interval with a
 //     sign change is the bracket; none means no root in [a, b].
-//  5. Refine (refine_root). The refiner narrows the bracket to width core_min(tolerance, w0 / 16),
+//  5. Refine (refine_root). The refiner narrows the bracket to width min(tolerance, w0 / 16),
 //     w0 its start width, under max_refine iterations. The /16 makes a bracket that starts
 //     narrow shrink a few more times anyway, so that the validity check can see the trend.
-//  6. Validity. Let F = core_max(|f(lo)|, |f(hi)|) over the bracket ends. The root is invalid when
+//  6. Validity. Let F = max(|f(lo)|, |f(hi)|) over the bracket ends. The root is invalid when
 //     f is NaN at an end, or F at the end of refinement > validity_shrink * F at its start: a
 //     pole makes |f| grow as the bracket closes on it, a jump keeps it constant, a genuine root
 //     makes it fall with the bracket width. (|f| / |grad f| alone would be fooled by a pole.)

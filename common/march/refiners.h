@@ -63,7 +63,7 @@ struct RefinerRule<Refiner::bisection> {
 
 // `ridders`: Ridders' method (Numerical Recipes, zriddr). Each step evaluates the midpoint m,
 // then the root of the exponential fit through (lo, m, hi): x = m + (m - lo) sign(f_lo - f_hi)
-// f_m / core_sqrt(f_m^2 - f_lo f_hi), which lies inside the bracket. The bracket keeps the tightest
+// f_m / sqrt(f_m^2 - f_lo f_hi), which lies inside the bracket. The bracket keeps the tightest
 // sign change among lo, m, x, hi, so it at least halves each step while x converges
 // quadratically. A rounded x outside the bracket (or NaN from a NaN f) is dropped, and the step
 // is a plain bisection.

@@ -1,23 +1,22 @@
 #include "common/reference/ray_function.h"
 
-#include "common/interval/rounding.h"
+#include "common/interval/directed.h"
 
 namespace isotrace::reference {
 
-using interval::down;
-using interval::kArithmeticUlps;
-using interval::up;
+using interval::add_down;
+using interval::add_up;
+using interval::mul_down;
+using interval::mul_up;
 
 namespace {
 
-// o + t d over t in [t.lo, t.hi] for one coordinate, outward: the product is rounded once and
-// the sum once, each widened by an ulp.
+// o + t d over t in [t.lo, t.hi] for one coordinate, with directed rounding: exact where the
+// arithmetic is (a ray along an axis gives exact coordinates at round t).
 Interval coordinate(double o, double d, Interval t) {
-  const double a = d >= 0.0 ? t.lo * d : t.hi * d;
-  const double b = d >= 0.0 ? t.hi * d : t.lo * d;
-  const double lo = down(o + down(a, kArithmeticUlps), kArithmeticUlps);
-  const double hi = up(o + up(b, kArithmeticUlps), kArithmeticUlps);
-  return {lo, hi};
+  const double a = d >= 0.0 ? t.lo : t.hi;
+  const double b = d >= 0.0 ? t.hi : t.lo;
+  return {add_down(o, mul_down(a, d)), add_up(o, mul_up(b, d))};
 }
 
 }  // namespace

@@ -21,9 +21,12 @@ enum class RootStatus : std::uint8_t {
 
 inline const char* name_of(RootStatus s) {
   switch (s) {
-    case RootStatus::none: return "none";
-    case RootStatus::root: return "root";
-    case RootStatus::uncertain: return "uncertain";
+    case RootStatus::none:
+      return "none";
+    case RootStatus::root:
+      return "root";
+    case RootStatus::uncertain:
+      return "uncertain";
   }
   return "?";
 }
@@ -37,9 +40,9 @@ struct RayRoot {
   double t = std::numeric_limits<double>::infinity();
   double t_lo = std::numeric_limits<double>::infinity();
   double t_hi = std::numeric_limits<double>::infinity();
-  int surface = -1;                     // which surface the root (or the doubt) belongs to
+  int surface = -1;                       // which surface the root (or the doubt) belongs to
   std::array<double, 3> normal{0, 0, 0};  // unit gradient at the root (unflipped); 0 otherwise
-  std::uint32_t evaluations = 0;        // interval evaluations spent on the ray
+  std::uint32_t evaluations = 0;          // interval evaluations spent on the ray
 };
 
 // The reference's picture: one RayRoot per pixel, top row first (like Frame).

@@ -12,7 +12,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::array<double, 3> arr(core::Vec3d v) { return {v.x, v.y, v.z}; }
+std::array<double, 3> arr(core::Vec3d v) {
+  return {v.x, v.y, v.z};
+}
 
 std::array<double, 3> unit(std::array<double, 3> g) {
   const core::Vec3d n = core::normalize(core::Vec3d{g[0], g[1], g[2]});
@@ -68,8 +70,7 @@ RayRoot ReferenceTracer::trace(const core::Ray<double>& ray) {
     const core::SurfaceData<double>& s = scene_.surfaces[k];
     if (s.kind == core::kSurfaceSphere) {
       const double t = core::intersect_sphere(o, d, s.center, s.radius, 0.0);
-      if (t < t_root)
-        take_root(t, t, t, k, arr(core::normalize(core::along(o, d, t) - s.center)));
+      if (t < t_root) take_root(t, t, t, k, arr(core::normalize(core::along(o, d, t) - s.center)));
     } else if (s.kind == core::kSurfacePlane) {
       const double t = core::intersect_plane(o, d, s.normal, s.offset, 0.0);
       if (t < t_root) take_root(t, t, t, k, arr(s.normal));
@@ -90,8 +91,8 @@ RayRoot ReferenceTracer::trace(const core::Ray<double>& ray) {
     Implicit& im = *implicit_[k];
     im.fn.set_ray(arr(o), arr(d));
     im.fn.reset_evaluations();
-    const RootSearchResult r = first_root(
-        im.fn, span.t0, end, {im.tolerance, options_.max_evaluations - out.evaluations});
+    const RootSearchResult r =
+        first_root(im.fn, span.t0, end, {im.tolerance, options_.max_evaluations - out.evaluations});
     if (r.status == RootStatus::root) {
       const double t = 0.5 * r.t_lo + 0.5 * r.t_hi;
       take_root(t, r.t_lo, r.t_hi, k, unit(im.fn.gradient(t)));
@@ -131,8 +132,7 @@ RootStatus ReferenceTracer::probe(const core::Ray<double>& ray, double t_lo, dou
       Implicit& im = *implicit_[k];
       im.fn.set_ray(arr(o), arr(d));
       im.fn.reset_evaluations();
-      const RootSearchResult r =
-          first_root(im.fn, a, b, {im.tolerance, options_.max_evaluations});
+      const RootSearchResult r = first_root(im.fn, a, b, {im.tolerance, options_.max_evaluations});
       if (r.status == RootStatus::root) return RootStatus::root;
       doubt = doubt || r.status == RootStatus::uncertain;
     }

@@ -3,13 +3,12 @@
 #include <algorithm>
 
 #include "common/interval/interval_ops.h"
-#include "common/interval/rounding.h"
+#include "common/interval/directed.h"
 
 namespace isotrace::reference {
 
-using interval::down;
-using interval::kArithmeticUlps;
-using interval::up;
+using interval::sub_down;
+using interval::sub_up;
 
 namespace {
 
@@ -27,7 +26,7 @@ bool smooth(const IntervalValue& f, const IntervalValue& df) {
 
 // [x.lo - m, x.hi - m], outward.
 Interval offset(Interval x, double m) {
-  return {down(x.lo - m, kArithmeticUlps), up(x.hi - m, kArithmeticUlps)};
+  return {sub_down(x.lo, m), sub_up(x.hi, m)};
 }
 
 class Search {
@@ -47,9 +46,11 @@ class Search {
   }
   Newton newton(Interval& x, IntervalValue df);
   bool mean_value_excludes(Interval x, const IntervalValue& df);
+  bool certify_near(Interval& x, bool continuous);
 
   RayFunction& fn_;
   double tol_;
+  double t0_ = 0.0, t1_ = 0.0;
   std::uint32_t budget_end_;
 };
 
@@ -64,7 +65,7 @@ Search::Newton Search::newton(Interval& x, IntervalValue df) {
     const IntervalValue fm = fn_.f(m);
     if (fm.maybe_undefined()) return Newton::stalled;
     const Interval q = interval::div(fm, df).hull();  // df excludes 0: one piece
-    const Interval n{down(m - q.hi, kArithmeticUlps), up(m - q.lo, kArithmeticUlps)};
+    const Interval n{sub_down(m, q.hi), sub_up(m, q.lo)};
     if (n.hi < x.lo || n.lo > x.hi) return Newton::no_root;
     if (x.lo <= n.lo && n.hi <= x.hi) proven = true;
     const Interval next{std::max(x.lo, n.lo), std::min(x.hi, n.hi)};
@@ -74,9 +75,8 @@ Search::Newton Search::newton(Interval& x, IntervalValue df) {
       if (proven) return Newton::root;
       // Monotone: the end signs decide, when they are certain.
       const int sa = fn_.f(x.lo).certain_sign(), sb = fn_.f(x.hi).certain_sign();
-      if (sa * sb < 0) return Newton::root;
       if (sa * sb > 0) return Newton::no_root;
-      return Newton::stalled;
+      return certify_near(x, true) ? Newton::root : Newton::stalled;
     }
     if (!progress) return Newton::stalled;
     IntervalValue fx, dfx;
@@ -98,7 +98,41 @@ bool Search::mean_value_excludes(Interval x, const IntervalValue& df) {
   return !mv.may_contain_zero();
 }
 
+// Certifies a root in or next to a final interval x; on success x is its enclosure.
+//
+// The plain certificate is a sign change across x with f continuous on x. It fails when the root
+// sits on an end of x within rounding (f(end) is then not of certain sign), which is common:
+// bisection points are round numbers, and so are many roots. So x is also inflated by half the
+// tolerance on each side (Rump's epsilon-inflation) and tried again, by one Newton step (N(y)
+// inside y proves a root) and by the sign change across y. Inflating to the left reaches only
+// points already proven root-free, so a root found is still the first one.
+bool Search::certify_near(Interval& x, bool continuous) {
+  if (continuous && ends_bracket(x)) return true;
+  // Never outside the search span: before t0 lies behind the eye or outside the bounds.
+  const Interval y{std::max(t0_, x.lo - 0.5 * tol_), std::min(t1_, x.hi + 0.5 * tol_)};
+  IntervalValue f, df;
+  fn_.f_dfdt(y, f, df);
+  if (!f.continuous_and_defined()) return false;
+  if (smooth(f, df) && !df.may_contain_zero()) {
+    const double m = y.mid();
+    const IntervalValue fm = fn_.f(m);
+    const Interval q = interval::div(fm, df).hull();
+    const Interval n{sub_down(m, q.hi), sub_up(m, q.lo)};
+    if (!fm.maybe_undefined() && y.lo <= n.lo && n.hi <= y.hi) {
+      x = n;
+      return true;
+    }
+  }
+  if (ends_bracket(y)) {
+    x = y;
+    return true;
+  }
+  return false;
+}
+
 RootSearchResult Search::run(double t0, double t1) {
+  t0_ = t0;
+  t1_ = t1;
   Interval stack[kStackCapacity];
   int top = 0;
   stack[top++] = {t0, t1};
@@ -121,8 +155,9 @@ RootSearchResult Search::run(double t0, double t1) {
     const double m = 0.5 * x.lo + 0.5 * x.hi;
     const bool splittable = x.lo < m && m < x.hi && top + 2 <= kStackCapacity;
     if (x.width() <= tol_ || !splittable) {
-      if (f.continuous_and_defined() && ends_bracket(x)) return {RootStatus::root, x.lo, x.hi};
-      return {RootStatus::uncertain, x.lo, t1};
+      const double certain_until = x.lo;
+      if (certify_near(x, f.continuous_and_defined())) return {RootStatus::root, x.lo, x.hi};
+      return {RootStatus::uncertain, certain_until, t1};
     }
     stack[top++] = {m, x.hi};  // pushed first, popped last: the nearer half goes first
     stack[top++] = {x.lo, m};

@@ -12,9 +12,13 @@ bool is_nan(float x) { return isnan(x); }
 bool negative(float x) { return x < 0.0; }
 bool sign_change(float fa, float fb) { return negative(fa) != negative(fb); }
 
+// vec.h's dot, written out: the builtin may sum in another order (or fused), which moves
+// rays by an ulp and is enough to send a refiner down another branch than the cpu path's.
+float dot3(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
 // A zero (or NaN) vector stays zero instead of becoming NaN (vec.h).
 vec3 normalize_safe(vec3 a) {
-  float len = sqrt(dot(a, a));
+  float len = sqrt(dot3(a, a));
   if (!(len > 0.0)) return vec3(0.0);
   return a * (1.0 / len);
 }
@@ -46,11 +50,11 @@ bool span_empty(Span s) { return !(s.t0 <= s.t1); }
 // discriminant from the perpendicular part, the second root as c / q, to avoid cancellation).
 Span sphere_roots(vec3 o, vec3 d, vec3 center, float radius) {
   vec3 oc = o - center;
-  float b = dot(oc, d);
+  float b = dot3(oc, d);
   vec3 perp = oc - b * d;
-  float disc = radius * radius - dot(perp, perp);
+  float disc = radius * radius - dot3(perp, perp);
   if (!(disc >= 0.0)) return Span(1.0, 0.0);
-  float c = dot(oc, oc) - radius * radius;
+  float c = dot3(oc, oc) - radius * radius;
   float q = -b - (b >= 0.0 ? 1.0 : -1.0) * sqrt(disc);
   if (q == 0.0) return Span(0.0, 0.0);
   float r1 = c / q;
@@ -67,9 +71,9 @@ float intersect_sphere(vec3 o, vec3 d, vec3 center, float radius, float t_min) {
 }
 
 float intersect_plane(vec3 o, vec3 d, vec3 n, float offset, float t_min) {
-  float denom = dot(n, d);
+  float denom = dot3(n, d);
   if (denom == 0.0) return infinity();
-  float t = (offset - dot(n, o)) / denom;
+  float t = (offset - dot3(n, o)) / denom;
   return t >= t_min ? t : infinity();
 }
 

@@ -4,13 +4,13 @@
 
 // The normal turned towards the viewer. Frames store the unflipped normal; only shading needs
 // the facing side. (GLSL's own faceforward() takes its arguments the other way round.)
-vec3 face_forward(vec3 n, vec3 dir) { return dot(n, dir) > 0.0 ? -n : n; }
+vec3 face_forward(vec3 n, vec3 dir) { return dot3(n, dir) > 0.0 ? -n : n; }
 
 vec3 blinn_phong(MaterialData mat, vec3 light_color, vec3 n, vec3 l, vec3 v) {
-  float n_dot_l = dot(n, l);
+  float n_dot_l = dot3(n, l);
   if (!(n_dot_l > 0.0)) return vec3(0.0);
   vec3 h = normalize_safe(l + v);
-  float n_dot_h = max(dot(n, h), 0.0);
+  float n_dot_h = max(dot3(n, h), 0.0);
   float specular = mat.specular * pow(n_dot_h, mat.shininess);
   vec3 diffuse = (mat.diffuse * n_dot_l) * mat.color;
   return light_color * (diffuse + vec3(specular, specular, specular));
@@ -25,10 +25,10 @@ vec3 shade_hit(int k, vec3 p, vec3 n, vec3 dir, inout uint evals) {
   vec3 v = -dir;
   for (int li = 0; li < LIGHT_COUNT; ++li) {
     vec3 to_light = iso_light_position[li] - p;
-    float dist = sqrt(dot(to_light, to_light));
+    float dist = sqrt(dot3(to_light, to_light));
     if (!(dist > 0.0)) continue;
     vec3 l = to_light * (1.0 / dist);
-    if (!(dot(n, l) > 0.0)) continue;  // behind the surface: no light, and no shadow ray
+    if (!(dot3(n, l) > 0.0)) continue;  // behind the surface: no light, and no shadow ray
     // @splice shadow_test
     color += blinn_phong(mat, iso_light_color[li], n, l, v);
   }

@@ -4,7 +4,7 @@
     {
       vec3 o = p + MARCH_SHADOW_BIAS * n;
       vec3 to = iso_light_position[li] - o;
-      float reach = sqrt(dot(to, to));
+      float reach = sqrt(dot3(to, to));
       Ray shadow = Ray(o, to * (1.0 / reach));
       if (trace_ray(shadow, reach, evals).surface >= 0) continue;
     }

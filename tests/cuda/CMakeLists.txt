@@ -13,3 +13,21 @@ isotrace_add_gtest(isotrace_cuda_source_tests LABEL cpu
 isotrace_add_gtest(isotrace_cuda_gpu_tests LABEL gpu
   SOURCES cuda_vs_cpu_test.cpp
   LIBS isotrace_cuda isotrace_common)
+
+# Not a test: frame-time distributions of the GPU paths, run on the GPU host by
+# scripts/gpu-run.sh (a stand-in until `isotrace bench` exists).
+add_executable(isotrace_gpu_bench gpu_bench.cpp)
+target_link_libraries(isotrace_gpu_bench PRIVATE isotrace_cuda isotrace_compare)
+target_compile_definitions(isotrace_gpu_bench PRIVATE ISOTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# A stand-in libcuda.so.1 (no GPU behind it) so that CI runs the path's driver-side code.
+add_library(isotrace_fake_libcuda SHARED fake_libcuda.cpp)
+target_include_directories(isotrace_fake_libcuda PRIVATE ${CUDAToolkit_INCLUDE_DIRS})
+set_target_properties(isotrace_fake_libcuda PROPERTIES
+  OUTPUT_NAME cuda SUFFIX ".so.1" LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/fake_driver")
+isotrace_add_gtest(isotrace_cuda_fake_driver_tests LABEL cpu
+  SOURCES fake_driver_test.cpp
+  LIBS isotrace_cuda isotrace_common ${CMAKE_DL_LIBS})
+target_compile_definitions(isotrace_cuda_fake_driver_tests PRIVATE
+  ISOTRACE_FAKE_LIBCUDA="$<TARGET_FILE:isotrace_fake_libcuda>")
+add_dependencies(isotrace_cuda_fake_driver_tests isotrace_fake_libcuda)

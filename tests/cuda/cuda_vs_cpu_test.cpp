@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 
 #include "common/cpu/cpu_path.h"
 #include "cuda_path/cuda_path.h"
@@ -61,6 +62,11 @@ struct Case {
   std::string scene;
   bool fast_math;
 };
+
+// How CTest and gtest name a case (otherwise they print its bytes).
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.scene << (c.fast_math ? " fast-math" : " precise");
+}
 
 class CudaVsCpu : public ::testing::TestWithParam<Case> {};
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 
@@ -121,7 +122,9 @@ TEST(SymbolicDerivatives, EveryOperationMatchesCentralDifferences) {
       ++checked;
     }
     EXPECT_GE(checked, 100) << c.text << ": too few points checked";
-    RecordProperty(std::string(op_info(op).name) + "_worst_relative_error", std::to_string(worst));
+    char summary[64];
+    std::snprintf(summary, sizeof summary, "%d points, worst %.2e", checked, worst);
+    RecordProperty(std::string(op_info(op).name), summary);
   }
 }
 

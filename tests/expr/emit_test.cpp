@@ -1,8 +1,8 @@
 // The generated source in both dialects.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdlib>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -58,23 +58,45 @@ TEST(CodegenEmit, NoDfDtCodeWhenNotRequested) {
   }
 }
 
+// The value names ("v12") in a line of generated code.
+std::vector<std::string> value_names(const std::string& text) {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const bool starts =
+        text[i] == 'v' &&
+        (i == 0 || !(std::isalnum(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '_'));
+    if (!starts) continue;
+    std::size_t j = i + 1;
+    while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
+    const bool ends =
+        j == text.size() || !(std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_');
+    if (j > i + 1 && ends) names.push_back(text.substr(i, j - i));
+    i = j;
+  }
+  return names;
+}
+
 // Every statement defines a new name and reads only names defined above it.
 void expect_well_formed(const std::string& src) {
+  const std::string prefix = "  float ";
   std::set<std::string> defined;
   std::istringstream lines(src);
   std::string line;
-  const std::regex statement(R"(^  float (v\d+) = (.*);$)");
-  const std::regex value(R"(\bv\d+\b)");
+  int statements = 0;
   while (std::getline(lines, line)) {
-    if (line.find(" {") != std::string::npos) defined.clear();  // a new function
-    std::smatch m;
-    if (!std::regex_match(line, m, statement)) continue;
-    const std::string rhs = m[2];
-    for (auto it = std::sregex_iterator(rhs.begin(), rhs.end(), value);
-         it != std::sregex_iterator(); ++it)
-      EXPECT_TRUE(defined.count(it->str())) << it->str() << " used before it is defined: " << line;
-    EXPECT_TRUE(defined.insert(m[1]).second) << "defined twice: " << line;
+    if (line.find(" {") != std::string::npos && line.back() == '{')
+      defined.clear();  // new function
+    if (line.rfind(prefix, 0) != 0) continue;
+    const std::size_t eq = line.find(" = ");
+    ASSERT_NE(eq, std::string::npos) << line;
+    ASSERT_EQ(line.back(), ';') << "one statement per line: " << line;
+    const std::string name = line.substr(prefix.size(), eq - prefix.size());
+    for (const std::string& used : value_names(line.substr(eq + 3)))
+      EXPECT_TRUE(defined.count(used)) << used << " used before it is defined: " << line;
+    EXPECT_TRUE(defined.insert(name).second) << "defined twice: " << line;
+    ++statements;
   }
+  EXPECT_GT(statements, 20);
 }
 
 TEST(CodegenEmit, EveryFunctionOfTheLanguageIsEmittedWellFormed) {

@@ -95,6 +95,8 @@ TEST(ExpressionErrors, MultiLineTextReportsTheLineOfTheProblem) {
 }
 
 TEST(ExpressionErrors, DeepNestingIsRefusedInsteadOfOverflowingTheStack) {
+  const std::string fine = std::string(500, '(') + "x" + std::string(500, ')');
+  EXPECT_NO_THROW(compile_surface(fine, kParams));
   const std::string nested = std::string(5000, '(') + "x" + std::string(5000, ')');
   EXPECT_NE(error_of(nested).message().find("nested too deeply"), std::string::npos);
   std::string chain = "x";

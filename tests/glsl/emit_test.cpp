@@ -51,7 +51,7 @@ TEST(GlslEmitter, SignTestShaderContainsNoDerivativeCode) {
   // The Taylor shader is the control: it has what the sign shader must not.
   EXPECT_TRUE(contains(taylor, "f_dfdt_0("));
   EXPECT_TRUE(contains(taylor, "df_dt"));
-  for (const char* derivative : {"f_dfdt", "df_dt", "df/dt", "vec3 d)"})
+  for (const char* derivative : {"f_dfdt", "df_dt", "df/dt", "vec3 d, out float"})
     EXPECT_FALSE(contains(sign, derivative)) << derivative;
   EXPECT_TRUE(contains(sign, "grad_f_0("));  // normals still need the gradient
 }
@@ -112,13 +112,21 @@ TEST(GlslEmitter, MarchConstantsAreThePlansValues) {
   EXPECT_FALSE(contains(text, "refine_bisection.glsl"));
 }
 
-TEST(GlslEmitter, HeaderNamesTheSceneTheExpressionAsWrittenAndEveryOption) {
+TEST(GlslEmitter, HeaderNamesTheSceneTheExpressionAsWrittenAndEveryCompiledInOption) {
   const Plan plan = glsl_test::plan_of("scenes/poster/torus.toml");
   const std::string text = emit_shader(plan, Variant::fragment).text();
   EXPECT_EQ(text.rfind("#version 450 core\n", 0), 0u);
   EXPECT_TRUE(contains(text, "scene \"torus\""));
-  EXPECT_TRUE(contains(text, plan.surfaces[0].surface.f));
-  for (const auto& [key, value] : plan.options()) EXPECT_TRUE(contains(text, "//   " + key + " = "));
+  EXPECT_TRUE(contains(text, "f = " + plan.surfaces[0].surface.f));
+  int compiled_in = 0;
+  for (const auto& [key, value] : plan.options()) {
+    const bool run_time = key.rfind("camera.", 0) == 0 || key.rfind("image.", 0) == 0 ||
+                          key.rfind("params.", 0) == 0;
+    EXPECT_EQ(contains(text, "//   " + key + " = " + value + "\n"), !run_time) << key;
+    compiled_in += !run_time;
+  }
+  EXPECT_GE(compiled_in, 8);
+  EXPECT_TRUE(contains(text, "and the parameters: R, r."));
 }
 
 // A Plan whose surface code makes invalid GLSL: value v(n) reads v(n+1), defined after it.
@@ -138,7 +146,7 @@ TEST(GlslEmitter, InvalidGeneratedCodeIsReportedAgainstTheSurfaceWithTheOffendin
   int undefined_value = 0;
   const Plan plan = plan_with_broken_surface(undefined_value);
   const Surface& surface = plan.surfaces[0].surface;
-  const std::string name = "v" + std::to_string(undefined_value);
+  const std::string name = std::string("v").append(std::to_string(undefined_value));
   for (Variant variant : {Variant::fragment, Variant::compute}) {
     try {
       emit_checked_shader(plan, variant);
@@ -186,7 +194,8 @@ TEST(GlslEmitter, ErrorOutsideAnySurfaceNamesTheTemplateItCameFrom) {
   ASSERT_GT(line, 0);
   const Error e = shader_error(plan, source, Variant::compute, {{line, "made-up failure"}}, "test");
   EXPECT_TRUE(contains(e.message(), "(in march.glsl)")) << e.format();
-  EXPECT_TRUE(contains(e.message(), "`" + source.line(line) + "`")) << e.format();
+  EXPECT_TRUE(contains(e.message(), std::string("`").append(source.line(line)).append("`")))
+      << e.format();
   EXPECT_EQ(e.key(), "glsl");
 }
 

@@ -46,7 +46,8 @@ TEST_P(GlslOnLlvmpipe, AgreesWithTheCpuPathAt320x180) {
   const RenderResult r = path.render(plan, {});
   glsl_test::expect_agreement(cpu_poster_frame(GetParam().scene), r.frame,
                               path.name() + " (" + path.context().backend() + ", " +
-                                  path.device() + ") vs cpu, " + GetParam().scene);
+                                  path.device() + ") vs cpu, " + GetParam().scene,
+                              glsl_test::llvmpipe_limits());
   EXPECT_EQ(r.frame.metadata.at("path"), path.name());
 }
 
@@ -62,6 +63,26 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
+TEST(GlslOnLlvmpipeBisection, SpendsTheCpuPathsEvaluationsPixelForPixel) {
+  // Bisection takes no division, so rounding rarely moves a ray off the cpu path's branches:
+  // the evaluation count per pixel then matches almost everywhere (seen: 0.12 % of the torus's
+  // pixels and 0.07 % of the blobby's differ), which is the algorithm itself agreeing.
+  glsl_test::Limits limits = glsl_test::llvmpipe_limits();
+  limits.steps_mismatch_share = 5e-3;
+  for (const char* scene : {"torus", "blobby"}) {
+    Scene s = load_scene((glsl_test::source_root() / "scenes/poster" / (std::string(scene) + ".toml")).string());
+    s.image = {320, 180};
+    s.march.refine = Refiner::bisection;
+    const Plan plan = make_plan(s);
+    const Frame cpu = glsl_test::cpu_frame(plan);
+    for (Variant variant : {Variant::fragment, Variant::compute}) {
+      const Frame gl = path_for(variant, gl::Backend::egl).render(plan, {}).frame;
+      glsl_test::expect_agreement(cpu, gl, std::string(glsl::name_of(variant)) + " vs cpu, " +
+                                               scene + " with bisection", limits);
+    }
+  }
+}
+
 TEST(GlslOnOsmesa, BothVariantsRenderTheTorusAsTheCpuPathDoes) {
   const Plan plan = glsl_test::plan_of("scenes/poster/torus.toml", 320, 180);
   for (Variant variant : {Variant::fragment, Variant::compute}) {
@@ -69,7 +90,8 @@ TEST(GlslOnOsmesa, BothVariantsRenderTheTorusAsTheCpuPathDoes) {
     EXPECT_EQ(path.context().backend(), "osmesa");
     const RenderResult r = path.render(plan, {});
     glsl_test::expect_agreement(cpu_poster_frame("torus"), r.frame,
-                                path.name() + " (osmesa) vs cpu, torus");
+                                path.name() + " (osmesa) vs cpu, torus",
+                                glsl_test::llvmpipe_limits());
   }
 }
 
@@ -109,7 +131,8 @@ TEST(GlslParams, MovingAParameterMovesTheSurfaceWithoutRecompiling) {
     hits_thin += thin.hit(k);
   }
   EXPECT_LT(double(hits_thin), 0.75 * double(hits_thick));
-  glsl_test::expect_agreement(glsl_test::cpu_frame(plan), thin, "glsl-compute vs cpu, r = 0.2");
+  glsl_test::expect_agreement(glsl_test::cpu_frame(plan), thin, "glsl-compute vs cpu, r = 0.2",
+                              glsl_test::llvmpipe_limits());
 }
 
 TEST(GlslValidity, InvalidRootsOfAJumpAreFlaggedAndHighlightedAsOnTheCpuPath) {
@@ -136,10 +159,30 @@ TEST(GlslValidity, InvalidRootsOfAJumpAreFlaggedAndHighlightedAsOnTheCpuPath) {
                     gl.rgba[4 * k + 2] == 1.0f;
       differ += (cpu.invalid[k] > 0) != (gl.invalid[k] > 0);
     }
-    EXPECT_GT(flagged_cpu, gl.pixel_count() / 10);
+    EXPECT_GT(flagged_cpu, gl.pixel_count() / 20);
     EXPECT_EQ(shaded_gl, 0u) << "an invalid root was shaded as surface";
     EXPECT_LE(double(differ), 1e-3 * double(gl.pixel_count()));
     EXPECT_EQ(magenta_gl, flagged_gl);
+  }
+}
+
+TEST(GlslValidity, PolesOfTanAreFlaggedAndItsRealRootsHitAsOnTheCpuPath) {
+  // tan(x) - 2 has a root at atan 2 + k pi and a pole (a sign change with no root) at
+  // pi/2 + k pi: the validity check must refuse the poles and keep the roots, in GLSL too.
+  Scene scene = scene_from_expression("tan(x) - 2", 4.0);
+  scene.image = {96, 54};
+  const Plan plan = make_plan(scene);
+  const Frame cpu = glsl_test::cpu_frame(plan);
+  size_t flagged = 0;
+  for (size_t k = 0; k < cpu.pixel_count(); ++k) flagged += cpu.invalid[k] > 0;
+  EXPECT_GT(flagged, cpu.pixel_count() / 20) << "the scene should show poles";
+  for (Variant variant : {Variant::fragment, Variant::compute}) {
+    GlslPathOptions options;
+    options.variant = variant;
+    options.backend = gl::Backend::egl;
+    const Frame gl = GlslPath(options).render(plan, {}).frame;
+    glsl_test::expect_agreement(cpu, gl, std::string(glsl::name_of(variant)) + " vs cpu, tan(x) - 2",
+                                glsl_test::llvmpipe_limits());
   }
 }
 

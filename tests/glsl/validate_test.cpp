@@ -42,7 +42,7 @@ TEST(GlslValidate, GlslangLogLinesAreReadWithLineAndMessage) {
       "ERROR: 2 compilation errors.  No code generated.\n\n");
   ASSERT_EQ(d.size(), 2u);
   EXPECT_EQ(d[0].line, 12);
-  EXPECT_EQ(d[0].message, "'foo' : undeclared identifier ");
+  EXPECT_EQ(d[0].message, "'foo' : undeclared identifier");
   EXPECT_EQ(d[1].line, 13);
 }
 

@@ -59,7 +59,7 @@ std::string stale_options(const Plan& plan, const Frame& golden) {
   for (const auto& [key, value] : plan.options()) {
     auto it = golden.metadata.find(key);
     if (it != golden.metadata.end() && it->second != value) {
-      out += " " + key + ": golden " + it->second + ", scene " + value + ";";
+      out += (out.empty() ? "" : "; ") + key + ": golden " + it->second + ", scene " + value;
     }
   }
   return out;
@@ -75,6 +75,11 @@ std::string write_failure_pictures(const Frame& render, const Frame& golden,
   write_png(render, prefix + "-render.png");
   return files.colour + ", " + files.depth + ", " + files.hit_mask + " (render: " + prefix +
          "-render.png)";
+}
+
+// Names the case in gtest's messages instead of dumping the struct's bytes.
+void PrintTo(const GoldenRun& run, std::ostream* os) {
+  *os << run.golden.name << "/" << run.path;
 }
 
 class GoldenImage : public ::testing::TestWithParam<GoldenRun> {};

@@ -19,3 +19,13 @@ endif()
 isotrace_add_gtest(interval_test LABEL cpu
   SOURCES interval_ops_test.cpp interval_evaluator_test.cpp
   LIBS isotrace_interval)
+
+isotrace_add_gtest(reference_test LABEL cpu
+  SOURCES root_search_test.cpp reference_render_test.cpp
+  LIBS isotrace_reference)
+
+# compare/accuracy.cpp is compiled in directly: it needs only Frame and ReferenceImage, and
+# linking isotrace_compare would build every path (GL, CUDA) for a cpu-only test.
+isotrace_add_gtest(accuracy_test LABEL cpu
+  SOURCES accuracy_test.cpp "${PROJECT_SOURCE_DIR}/compare/accuracy.cpp"
+  LIBS isotrace_reference)

@@ -47,24 +47,27 @@ int check_program(const std::string& text, double range, int boxes, unsigned see
   constexpr int kGrid = 9;
   for (int n = 0; n < boxes && failures < 3; ++n) {
     const Box b = random_box(rng, range);
-    IntervalValue in[expr::kInputCount] = {IntervalValue(b.x), IntervalValue(b.y),
-                                           IntervalValue(b.z), IntervalValue::point(0.0),
+    IntervalValue in[expr::kInputCount] = {IntervalValue(b.x),        IntervalValue(b.y),
+                                           IntervalValue(b.z),        IntervalValue::point(0.0),
                                            IntervalValue::point(0.0), IntervalValue::point(0.0)};
     IntervalValue out;
     ie.run(in, param_values, &out);
     for (int i = 0; i <= kGrid; ++i)
       for (int j = 0; j <= kGrid; ++j)
         for (int k = 0; k <= kGrid; ++k) {
-          const double p[expr::kInputCount] = {grid_point(b.x, i, kGrid), grid_point(b.y, j, kGrid),
-                                               grid_point(b.z, k, kGrid), 0, 0, 0};
+          const double p[expr::kInputCount] = {grid_point(b.x, i, kGrid),
+                                               grid_point(b.y, j, kGrid),
+                                               grid_point(b.z, k, kGrid),
+                                               0,
+                                               0,
+                                               0};
           double v = 0;
           pe.run(p, param_values, &v);
           const bool ok = std::isfinite(v) ? out.may_contain(v) : out.maybe_undefined();
           if (!ok && failures++ < 3)
-            ADD_FAILURE() << text << " at (" << p[0] << ", " << p[1] << ", " << p[2]
-                          << ") = " << v << " outside [" << out.hull().lo << ", "
-                          << out.hull().hi << "] (" << out.count() << " pieces, undefined "
-                          << out.maybe_undefined() << ")";
+            ADD_FAILURE() << text << " at (" << p[0] << ", " << p[1] << ", " << p[2] << ") = " << v
+                          << " outside [" << out.hull().lo << ", " << out.hull().hi << "] ("
+                          << out.count() << " pieces, undefined " << out.maybe_undefined() << ")";
         }
   }
   return failures;
@@ -101,8 +104,8 @@ TEST(IntervalEvaluator, SquaresOfOneValueAreNeverNegative) {
   const expr::SurfaceCode code = expr::compile_surface("x^2 + y^2 - 1", {});
   IntervalEvaluator ie(code.f);
   IntervalValue in[expr::kInputCount] = {IntervalValue({-1.0, 1.0}), IntervalValue({-1.0, 1.0}),
-                                         IntervalValue::point(0), IntervalValue::point(0),
-                                         IntervalValue::point(0), IntervalValue::point(0)};
+                                         IntervalValue::point(0),    IntervalValue::point(0),
+                                         IntervalValue::point(0),    IntervalValue::point(0)};
   IntervalValue out;
   ie.run(in, nullptr, &out);
   EXPECT_GE(out.hull().lo, -1.0 - 1e-15);
@@ -114,8 +117,8 @@ TEST(IntervalEvaluator, TanMinusTwoExcludesZeroAcrossAPole) {
   const expr::SurfaceCode code = expr::compile_surface("tan(x) - 2", {});
   IntervalEvaluator ie(code.f);
   IntervalValue in[expr::kInputCount] = {IntervalValue({1.4, 1.8}), IntervalValue::point(0),
-                                         IntervalValue::point(0), IntervalValue::point(0),
-                                         IntervalValue::point(0), IntervalValue::point(0)};
+                                         IntervalValue::point(0),   IntervalValue::point(0),
+                                         IntervalValue::point(0),   IntervalValue::point(0)};
   IntervalValue out;
   ie.run(in, nullptr, &out);
   EXPECT_FALSE(out.may_contain_zero());

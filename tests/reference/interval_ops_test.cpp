@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/interval/directed.h"
 #include "common/interval/interval_ops.h"
 #include "common/interval/rounding.h"
 
@@ -281,6 +282,45 @@ TEST(IntervalOps, ArithmeticBoundsEncloseTheExactResult) {
       EXPECT_LT(rs.lo, s);
     }
   }
+}
+
+// The exact error of each directed operation, from fma (exact in any conforming libm): the
+// rounded-down result is never above the exact one, the rounded-up never below, they are at
+// most one ulp apart, and equal exactly when the operation is exact.
+TEST(IntervalOps, DirectedRoundingStepsOnlyWhereTheExactResultLies) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-10.0, 10.0), e(-25.0, 25.0);
+  auto check = [](double down, double up, double nearest, int exact_side, const char* what) {
+    // exact_side: sign of (exact - nearest).
+    EXPECT_LE(down, up) << what;
+    EXPECT_TRUE(down == nearest || down == next_down(nearest)) << what;
+    EXPECT_TRUE(up == nearest || up == next_up(nearest)) << what;
+    EXPECT_EQ(down < nearest, exact_side < 0) << what;
+    EXPECT_EQ(up > nearest, exact_side > 0) << what;
+  };
+  auto sgn = [](double v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); };
+  for (int n = 0; n < 100000; ++n) {
+    // Mixed magnitudes, and sometimes small integers, whose results are often exact.
+    double a = u(rng) * std::pow(2.0, e(rng)), b = u(rng) * std::pow(2.0, e(rng));
+    if (n % 4 == 0) a = std::round(u(rng)), b = std::round(u(rng));
+    const double s = a + b;
+    // The exact sum in 113-bit __float128 (exponents differ by < 60 bits here).
+    const __float128 exact_sum = (__float128)a + (__float128)b;
+    check(add_down(a, b), add_up(a, b), s,
+          exact_sum > (__float128)s ? 1 : (exact_sum < (__float128)s ? -1 : 0), "add");
+    const double p = a * b;
+    check(mul_down(a, b), mul_up(a, b), p, sgn(std::fma(a, b, -p)), "mul");
+    if (b != 0.0) {
+      const double q = a / b;
+      // a / b - q = (a - q b) / b
+      check(div_down(a, b), div_up(a, b), q, sgn(-std::fma(q, b, -a)) * sgn(b), "div");
+    }
+    const double x = std::fabs(a), r = std::sqrt(x);
+    check(sqrt_down(x), sqrt_up(x), r, sgn(-std::fma(r, r, -x)), "sqrt");
+  }
+  EXPECT_EQ(add_down(0.0, 0.0), 0.0);
+  EXPECT_EQ(sqrt_down(4.0), 2.0);
+  EXPECT_EQ(div_up(1.0, 4.0), 0.25);
 }
 
 TEST(IntervalOps, NextUpAndDownStepOneUlp) {

@@ -1,0 +1,173 @@
+// The cuda path's host side against a stand-in driver (fake_libcuda.cpp), on a machine without
+// a GPU: the real NVRTC CUBIN is loaded, SceneData and the parameters reach the module's
+// globals, the launch covers the image, every channel is read back into the right place, a
+// failing call is an Error naming it, and nothing is left allocated or retained afterwards.
+#include <dlfcn.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "common/error.h"
+#include "common/march/scene_data.h"
+#include "cuda_path/cuda_path.h"
+#include "cuda_path/kernel_source.h"
+#include "cuda_test_support.h"
+
+namespace isotrace::cuda {
+namespace {
+
+// Before any test runs, so the path's first dlopen finds the stand-in.
+const bool kUseFakeDriver = [] {
+  setenv("ISOTRACE_LIBCUDA", ISOTRACE_FAKE_LIBCUDA, 1);
+  return true;
+}();
+
+// The stand-in's steering functions, from the very library the driver table opened.
+struct Fake {
+  void* lib = dlopen(ISOTRACE_FAKE_LIBCUDA, RTLD_NOW | RTLD_LOCAL);
+  template <class F>
+  F* fn(const char* name) {
+    void* p = lib ? dlsym(lib, name) : nullptr;
+    if (!p) throw std::runtime_error(std::string("fake driver lacks ") + name);
+    return reinterpret_cast<F*>(p);
+  }
+  void declare(const char* name, size_t bytes) {
+    fn<void(const char*, size_t)>("fake_cuda_declare_global")(name, bytes);
+  }
+  const void* global(const char* name) { return fn<const void*(const char*)>("fake_cuda_global")(name); }
+  void fail(const char* call) { fn<void(const char*)>("fake_cuda_fail")(call); }
+  int count(const char* what) { return fn<int()>(what)(); }
+};
+
+class FakeDriver : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(kUseFakeDriver);
+    ASSERT_NE(fake.lib, nullptr) << dlerror();
+    fake.fail(nullptr);
+    fake.declare(kSceneSymbol, sizeof(core::SceneData<float>));
+    fake.declare(kParamsSymbol, sizeof(float) * kMaxParams);
+    options.cache_dir = cache.path();
+  }
+  Fake fake;
+  cuda_test::ScratchDir cache;
+  CudaOptions options;
+};
+
+TEST_F(FakeDriver, RenderUploadsTheSceneCoversTheImageAndReadsEveryChannelBack) {
+  ASSERT_EQ(CudaPath::unavailable_reason(), std::nullopt);
+  Plan plan = cuda_test::plan_of("scenes/poster/torus.toml");
+  plan.image = {37, 23};  // not a multiple of the 8 x 8 block
+  plan.params[0].value = 1.25;
+  const int launches = fake.count("fake_cuda_launches");
+  RenderResult r;
+  {
+    CudaPath path(options);
+    EXPECT_EQ(path.device(), "Fake CUDA Device");
+    EXPECT_EQ(path.arch(), "sm_90");
+    r = path.render(plan, RenderRequest{2, 3});
+    EXPECT_EQ(path.last_compile().arch, "sm_90");
+    EXPECT_EQ(fake.count("fake_cuda_retained_contexts"), 1);
+  }
+  EXPECT_EQ(fake.count("fake_cuda_launches"), launches + 5) << "2 warm-up + 3 timed frames";
+  unsigned grid[3], block[3];
+  fake.fn<void(unsigned*, unsigned*)>("fake_cuda_last_launch")(grid, block);
+  EXPECT_EQ(grid[0], 5u);  // ceil(37 / 8)
+  EXPECT_EQ(grid[1], 3u);  // ceil(23 / 8)
+  EXPECT_EQ(block[0] * block[1], unsigned(kBlockWidth * kBlockHeight));
+
+  // What reached __constant__ memory.
+  const auto* scene = static_cast<const core::SceneData<float>*>(fake.global(kSceneSymbol));
+  EXPECT_EQ(scene->width, 37);
+  EXPECT_EQ(scene->height, 23);
+  EXPECT_FLOAT_EQ(scene->march.step, float(plan.march.step));
+  const auto* params = static_cast<const float*>(fake.global(kParamsSymbol));
+  EXPECT_FLOAT_EQ(params[0], 1.25f);
+  EXPECT_FLOAT_EQ(params[1], float(plan.params[1].value));
+
+  // Buffer b, element e holds b * 1e6 + e: each channel came from its own buffer, whole.
+  const Frame& f = r.frame;
+  ASSERT_EQ(f.pixel_count(), 37u * 23u);
+  for (size_t k = 0; k < f.pixel_count(); ++k) {
+    ASSERT_EQ(f.rgba[4 * k + 3], float(4 * k + 3)) << k;
+    ASSERT_EQ(f.z[k], float(1000000 + k)) << k;
+    ASSERT_EQ(f.nx[k], float(2000000 + k)) << k;
+    ASSERT_EQ(f.ny[k], float(3000000 + k)) << k;
+    ASSERT_EQ(f.nz[k], float(4000000 + k)) << k;
+    ASSERT_EQ(f.steps[k], 5000000u + k) << k;
+    ASSERT_EQ(f.invalid[k], 6000000u + k) << k;
+  }
+  ASSERT_EQ(r.times.gpu_ms.size(), 3u);
+  ASSERT_EQ(r.times.wall_ms.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.times.gpu_ms[0], 0.75);
+  EXPECT_EQ(f.metadata.at("device"), "Fake CUDA Device");
+  EXPECT_EQ(f.metadata.at("path"), "cuda");
+
+  EXPECT_EQ(fake.count("fake_cuda_live_allocations"), 0);
+  EXPECT_EQ(fake.count("fake_cuda_live_modules"), 0);
+  EXPECT_EQ(fake.count("fake_cuda_live_events"), 0);
+  EXPECT_EQ(fake.count("fake_cuda_retained_contexts"), 0);
+}
+
+TEST_F(FakeDriver, SecondRenderReusesTheLoadedModule) {
+  const Plan plan = cuda_test::plan_of("scenes/poster/three-spheres.toml");
+  Plan small = plan;
+  small.image = {16, 8};
+  CudaPath path(options);
+  const int loads = fake.count("fake_cuda_module_loads");
+  path.render(small, {});
+  EXPECT_FALSE(path.last_compile().from_cache);
+  small.camera.eye = {0.0, 2.0, 7.0};
+  path.render(small, {});
+  EXPECT_TRUE(path.last_compile().from_cache) << "the second compile must hit the cache";
+  EXPECT_EQ(fake.count("fake_cuda_module_loads"), loads + 1);
+}
+
+TEST_F(FakeDriver, FailingLaunchIsAnErrorNamingTheCallAndLeaksNothing) {
+  Plan plan = cuda_test::plan_of("scenes/poster/three-spheres.toml");
+  plan.image = {16, 8};
+  fake.fail("cuLaunchKernel");
+  try {
+    CudaPath path(options);
+    path.render(plan, {});
+    FAIL() << "the failed launch went unnoticed";
+  } catch (const Error& e) {
+    EXPECT_NE(e.message().find("cuLaunchKernel("), std::string::npos) << e.message();
+    EXPECT_NE(e.message().find("CUDA_ERROR_LAUNCH_FAILED (unspecified launch failure)"),
+              std::string::npos)
+        << e.message();
+  }
+  EXPECT_EQ(fake.count("fake_cuda_live_allocations"), 0);
+  EXPECT_EQ(fake.count("fake_cuda_live_modules"), 0);
+  EXPECT_EQ(fake.count("fake_cuda_retained_contexts"), 0);
+}
+
+TEST_F(FakeDriver, AsynchronousFaultIsCaughtAtTheFramesSynchronisation) {
+  Plan plan = cuda_test::plan_of("scenes/poster/three-spheres.toml");
+  plan.image = {16, 8};
+  fake.fail("cuCtxSynchronize");
+  CudaPath path(options);
+  try {
+    path.render(plan, {});
+    FAIL() << "the fault went unnoticed";
+  } catch (const Error& e) {
+    EXPECT_NE(e.message().find("cuCtxSynchronize()"), std::string::npos) << e.message();
+  }
+}
+
+TEST_F(FakeDriver, HostAndKernelLayoutMismatchIsCaught) {
+  fake.declare(kSceneSymbol, sizeof(core::SceneData<float>) + 4);
+  Plan plan = cuda_test::plan_of("scenes/poster/three-spheres.toml");
+  plan.image = {16, 8};
+  CudaPath path(options);
+  try {
+    path.render(plan, {});
+    FAIL() << "a SceneData of the wrong size was uploaded";
+  } catch (const Error& e) {
+    EXPECT_NE(e.message().find("disagree on the layout"), std::string::npos) << e.message();
+  }
+  EXPECT_EQ(fake.count("fake_cuda_live_allocations"), 0);
+}
+
+}  // namespace
+}  // namespace isotrace::cuda
