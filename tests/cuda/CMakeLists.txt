@@ -20,11 +20,13 @@ add_executable(isotrace_gpu_bench gpu_bench.cpp)
 target_link_libraries(isotrace_gpu_bench PRIVATE isotrace_cuda isotrace_compare)
 target_compile_definitions(isotrace_gpu_bench PRIVATE ISOTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# A stand-in libcuda.so.1 (no GPU behind it) so that CI runs the path's driver-side code.
+# A stand-in libcuda.so.1 (no GPU behind it) so that CI runs the path's driver-side code. It is
+# not named libcuda.so.1: NVRTC looks for a loaded library of that name and calls into it
+# (segfaulting on the stand-in), so the tests point ISOTRACE_LIBCUDA at this file instead.
 add_library(isotrace_fake_libcuda SHARED fake_libcuda.cpp)
 target_include_directories(isotrace_fake_libcuda PRIVATE ${CUDAToolkit_INCLUDE_DIRS})
 set_target_properties(isotrace_fake_libcuda PROPERTIES
-  OUTPUT_NAME cuda SUFFIX ".so.1" LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/fake_driver")
+  OUTPUT_NAME isotrace_fake_cuda SUFFIX ".so.1" LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/fake_driver")
 isotrace_add_gtest(isotrace_cuda_fake_driver_tests LABEL cpu
   SOURCES fake_driver_test.cpp
   LIBS isotrace_cuda isotrace_common ${CMAKE_DL_LIBS})

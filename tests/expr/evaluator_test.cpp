@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "common/expr/print.h"
 #include "common/expr/surface_code.h"
@@ -61,6 +62,9 @@ TEST(ExprEvaluator, FloatAgreesWithDoubleToFloatPrecision) {
     }
     // Far above double's rounding, so the float path really rounded to float.
     EXPECT_GT(worst, 1e-9) << text;
+    char worst_text[32];
+    std::snprintf(worst_text, sizeof worst_text, "%.2e", worst);
+    RecordProperty(text, worst_text);
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include <map>
 
+#include "common/march/method_names.h"
 #include "glsl_agreement.h"
 #include "glsl_test_support.h"
 #include "shader_path/glsl_path.h"
@@ -63,24 +64,60 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
-TEST(GlslOnLlvmpipeBisection, SpendsTheCpuPathsEvaluationsPixelForPixel) {
-  // Bisection takes no division, so rounding rarely moves a ray off the cpu path's branches:
-  // the evaluation count per pixel then matches almost everywhere (seen: 0.12 % of the torus's
-  // pixels and 0.07 % of the blobby's differ), which is the algorithm itself agreeing.
-  glsl_test::Limits limits = glsl_test::llvmpipe_limits();
-  limits.steps_mismatch_share = 5e-3;
-  for (const char* scene : {"torus", "blobby"}) {
-    Scene s = load_scene((glsl_test::source_root() / "scenes/poster" / (std::string(scene) + ".toml")).string());
+// The strongest check that the templates mirror march_core.h: on llvmpipe the shader's float
+// arithmetic is the host's, so the same algorithm spends the same evaluations on every pixel.
+// The torus (polynomial: no transcendental whose approximation differs) matches exactly (seen:
+// 0 of 57600 pixels differ, max |dZ| 0, with either refiner); the blobby's sin/cos are
+// llvmpipe's own approximations, which moves a few rays onto other branches (seen: 39 pixels
+// differ with bisection, 1293 with Ridders, whose steps amplify an ulp). A change to the core
+// that the templates do not follow shows here first.
+TEST(GlslMirrorsTheCore, SpendsTheCpuPathsEvaluationsPixelForPixel) {
+  struct Run {
+    const char* scene;
+    Refiner refine;
+    double steps_mismatch_share;
+  };
+  for (const Run& run : {Run{"torus", Refiner::ridders, 1e-3}, Run{"torus", Refiner::bisection, 1e-3},
+                         Run{"blobby", Refiner::bisection, 5e-3}}) {
+    Scene s = load_scene(
+        (glsl_test::source_root() / "scenes/poster" / (std::string(run.scene) + ".toml")).string());
     s.image = {320, 180};
-    s.march.refine = Refiner::bisection;
+    s.march.refine = run.refine;
+    const Plan plan = make_plan(s);
+    const Frame cpu = glsl_test::cpu_frame(plan);
+    glsl_test::Limits limits = glsl_test::llvmpipe_limits();
+    limits.steps_mismatch_share = run.steps_mismatch_share;
+    for (Variant variant : {Variant::fragment, Variant::compute}) {
+      const Frame gl = path_for(variant, gl::Backend::egl).render(plan, {}).frame;
+      glsl_test::expect_agreement(cpu, gl,
+                                  std::string(glsl::name_of(variant)) + " vs cpu, " + run.scene +
+                                      " with " + std::string(name_of(run.refine)),
+                                  limits);
+    }
+  }
+}
+
+// Beyond the poster: shadow rays (spliced in only for scenes that ask), box bounds, planes.
+TEST(GlslOnLlvmpipe, EverySceneUnderScenesAgreesWithTheCpuPathAtThumbnailSize) {
+  int rendered = 0;
+  for (const auto& file : glsl_test::scene_files()) {
+    Scene s = load_scene(file.string());
+    s.image = {128, 72};
     const Plan plan = make_plan(s);
     const Frame cpu = glsl_test::cpu_frame(plan);
     for (Variant variant : {Variant::fragment, Variant::compute}) {
       const Frame gl = path_for(variant, gl::Backend::egl).render(plan, {}).frame;
-      glsl_test::expect_agreement(cpu, gl, std::string(glsl::name_of(variant)) + " vs cpu, " +
-                                               scene + " with bisection", limits);
+      glsl_test::Limits limits = glsl_test::llvmpipe_limits();
+      limits.hit_mismatch_share = 1e-3;  // small frames: one pixel is 0.01 %
+      glsl_test::expect_agreement(cpu, gl,
+                                  std::string(glsl::name_of(variant)) + " vs cpu, " +
+                                      file.filename().string() +
+                                      (plan.needs_shadows() ? " (shadows)" : ""),
+                                  limits);
+      ++rendered;
     }
   }
+  EXPECT_GE(rendered, 8);
 }
 
 TEST(GlslOnOsmesa, BothVariantsRenderTheTorusAsTheCpuPathDoes) {
