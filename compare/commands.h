@@ -4,6 +4,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "common/plan.h"
 #include "compare/paths.h"
@@ -28,6 +29,31 @@ struct RenderArgs {
   int frames = 1;
 };
 
+struct CompareArgs {
+  std::string scene;
+  std::string paths = "all";  // comma-separated; "all": every known path that can run here
+  std::string output = "out/compare";  // the report's folder
+  Overrides overrides;
+  PathOptions path_options;
+  int warmup = 3;
+  int frames = 20;
+};
+
+struct BenchArgs {
+  std::vector<std::string> scenes;
+  std::string paths = "all";
+  std::vector<std::string> tests, refiners;  // empty: each scene's own
+  std::vector<double> steps;                 // empty: each scene's own
+  std::vector<std::string> sizes;            // WIDTHxHEIGHT; empty: each scene's own
+  std::string baseline;                      // empty: cpu when it can run
+  std::string output;                        // FILE_PREFIX: .csv, .json (and .md for --poster)
+  bool poster = false;                       // the poster's experiment (bench_matrix.h)
+  std::string poster_scenes = "scenes/poster";
+  PathOptions path_options;
+  int warmup = 2;
+  int frames = 10;
+};
+
 // Loads a scene file (or an --expr scene) and applies command-line overrides.
 Scene load_with_overrides(const std::string& scene_path, const std::string& expr,
                           const Overrides& overrides);
@@ -37,5 +63,11 @@ void print_plan(const Plan& plan, std::ostream& out);
 
 int run_check(const CheckArgs& args, std::ostream& out);
 int run_render(const RenderArgs& args, std::ostream& out);
+// Writes the report under args.output and prints its summary. Paths that cannot run are
+// reported in one line each and skipped; a bad scene throws before anything is written.
+int run_compare(const CompareArgs& args, std::ostream& out);
+// Writes <output>.csv and <output>.json (and <output>.md for --poster, also printed last);
+// `progress` (stderr from the CLI; may be null) gets the progress bar.
+int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress);
 
 }  // namespace isotrace

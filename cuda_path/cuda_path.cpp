@@ -63,7 +63,9 @@ CompileOptions compile_options(const CudaOptions& options, const std::string& ar
   return c;
 }
 
-std::optional<std::string> CudaPath::unavailable_reason() { return Driver::unavailable_reason(); }
+std::optional<std::string> CudaPath::unavailable_reason() {
+  return Driver::unavailable_reason();
+}
 
 CudaPath::CudaPath(CudaOptions options)
     : options_(std::move(options)), context_(std::make_unique<DeviceContext>(options_.device)) {}
@@ -77,7 +79,9 @@ CudaPath::~CudaPath() {
   modules_.clear();
 }
 
-std::string CudaPath::device() const { return context_->name(); }
+std::string CudaPath::device() const {
+  return context_->name();
+}
 
 std::string CudaPath::arch() const {
   return options_.arch.empty() ? arch_for(context_->cc_major(), context_->cc_minor())
@@ -88,13 +92,18 @@ const Module& CudaPath::module_for(const Plan& plan) {
   const Clock::time_point t0 = Clock::now();
   const KernelSource source = generate_kernel_source(plan);
   const CompileOptions copts = compile_options(options_, arch());
+  // A module this path loaded before is used again without asking NVRTC or the disk, also
+  // with no_cache: that option is about the disk cache, not about compiling every frame.
+  const std::string key = cache_key(source, copts);
+  if (auto it = modules_.find(key); it != modules_.end()) {
+    last_compile_ = {copts.arch, nvrtc_options(copts),        key, false,
+                     true,       ms_between(t0, Clock::now())};
+    return *it->second;
+  }
   const CompiledKernel compiled = compile_kernel(source, copts);
-  auto it = modules_.find(compiled.cache_key);
-  if (it == modules_.end())
-    it = modules_.emplace(compiled.cache_key, std::make_unique<Module>(*context_, compiled.cubin))
-             .first;
-  last_compile_ = {copts.arch, compiled.options, compiled.cache_key, compiled.from_cache,
-                   ms_between(t0, Clock::now())};
+  auto it = modules_.emplace(key, std::make_unique<Module>(*context_, compiled.cubin)).first;
+  last_compile_ = {
+      copts.arch, compiled.options, key, compiled.from_cache, false, ms_between(t0, Clock::now())};
   return *it->second;
 }
 

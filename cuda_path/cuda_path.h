@@ -31,7 +31,8 @@ struct CompileInfo {
   std::string arch;
   std::vector<std::string> options;
   std::string cache_key;
-  bool from_cache = false;
+  bool from_cache = false;  // the CUBIN came from the disk cache
+  bool reused = false;      // the module was already loaded by this path: nothing compiled
   double compile_ms = 0.0;  // generation + NVRTC (or cache read) + module load
 };
 

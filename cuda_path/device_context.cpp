@@ -10,10 +10,10 @@ DeviceContext::DeviceContext(int ordinal) : driver_(&Driver::get()) {
   char name[256] = {};
   ISOTRACE_CU(d, cuDeviceGetName(name, int(sizeof name - 1), device_));
   name_ = name;
-  ISOTRACE_CU(d, cuDeviceGetAttribute(&cc_major_, CU_DEVICE_ATTRIBUTE_COMPUTE_CAPABILITY_MAJOR,
-                                      device_));
-  ISOTRACE_CU(d, cuDeviceGetAttribute(&cc_minor_, CU_DEVICE_ATTRIBUTE_COMPUTE_CAPABILITY_MINOR,
-                                      device_));
+  ISOTRACE_CU(
+      d, cuDeviceGetAttribute(&cc_major_, CU_DEVICE_ATTRIBUTE_COMPUTE_CAPABILITY_MAJOR, device_));
+  ISOTRACE_CU(
+      d, cuDeviceGetAttribute(&cc_minor_, CU_DEVICE_ATTRIBUTE_COMPUTE_CAPABILITY_MINOR, device_));
   ISOTRACE_CU(d, cuDevicePrimaryCtxRetain(&context_, device_));
   try {
     make_current();
@@ -27,7 +27,9 @@ DeviceContext::~DeviceContext() {
   if (context_) driver_->cuDevicePrimaryCtxRelease(device_);
 }
 
-void DeviceContext::make_current() const { ISOTRACE_CU(*driver_, cuCtxSetCurrent(context_)); }
+void DeviceContext::make_current() const {
+  ISOTRACE_CU(*driver_, cuCtxSetCurrent(context_));
+}
 
 DeviceBuffer::DeviceBuffer(const DeviceContext& ctx, size_t bytes)
     : driver_(&ctx.driver()), bytes_(bytes) {
@@ -46,10 +48,11 @@ void DeviceBuffer::download(void* host, size_t bytes) const {
   ISOTRACE_CU(*driver_, cuMemcpyDtoH(host, ptr_, bytes));
 }
 
-void DeviceBuffer::clear() const { ISOTRACE_CU(*driver_, cuMemsetD8(ptr_, 0, bytes_)); }
+void DeviceBuffer::clear() const {
+  ISOTRACE_CU(*driver_, cuMemsetD8(ptr_, 0, bytes_));
+}
 
-Module::Module(const DeviceContext& ctx, const std::vector<char>& cubin)
-    : driver_(&ctx.driver()) {
+Module::Module(const DeviceContext& ctx, const std::vector<char>& cubin) : driver_(&ctx.driver()) {
   ISOTRACE_CU(*driver_, cuModuleLoadData(&module_, cubin.data()));
 }
 
@@ -83,7 +86,9 @@ Event::~Event() {
   if (event_) driver_->cuEventDestroy(event_);
 }
 
-void Event::record(CUstream stream) const { ISOTRACE_CU(*driver_, cuEventRecord(event_, stream)); }
+void Event::record(CUstream stream) const {
+  ISOTRACE_CU(*driver_, cuEventRecord(event_, stream));
+}
 
 float Event::elapsed_since(const Event& start) const {
   ISOTRACE_CU(*driver_, cuEventSynchronize(event_));

@@ -48,7 +48,7 @@ class DeviceBuffer {
   CUdeviceptr ptr() const { return ptr_; }
   size_t bytes() const { return bytes_; }
   void download(void* host, size_t bytes) const;  // synchronous
-  void clear() const;                            // all bytes zero
+  void clear() const;                             // all bytes zero
 
  private:
   const Driver* driver_;

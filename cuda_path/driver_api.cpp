@@ -30,12 +30,12 @@ struct DriverLoader {
       failure = path + " not found";
       return;
     }
-#define ISOTRACE_CUDA_DRIVER_RESOLVE(name)                                                \
-  driver.name = reinterpret_cast<decltype(driver.name)>(                                  \
-      dlsym(lib, ISOTRACE_CUDA_STRINGIFY_EXPANDED(name)));                                \
-  if (!driver.name) {                                                                     \
-    failure = path + " lacks " ISOTRACE_CUDA_STRINGIFY_EXPANDED(name) " (driver too old)";  \
-    return;                                                                               \
+#define ISOTRACE_CUDA_DRIVER_RESOLVE(name)                                                         \
+  driver.name =                                                                                    \
+      reinterpret_cast<decltype(driver.name)>(dlsym(lib, ISOTRACE_CUDA_STRINGIFY_EXPANDED(name))); \
+  if (!driver.name) {                                                                              \
+    failure = path + " lacks " ISOTRACE_CUDA_STRINGIFY_EXPANDED(name) " (driver too old)";         \
+    return;                                                                                        \
   }
     ISOTRACE_CUDA_DRIVER_FUNCTIONS(ISOTRACE_CUDA_DRIVER_RESOLVE)
 #undef ISOTRACE_CUDA_DRIVER_RESOLVE
@@ -78,7 +78,9 @@ const Driver& Driver::get() {
   return l.driver;
 }
 
-std::optional<std::string> Driver::unavailable_reason() { return loader().failure; }
+std::optional<std::string> Driver::unavailable_reason() {
+  return loader().failure;
+}
 
 std::string Driver::describe(CUresult result) const {
   const char* name = nullptr;
@@ -86,8 +88,7 @@ std::string Driver::describe(CUresult result) const {
   // Both are themselves driver calls; if they fail, say the number rather than nothing.
   if (!cuGetErrorName || cuGetErrorName(result, &name) != CUDA_SUCCESS || !name)
     return "CUresult " + std::to_string(int(result));
-  if (!cuGetErrorString || cuGetErrorString(result, &text) != CUDA_SUCCESS || !text)
-    return name;
+  if (!cuGetErrorString || cuGetErrorString(result, &text) != CUDA_SUCCESS || !text) return name;
   return std::string(name) + " (" + text + ")";
 }
 

@@ -2,6 +2,7 @@
 
 #include "common/codegen/emit.h"
 #include "common/march/method_names.h"
+#include "common/march/scene_data.h"
 
 namespace isotrace::cuda {
 namespace {
@@ -14,9 +15,12 @@ std::string one_line(const std::string& text) {
 
 std::string kind_name(Surface::Kind kind) {
   switch (kind) {
-    case Surface::Kind::implicit: return "implicit";
-    case Surface::Kind::sphere: return "sphere, closed form";
-    case Surface::Kind::plane: return "plane, closed form";
+    case Surface::Kind::implicit:
+      return "implicit";
+    case Surface::Kind::sphere:
+      return "sphere, closed form";
+    case Surface::Kind::plane:
+      return "plane, closed form";
   }
   return "?";
 }
@@ -40,7 +44,8 @@ std::string header_comment(const Plan& plan) {
   for (size_t i = 0; i < plan.params.size(); ++i)
     out += (i ? ", " : " ") + plan.params[i].name + " = params[" + std::to_string(i) + "]";
   out += "\n//\n";
-  out += "// Camera, image size, step, tolerance, iteration caps, lights, materials and parameter\n";
+  out +=
+      "// Camera, image size, step, tolerance, iteration caps, lights, materials and parameter\n";
   out += "// values are read from __constant__ memory at run time, not written here, so changing\n";
   out += "// them reuses the compiled module.\n";
   return out;
@@ -83,10 +88,10 @@ KernelSource generate_kernel_source(const Plan& plan) {
   src += "  __device__ float f(int k, Vec3f p) const {\n    switch (k) {\n" + f_cases +
          "      default: return " + dialect.nan + ";\n    }\n  }\n\n";
   if (with_dfdt)
-    src += "  __device__ float f_dfdt(int k, Vec3f p, Vec3f d, float& df_dt) const {\n"
-           "    switch (k) {\n" +
-           dfdt_cases + "      default: df_dt = 0.0f; return " + dialect.nan +
-           ";\n    }\n  }\n\n";
+    src +=
+        "  __device__ float f_dfdt(int k, Vec3f p, Vec3f d, float& df_dt) const {\n"
+        "    switch (k) {\n" +
+        dfdt_cases + "      default: df_dt = 0.0f; return " + dialect.nan + ";\n    }\n  }\n\n";
   src += "  __device__ Vec3f grad(int k, Vec3f p) const {\n    switch (k) {\n" + grad_cases +
          "      default: return Vec3f{0.0f, 0.0f, 0.0f};\n    }\n  }\n};\n\n";
 
@@ -96,8 +101,16 @@ KernelSource generate_kernel_source(const Plan& plan) {
          "];\n\n";
 
   src += "// One pointer per Frame channel (cuda_path/kernel_source.h, DeviceFrame).\n";
-  src += "struct FrameBuffers {\n  float4* rgba;\n  float* z;\n  float* nx;\n  float* ny;\n"
-         "  float* nz;\n  unsigned* steps;\n  unsigned* invalid;\n};\n\n";
+  src +=
+      "struct FrameBuffers {\n  float4* rgba;\n  float* z;\n  float* nx;\n  float* ny;\n"
+      "  float* nz;\n  unsigned* steps;\n  unsigned* invalid;\n};\n\n";
+  // The host copies its own bytes into these; a layout the two compilers disagree on would
+  // scramble the scene silently, so it is a compile error instead (sizes from the host).
+  src += "static_assert(sizeof(isotrace::core::SceneData<float>) == " +
+         std::to_string(sizeof(core::SceneData<float>)) +
+         ", \"host and device disagree on SceneData's layout\");\n";
+  src += "static_assert(sizeof(FrameBuffers) == " + std::to_string(sizeof(DeviceFrame)) +
+         ", \"host and device disagree on FrameBuffers' layout\");\n\n";
 
   const std::string threads = std::to_string(kBlockWidth * kBlockHeight);
   src += "// One thread per pixel; every loop inside the core has a bound from SceneData, so no\n";

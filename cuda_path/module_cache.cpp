@@ -62,8 +62,7 @@ std::optional<std::vector<char>> ModuleCache::load(const std::string& key) const
   if (!in) return std::nullopt;
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   // A CUBIN is an ELF file; anything else (a truncated or foreign file) is a miss.
-  if (bytes.size() < 4 || bytes[0] != 0x7f || bytes[1] != 'E' || bytes[2] != 'L' ||
-      bytes[3] != 'F')
+  if (bytes.size() < 4 || bytes[0] != 0x7f || bytes[1] != 'E' || bytes[2] != 'L' || bytes[3] != 'F')
     return std::nullopt;
   return bytes;
 }

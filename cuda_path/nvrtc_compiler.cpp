@@ -128,7 +128,9 @@ std::string quote_log(const std::string& log, const KernelSource& source) {
 
 }  // namespace
 
-int nvrtc_compile_count() { return compile_count.load(); }
+int nvrtc_compile_count() {
+  return compile_count.load();
+}
 
 std::string nvrtc_version() {
   int major = 0, minor = 0;
@@ -215,17 +217,16 @@ CompiledKernel compile_kernel(const KernelSource& source, const CompileOptions& 
   const nvrtcResult compiled = nvrtcCompileProgram(prog.handle, int(argv.size()), argv.data());
   result.log = program_log(prog.handle);
   if (compiled == NVRTC_ERROR_COMPILATION)
-    throw Error("NVRTC could not compile the generated CUDA kernel of scene '" +
-                    source.scene_name + "' (" + options.arch + "):\n" +
-                    quote_log(result.log, source),
+    throw Error("NVRTC could not compile the generated CUDA kernel of scene '" + source.scene_name +
+                    "' (" + options.arch + "):\n" + quote_log(result.log, source),
                 {source.scene_path, 0, 0}, "cuda");
   ISOTRACE_NVRTC(compiled);
 
   size_t size = 0;
   ISOTRACE_NVRTC(nvrtcGetCUBINSize(prog.handle, &size));
   if (size == 0)
-    throw Error("NVRTC produced no CUBIN for '" + options.arch + "' (a virtual architecture?)",
-                {}, "--arch");
+    throw Error("NVRTC produced no CUBIN for '" + options.arch + "' (a virtual architecture?)", {},
+                "--arch");
   result.cubin.resize(size);
   ISOTRACE_NVRTC(nvrtcGetCUBIN(prog.handle, result.cubin.data()));
   if (!options.no_cache) cache.store(result.cache_key, result.cubin);

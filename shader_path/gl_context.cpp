@@ -15,9 +15,12 @@ std::optional<Backend> parse_backend(std::string_view name) {
 
 std::string_view name_of(Backend backend) {
   switch (backend) {
-    case Backend::automatic: return "auto";
-    case Backend::egl: return "egl";
-    case Backend::osmesa: return "osmesa";
+    case Backend::automatic:
+      return "auto";
+    case Backend::egl:
+      return "egl";
+    case Backend::osmesa:
+      return "osmesa";
   }
   return "?";
 }
@@ -36,7 +39,9 @@ void Context::make_current() {
   gladLoadGL(reinterpret_cast<GLADloadfunc>(loader_));
 }
 
-bool Context::is_nvidia() const { return renderer_.find("NVIDIA") != std::string::npos; }
+bool Context::is_nvidia() const {
+  return renderer_.find("NVIDIA") != std::string::npos;
+}
 
 void Context::finish_setup(ProcLoader loader, std::string device) {
   loader_ = loader;
@@ -58,9 +63,12 @@ void Context::finish_setup(ProcLoader loader, std::string device) {
 
 std::unique_ptr<Context> create_headless_context(Backend backend) {
   switch (backend) {
-    case Backend::egl: return create_egl_context();
-    case Backend::osmesa: return create_osmesa_context();
-    case Backend::automatic: break;
+    case Backend::egl:
+      return create_egl_context();
+    case Backend::osmesa:
+      return create_osmesa_context();
+    case Backend::automatic:
+      break;
   }
   std::string why;
   try {

@@ -13,9 +13,13 @@ namespace {
 
 using codegen::format_literal;
 
-const codegen::Dialect& dialect() { return codegen::glsl_dialect(); }
+const codegen::Dialect& dialect() {
+  return codegen::glsl_dialect();
+}
 
-std::string lit(float v) { return format_literal(double(v), dialect()); }
+std::string lit(float v) {
+  return format_literal(double(v), dialect());
+}
 std::string vec3(const core::Vec3f& v) {
   return "vec3(" + lit(v.x) + ", " + lit(v.y) + ", " + lit(v.z) + ")";
 }
@@ -79,9 +83,12 @@ std::string surface_comment(const PlannedSurface& p, int k) {
   const Surface& s = p.surface;
   std::string text = "  // surface " + std::to_string(k) + " \"" + one_line(s.name) + "\": ";
   switch (s.kind) {
-    case Surface::Kind::implicit: return text + "f = " + one_line(s.f) + "\n";
-    case Surface::Kind::sphere: return text + "analytic sphere\n";
-    case Surface::Kind::plane: return text + "analytic plane\n";
+    case Surface::Kind::implicit:
+      return text + "f = " + one_line(s.f) + "\n";
+    case Surface::Kind::sphere:
+      return text + "analytic sphere\n";
+    case Surface::Kind::plane:
+      return text + "analytic plane\n";
   }
   return text + "\n";
 }
@@ -108,11 +115,13 @@ std::string scene_constants(const Plan& plan, const core::SceneData<float>& sd) 
   out += "const int SURFACE_PLANE = " + std::to_string(core::kSurfacePlane) + ";\n";
   out += "const int BOUNDS_SPHERE = " + std::to_string(core::kBoundsSphere) + ";\n";
   out += "const int BOUNDS_BOX = " + std::to_string(core::kBoundsBox) + ";\n";
-  out += "struct MaterialData {\n  vec3 color;\n  float diffuse;\n  float specular;\n"
-         "  float shininess;\n};\n";
-  out += "struct SurfaceData {\n  int kind;\n  int bounds_kind;\n  vec3 bounds_center;\n"
-         "  float bounds_radius;\n  vec3 box_min;\n  vec3 box_max;\n  vec3 center;\n"
-         "  float radius;\n  vec3 normal;\n  float offset;\n  MaterialData material;\n};\n";
+  out +=
+      "struct MaterialData {\n  vec3 color;\n  float diffuse;\n  float specular;\n"
+      "  float shininess;\n};\n";
+  out +=
+      "struct SurfaceData {\n  int kind;\n  int bounds_kind;\n  vec3 bounds_center;\n"
+      "  float bounds_radius;\n  vec3 box_min;\n  vec3 box_max;\n  vec3 center;\n"
+      "  float radius;\n  vec3 normal;\n  float offset;\n  MaterialData material;\n};\n";
   const std::string n = std::to_string(sd.surface_count);
   out += "const int SURFACE_COUNT = " + n + ";\n";
   out += "const SurfaceData SURFACES[" + n + "] = SurfaceData[" + n + "](\n";
@@ -140,8 +149,9 @@ std::string scene_constants(const Plan& plan, const core::SceneData<float>& sd) 
 // surface_f / surface_f_dfdt / surface_grad: the core's S interface, by surface index.
 std::string dispatch(const Plan& plan, bool with_dfdt) {
   std::string f = "float surface_f(int k, vec3 p) {\n";
-  std::string fd = "float surface_f_dfdt(int k, vec3 p, vec3 d, out float df_dt) {\n"
-                   "  df_dt = 0.0;\n";
+  std::string fd =
+      "float surface_f_dfdt(int k, vec3 p, vec3 d, out float df_dt) {\n"
+      "  df_dt = 0.0;\n";
   std::string g = "vec3 surface_grad(int k, vec3 p) {\n";
   std::string cases_f, cases_fd, cases_g;
   for (size_t k = 0; k < plan.surfaces.size(); ++k) {
@@ -178,13 +188,12 @@ void append_template(ShaderSource& out, std::string_view name,
   size_t done = 0;
   for (size_t at = text.find(kMarker); at != std::string_view::npos;
        at = text.find(kMarker, at + 1)) {
-    const size_t line_start = text.rfind('\n', at) == std::string_view::npos
-                                  ? 0
-                                  : text.rfind('\n', at) + 1;
+    const size_t line_start =
+        text.rfind('\n', at) == std::string_view::npos ? 0 : text.rfind('\n', at) + 1;
     size_t line_end = text.find('\n', at);
     if (line_end == std::string_view::npos) line_end = text.size();
-    const std::string_view splice_name = text.substr(at + kMarker.size(),
-                                                     line_end - at - kMarker.size());
+    const std::string_view splice_name =
+        text.substr(at + kMarker.size(), line_end - at - kMarker.size());
     out.append(text.substr(done, line_start - done), std::string(name));
     for (const Splice& s : splices) {
       if (s.name == splice_name) out.append(s.text, std::string(s.origin));
@@ -194,7 +203,9 @@ void append_template(ShaderSource& out, std::string_view name,
   if (done < text.size()) out.append(text.substr(done), std::string(name));
 }
 
-std::string quoted_expression(const Surface& s) { return "(f = \"" + one_line(s.f) + "\")"; }
+std::string quoted_expression(const Surface& s) {
+  return "(f = \"" + one_line(s.f) + "\")";
+}
 
 }  // namespace
 
@@ -215,8 +226,9 @@ ShaderSource emit_shader(const Plan& plan, Variant variant) {
   out.append(header(plan, variant), "header");
   out.append(scene_constants(plan, sd), "scene constants");
   if (!params.empty()) {
-    out.append("\n// ---- Scene parameters.\n" + codegen::emit_param_declarations(dialect(), params),
-               "parameters");
+    out.append(
+        "\n// ---- Scene parameters.\n" + codegen::emit_param_declarations(dialect(), params),
+        "parameters");
   }
   for (size_t k = 0; k < plan.surfaces.size(); ++k) {
     const PlannedSurface& s = plan.surfaces[k];
@@ -268,8 +280,8 @@ Error shader_error(const Plan& plan, const ShaderSource& source, Variant variant
   const SourceSection* section = first.line > 0 ? source.section_at(first.line) : nullptr;
   std::string where_in_source;
   if (first.line > 0) {
-    where_in_source = "generated line " + std::to_string(first.line) + " `" +
-                      source.line(first.line) + "`: ";
+    where_in_source =
+        "generated line " + std::to_string(first.line) + " `" + source.line(first.line) + "`: ";
   }
   const std::string more =
       errors.size() > 1 ? " (and " + std::to_string(errors.size() - 1) + " more)" : "";
@@ -282,9 +294,9 @@ Error shader_error(const Plan& plan, const ShaderSource& source, Variant variant
                  s.f_where, s.name + ".f");
   }
   const std::string origin = section ? " (in " + section->origin + ")" : "";
-  return Error("the generated " + path + " shader does not compile" + origin + ": " +
-                   where_in_source + what,
-               SourceLocation{plan.scene_path, 0, 0}, "glsl");
+  return Error(
+      "the generated " + path + " shader does not compile" + origin + ": " + where_in_source + what,
+      SourceLocation{plan.scene_path, 0, 0}, "glsl");
 }
 
 ShaderSource emit_checked_shader(const Plan& plan, Variant variant) {

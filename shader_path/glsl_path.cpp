@@ -43,11 +43,17 @@ GlslPath::~GlslPath() {
   gl_.reset();
 }
 
-std::string GlslPath::name() const { return std::string(glsl::name_of(options_.variant)); }
+std::string GlslPath::name() const {
+  return std::string(glsl::name_of(options_.variant));
+}
 
-std::string GlslPath::device() const { return context_->renderer(); }
+std::string GlslPath::device() const {
+  return context_->renderer();
+}
 
-std::string GlslPath::last_shader_source() const { return gl_ ? gl_->source : std::string(); }
+std::string GlslPath::last_shader_source() const {
+  return gl_ ? gl_->source : std::string();
+}
 
 RenderResult GlslPath::render(const Plan& plan, const RenderRequest& request) {
   context_->make_current();

@@ -22,9 +22,12 @@ void start_glslang() {
 
 glslang_stage_t glslang_stage(Stage stage) {
   switch (stage) {
-    case Stage::vertex: return GLSLANG_STAGE_VERTEX;
-    case Stage::fragment: return GLSLANG_STAGE_FRAGMENT;
-    case Stage::compute: return GLSLANG_STAGE_COMPUTE;
+    case Stage::vertex:
+      return GLSLANG_STAGE_VERTEX;
+    case Stage::fragment:
+      return GLSLANG_STAGE_FRAGMENT;
+    case Stage::compute:
+      return GLSLANG_STAGE_COMPUTE;
   }
   return GLSLANG_STAGE_FRAGMENT;
 }
@@ -36,7 +39,9 @@ struct ProgramDeleter {
   void operator()(glslang_program_t* p) const { glslang_program_delete(p); }
 };
 
-std::string text_of(const char* log) { return log ? log : ""; }
+std::string text_of(const char* log) {
+  return log ? log : "";
+}
 
 }  // namespace
 
@@ -96,8 +101,8 @@ Validation validate(std::string_view source, Stage stage) {
     v.errors.push_back({0, v.log});
     return v;
   }
-  const bool parsed = glslang_shader_preprocess(shader.get(), &input) &&
-                      glslang_shader_parse(shader.get(), &input);
+  const bool parsed =
+      glslang_shader_preprocess(shader.get(), &input) && glslang_shader_parse(shader.get(), &input);
   v.log = text_of(glslang_shader_get_info_log(shader.get()));
   if (parsed) {
     // Linking one stage still finds what parsing cannot: a function declared and never

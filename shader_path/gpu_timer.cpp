@@ -11,7 +11,9 @@ GpuTimerRing::GpuTimerRing(int depth)
   ISOTRACE_GL(glGenQueries(GLsizei(queries_.size()), queries_.data()));
 }
 
-GpuTimerRing::~GpuTimerRing() { glDeleteQueries(GLsizei(queries_.size()), queries_.data()); }
+GpuTimerRing::~GpuTimerRing() {
+  glDeleteQueries(GLsizei(queries_.size()), queries_.data());
+}
 
 void GpuTimerRing::begin(bool keep) {
   const int slot = int(frame_ % depth_);

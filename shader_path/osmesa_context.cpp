@@ -30,7 +30,8 @@ const OsmesaApi& osmesa_api() {
     void* library = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
     if (!library) throw Error("osmesa: libOSMesa.so.8 not found (" + std::string(dlerror()) + ")");
     a.create = reinterpret_cast<decltype(a.create)>(dlsym(library, "OSMesaCreateContextAttribs"));
-    a.make_current = reinterpret_cast<decltype(a.make_current)>(dlsym(library, "OSMesaMakeCurrent"));
+    a.make_current =
+        reinterpret_cast<decltype(a.make_current)>(dlsym(library, "OSMesaMakeCurrent"));
     a.destroy = reinterpret_cast<decltype(a.destroy)>(dlsym(library, "OSMesaDestroyContext"));
     a.get_proc = reinterpret_cast<decltype(a.get_proc)>(dlsym(library, "OSMesaGetProcAddress"));
     a.current = reinterpret_cast<decltype(a.current)>(dlsym(library, "OSMesaGetCurrentContext"));
@@ -42,18 +43,26 @@ const OsmesaApi& osmesa_api() {
   return api;
 }
 
-Proc osmesa_get_proc(const char* name) { return osmesa_api().get_proc(name); }
+Proc osmesa_get_proc(const char* name) {
+  return osmesa_api().get_proc(name);
+}
 
 class OsmesaContext final : public Context {
  public:
   OsmesaContext() : Context("osmesa") {
     const OsmesaApi& api = osmesa_api();
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS, 0,
-                              OSMESA_STENCIL_BITS, 0,
-                              OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                              OSMESA_CONTEXT_MINOR_VERSION, 5,
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              0,
+                              OSMESA_STENCIL_BITS,
+                              0,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              4,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              5,
                               0};
     context_ = api.create(attributes, nullptr);
     // osmesa.h: "null is returned if the version/profile is not supported".
@@ -83,6 +92,8 @@ class OsmesaContext final : public Context {
 
 }  // namespace
 
-std::unique_ptr<Context> create_osmesa_context() { return std::make_unique<OsmesaContext>(); }
+std::unique_ptr<Context> create_osmesa_context() {
+  return std::make_unique<OsmesaContext>();
+}
 
 }  // namespace isotrace::gl

@@ -27,8 +27,8 @@ class RenderTargets {
   int width() const { return width_; }
   int height() const { return height_; }
 
-  void bind_for_draw() const;    // framebuffer, draw buffers, viewport
-  void bind_as_images() const;   // image units 0, 1, 2 (main_compute.glsl's bindings)
+  void bind_for_draw() const;   // framebuffer, draw buffers, viewport
+  void bind_as_images() const;  // image units 0, 1, 2 (main_compute.glsl's bindings)
   // Copies every channel into `frame` (resized to the targets' size). Waits for the GPU.
   void read_into(Frame& frame);
 

@@ -31,7 +31,9 @@ void glfw_start() {
   if (!ok) throw Error("glfw: cannot initialise (no display?): " + glfw_last_error());
 }
 
-Proc glfw_proc(const char* name) { return glfwGetProcAddress(name); }
+Proc glfw_proc(const char* name) {
+  return glfwGetProcAddress(name);
+}
 
 }  // namespace
 
@@ -54,12 +56,20 @@ WindowContext::~WindowContext() {
   if (window_) glfwDestroyWindow(window_);
 }
 
-void WindowContext::bind() { glfwMakeContextCurrent(window_); }
+void WindowContext::bind() {
+  glfwMakeContextCurrent(window_);
+}
 
-void WindowContext::swap_buffers() { glfwSwapBuffers(window_); }
+void WindowContext::swap_buffers() {
+  glfwSwapBuffers(window_);
+}
 
-bool WindowContext::should_close() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
+bool WindowContext::should_close() const {
+  return glfwWindowShouldClose(window_) == GLFW_TRUE;
+}
 
-void WindowContext::wait_events(double seconds) { glfwWaitEventsTimeout(seconds); }
+void WindowContext::wait_events(double seconds) {
+  glfwWaitEventsTimeout(seconds);
+}
 
 }  // namespace isotrace::gl

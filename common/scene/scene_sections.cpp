@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "common/march/method_names.h"
+#include "common/march/scene_data.h"
 #include "common/scene/key_suggestion.h"
 
 namespace isotrace {
@@ -141,7 +142,7 @@ void read_march(const TomlTable& table, MarchOptions& march) {
   if (table.read("max_steps", march.max_steps))
     require_in_range(table, "max_steps", march.max_steps, 1, 1000000);
   if (table.read("max_split", march.max_split))
-    require_in_range(table, "max_split", march.max_split, 0, 20);
+    require_in_range(table, "max_split", march.max_split, 0, core::kMaxSplitDepth);
   if (table.read("validity_shrink", march.validity_shrink) &&
       !(march.validity_shrink > 0.0 && march.validity_shrink < 1.0))
     table.fail("validity_shrink",

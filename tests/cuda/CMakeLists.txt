@@ -10,6 +10,12 @@ isotrace_add_gtest(isotrace_cuda_compile_tests LABEL cpu
 isotrace_add_gtest(isotrace_cuda_source_tests LABEL cpu
   SOURCES core_source_test.cpp kernel_source_test.cpp module_cache_test.cpp driver_probe_test.cpp
   LIBS isotrace_cuda isotrace_common)
+# Compiles the generated kernel with the host compiler at test time and runs it per pixel.
+isotrace_add_gtest(isotrace_cuda_emulated_kernel_tests LABEL cpu
+  SOURCES emulated_kernel_test.cpp
+  LIBS isotrace_cuda isotrace_common ${CMAKE_DL_LIBS})
+target_compile_definitions(isotrace_cuda_emulated_kernel_tests PRIVATE
+  ISOTRACE_HOST_CXX="${CMAKE_CXX_COMPILER}")
 isotrace_add_gtest(isotrace_cuda_gpu_tests LABEL gpu
   SOURCES cuda_vs_cpu_test.cpp
   LIBS isotrace_cuda isotrace_common)

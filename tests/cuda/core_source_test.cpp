@@ -39,8 +39,10 @@ TEST(CoreSource, EveryHeaderUnderCommonMarchIsEmbedded) {
   std::set<std::string> embedded;
   for (const EmbeddedFile& f : core_source_files()) embedded.insert(f.name);
   std::set<std::string> on_disk;
-  for (const auto& e : std::filesystem::directory_iterator(cuda_test::source_root() / "common/march"))
-    if (e.path().extension() == ".h") on_disk.insert("common/march/" + e.path().filename().string());
+  for (const auto& e :
+       std::filesystem::directory_iterator(cuda_test::source_root() / "common/march"))
+    if (e.path().extension() == ".h")
+      on_disk.insert("common/march/" + e.path().filename().string());
   EXPECT_EQ(embedded, on_disk);
   // The core's own list of its files (what its headers include) must all be there.
   for (const char* name : kMarchCoreFiles) EXPECT_TRUE(embedded.count(name)) << name;

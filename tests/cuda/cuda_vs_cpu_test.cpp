@@ -16,8 +16,8 @@
 namespace isotrace::cuda {
 namespace {
 
-#define ISOTRACE_SKIP_WITHOUT_GPU()                                                \
-  do {                                                                             \
+#define ISOTRACE_SKIP_WITHOUT_GPU()                                                            \
+  do {                                                                                         \
     if (auto why = CudaPath::unavailable_reason()) GTEST_SKIP() << "no CUDA driver: " << *why; \
   } while (0)
 
@@ -25,6 +25,12 @@ Plan poster_plan(const std::string& name, int width, int height) {
   Scene scene = load_scene((cuda_test::source_root() / "scenes/poster" / name).string());
   scene.image = {width, height};
   return make_plan(scene);
+}
+
+Frame cpu_frame(const Plan& plan) {
+  CpuRenderOptions options;
+  options.progress = false;
+  return CpuPath(options).render(plan, {}).frame;
 }
 
 struct Agreement {
@@ -73,7 +79,7 @@ class CudaVsCpu : public ::testing::TestWithParam<Case> {};
 TEST_P(CudaVsCpu, HitMaskAndDepthAgreeAt320x180) {
   ISOTRACE_SKIP_WITHOUT_GPU();
   const Plan plan = poster_plan(GetParam().scene, 320, 180);
-  const Frame cpu = CpuPath().render(plan, {}).frame;
+  const Frame cpu = cpu_frame(plan);
   CudaOptions options;
   options.fast_math = GetParam().fast_math;
   CudaPath cuda(options);
@@ -83,12 +89,12 @@ TEST_P(CudaVsCpu, HitMaskAndDepthAgreeAt320x180) {
   ASSERT_EQ(gpu.times.gpu_ms.size(), 3u);
 
   const Agreement agree = compare(cpu, gpu.frame);
-  std::printf("%s fast_math=%d on %s: hit mismatches %zu of %zu (%.4f %%), both hit %zu, "
-              "median |dZ| %.3g, max |dZ| %.3g, median |dN| %.3g, gpu %.3f ms\n",
-              GetParam().scene.c_str(), int(GetParam().fast_math), cuda.device().c_str(),
-              agree.mismatched_hits, agree.pixels, 100.0 * agree.mismatch_fraction(),
-              agree.both_hit, agree.median_dz, agree.max_dz, agree.median_dn,
-              gpu.times.gpu_ms.back());
+  std::printf(
+      "%s fast_math=%d on %s: hit mismatches %zu of %zu (%.4f %%), both hit %zu, "
+      "median |dZ| %.3g, max |dZ| %.3g, median |dN| %.3g, gpu %.3f ms\n",
+      GetParam().scene.c_str(), int(GetParam().fast_math), cuda.device().c_str(),
+      agree.mismatched_hits, agree.pixels, 100.0 * agree.mismatch_fraction(), agree.both_hit,
+      agree.median_dz, agree.max_dz, agree.median_dn, gpu.times.gpu_ms.back());
   RecordProperty("hit_mismatch_percent", std::to_string(100.0 * agree.mismatch_fraction()));
   RecordProperty("median_abs_dz", std::to_string(agree.median_dz));
   EXPECT_GT(agree.both_hit, agree.pixels / 20) << "the scene should fill part of the frame";
@@ -100,16 +106,17 @@ TEST_P(CudaVsCpu, HitMaskAndDepthAgreeAt320x180) {
     EXPECT_GE(gpu.times.wall_ms[f], gpu.times.gpu_ms[f]) << "wall time includes the kernel";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Poster, CudaVsCpu,
-    ::testing::Values(Case{"torus.toml", false}, Case{"torus.toml", true},
-                      Case{"blobby.toml", false}, Case{"blobby.toml", true},
-                      Case{"three-spheres.toml", false}, Case{"three-spheres.toml", true}),
-    [](const ::testing::TestParamInfo<Case>& info) {
-      std::string name = info.param.scene.substr(0, info.param.scene.find('.'));
-      std::replace(name.begin(), name.end(), '-', '_');
-      return name + (info.param.fast_math ? "_fast_math" : "_precise");
-    });
+INSTANTIATE_TEST_SUITE_P(Poster, CudaVsCpu,
+                         ::testing::Values(Case{"torus.toml", false}, Case{"torus.toml", true},
+                                           Case{"blobby.toml", false}, Case{"blobby.toml", true},
+                                           Case{"three-spheres.toml", false},
+                                           Case{"three-spheres.toml", true}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           std::string name =
+                               info.param.scene.substr(0, info.param.scene.find('.'));
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name + (info.param.fast_math ? "_fast_math" : "_precise");
+                         });
 
 TEST(CudaPathOnGpu, MovingAParameterRecompilesNothingAndMovesTheSurface) {
   ISOTRACE_SKIP_WITHOUT_GPU();
@@ -125,7 +132,7 @@ TEST(CudaPathOnGpu, MovingAParameterRecompilesNothingAndMovesTheSurface) {
   for (size_t k = 0; k < before.pixel_count(); ++k) changed += before.hit(k) != after.hit(k);
   EXPECT_GT(changed, before.pixel_count() / 100) << "the new R did not reach the kernel";
   // And the cpu path agrees on the moved surface.
-  const Agreement agree = compare(CpuPath().render(plan, {}).frame, after);
+  const Agreement agree = compare(cpu_frame(plan), after);
   EXPECT_LE(agree.mismatch_fraction(), 0.001);
 }
 

@@ -11,6 +11,7 @@
 #include "common/march/scene_data.h"
 #include "cuda_path/cuda_path.h"
 #include "cuda_path/kernel_source.h"
+#include "cuda_path/nvrtc_compiler.h"
 #include "cuda_test_support.h"
 
 namespace isotrace::cuda {
@@ -34,7 +35,9 @@ struct Fake {
   void declare(const char* name, size_t bytes) {
     fn<void(const char*, size_t)>("fake_cuda_declare_global")(name, bytes);
   }
-  const void* global(const char* name) { return fn<const void*(const char*)>("fake_cuda_global")(name); }
+  const void* global(const char* name) {
+    return fn<const void*(const char*)>("fake_cuda_global")(name);
+  }
   void fail(const char* call) { fn<void(const char*)>("fake_cuda_fail")(call); }
   int count(const char* what) { return fn<int()>(what)(); }
 };
@@ -118,9 +121,30 @@ TEST_F(FakeDriver, SecondRenderReusesTheLoadedModule) {
   path.render(small, {});
   EXPECT_FALSE(path.last_compile().from_cache);
   small.camera.eye = {0.0, 2.0, 7.0};
+  const int compiles = nvrtc_compile_count();
   path.render(small, {});
-  EXPECT_TRUE(path.last_compile().from_cache) << "the second compile must hit the cache";
+  EXPECT_TRUE(path.last_compile().reused);
+  EXPECT_EQ(nvrtc_compile_count(), compiles);
   EXPECT_EQ(fake.count("fake_cuda_module_loads"), loads + 1);
+
+  // A second path finds the module in the disk cache.
+  CudaPath other(options);
+  other.render(small, {});
+  EXPECT_TRUE(other.last_compile().from_cache);
+  EXPECT_FALSE(other.last_compile().reused);
+  EXPECT_EQ(nvrtc_compile_count(), compiles);
+}
+
+TEST_F(FakeDriver, NoCachePathCompilesOncePerKernelNotPerRender) {
+  Plan plan = cuda_test::plan_of("scenes/poster/three-spheres.toml");
+  plan.image = {16, 8};
+  options.no_cache = true;
+  CudaPath path(options);
+  const int compiles = nvrtc_compile_count();
+  path.render(plan, {});
+  path.render(plan, {});
+  EXPECT_EQ(nvrtc_compile_count(), compiles + 1);
+  EXPECT_FALSE(std::filesystem::exists(cache.path() / (path.last_compile().cache_key + ".cubin")));
 }
 
 TEST_F(FakeDriver, FailingLaunchIsAnErrorNamingTheCallAndLeaksNothing) {

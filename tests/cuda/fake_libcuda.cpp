@@ -17,7 +17,7 @@
 namespace {
 
 struct State {
-  std::map<uintptr_t, size_t> allocations;        // device pointer -> bytes
+  std::map<uintptr_t, size_t> allocations;           // device pointer -> bytes
   std::map<std::string, std::vector<char>> globals;  // module globals the test declared
   int modules = 0, module_loads = 0, contexts = 0, launches = 0, events = 0;
   unsigned grid[3] = {}, block[3] = {};
@@ -40,24 +40,49 @@ extern "C" {
 
 CUresult CUDAAPI cuGetErrorName(CUresult error, const char** str) {
   switch (error) {
-    case CUDA_SUCCESS: *str = "CUDA_SUCCESS"; return CUDA_SUCCESS;
-    case CUDA_ERROR_LAUNCH_FAILED: *str = "CUDA_ERROR_LAUNCH_FAILED"; return CUDA_SUCCESS;
-    case CUDA_ERROR_NOT_FOUND: *str = "CUDA_ERROR_NOT_FOUND"; return CUDA_SUCCESS;
-    case CUDA_ERROR_INVALID_IMAGE: *str = "CUDA_ERROR_INVALID_IMAGE"; return CUDA_SUCCESS;
-    case CUDA_ERROR_INVALID_VALUE: *str = "CUDA_ERROR_INVALID_VALUE"; return CUDA_SUCCESS;
-    default: return CUDA_ERROR_INVALID_VALUE;
+    case CUDA_SUCCESS:
+      *str = "CUDA_SUCCESS";
+      return CUDA_SUCCESS;
+    case CUDA_ERROR_LAUNCH_FAILED:
+      *str = "CUDA_ERROR_LAUNCH_FAILED";
+      return CUDA_SUCCESS;
+    case CUDA_ERROR_NOT_FOUND:
+      *str = "CUDA_ERROR_NOT_FOUND";
+      return CUDA_SUCCESS;
+    case CUDA_ERROR_INVALID_IMAGE:
+      *str = "CUDA_ERROR_INVALID_IMAGE";
+      return CUDA_SUCCESS;
+    case CUDA_ERROR_INVALID_VALUE:
+      *str = "CUDA_ERROR_INVALID_VALUE";
+      return CUDA_SUCCESS;
+    default:
+      return CUDA_ERROR_INVALID_VALUE;
   }
 }
 CUresult CUDAAPI cuGetErrorString(CUresult error, const char** str) {
   switch (error) {
-    case CUDA_ERROR_LAUNCH_FAILED: *str = "unspecified launch failure"; return CUDA_SUCCESS;
-    case CUDA_ERROR_NOT_FOUND: *str = "named symbol not found"; return CUDA_SUCCESS;
-    default: *str = "fake driver error"; return CUDA_SUCCESS;
+    case CUDA_ERROR_LAUNCH_FAILED:
+      *str = "unspecified launch failure";
+      return CUDA_SUCCESS;
+    case CUDA_ERROR_NOT_FOUND:
+      *str = "named symbol not found";
+      return CUDA_SUCCESS;
+    default:
+      *str = "fake driver error";
+      return CUDA_SUCCESS;
   }
 }
-CUresult CUDAAPI cuInit(unsigned int) { return CUDA_SUCCESS; }
-CUresult CUDAAPI cuDriverGetVersion(int* v) { *v = CUDA_VERSION; return CUDA_SUCCESS; }
-CUresult CUDAAPI cuDeviceGetCount(int* n) { *n = 1; return CUDA_SUCCESS; }
+CUresult CUDAAPI cuInit(unsigned int) {
+  return CUDA_SUCCESS;
+}
+CUresult CUDAAPI cuDriverGetVersion(int* v) {
+  *v = CUDA_VERSION;
+  return CUDA_SUCCESS;
+}
+CUresult CUDAAPI cuDeviceGetCount(int* n) {
+  *n = 1;
+  return CUDA_SUCCESS;
+}
 CUresult CUDAAPI cuDeviceGet(CUdevice* d, int ordinal) {
   if (ordinal != 0) return CUDA_ERROR_INVALID_VALUE;
   *d = 0;
@@ -68,9 +93,12 @@ CUresult CUDAAPI cuDeviceGetName(char* name, int len, CUdevice) {
   return CUDA_SUCCESS;
 }
 CUresult CUDAAPI cuDeviceGetAttribute(int* v, CUdevice_attribute a, CUdevice) {
-  if (a == CU_DEVICE_ATTRIBUTE_COMPUTE_CAPABILITY_MAJOR) *v = 9;
-  else if (a == CU_DEVICE_ATTRIBUTE_COMPUTE_CAPABILITY_MINOR) *v = 0;
-  else return CUDA_ERROR_INVALID_VALUE;
+  if (a == CU_DEVICE_ATTRIBUTE_COMPUTE_CAPABILITY_MAJOR)
+    *v = 9;
+  else if (a == CU_DEVICE_ATTRIBUTE_COMPUTE_CAPABILITY_MINOR)
+    *v = 0;
+  else
+    return CUDA_ERROR_INVALID_VALUE;
   return CUDA_SUCCESS;
 }
 CUresult CUDAAPI cuDevicePrimaryCtxRetain(CUcontext* c, CUdevice) {
@@ -82,11 +110,19 @@ CUresult CUDAAPI cuDevicePrimaryCtxRelease(CUdevice) {
   --state().contexts;
   return CUDA_SUCCESS;
 }
-CUresult CUDAAPI cuCtxSetCurrent(CUcontext) { return CUDA_SUCCESS; }
-CUresult CUDAAPI cuCtxSynchronize(void) { return fail_if("cuCtxSynchronize"); }
+CUresult CUDAAPI cuCtxSetCurrent(CUcontext) {
+  return CUDA_SUCCESS;
+}
+CUresult CUDAAPI cuCtxSynchronize(void) {
+  return fail_if("cuCtxSynchronize");
+}
 CUresult CUDAAPI cuModuleLoadData(CUmodule* m, const void* image) {
   const char* p = static_cast<const char*>(image);
-  if (!p || std::memcmp(p, "\x7f" "ELF", 4) != 0) return CUDA_ERROR_INVALID_IMAGE;
+  if (!p || std::memcmp(p,
+                        "\x7f"
+                        "ELF",
+                        4) != 0)
+    return CUDA_ERROR_INVALID_IMAGE;
   ++state().modules;
   ++state().module_loads;
   *m = reinterpret_cast<CUmodule>(&module_token);
@@ -148,22 +184,35 @@ CUresult CUDAAPI cuLaunchKernel(CUfunction, unsigned gx, unsigned gy, unsigned g
     if (it == s.allocations.end()) return CUDA_ERROR_INVALID_VALUE;
     for (size_t e = 0; e < it->second / 4; ++e) {
       const unsigned value = unsigned(b) * 1000000u + unsigned(e);
-      if (b < 5) reinterpret_cast<float*>(it->first)[e] = float(value);
-      else reinterpret_cast<unsigned*>(it->first)[e] = value;
+      if (b < 5)
+        reinterpret_cast<float*>(it->first)[e] = float(value);
+      else
+        reinterpret_cast<unsigned*>(it->first)[e] = value;
     }
   }
   return CUDA_SUCCESS;
 }
-CUresult CUDAAPI cuStreamCreate(CUstream* s, unsigned int) { *s = nullptr; return CUDA_SUCCESS; }
-CUresult CUDAAPI cuStreamDestroy(CUstream) { return CUDA_SUCCESS; }
-CUresult CUDAAPI cuStreamSynchronize(CUstream) { return CUDA_SUCCESS; }
+CUresult CUDAAPI cuStreamCreate(CUstream* s, unsigned int) {
+  *s = nullptr;
+  return CUDA_SUCCESS;
+}
+CUresult CUDAAPI cuStreamDestroy(CUstream) {
+  return CUDA_SUCCESS;
+}
+CUresult CUDAAPI cuStreamSynchronize(CUstream) {
+  return CUDA_SUCCESS;
+}
 CUresult CUDAAPI cuEventCreate(CUevent* e, unsigned int) {
   ++state().events;
   *e = reinterpret_cast<CUevent>(new int(0));
   return CUDA_SUCCESS;
 }
-CUresult CUDAAPI cuEventRecord(CUevent, CUstream) { return CUDA_SUCCESS; }
-CUresult CUDAAPI cuEventSynchronize(CUevent) { return CUDA_SUCCESS; }
+CUresult CUDAAPI cuEventRecord(CUevent, CUstream) {
+  return CUDA_SUCCESS;
+}
+CUresult CUDAAPI cuEventSynchronize(CUevent) {
+  return CUDA_SUCCESS;
+}
 CUresult CUDAAPI cuEventElapsedTime(float* ms, CUevent, CUevent) {
   *ms = 0.75f;
   return CUDA_SUCCESS;
@@ -178,14 +227,30 @@ CUresult CUDAAPI cuEventDestroy(CUevent e) {
 void fake_cuda_declare_global(const char* name, size_t bytes) {
   state().globals[name].assign(bytes, 0);
 }
-const void* fake_cuda_global(const char* name) { return state().globals.at(name).data(); }
-void fake_cuda_fail(const char* call) { state().fail_call = call ? call : ""; }
-int fake_cuda_live_allocations() { return int(state().allocations.size()); }
-int fake_cuda_live_modules() { return state().modules; }
-int fake_cuda_module_loads() { return state().module_loads; }
-int fake_cuda_retained_contexts() { return state().contexts; }
-int fake_cuda_live_events() { return state().events; }
-int fake_cuda_launches() { return state().launches; }
+const void* fake_cuda_global(const char* name) {
+  return state().globals.at(name).data();
+}
+void fake_cuda_fail(const char* call) {
+  state().fail_call = call ? call : "";
+}
+int fake_cuda_live_allocations() {
+  return int(state().allocations.size());
+}
+int fake_cuda_live_modules() {
+  return state().modules;
+}
+int fake_cuda_module_loads() {
+  return state().module_loads;
+}
+int fake_cuda_retained_contexts() {
+  return state().contexts;
+}
+int fake_cuda_live_events() {
+  return state().events;
+}
+int fake_cuda_launches() {
+  return state().launches;
+}
 void fake_cuda_last_launch(unsigned* grid, unsigned* block) {
   for (int i = 0; i < 3; ++i) grid[i] = state().grid[i], block[i] = state().block[i];
 }

@@ -3,7 +3,8 @@
 // through the same Path interface, drops warm-up frames, and prints median and std of the GPU
 // time and of the wall time (readback included) per scene, size, path and CUDA math mode.
 //
-//   isotrace_gpu_bench [--sizes 1920x1080,3840x2160] [--paths cuda,cuda-fast-math,glsl,glsl-compute]
+//   isotrace_gpu_bench [--sizes 1920x1080,3840x2160] [--paths
+//   cuda,cuda-fast-math,glsl,glsl-compute]
 //                      [--scenes DIR_OR_FILES] [--warmup 5] [--frames 30] [--tsv FILE]
 #include <cstdio>
 #include <cstdlib>
@@ -44,17 +45,26 @@ Args parse(int argc, char** argv) {
     const std::string k = argv[i];
     if (i + 1 >= argc) throw Error("missing value after " + k, {}, k);
     const std::string v = argv[++i];
-    if (k == "--sizes") a.sizes = split(v);
-    else if (k == "--paths") a.paths = split(v);
-    else if (k == "--scenes") a.scenes = split(v);
-    else if (k == "--warmup") a.warmup = std::atoi(v.c_str());
-    else if (k == "--frames") a.frames = std::atoi(v.c_str());
-    else if (k == "--tsv") a.tsv = v;
-    else throw Error("unknown option (expected --sizes, --paths, --scenes, --warmup, --frames, --tsv)", {}, k);
+    if (k == "--sizes")
+      a.sizes = split(v);
+    else if (k == "--paths")
+      a.paths = split(v);
+    else if (k == "--scenes")
+      a.scenes = split(v);
+    else if (k == "--warmup")
+      a.warmup = std::atoi(v.c_str());
+    else if (k == "--frames")
+      a.frames = std::atoi(v.c_str());
+    else if (k == "--tsv")
+      a.tsv = v;
+    else
+      throw Error("unknown option (expected --sizes, --paths, --scenes, --warmup, --frames, --tsv)",
+                  {}, k);
   }
   if (a.scenes.empty())
     for (const char* s : {"torus", "blobby", "three-spheres"})
-      a.scenes.push_back((cuda_test::source_root() / "scenes/poster" / (std::string(s) + ".toml")).string());
+      a.scenes.push_back(
+          (cuda_test::source_root() / "scenes/poster" / (std::string(s) + ".toml")).string());
   if (a.frames < 1) a.frames = 1;
   return a;
 }
@@ -92,7 +102,8 @@ int main(int argc, char** argv) {
     std::ofstream tsv;
     if (!args.tsv.empty()) tsv.open(args.tsv);
     const std::string header =
-        "scene\tsize\tpath\tdevice\tn\tgpu_median_ms\tgpu_std_ms\tgpu_p95_ms\twall_median_ms\twall_std_ms\tstatus";
+        "scene\tsize\tpath\tdevice\tn\tgpu_median_ms\tgpu_std_ms\tgpu_p95_ms\twall_median_ms\twall_"
+        "std_ms\tstatus";
     std::cout << header << "\n";
     if (tsv) tsv << header << "\n";
     for (const std::string& path_name : args.paths) {
@@ -108,7 +119,8 @@ int main(int argc, char** argv) {
           std::string row;
           const std::string scene_name = std::filesystem::path(scene_file).stem().string();
           if (!path) {
-            row = scene_name + "\t" + size + "\t" + path_name + "\t-\t0\t\t\t\t\t\tunavailable: " + why;
+            row = scene_name + "\t" + size + "\t" + path_name +
+                  "\t-\t0\t\t\t\t\t\tunavailable: " + why;
           } else {
             try {
               Scene scene = load_scene(scene_file);

@@ -73,7 +73,7 @@ TEST(KernelSource, BrokenExpressionFailsWithTheScenesErrorBeforeNvrtcRuns) {
   cuda_test::ScratchDir dir;
   const std::string path = (dir.path() / "broken.toml").string();
   std::ofstream(path) << "name = \"broken\"\n\n[[surface]]\nf = \"x^2 + y^2 + * z - 1\"\n"
-                       << "bounds = { center = [0.0, 0.0, 0.0], radius = 1.5 }\n";
+                      << "bounds = { center = [0.0, 0.0, 0.0], radius = 1.5 }\n";
   const int before = nvrtc_compile_count();
   try {
     const Plan plan = make_plan(load_scene(path));
@@ -103,15 +103,15 @@ TEST(KernelSource, NvrtcErrorIsReportedAgainstTheSceneWithTheGeneratedLineQuoted
   } catch (const Error& e) {
     EXPECT_EQ(e.where().file, plan.scene_path);
     EXPECT_EQ(e.key(), "cuda");
-    EXPECT_TRUE(contains(e.message(), "scene.cu(" + std::to_string(bad_line) + ")"))
-        << e.message();
+    EXPECT_TRUE(contains(e.message(), "scene.cu(" + std::to_string(bad_line) + ")")) << e.message();
     // The quoted generated line, with its number.
     const std::string& m = e.message();
     const size_t quote = m.find(std::to_string(bad_line) + " | ");
     ASSERT_NE(quote, std::string::npos) << m;
     const std::string quoted = m.substr(quote, m.find('\n', quote) - quote);
-    EXPECT_TRUE(contains(quoted, "__device__ float broken() { return "
-                                 "undeclared_name_in_generated_code; }"))
+    EXPECT_TRUE(contains(quoted,
+                         "__device__ float broken() { return "
+                         "undeclared_name_in_generated_code; }"))
         << m;
   }
 }

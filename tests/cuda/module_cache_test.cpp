@@ -98,11 +98,18 @@ TEST(ModuleCache, DefaultFolderFollowsXdgCacheHome) {
   const std::string iso = saved_iso ? saved_iso : "", xdg = saved_xdg ? saved_xdg : "";
   unsetenv("ISOTRACE_CACHE_DIR");
   setenv("XDG_CACHE_HOME", "/somewhere/cache", 1);
-  EXPECT_EQ(ModuleCache::default_directory(), std::filesystem::path("/somewhere/cache/isotrace/cuda"));
+  EXPECT_EQ(ModuleCache::default_directory(),
+            std::filesystem::path("/somewhere/cache/isotrace/cuda"));
   setenv("ISOTRACE_CACHE_DIR", "/elsewhere", 1);
   EXPECT_EQ(ModuleCache::default_directory(), std::filesystem::path("/elsewhere"));
-  if (saved_iso) setenv("ISOTRACE_CACHE_DIR", iso.c_str(), 1); else unsetenv("ISOTRACE_CACHE_DIR");
-  if (saved_xdg) setenv("XDG_CACHE_HOME", xdg.c_str(), 1); else unsetenv("XDG_CACHE_HOME");
+  if (saved_iso)
+    setenv("ISOTRACE_CACHE_DIR", iso.c_str(), 1);
+  else
+    unsetenv("ISOTRACE_CACHE_DIR");
+  if (saved_xdg)
+    setenv("XDG_CACHE_HOME", xdg.c_str(), 1);
+  else
+    unsetenv("XDG_CACHE_HOME");
 }
 
 TEST(ContentHash, LengthPrefixKeepsSplitPointsApart) {

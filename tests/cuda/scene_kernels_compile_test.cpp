@@ -47,7 +47,8 @@ TEST_P(EveryScene, KernelCompilesToCubinForSm90) {
 }
 
 std::string test_name(const ::testing::TestParamInfo<std::filesystem::path>& info) {
-  std::string name = info.param.parent_path().filename().string() + "_" + info.param.stem().string();
+  std::string name =
+      info.param.parent_path().filename().string() + "_" + info.param.stem().string();
   for (char& c : name)
     if (!std::isalnum((unsigned char)c)) c = '_';
   return name;
@@ -55,7 +56,9 @@ std::string test_name(const ::testing::TestParamInfo<std::filesystem::path>& inf
 
 INSTANTIATE_TEST_SUITE_P(Scenes, EveryScene, ::testing::ValuesIn(scene_files()), test_name);
 
-TEST(SceneKernels, SceneListIsNotEmpty) { EXPECT_GE(scene_files().size(), 4u); }
+TEST(SceneKernels, SceneListIsNotEmpty) {
+  EXPECT_GE(scene_files().size(), 4u);
+}
 
 // Fast math changes the machine code (approximate sin/cos/div/sqrt, ftz), so it is a separate
 // CUBIN; the scene with sines is the one where it matters.

@@ -101,8 +101,8 @@ TEST(GlslEmitter, MarchConstantsAreThePlansValues) {
   const auto& d = codegen::glsl_dialect();
   EXPECT_TRUE(contains(text, "const float MARCH_STEP = " + codegen::format_literal(0.125, d)));
   EXPECT_TRUE(contains(text, "const float MARCH_TOLERANCE = " + codegen::format_literal(3e-6, d)));
-  EXPECT_TRUE(contains(text, "const float MARCH_SHADOW_BIAS = " +
-                                 codegen::format_literal(float(100.0 * 3e-6), d)));
+  EXPECT_TRUE(contains(
+      text, "const float MARCH_SHADOW_BIAS = " + codegen::format_literal(float(100.0 * 3e-6), d)));
   EXPECT_TRUE(contains(text, "const int MARCH_MAX_REFINE = 7;"));
   EXPECT_TRUE(contains(text, "const int MARCH_MAX_STEPS = 999;"));
   EXPECT_TRUE(contains(text, "const int MARCH_MAX_SPLIT = 4;"));
@@ -120,8 +120,8 @@ TEST(GlslEmitter, HeaderNamesTheSceneTheExpressionAsWrittenAndEveryCompiledInOpt
   EXPECT_TRUE(contains(text, "f = " + plan.surfaces[0].surface.f));
   int compiled_in = 0;
   for (const auto& [key, value] : plan.options()) {
-    const bool run_time = key.rfind("camera.", 0) == 0 || key.rfind("image.", 0) == 0 ||
-                          key.rfind("params.", 0) == 0;
+    const bool run_time =
+        key.rfind("camera.", 0) == 0 || key.rfind("image.", 0) == 0 || key.rfind("params.", 0) == 0;
     EXPECT_EQ(contains(text, "//   " + key + " = " + value + "\n"), !run_time) << key;
     compiled_in += !run_time;
   }
@@ -159,11 +159,11 @@ TEST(GlslEmitter, InvalidGeneratedCodeIsReportedAgainstTheSurfaceWithTheOffendin
       EXPECT_TRUE(contains(text, "surface 'torus'")) << text;
       EXPECT_TRUE(contains(text, surface.f)) << text;  // the expression as written
       EXPECT_TRUE(contains(text, "generated line ")) << text;
-      EXPECT_TRUE(contains(text, "`  float v" + std::to_string(undefined_value - 1) + " = " +
-                                     name + " * "))
+      EXPECT_TRUE(
+          contains(text, "`  float v" + std::to_string(undefined_value - 1) + " = " + name + " * "))
           << text;  // the offending line itself, quoted
       EXPECT_TRUE(contains(text, "undeclared identifier")) << text;
-      EXPECT_FALSE(contains(text, "ERROR: 0:")) << text;  // not the raw log
+      EXPECT_FALSE(contains(text, "ERROR: 0:")) << text;      // not the raw log
       EXPECT_EQ(text.find('\n'), std::string::npos) << text;  // one line
     }
   }

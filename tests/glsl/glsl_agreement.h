@@ -60,14 +60,14 @@ inline void expect_agreement(const Frame& cpu, const Frame& gl, const std::strin
       "%s: hits cpu %zu gl %zu, mismatches %zu (%.4f %%), median |dZ| %.3g, max |dZ| %.3g, "
       "PSNR %.2f dB, RGB max %.3g, invalid-count mismatches %zu, evaluations cpu %.0f gl %.0f "
       "(%.3f %% apart; per pixel differ on %zu)\n",
-      what.c_str(), d.hits_a, d.hits_b, d.hit_mismatches, 100.0 * d.hit_mismatch_share,
-      median_dz, max_dz, psnr, d.rgb_max_abs, d.invalid_mismatches, evals_cpu, evals_gl, 100.0 * evals_rel, steps_differ);
+      what.c_str(), d.hits_a, d.hits_b, d.hit_mismatches, 100.0 * d.hit_mismatch_share, median_dz,
+      max_dz, psnr, d.rgb_max_abs, d.invalid_mismatches, evals_cpu, evals_gl, 100.0 * evals_rel,
+      steps_differ);
   EXPECT_GT(d.hits_a, 0u) << what << ": the cpu frame hits nothing, so nothing is compared";
   EXPECT_LE(d.hit_mismatch_share, limits.hit_mismatch_share) << what;
   EXPECT_LE(median_dz, limits.median_dz) << what;
   EXPECT_GE(psnr, limits.psnr_db) << what;
-  EXPECT_LE(double(d.invalid_mismatches), limits.invalid_mismatch_share * double(d.pixels))
-      << what;
+  EXPECT_LE(double(d.invalid_mismatches), limits.invalid_mismatch_share * double(d.pixels)) << what;
   EXPECT_LE(evals_rel, limits.evaluations_rel) << what;
   EXPECT_LE(double(steps_differ), limits.steps_mismatch_share * double(d.pixels)) << what;
 }

@@ -46,8 +46,8 @@ TEST_P(GlslOnLlvmpipe, AgreesWithTheCpuPathAt320x180) {
   GlslPath& path = path_for(GetParam().variant, gl::Backend::egl);
   const RenderResult r = path.render(plan, {});
   glsl_test::expect_agreement(cpu_poster_frame(GetParam().scene), r.frame,
-                              path.name() + " (" + path.context().backend() + ", " +
-                                  path.device() + ") vs cpu, " + GetParam().scene,
+                              path.name() + " (" + path.context().backend() + ", " + path.device() +
+                                  ") vs cpu, " + GetParam().scene,
                               glsl_test::llvmpipe_limits());
   EXPECT_EQ(r.frame.metadata.at("path"), path.name());
 }
@@ -77,8 +77,9 @@ TEST(GlslMirrorsTheCore, SpendsTheCpuPathsEvaluationsPixelForPixel) {
     Refiner refine;
     double steps_mismatch_share;
   };
-  for (const Run& run : {Run{"torus", Refiner::ridders, 1e-3}, Run{"torus", Refiner::bisection, 1e-3},
-                         Run{"blobby", Refiner::bisection, 5e-3}}) {
+  for (const Run& run :
+       {Run{"torus", Refiner::ridders, 1e-3}, Run{"torus", Refiner::bisection, 1e-3},
+        Run{"blobby", Refiner::bisection, 5e-3}}) {
     Scene s = load_scene(
         (glsl_test::source_root() / "scenes/poster" / (std::string(run.scene) + ".toml")).string());
     s.image = {320, 180};
@@ -192,8 +193,8 @@ TEST(GlslValidity, InvalidRootsOfAJumpAreFlaggedAndHighlightedAsOnTheCpuPath) {
       flagged_cpu += cpu.invalid[k] > 0;
       flagged_gl += gl.invalid[k] > 0;
       shaded_gl += gl.hit(k);
-      magenta_gl += gl.rgba[4 * k] == 1.0f && gl.rgba[4 * k + 1] == 0.0f &&
-                    gl.rgba[4 * k + 2] == 1.0f;
+      magenta_gl +=
+          gl.rgba[4 * k] == 1.0f && gl.rgba[4 * k + 1] == 0.0f && gl.rgba[4 * k + 2] == 1.0f;
       differ += (cpu.invalid[k] > 0) != (gl.invalid[k] > 0);
     }
     EXPECT_GT(flagged_cpu, gl.pixel_count() / 20);
@@ -218,7 +219,8 @@ TEST(GlslValidity, PolesOfTanAreFlaggedAndItsRealRootsHitAsOnTheCpuPath) {
     options.variant = variant;
     options.backend = gl::Backend::egl;
     const Frame gl = GlslPath(options).render(plan, {}).frame;
-    glsl_test::expect_agreement(cpu, gl, std::string(glsl::name_of(variant)) + " vs cpu, tan(x) - 2",
+    glsl_test::expect_agreement(cpu, gl,
+                                std::string(glsl::name_of(variant)) + " vs cpu, tan(x) - 2",
                                 glsl_test::llvmpipe_limits());
   }
 }

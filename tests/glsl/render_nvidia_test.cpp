@@ -40,9 +40,9 @@ GlslPath* nvidia_path(Variant variant, std::string& why) {
   return paths[variant].get();
 }
 
-#define ISOTRACE_NVIDIA_PATH_OR_SKIP(path, variant)                         \
-  std::string why_##path;                                                   \
-  GlslPath* path = nvidia_path(variant, why_##path);                        \
+#define ISOTRACE_NVIDIA_PATH_OR_SKIP(path, variant)  \
+  std::string why_##path;                            \
+  GlslPath* path = nvidia_path(variant, why_##path); \
   if (!path) GTEST_SKIP() << "no NVIDIA GL (needs the GPU host): " << why_##path
 
 struct Case {
@@ -52,8 +52,8 @@ struct Case {
 };
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
-  std::string name = info.param.scene + "_" + std::string(glsl::name_of(info.param.variant)) +
-                     "_" + std::to_string(info.param.width);
+  std::string name = info.param.scene + "_" + std::string(glsl::name_of(info.param.variant)) + "_" +
+                     std::to_string(info.param.width);
   for (char& c : name)
     if (c == '-') c = '_';
   return name;
@@ -75,7 +75,8 @@ std::vector<Case> agreement_cases() {
   std::vector<Case> cases;
   for (const char* scene : {"three-spheres", "torus", "blobby"})
     for (Variant v : {Variant::fragment, Variant::compute})
-      for (auto [w, h] : {std::pair{320, 180}, std::pair{1920, 1080}}) cases.push_back({scene, v, w, h});
+      for (auto [w, h] : {std::pair{320, 180}, std::pair{1920, 1080}})
+        cases.push_back({scene, v, w, h});
   return cases;
 }
 
@@ -94,10 +95,11 @@ TEST_P(GlslFrameTimes, ArePrintedWithTheCardsName) {
   ASSERT_EQ(r.times.gpu_ms.size(), 100u);
   const stats::Distribution gpu = stats::summarize(r.times.gpu_ms);
   const stats::Distribution wall = stats::summarize(r.times.wall_ms);
-  std::printf("FRAME-TIME %s | %s | %s | %dx%d | gpu median %.4f ms std %.4f | wall median %.3f ms "
-              "std %.3f\n",
-              path->device().c_str(), path->name().c_str(), c.scene.c_str(), c.width, c.height,
-              gpu.p50, gpu.std, wall.p50, wall.std);
+  std::printf(
+      "FRAME-TIME %s | %s | %s | %dx%d | gpu median %.4f ms std %.4f | wall median %.3f ms "
+      "std %.3f\n",
+      path->device().c_str(), path->name().c_str(), c.scene.c_str(), c.width, c.height, gpu.p50,
+      gpu.std, wall.p50, wall.std);
   EXPECT_GT(gpu.p50, 0.0);
 }
 
@@ -105,7 +107,8 @@ std::vector<Case> timing_cases() {
   std::vector<Case> cases;
   for (const char* scene : {"three-spheres", "torus", "blobby"})
     for (Variant v : {Variant::fragment, Variant::compute})
-      for (auto [w, h] : {std::pair{1920, 1080}, std::pair{3840, 2160}}) cases.push_back({scene, v, w, h});
+      for (auto [w, h] : {std::pair{1920, 1080}, std::pair{3840, 2160}})
+        cases.push_back({scene, v, w, h});
   return cases;
 }
 

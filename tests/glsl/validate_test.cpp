@@ -18,9 +18,9 @@ TEST(GlslValidate, PlainUniformsPassAsOrdinaryGlsl) {
 }
 
 TEST(GlslValidate, AnErrorComesBackWithItsLine) {
-  const Validation v = validate(
-      "#version 450 core\nout vec4 c;\nvoid main() {\n  c = vec4(nowhere, 1.0);\n}\n",
-      Stage::fragment);
+  const Validation v =
+      validate("#version 450 core\nout vec4 c;\nvoid main() {\n  c = vec4(nowhere, 1.0);\n}\n",
+               Stage::fragment);
   ASSERT_FALSE(v.ok);
   ASSERT_FALSE(v.errors.empty()) << v.log;
   EXPECT_EQ(v.errors[0].line, 4);

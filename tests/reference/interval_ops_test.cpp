@@ -40,18 +40,17 @@ std::vector<double> samples(Interval x, int n) {
   return s;
 }
 
-// Checks one sample value against the enclosure; returns false (and reports) on a miss.
-bool encloses(const IntervalValue& r, double v, const std::string& what) {
-  if (std::isnan(v) || std::isinf(v)) {
-    if (r.maybe_undefined()) return true;
-    ADD_FAILURE() << what << " = " << v << " but the result claims to be defined everywhere";
-    return false;
-  }
-  if (r.may_contain(v)) return true;
+// Whether one sample value is enclosed: a defined value must lie in a piece, and an undefined
+// one (NaN, or +-inf from a pole) needs the "maybe undefined" flag.
+bool encloses(const IntervalValue& r, double v) {
+  if (std::isnan(v) || std::isinf(v)) return r.maybe_undefined();
+  return r.may_contain(v);
+}
+
+void report_miss(const IntervalValue& r, double v, const std::string& what) {
   const Interval h = r.hull();
-  ADD_FAILURE() << what << " = " << v << " outside the result (hull [" << h.lo << ", " << h.hi
-                << "], " << r.count() << " pieces)";
-  return false;
+  ADD_FAILURE() << what << " = " << v << " not enclosed (hull [" << h.lo << ", " << h.hi << "], "
+                << r.count() << " pieces, maybe undefined " << r.maybe_undefined() << ")";
 }
 
 struct UnaryCase {
@@ -72,7 +71,8 @@ void check_unary(const UnaryCase& c, unsigned seed) {
     bool all_defined = true;
     for (double v : samples(x, kSamples)) {
       const double fv = c.f(v);
-      if (!encloses(r, fv, c.name + "(" + std::to_string(v) + ")")) ++failures;
+      if (!encloses(r, fv) && failures++ < 5)
+        report_miss(r, fv, c.name + "(" + std::to_string(v) + ")");
       if (std::isfinite(fv)) {
         smin = std::min(smin, fv);
         smax = std::max(smax, fv);
@@ -135,8 +135,8 @@ void check_binary(const BinaryCase& c, unsigned seed) {
     for (double x : samples(a, 40))
       for (double y : samples(b, 40)) {
         const double fv = c.f(x, y);
-        if (!encloses(r, fv, c.name + "(" + std::to_string(x) + ", " + std::to_string(y) + ")"))
-          ++failures;
+        if (!encloses(r, fv) && failures++ < 5)
+          report_miss(r, fv, c.name + "(" + std::to_string(x) + ", " + std::to_string(y) + ")");
         if (std::isfinite(fv)) {
           smin = std::min(smin, fv);
           smax = std::max(smax, fv);

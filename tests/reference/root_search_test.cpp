@@ -199,6 +199,37 @@ TEST(RootSearch, TangentRayOnASphereIsUncertainOrTheTangentPoint) {
   EXPECT_NEAR(mid(ri), 3.0 - std::sqrt(2e-6 - 1e-12), 1e-9);
 }
 
+TEST(RootSearch, TwoRootsAMillionthApartAreSeparatedAndTheFirstIsReported) {
+  RayCase c("(x - 1)*(x - 1.000001)", {-2.0, 0.0, 0.0}, {1.0, 0.0, 0.0});
+  const RootSearchResult r = c.search(0.0, 6.0);
+  ASSERT_EQ(r.status, RootStatus::root);
+  EXPECT_NEAR(mid(r), 3.0, 1e-10);
+}
+
+TEST(RootSearch, HighFrequencyRootIsTheFirstOfMany) {
+  // sin(40 x) = 0.5 first at x = pi / 240 from x = 0.001 on; dozens of roots follow.
+  RayCase c("sin(40*x) - 0.5", {0.001, 0.0, 0.0}, {1.0, 0.0, 0.0});
+  const RootSearchResult r = c.search(0.0, 5.0);
+  ASSERT_EQ(r.status, RootStatus::root);
+  EXPECT_NEAR(mid(r), std::asin(0.5) / 40.0 - 0.001, 1e-10);
+}
+
+TEST(RootSearch, FarSphereAtTenThousandUnitsIsFoundToTheTolerance) {
+  RayCase c("(x - 10000)^2 + y^2 + z^2 - 1", {0.0, 0.3, 0.0}, {1.0, 0.0, 0.0});
+  const RootSearchResult r = c.search(9990.0, 10010.0, 2e-10);
+  ASSERT_EQ(r.status, RootStatus::root);
+  EXPECT_NEAR(mid(r), 10000.0 - std::sqrt(1.0 - 0.09), 1e-9);
+}
+
+TEST(RootSearch, SqrtOfASumOfSquaresIsDefinedOnItsAxis) {
+  // The torus written with a square root: the ray crosses the axis x = z = 0, where the
+  // argument of sqrt is exactly 0 (directed rounding keeps 0 + 0 at 0, not -denorm_min).
+  RayCase c("(sqrt(x^2 + z^2) - 1)^2 + y^2 - 0.16", {-0.5, 0.0, 0.0}, {1.0, 0.0, 0.0});
+  const RootSearchResult r = c.search(0.0, 3.0);
+  ASSERT_EQ(r.status, RootStatus::root);
+  EXPECT_NEAR(mid(r), 1.1, 1e-10);
+}
+
 TEST(RootSearch, SpentBudgetMakesTheRayUncertainNotEmpty) {
   RayCase c("sin(40*x)*sin(40*y) - 0.999", {-1.0, -0.9, 0.0}, {1.0, 0.93, 0.05});
   const RootSearchResult r = c.search(0.0, 3.0, 1e-10, 20);

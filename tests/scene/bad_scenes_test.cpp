@@ -39,7 +39,7 @@ const BadScene kBadScenes[] = {
     {"zero-width.toml", 2, 9, "image.width", "must be between 1 and 16384, got 0"},
     {"negative-step.toml", 2, 8, "march.step", "must be positive, got -0.3"},
     {"zero-tolerance.toml", 2, 13, "march.tolerance", "must be positive, got 0"},
-    {"max-split-too-large.toml", 2, 13, "march.max_split", "must be between 0 and 20, got 40"},
+    {"max-split-too-large.toml", 2, 13, "march.max_split", "must be between 0 and 16, got 40"},
     {"unknown-test.toml", 2, 8, "march.test",
      "unknown interval test 'tailor'; expected one of: sign, taylor (did you mean 'taylor'?)"},
     {"unknown-refine.toml", 2, 10, "march.refine",

@@ -1,0 +1,94 @@
+#include "compare/compare_report.h"
+
+#include <filesystem>
+
+#include "common/image/image_file.h"
+#include "compare/build_info.h"
+#include "compare/device_notes.h"
+#include "compare/svg_plot.h"
+#include "compare/text_file.h"
+
+namespace isotrace {
+namespace {
+
+std::string heatmap_name(const std::string& full) {
+  return std::filesystem::path(full).filename().string();
+}
+
+}  // namespace
+
+ReportFiles report_file_names(const Comparison& c) {
+  ReportFiles f;
+  for (const PathRun& r : c.runs) f.runs.push_back({r.label + ".exr", r.label + ".png"});
+  for (const PairComparison& p : c.pairs) {
+    const std::string prefix = c.runs[p.a].label + "-vs-" + c.runs[p.b].label;
+    f.pairs.push_back({prefix + "-colour.png", prefix + "-depth.png", prefix + "-hitmask.png"});
+  }
+  return f;
+}
+
+std::vector<std::string> comparison_notes(const Comparison& c) {
+  std::vector<std::string> notes;
+  std::vector<DeviceRun> devices;
+  bool host_path = false;
+  for (const PathRun& r : c.runs) {
+    devices.push_back({r.path, r.device});
+    host_path |= driver_of(r.result.frame.metadata) == "none (host code)";
+  }
+  if (std::string hopper = hopper_note(devices); !hopper.empty()) notes.push_back(hopper);
+  if (host_path)
+    notes.push_back("For paths that run on the host (cpu, reference) the GPU time is the "
+                    "render loop's own time: there is no device and no readback.");
+  return notes;
+}
+
+std::string pair_math_mode(const Comparison& c, const PairComparison& pair) {
+  const PathRun& a = c.runs[pair.a];
+  const PathRun& b = c.runs[pair.b];
+  if (!is_glsl_vs_cuda(a.path, b.path)) return "";
+  const PathRun& cuda = a.path == "cuda" ? a : b;
+  std::string mode = cuda_math_mode(cuda.result.frame.metadata);
+  if (mode.empty()) mode = c.path_options.fast_math ? "fast-math on" : "fast-math off";
+  return "cuda " + mode;
+}
+
+std::string frame_time_svg(const Comparison& c) {
+  std::vector<NamedSamples> series;
+  for (const PathRun& r : c.runs)
+    series.push_back({r.label + " (" + r.device + ")", r.result.times.gpu_ms});
+  return svg_histograms(c.plan.scene_name + ": GPU time per frame, " +
+                            std::to_string(c.plan.image.width) + "x" +
+                            std::to_string(c.plan.image.height),
+                        series, "ms");
+}
+
+ReportFiles write_compare_report(const Comparison& c, const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw Error("cannot create the report folder: " + (ec ? ec.message() : "not a folder"),
+                {dir, 0, 0}, "-o");
+  const std::filesystem::path root(dir);
+  const ReportFiles files = report_file_names(c);
+
+  for (size_t i = 0; i < c.runs.size(); ++i) {
+    write_image(c.runs[i].result.frame, (root / files.runs[i].exr).string());
+    write_image(c.runs[i].result.frame, (root / files.runs[i].png).string());
+  }
+  for (size_t i = 0; i < c.pairs.size(); ++i) {
+    const PairComparison& p = c.pairs[i];
+    const std::string prefix =
+        (root / (c.runs[p.a].label + "-vs-" + c.runs[p.b].label)).string();
+    const HeatmapFiles written =
+        write_heatmaps(c.runs[p.a].result.frame, c.runs[p.b].result.frame, prefix);
+    if (heatmap_name(written.colour) != files.pairs[i].colour)
+      throw Error("heatmap written as " + written.colour + ", expected " + files.pairs[i].colour);
+  }
+  write_text_file((root / files.frame_times).string(), frame_time_svg(c));
+  const std::string date = utc_timestamp();
+  write_text_file((root / files.markdown).string(), report_markdown(c, files, date));
+  write_text_file((root / files.json).string(), report_json(c, files, date));
+  return files;
+}
+
+}  // namespace isotrace
