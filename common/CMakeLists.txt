@@ -27,3 +27,6 @@ isotrace_common_part(isotrace_image DIRS image LIBS OpenEXR::OpenEXR PNG::PNG)
 isotrace_common_part(isotrace_stats DIRS stats)
 isotrace_common_part(isotrace_common DIRS . cpu
   LIBS isotrace_expr isotrace_scene isotrace_image isotrace_stats Threads::Threads)
+isotrace_common_part(isotrace_interval DIRS interval LIBS isotrace_expr)
+# The certified reference path: interval arithmetic on the same SSA programs, in double.
+isotrace_common_part(isotrace_reference DIRS reference LIBS isotrace_interval isotrace_common)

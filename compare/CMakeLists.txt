@@ -5,7 +5,7 @@ file(GLOB_RECURSE ISOTRACE_COMPARE_SOURCES CONFIGURE_DEPENDS
 list(FILTER ISOTRACE_COMPARE_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(isotrace_compare STATIC ${ISOTRACE_COMPARE_SOURCES})
 target_link_libraries(isotrace_compare
-  PUBLIC isotrace_common isotrace_shader
+  PUBLIC isotrace_common isotrace_reference isotrace_shader
   PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR PNG::PNG)
 if(ISOTRACE_HAVE_CUDA)
   target_link_libraries(isotrace_compare PUBLIC isotrace_cuda)

@@ -1,10 +1,15 @@
 #include "compare/accuracy.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "common/error.h"
+#include "common/reference/reference_render.h"
 #include "common/stats/percentile.h"
 
 namespace isotrace {
@@ -24,6 +29,25 @@ DtStats summarise(std::vector<double> v) {
   s.p99 = stats::percentile_sorted(v, 0.99);
   s.max = v.back();
   return s;
+}
+
+// What the reference depends on: everything of the plan but its march and shading options,
+// and the bounds (which Plan::options() does not print).
+std::string geometry_key(const Plan& plan) {
+  std::string key;
+  for (const auto& [name, value] : plan.options())
+    if (name.rfind("march.", 0) != 0 && name.rfind("shading.", 0) != 0)
+      key += name + "=" + value + "\n";
+  char buf[256];
+  for (const PlannedSurface& s : plan.surfaces) {
+    const Bounds& b = s.surface.bounds;
+    std::snprintf(buf, sizeof buf,
+                  "bounds %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+                  int(b.kind), b.center[0], b.center[1], b.center[2], b.radius, b.min[0], b.min[1],
+                  b.min[2], b.max[0], b.max[1], b.max[2]);
+    key += buf;
+  }
+  return key;
 }
 
 }  // namespace
@@ -115,6 +139,40 @@ std::map<std::string, double> accuracy_fields(const AccuracyReport& r) {
       {"dt.max", r.dt.max},
       {"threshold.absolute", r.options.tolerance_factor * r.options.tolerance},
       {"threshold.relative", r.options.relative},
+  };
+}
+
+ReferenceAccuracyHook reference_accuracy_hook(const reference::ReferenceOptions& options) {
+  struct Cache {
+    std::mutex mutex;
+    std::string key;
+    std::shared_ptr<const ReferenceImage> image;
+  };
+  auto cache = std::make_shared<Cache>();
+  return [cache, options](const Plan& plan, const Frame& frame) {
+    const std::string key = geometry_key(plan);
+    std::shared_ptr<const ReferenceImage> image;
+    double ms = 0.0;
+    {
+      // One reference at a time: it uses every core already, and a second caller with the
+      // same geometry should wait for it rather than render it again.
+      std::lock_guard<std::mutex> lock(cache->mutex);
+      if (cache->image && cache->key == key) {
+        image = cache->image;
+      } else {
+        const auto start = std::chrono::steady_clock::now();
+        image = std::make_shared<const ReferenceImage>(render_reference(plan, options));
+        ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                 .count();
+        cache->key = key;
+        cache->image = image;
+      }
+    }
+    std::map<std::string, double> fields = accuracy_fields(measure_accuracy(
+        frame, *image, accuracy_options_for(plan), reference_probe(plan, options)));
+    fields["reference.ms"] = ms;
+    fields["reference.uncertain"] = double(image->count(RootStatus::uncertain));
+    return fields;
   };
 }
 

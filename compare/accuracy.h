@@ -1,5 +1,6 @@
 // Accuracy of a path's Frame against the certified reference (common/reference/): every error
-// figure in a report comes from here.
+// figure in a report comes from here. (measure_accuracy needs only the ReferenceImage; the
+// hook at the end renders one, so a target using it links isotrace_reference.)
 //
 // Per pixel, with the reference's status and first root t_ref, and the path's depth z:
 //   uncertain       the reference could not certify the pixel: counted, and left out of
@@ -34,6 +35,7 @@
 #include "common/image/frame.h"
 #include "common/plan.h"
 #include "common/reference/reference_image.h"
+#include "common/reference/reference_tracer.h"
 
 namespace isotrace {
 
@@ -83,5 +85,15 @@ AccuracyReport measure_accuracy(const Frame& path, const ReferenceImage& referen
 
 // Every figure by a stable name ("missed_roots", "dt.median", ...), for report.json and CSV.
 std::map<std::string, double> accuracy_fields(const AccuracyReport& report);
+
+// The harness's accuracy hook (compare/comparison.h's AccuracyHook): for each (plan, frame) it
+// renders the reference for the plan's geometry -- once, then from a cache, since the march
+// options (test, refiner, step, tolerance) that vary between runs do not change the reference
+// -- and returns accuracy_fields(measure_accuracy(frame, reference, accuracy_options_for(plan),
+// reference_probe(plan))) plus "reference.ms" (the reference render's time for this call, 0
+// when cached) and "reference.uncertain". Safe to call from several threads.
+using ReferenceAccuracyHook =
+    std::function<std::map<std::string, double>(const Plan& plan, const Frame& frame)>;
+ReferenceAccuracyHook reference_accuracy_hook(const reference::ReferenceOptions& options = {});
 
 }  // namespace isotrace

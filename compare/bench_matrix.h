@@ -51,8 +51,8 @@ struct BenchRow {
   // Frames per second from the GPU time, 1000 / ms per frame, then their mean and sample
   // standard deviation: what the poster's table gives. NaN when the row has no positive time.
   double fps_mean = 0, fps_std = 0;
-  std::string baseline;          // the path diffed against
-  std::optional<FrameDiff> diff;  // missing when the baseline could not render this cell
+  std::string baseline;                    // the path diffed against
+  std::optional<FrameDiff> diff;           // missing when the baseline could not render this cell
   std::map<std::string, double> accuracy;  // issue 7's columns
   std::string error;  // non-empty: this cell failed (its figures are empty); the others ran
 

@@ -30,16 +30,35 @@ std::vector<std::string> csv_cells(const BenchRow& r) {
   auto num = [&](double v) { return ok ? sig(v) : std::string(); };
   const bool diffed = ok && r.diff;
   std::vector<std::string> cells = {
-      r.scene, r.path, r.device, r.test, r.refine, sig(r.step), std::to_string(r.width),
-      std::to_string(r.height), std::to_string(r.warmup), std::to_string(r.frames), r.cuda_math,
-      ok ? std::to_string(r.gpu_ms.n) : "", num(r.gpu_ms.mean), num(r.gpu_ms.std),
-      num(r.gpu_ms.p50), num(r.gpu_ms.p95), ok ? std::to_string(r.wall_ms.n) : "",
-      num(r.wall_ms.mean), num(r.wall_ms.std), num(r.wall_ms.p50), num(r.wall_ms.p95),
-      num(r.fps_mean), num(r.fps_std), r.baseline,
+      r.scene,
+      r.path,
+      r.device,
+      r.test,
+      r.refine,
+      sig(r.step),
+      std::to_string(r.width),
+      std::to_string(r.height),
+      std::to_string(r.warmup),
+      std::to_string(r.frames),
+      r.cuda_math,
+      ok ? std::to_string(r.gpu_ms.n) : "",
+      num(r.gpu_ms.mean),
+      num(r.gpu_ms.std),
+      num(r.gpu_ms.p50),
+      num(r.gpu_ms.p95),
+      ok ? std::to_string(r.wall_ms.n) : "",
+      num(r.wall_ms.mean),
+      num(r.wall_ms.std),
+      num(r.wall_ms.p50),
+      num(r.wall_ms.p95),
+      num(r.fps_mean),
+      num(r.fps_std),
+      r.baseline,
       diffed ? std::to_string(r.diff->hit_mismatches) : "",
       diffed ? sig(r.diff->abs_dz.p50) : "",
       diffed ? psnr_text(r.diff->psnr_db, r.diff->colour_identical()) : "",
-      diffed ? sig(r.diff->rgb_rmse) : "", r.error};
+      diffed ? sig(r.diff->rgb_rmse) : "",
+      r.error};
   return cells;
 }
 
@@ -47,12 +66,11 @@ std::vector<std::string> csv_cells(const BenchRow& r) {
 
 const std::vector<std::string>& bench_csv_columns() {
   static const std::vector<std::string> columns = {
-      "scene",        "path",         "device",      "test",        "refine",
-      "step",         "width",        "height",      "warmup",      "frames",
-      "cuda_math",    "gpu_n",        "gpu_mean_ms", "gpu_std_ms",  "gpu_p50_ms",
-      "gpu_p95_ms",   "wall_n",       "wall_mean_ms", "wall_std_ms", "wall_p50_ms",
-      "wall_p95_ms",  "fps_mean",     "fps_std",     "baseline",    "hit_mismatches",
-      "median_abs_dz", "psnr_db",     "rgb_rmse",    "error"};
+      "scene",          "path",          "device",      "test",       "refine",    "step",
+      "width",          "height",        "warmup",      "frames",     "cuda_math", "gpu_n",
+      "gpu_mean_ms",    "gpu_std_ms",    "gpu_p50_ms",  "gpu_p95_ms", "wall_n",    "wall_mean_ms",
+      "wall_std_ms",    "wall_p50_ms",   "wall_p95_ms", "fps_mean",   "fps_std",   "baseline",
+      "hit_mismatches", "median_abs_dz", "psnr_db",     "rgb_rmse",   "error"};
   return columns;
 }
 
@@ -83,12 +101,13 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
     nlohmann::json accuracy = nlohmann::json::object();
     for (const auto& [k, v] : r.accuracy) accuracy[k] = json_number(v);
     nlohmann::json j = {
-        {"scene", r.scene},   {"scene_path", r.scene_path}, {"path", r.path},
-        {"device", r.device}, {"cuda_math", r.cuda_math},   {"test", r.test},
-        {"refine", r.refine}, {"step", r.step},             {"width", r.width},
-        {"height", r.height}, {"warmup", r.warmup},         {"frames", r.frames},
-        {"baseline", r.baseline},
-        {"accuracy", accuracy},
+        {"scene", r.scene},         {"scene_path", r.scene_path},
+        {"path", r.path},           {"device", r.device},
+        {"cuda_math", r.cuda_math}, {"test", r.test},
+        {"refine", r.refine},       {"step", r.step},
+        {"width", r.width},         {"height", r.height},
+        {"warmup", r.warmup},       {"frames", r.frames},
+        {"baseline", r.baseline},   {"accuracy", accuracy},
     };
     if (r.ok()) {
       j["gpu_ms"] = json_distribution(r.gpu_ms);

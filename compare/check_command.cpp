@@ -3,6 +3,10 @@
 #include "common/march/method_names.h"
 #include "common/scene/scene_loader.h"
 #include "compare/commands.h"
+#include "shader_path/glsl_emitter.h"
+#ifdef ISOTRACE_HAVE_CUDA
+#include "cuda_path/kernel_source.h"
+#endif
 
 namespace isotrace {
 namespace {
@@ -68,8 +72,24 @@ void print_plan(const Plan& plan, std::ostream& out) {
   }
 }
 
+// The generated source a path would compile, validated where a validator exists, so that
+// `check --emit` shows exactly what the driver or NVRTC receives.
+static std::string emitted_source(const Plan& plan, const std::string& target) {
+  if (target == "glsl") return glsl::emit_checked_shader(plan, glsl::Variant::fragment).text();
+  if (target == "glsl-compute")
+    return glsl::emit_checked_shader(plan, glsl::Variant::compute).text();
+#ifdef ISOTRACE_HAVE_CUDA
+  if (target == "cuda") return cuda::generate_kernel_source(plan).text;
+#endif
+  throw Error("cannot emit '" + target + "' (expected glsl, glsl-compute or cuda)", {}, "--emit");
+}
+
 int run_check(const CheckArgs& args, std::ostream& out) {
   const Plan plan = make_plan(load_with_overrides(args.scene, args.expr, args.overrides));
+  if (!args.emit.empty()) {
+    out << emitted_source(plan, args.emit);
+    return 0;
+  }
   print_plan(plan, out);
   return 0;
 }

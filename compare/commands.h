@@ -31,7 +31,7 @@ struct RenderArgs {
 
 struct CompareArgs {
   std::string scene;
-  std::string paths = "all";  // comma-separated; "all": every known path that can run here
+  std::string paths = "all";           // comma-separated; "all": every known path that can run here
   std::string output = "out/compare";  // the report's folder
   Overrides overrides;
   PathOptions path_options;

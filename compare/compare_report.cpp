@@ -37,8 +37,9 @@ std::vector<std::string> comparison_notes(const Comparison& c) {
   }
   if (std::string hopper = hopper_note(devices); !hopper.empty()) notes.push_back(hopper);
   if (host_path)
-    notes.push_back("For paths that run on the host (cpu, reference) the GPU time is the "
-                    "render loop's own time: there is no device and no readback.");
+    notes.push_back(
+        "For paths that run on the host (cpu, reference) the GPU time is the "
+        "render loop's own time: there is no device and no readback.");
   return notes;
 }
 
@@ -77,8 +78,7 @@ ReportFiles write_compare_report(const Comparison& c, const std::string& dir) {
   }
   for (size_t i = 0; i < c.pairs.size(); ++i) {
     const PairComparison& p = c.pairs[i];
-    const std::string prefix =
-        (root / (c.runs[p.a].label + "-vs-" + c.runs[p.b].label)).string();
+    const std::string prefix = (root / (c.runs[p.a].label + "-vs-" + c.runs[p.b].label)).string();
     const HeatmapFiles written =
         write_heatmaps(c.runs[p.a].result.frame, c.runs[p.b].result.frame, prefix);
     if (heatmap_name(written.colour) != files.pairs[i].colour)

@@ -16,8 +16,8 @@ struct ReportFiles {
   struct Images {
     std::string exr, png;
   };
-  std::vector<Images> runs;           // per Comparison::runs
-  std::vector<HeatmapFiles> pairs;    // per Comparison::pairs: "<a>-vs-<b>-colour.png", ...
+  std::vector<Images> runs;         // per Comparison::runs
+  std::vector<HeatmapFiles> pairs;  // per Comparison::pairs: "<a>-vs-<b>-colour.png", ...
   std::string frame_times = "frame-times.svg";
   std::string json = "report.json";
   std::string markdown = "report.md";
@@ -34,8 +34,7 @@ std::string pair_math_mode(const Comparison& c, const PairComparison& pair);
 
 // The documents, as text. `date` is printed as given (build_info.h's utc_timestamp()).
 std::string report_json(const Comparison& c, const ReportFiles& files, const std::string& date);
-std::string report_markdown(const Comparison& c, const ReportFiles& files,
-                            const std::string& date);
+std::string report_markdown(const Comparison& c, const ReportFiles& files, const std::string& date);
 
 // The frame-time figure: one histogram of GPU time per run, named by label and device.
 std::string frame_time_svg(const Comparison& c);

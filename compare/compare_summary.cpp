@@ -18,16 +18,16 @@ void print_compare_summary(const Comparison& c, std::ostream& out) {
   size_t width = 4;
   for (const PathRun& r : c.runs) width = std::max(width, r.label.size());
   for (const PathRun& r : c.runs)
-    out << "  " << std::left << std::setw(int(width)) << r.label << std::right
-        << "  gpu median " << std::setw(9) << fixed(r.gpu_ms.p50, 3) << " ms, std "
-        << std::setw(8) << fixed(r.gpu_ms.std, 3) << " ms, wall median " << std::setw(9)
-        << fixed(r.wall_ms.p50, 3) << " ms  (" << r.device << ")\n";
+    out << "  " << std::left << std::setw(int(width)) << r.label << std::right << "  gpu median "
+        << std::setw(9) << fixed(r.gpu_ms.p50, 3) << " ms, std " << std::setw(8)
+        << fixed(r.gpu_ms.std, 3) << " ms, wall median " << std::setw(9) << fixed(r.wall_ms.p50, 3)
+        << " ms  (" << r.device << ")\n";
   for (const SkippedPath& s : c.skipped) out << "  " << skipped_line(s) << "\n";
   for (const PairComparison& pair : c.pairs) {
     const FrameDiff& d = pair.diff;
     out << "  " << c.runs[pair.a].label << " vs " << c.runs[pair.b].label << ": "
-        << d.hit_mismatches << " hit mismatches, median |dZ| " << sig_cell(d.abs_dz.p50) << ", PSNR "
-        << psnr_text(d.psnr_db, d.colour_identical()) << " dB";
+        << d.hit_mismatches << " hit mismatches, median |dZ| " << sig_cell(d.abs_dz.p50)
+        << ", PSNR " << psnr_text(d.psnr_db, d.colour_identical()) << " dB";
     if (pair.gpu_ratio)
       out << ", gpu time ratio " << fixed(pair.gpu_ratio->ratio, 3) << " ["
           << fixed(pair.gpu_ratio->lo, 3) << ", " << fixed(pair.gpu_ratio->hi, 3) << "]";

@@ -72,8 +72,7 @@ Comparison run_comparison(const Plan& plan, const CompareSpec& spec) {
   if (c.runs.empty()) {
     std::string why;
     for (const SkippedPath& s : c.skipped) why += (why.empty() ? "" : "; ") + skipped_line(s);
-    throw Error("no path could render the scene" + (why.empty() ? "" : ": " + why), {},
-                "--paths");
+    throw Error("no path could render the scene" + (why.empty() ? "" : ": " + why), {}, "--paths");
   }
 
   for (size_t a = 0; a < c.runs.size(); ++a) {

@@ -29,13 +29,13 @@ using AccuracyHook =
     std::function<std::map<std::string, double>(const Plan& plan, const Frame& frame)>;
 
 struct PathRun {
-  std::string label;   // unique in the comparison (PathChoice::label); names its files
-  std::string path;    // "cpu", "glsl", ...
-  std::string device;  // Path::device()
+  std::string label;    // unique in the comparison (PathChoice::label); names its files
+  std::string path;     // "cpu", "glsl", ...
+  std::string device;   // Path::device()
   RenderResult result;  // the last measured frame and every measured frame's times
   stats::Distribution gpu_ms, wall_ms;
   size_t hit_pixels = 0;
-  size_t invalid_pixels = 0;  // pixels whose ray met at least one invalid root
+  size_t invalid_pixels = 0;               // pixels whose ray met at least one invalid root
   std::map<std::string, double> accuracy;  // empty unless CompareSpec::accuracy is set
 };
 
@@ -61,8 +61,8 @@ struct Comparison {
   Plan plan;
   RenderRequest request;
   PathOptions path_options;
-  std::vector<PathRun> runs;         // the paths that rendered, in the order asked for
-  std::vector<SkippedPath> skipped;  // unavailable ones first, then those that failed
+  std::vector<PathRun> runs;          // the paths that rendered, in the order asked for
+  std::vector<SkippedPath> skipped;   // unavailable ones first, then those that failed
   std::vector<PairComparison> pairs;  // every pair of runs, (0,1), (0,2), ..., (1,2), ...
 };
 

@@ -7,7 +7,9 @@
 namespace isotrace {
 namespace {
 
-bool is_glsl(const std::string& path) { return path == "glsl" || path == "glsl-compute"; }
+bool is_glsl(const std::string& path) {
+  return path == "glsl" || path == "glsl-compute";
+}
 
 const std::string* find(const std::map<std::string, std::string>& m, const std::string& key) {
   auto it = m.find(key);
@@ -38,11 +40,13 @@ std::string hopper_note(const std::vector<DeviceRun>& runs) {
       "row (a fragment shader) therefore measures that small raster pipeline, not GLSL against "
       "CUDA. ";
   if (compute && cuda)
-    note += "The like-for-like GLSL-vs-CUDA figure is the `glsl-compute` row (glsl-compute / "
-            "cuda).";
+    note +=
+        "The like-for-like GLSL-vs-CUDA figure is the `glsl-compute` row (glsl-compute / "
+        "cuda).";
   else
-    note += "The like-for-like GLSL-vs-CUDA figure is the `glsl-compute` row: run with "
-            "`--paths glsl-compute,cuda` to get it.";
+    note +=
+        "The like-for-like GLSL-vs-CUDA figure is the `glsl-compute` row: run with "
+        "`--paths glsl-compute,cuda` to get it.";
   return note;
 }
 

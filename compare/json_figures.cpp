@@ -36,9 +36,8 @@ nlohmann::json json_distribution(const stats::Distribution& d, bool with_histogr
 }
 
 nlohmann::json json_ratio(const stats::RatioEstimate& r) {
-  return {{"ratio", json_number(r.ratio)}, {"lo", json_number(r.lo)},
-          {"hi", json_number(r.hi)},       {"confidence", r.confidence},
-          {"resamples", r.resamples},      {"seed", r.seed}};
+  return {{"ratio", json_number(r.ratio)}, {"lo", json_number(r.lo)},  {"hi", json_number(r.hi)},
+          {"confidence", r.confidence},    {"resamples", r.resamples}, {"seed", r.seed}};
 }
 
 nlohmann::json json_diff(const FrameDiff& d) {

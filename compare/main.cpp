@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scene and print its plan");
   check_cmd->add_option("scene", check.scene, "scene file (TOML)");
   check_cmd->add_option("--expr", check.expr, "check one expression without a scene file");
+  check_cmd->add_option("--emit", check.emit, "print the generated source instead of the plan")
+      ->check(CLI::IsMember({"glsl", "glsl-compute", "cuda"}));
   check_flags.add_to(*check_cmd);
 
   RenderArgs render;
@@ -74,6 +76,68 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--frames", render.frames, "frames timed")->check(CLI::PositiveNumber);
   render_flags.add_to(*render_cmd);
 
+  CompareArgs compare;
+  MarchFlags compare_flags;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "render one scene through several paths; write report.json, report.md, images");
+  compare_cmd->add_option("scene", compare.scene, "scene file (TOML)")->required();
+  compare_cmd
+      ->add_option("--paths", compare.paths,
+                   "comma-separated paths, or all (every path that can run here)")
+      ->capture_default_str();
+  compare_cmd->add_option("-o,--output", compare.output, "report folder")->capture_default_str();
+  compare_cmd->add_option("--warmup", compare.warmup, "frames rendered and dropped per path")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  compare_cmd->add_option("--frames", compare.frames, "frames timed per path")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  compare_cmd->add_option("--gl", compare.path_options.gl, "GL context for glsl paths")
+      ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
+  compare_cmd->add_flag("--fast-math", compare.path_options.fast_math, "cuda: --use_fast_math");
+  compare_cmd->add_flag("--no-cache", compare.path_options.no_cache,
+                        "cuda: bypass the module cache");
+  compare_flags.add_to(*compare_cmd);
+
+  BenchArgs bench;
+  CLI::App* bench_cmd = app.add_subcommand(
+      "bench", "time a matrix of scenes x paths x tests x refiners x steps x sizes (CSV, JSON)");
+  bench_cmd->add_option("scenes", bench.scenes, "scene files (TOML)");
+  bench_cmd->add_flag(
+      "--poster", bench.poster,
+      "the poster's experiment: its three scenes x sign|taylor x bisection|ridders");
+  bench_cmd->add_option("--poster-scenes", bench.poster_scenes, "folder of the poster's scenes")
+      ->capture_default_str();
+  bench_cmd->add_option("--paths", bench.paths, "comma-separated paths, or all")
+      ->capture_default_str();
+  bench_cmd->add_option("--tests", bench.tests, "interval tests (default: each scene's)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(interval_test_names()));
+  bench_cmd->add_option("--refiners", bench.refiners, "refiners (default: each scene's)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(refiner_names()));
+  bench_cmd->add_option("--steps", bench.steps, "marching steps (default: each scene's)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--sizes", bench.sizes, "WIDTHxHEIGHT sizes (default: each scene's)")
+      ->delimiter(',');
+  bench_cmd->add_option("--baseline", bench.baseline,
+                        "path every row is diffed against (default: cpu when it can run)");
+  bench_cmd->add_option("--warmup", bench.warmup, "frames rendered and dropped per row")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  bench_cmd->add_option("--frames", bench.frames, "frames timed per row")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  bench_cmd->add_option("--gl", bench.path_options.gl, "GL context for glsl paths")
+      ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
+  bench_cmd->add_flag("--fast-math", bench.path_options.fast_math, "cuda: --use_fast_math");
+  bench_cmd->add_flag("--no-cache", bench.path_options.no_cache, "cuda: bypass the module cache");
+  bench_cmd
+      ->add_option("-o,--output", bench.output,
+                   "FILE_PREFIX: writes FILE_PREFIX.csv, .json (and .md with --poster)")
+      ->required();
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -87,6 +151,11 @@ int main(int argc, char** argv) {
       render.overrides = render_flags.resolved();
       return run_render(render, std::cout);
     }
+    if (*compare_cmd) {
+      compare.overrides = compare_flags.resolved();
+      return run_compare(compare, std::cout);
+    }
+    if (*bench_cmd) return run_bench(bench, std::cout, &std::cerr);
   } catch (const Error& e) {
     std::cerr << "isotrace: " << e.format() << "\n";
     return 1;

@@ -7,9 +7,12 @@ namespace isotrace {
 std::string markdown_cell(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n') out += ' ';
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
   }
   return out;
 }
@@ -29,7 +32,11 @@ void MarkdownTable::add(std::vector<std::string> cells) {
 std::string MarkdownTable::str() const {
   auto line = [](const std::vector<std::string>& cells) {
     std::string out = "|";
-    for (const auto& c : cells) out += " " + markdown_cell(c) + " |";
+    for (const auto& c : cells) {
+      out += ' ';  // appended piecewise: GCC 12 warns (-Wrestrict, a false positive) on " " + s
+      out += markdown_cell(c);
+      out += " |";
+    }
     return out + "\n";
   };
   std::string out = line(header_) + "|";

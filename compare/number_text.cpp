@@ -20,7 +20,9 @@ std::string sig(double v) {
   return buf;
 }
 
-std::string sig_cell(double v) { return std::isnan(v) ? "-" : sig(v); }
+std::string sig_cell(double v) {
+  return std::isnan(v) ? "-" : sig(v);
+}
 
 std::string psnr_text(double psnr_db, bool identical) {
   return identical ? "inf" : fixed(psnr_db, 2);

@@ -14,8 +14,12 @@
 namespace isotrace {
 namespace {
 
-std::string ms(double v) { return fixed(v, 3); }
-std::string code(const std::string& s) { return "`" + s + "`"; }
+std::string ms(double v) {
+  return fixed(v, 3);
+}
+std::string code(const std::string& s) {
+  return "`" + s + "`";
+}
 
 void header(const Comparison& c, const std::string& date, std::ostream& md) {
   const Plan& p = c.plan;
@@ -25,8 +29,8 @@ void header(const Comparison& c, const std::string& date, std::ostream& md) {
      << p.image.width << "x" << p.image.height << ", test " << code(options.at("march.test"))
      << ", refiner " << code(options.at("march.refine")) << ", step " << options.at("march.step")
      << ", tolerance " << options.at("march.tolerance") << ". " << c.request.frames
-     << " frames timed after " << c.request.warmup << " warm-up frames. " << date
-     << ", isotrace " << isotrace_version() << " (git " << isotrace_git_hash() << ").\n\n";
+     << " frames timed after " << c.request.warmup << " warm-up frames. " << date << ", isotrace "
+     << isotrace_version() << " (git " << isotrace_git_hash() << ").\n\n";
 }
 
 void notes(const Comparison& c, std::ostream& md) {
@@ -34,9 +38,9 @@ void notes(const Comparison& c, std::ostream& md) {
 }
 
 void paths_table(const Comparison& c, std::ostream& md) {
-  MarkdownTable t({"path", "device", "driver", "frames", "GPU p50 ms", "GPU mean ms",
-                   "GPU std ms", "GPU p95 ms", "GPU max ms", "wall p50 ms", "wall p95 ms",
-                   "hit pixels", "invalid-root pixels"},
+  MarkdownTable t({"path", "device", "driver", "frames", "GPU p50 ms", "GPU mean ms", "GPU std ms",
+                   "GPU p95 ms", "GPU max ms", "wall p50 ms", "wall p95 ms", "hit pixels",
+                   "invalid-root pixels"},
                   "lllrrrrrrrrrr");
   for (const PathRun& r : c.runs) {
     std::string driver = driver_of(r.result.frame.metadata);
@@ -64,15 +68,14 @@ std::string ratio_cell(const std::optional<stats::RatioEstimate>& r) {
 
 void ratio_table(const Comparison& c, std::ostream& md) {
   if (c.pairs.empty()) return;
-  MarkdownTable t({"a / b", "GPU time ratio [95% CI]", "wall time ratio [95% CI]", "CUDA math",
-                   "note"},
-                  "lrrll");
+  MarkdownTable t(
+      {"a / b", "GPU time ratio [95% CI]", "wall time ratio [95% CI]", "CUDA math", "note"},
+      "lrrll");
   for (const PairComparison& p : c.pairs)
     t.add({code(c.runs[p.a].label) + " / " + code(c.runs[p.b].label), ratio_cell(p.gpu_ratio),
            ratio_cell(p.wall_ratio), pair_math_mode(c, p), p.ratio_note});
-  const int confidence = c.pairs.front().gpu_ratio
-                             ? int(c.pairs.front().gpu_ratio->confidence * 100 + 0.5)
-                             : 95;
+  const int confidence =
+      c.pairs.front().gpu_ratio ? int(c.pairs.front().gpu_ratio->confidence * 100 + 0.5) : 95;
   md << "## Speed ratios\n\nRatio of medians, median(a) / median(b): above 1, a is slower. "
      << "Percentile bootstrap " << confidence << "% interval.\n\n"
      << t.str() << "\n";
@@ -80,20 +83,20 @@ void ratio_table(const Comparison& c, std::ostream& md) {
 
 void diff_table(const Comparison& c, std::ostream& md) {
   if (c.pairs.empty()) return;
-  MarkdownTable t({"a vs b", "hit mismatches", "share", "median abs dZ", "p95 abs dZ",
-                   "max abs dZ", "RGB RMSE", "PSNR dB", "RGB max", "pixels over threshold",
-                   "normal angle p95 deg", "invalid mismatches"},
-                  "lrrrrrrrrrrr");
+  MarkdownTable t(
+      {"a vs b", "hit mismatches", "share", "median abs dZ", "p95 abs dZ", "max abs dZ", "RGB RMSE",
+       "PSNR dB", "RGB max", "pixels over threshold", "normal angle p95 deg", "invalid mismatches"},
+      "lrrrrrrrrrrr");
   for (const PairComparison& p : c.pairs) {
     const FrameDiff& d = p.diff;
     t.add({code(c.runs[p.a].label) + " vs " + code(c.runs[p.b].label),
            std::to_string(d.hit_mismatches), fixed(100 * d.hit_mismatch_share, 3) + " %",
-           sig_cell(d.abs_dz.p50), sig_cell(d.abs_dz.p95), sig_cell(d.abs_dz.max), sig_cell(d.rgb_rmse),
-           psnr_text(d.psnr_db, d.colour_identical()), sig_cell(d.rgb_max_abs),
-           std::to_string(d.over_threshold), sig_cell(d.normal_angle_deg.p95),
-           std::to_string(d.invalid_mismatches)});
+           sig_cell(d.abs_dz.p50), sig_cell(d.abs_dz.p95), sig_cell(d.abs_dz.max),
+           sig_cell(d.rgb_rmse), psnr_text(d.psnr_db, d.colour_identical()),
+           sig_cell(d.rgb_max_abs), std::to_string(d.over_threshold),
+           sig_cell(d.normal_angle_deg.p95), std::to_string(d.invalid_mismatches)});
   }
-  md << "## Image differences\n\n|dZ| and normal angles on the pixels both paths hit; colour "
+  md << "## Image differences\n\nDepth (abs dZ) and normal angles on the pixels both paths hit; colour "
         "on linear RGB clamped to [0, 1]; a pixel is over threshold when a channel differs by "
         "more than "
      << sig_cell(c.pairs.front().diff.options.colour_threshold) << ".\n\n"
@@ -108,7 +111,9 @@ void accuracy_table(const Comparison& c, std::ostream& md) {
   if (keys.empty()) return;
   std::vector<std::string> header{"path"};
   header.insert(header.end(), keys.begin(), keys.end());
-  MarkdownTable t(header, "l" + std::string(keys.size(), 'r'));
+  std::string align(keys.size() + 1, 'r');
+  align[0] = 'l';
+  MarkdownTable t(header, align);
   for (const PathRun& r : c.runs) {
     std::vector<std::string> row{code(r.label)};
     for (const std::string& k : keys) {
@@ -124,8 +129,8 @@ void pictures(const Comparison& c, const ReportFiles& f, std::ostream& md) {
   md << "## Frame times\n\n![GPU time per frame](" << f.frame_times << ")\n\n## Images\n\n";
   for (size_t i = 0; i < c.runs.size(); ++i)
     md << "### " << c.runs[i].label << " (" << c.runs[i].device << ")\n\n![" << c.runs[i].label
-       << "](" << f.runs[i].png << ")\n\nEvery channel: [" << f.runs[i].exr << "]("
-       << f.runs[i].exr << ")\n\n";
+       << "](" << f.runs[i].png << ")\n\nEvery channel: [" << f.runs[i].exr << "](" << f.runs[i].exr
+       << ")\n\n";
   for (size_t i = 0; i < c.pairs.size(); ++i) {
     const HeatmapFiles& h = f.pairs[i];
     md << "### " << c.runs[c.pairs[i].a].label << " vs " << c.runs[c.pairs[i].b].label

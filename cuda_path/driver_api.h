@@ -1,6 +1,8 @@
 // The CUDA driver API, loaded at run time: libcuda.so.1 exists only where the NVIDIA driver
 // is installed, so the binary links nothing of it and the same build starts everywhere. On a
 // machine without the driver, unavailable_reason() says so in one line and nothing else runs.
+// $ISOTRACE_LIBCUDA, when set, names the file to open instead of libcuda.so.1 (a driver outside
+// the loader's search path; the tests' stand-in driver).
 #pragma once
 
 #include <cuda.h>

@@ -33,6 +33,12 @@ log="$out/gpu-run.log"
 : >"$log"
 say() { echo "gpu-run: $*" | tee -a "$log"; }
 
+# Modules compiled by NVRTC are cached; a private cache, outside $out (whose files the device
+# tool carries back, eight at most), leaves the user's alone and starts empty.
+scratch="$(mktemp -d "${TMPDIR:-/tmp}/isotrace-gpu-run.XXXXXX")"
+trap 'rm -rf "$scratch"' EXIT
+export ISOTRACE_CACHE_DIR="$scratch/module-cache"
+
 # --- Where things are: a bundle, or a repository build ---
 if [[ -x "$here/bin/isotrace" && -f "$here/gpu-tests.txt" ]]; then
   root="$here"
@@ -47,7 +53,7 @@ else
   [[ -d "$build" ]] || { echo "gpu-run: no bundle here and no build (give --build DIR)" >&2; exit 2; }
   bin="$build"
   export ISOTRACE_SOURCE_DIR="$root"
-  test_list="$out/gpu-tests.txt"
+  test_list="$scratch/gpu-tests.txt"
   ctest --test-dir "$build" -L gpu --show-only=json-v1 | python3 -c '
 import json, sys
 for t in json.load(sys.stdin).get("tests", []):
@@ -62,9 +68,6 @@ bench_bin="$(find_exe isotrace_gpu_bench)"
 
 device="$(nvidia-smi --query-gpu=name,driver_version --format=csv,noheader 2>/dev/null | head -n1)"
 say "device: ${device:-unknown (nvidia-smi not found)}; results in $out"
-# Modules compiled by NVRTC are cached; a private cache keeps this run's timings honest about
-# what it compiled and leaves the user's alone.
-export ISOTRACE_CACHE_DIR="$out/.module-cache"
 
 # --- 1. gpu-labelled tests ---
 passed=0 failed=0 skipped=0

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <vector>
 
 #include "common/error.h"
@@ -86,18 +88,42 @@ struct Candidate {
   std::string label;  // for the device() string and error messages
 };
 
+// A device's display is one per process and every context on it dies with eglTerminate, so the
+// display is terminated only when its last context goes. Terminating it at all matters: the
+// NVIDIA driver has been seen to crash at exit when a display is left initialised.
+std::mutex& display_mutex() {
+  static std::mutex m;
+  return m;
+}
+std::map<EGLDisplay, int>& display_users() {
+  static std::map<EGLDisplay, int> users;
+  return users;
+}
+void retain_display(EGLDisplay display) {
+  std::lock_guard<std::mutex> lock(display_mutex());
+  ++display_users()[display];
+}
+void release_display(EGLDisplay display) {
+  std::lock_guard<std::mutex> lock(display_mutex());
+  auto found = display_users().find(display);
+  if (found == display_users().end()) return;
+  if (--found->second > 0) return;
+  display_users().erase(found);
+  eglTerminate(display);
+  eglReleaseThread();
+}
+
 class EglContext final : public Context {
  public:
   EglContext() : Context("egl") {}
   ~EglContext() override {
     if (display_ == EGL_NO_DISPLAY) return;
-    if (eglGetCurrentContext() == context_) {
+    if (context_ != EGL_NO_CONTEXT && eglGetCurrentContext() == context_) {
       eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }
     if (surface_ != EGL_NO_SURFACE) eglDestroySurface(display_, surface_);
     if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-    // No eglTerminate: a device's display is one per process, and terminating it would pull
-    // every other context on the same device down with this one.
+    release_display(display_);
   }
 
   // Builds a surfaceless 4.5 core context on one device (a 1x1 pbuffer where surfaceless
@@ -107,6 +133,7 @@ class EglContext final : public Context {
     if (display_ == EGL_NO_DISPLAY) throw EglFailure{"eglGetPlatformDisplayEXT gave no display"};
     EGLint major = 0, minor = 0;
     egl_check(eglInitialize(display_, &major, &minor), "eglInitialize");
+    retain_display(display_);
     const char* extensions = eglQueryString(display_, EGL_EXTENSIONS);
     const bool surfaceless = has_extension(extensions, "EGL_KHR_surfaceless_context");
     egl_check(eglBindAPI(EGL_OPENGL_API), "eglBindAPI(EGL_OPENGL_API)");

@@ -91,27 +91,42 @@ RenderResult GlslPath::render(const Plan& plan, const RenderRequest& request) {
     st.targets->bind_as_images();
   }
 
-  RenderResult result;
-  glsl::GpuTimerRing timer(options_.timer_depth);
-  const int warmup = std::max(request.warmup, 0);
-  const int total = warmup + std::max(request.frames, 1);
   const GLuint groups_x = GLuint((width + 7) / 8), groups_y = GLuint((height + 7) / 8);
-  for (int n = 0; n < total; ++n) {
-    const bool keep = n >= warmup;
-    const auto start = std::chrono::steady_clock::now();
-    timer.begin(keep);
+  const auto issue_frame = [&] {
     if (options_.variant == glsl::Variant::fragment) {
       ISOTRACE_GL(glDrawArrays(GL_TRIANGLES, 0, 3));
     } else {
       ISOTRACE_GL(glDispatchCompute(groups_x, groups_y, 1));
     }
-    timer.end();
+  };
+  RenderResult result;
+  const int frames = std::max(request.frames, 1);
+  // Warm-up, dropped: the first frames carry the driver's lazy work (the program's upload, the
+  // first touch of the targets) and give the clocks time to rise.
+  for (int n = 0; n < std::max(request.warmup, 0); ++n) {
+    issue_frame();
     st.targets->read_into(result.frame);
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (keep) result.times.wall_ms.push_back(ms);
+  }
+  // GPU time: frames issued back to back, as an interactive renderer issues them, so that the
+  // GPU neither idles nor drops its clocks between them; the ring reads each query pair
+  // timer_depth frames later, so nothing waits for a result.
+  glsl::GpuTimerRing timer(options_.timer_depth);
+  for (int n = 0; n < frames; ++n) {
+    timer.begin(true);
+    issue_frame();
+    timer.end();
   }
   result.times.gpu_ms = timer.finish();
+  // Wall time, measured apart: one frame delivered to the host, from issue to the end of the
+  // readback of every channel. The last one is the frame returned.
+  for (int n = 0; n < frames; ++n) {
+    const auto start = std::chrono::steady_clock::now();
+    issue_frame();
+    st.targets->read_into(result.frame);
+    result.times.wall_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
+  }
   ISOTRACE_GL(glUseProgram(0));
   ISOTRACE_GL(glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0));
 

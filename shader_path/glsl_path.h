@@ -32,9 +32,10 @@ class GlslPath : public Path {
   std::string name() const override;    // "glsl" or "glsl-compute"
   std::string device() const override;  // GL_RENDERER, e.g. "NVIDIA H100 80GB HBM3/PCIe/SSE2"
   // Generates, validates (glslang) and compiles the plan's shader when it differs from the last
-  // one (a parameter or camera change alone recompiles nothing), then renders request.warmup +
-  // request.frames frames, reading each back; returns the last. gpu_ms: timestamp queries around
-  // the draw or dispatch; wall_ms: the host's time for the frame including the readback.
+  // one (a parameter or camera change alone recompiles nothing). Then: request.warmup frames,
+  // dropped; request.frames frames back to back, each timed on the GPU by timestamp queries
+  // around its draw or dispatch (gpu_ms); request.frames more, each timed on the host from issue
+  // to the end of its readback (wall_ms). Returns the last frame read back.
   RenderResult render(const Plan& plan, const RenderRequest& request) override;
 
   const gl::Context& context() const { return *context_; }

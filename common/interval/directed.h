@@ -58,8 +58,12 @@ inline int remainder_sign(double a, double x, double y) {
 }
 
 // A rounded result r whose exact value lies above (side > 0), below (< 0) or at (0) it.
-inline double down_by(double r, int side) { return side < 0 || side == 2 ? next_down(r) : r; }
-inline double up_by(double r, int side) { return side > 0 || side == 2 ? next_up(r) : r; }
+inline double down_by(double r, int side) {
+  return side < 0 || side == 2 ? next_down(r) : r;
+}
+inline double up_by(double r, int side) {
+  return side > 0 || side == 2 ? next_up(r) : r;
+}
 
 inline int sum_side(double a, double b, double s) {
   if (!std::isfinite(s)) return 2;
@@ -100,8 +104,12 @@ inline double add_up(double a, double b) {
   const double s = a + b;
   return detail::up_by(s, detail::sum_side(a, b, s));
 }
-inline double sub_down(double a, double b) { return add_down(a, -b); }
-inline double sub_up(double a, double b) { return add_up(a, -b); }
+inline double sub_down(double a, double b) {
+  return add_down(a, -b);
+}
+inline double sub_up(double a, double b) {
+  return add_up(a, -b);
+}
 
 // 0 * inf is 0 here (an infinite bound means "unbounded"; a real number times 0 is 0).
 inline double mul_down(double a, double b) {

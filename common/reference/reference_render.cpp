@@ -6,6 +6,8 @@
 #include <thread>
 #include <vector>
 
+#include "common/device_scene.h"
+
 namespace isotrace {
 
 namespace {
@@ -83,7 +85,7 @@ ReferenceImage render_reference(const Plan& plan, const ReferenceOptions& option
 Frame reference_frame(const Plan& plan, const ReferenceImage& image) {
   Frame frame(image.width, image.height);
   frame.metadata = image.metadata;
-  const core::CameraData<double> cam = reference::ReferenceTracer(plan).scene().camera;
+  const core::CameraData<double> cam = make_scene_data<double>(plan).camera;
   const Vec3d bg = plan.shading.background;
   for (int j = 0; j < image.height; ++j)
     for (int i = 0; i < image.width; ++i) {

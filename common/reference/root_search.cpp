@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "common/interval/interval_ops.h"
 #include "common/interval/directed.h"
+#include "common/interval/interval_ops.h"
 
 namespace isotrace::reference {
 
@@ -103,9 +103,10 @@ bool Search::mean_value_excludes(Interval x, const IntervalValue& df) {
 // The plain certificate is a sign change across x with f continuous on x. It fails when the root
 // sits on an end of x within rounding (f(end) is then not of certain sign), which is common:
 // bisection points are round numbers, and so are many roots. So x is also inflated by half the
-// tolerance on each side (Rump's epsilon-inflation) and tried again, by one Newton step (N(y)
-// inside y proves a root) and by the sign change across y. Inflating to the left reaches only
-// points already proven root-free, so a root found is still the first one.
+// tolerance on each side (Rump's epsilon-inflation) to y and tried again, by one Newton step
+// (N(y) inside y proves a root and encloses every root in y) and by the sign change across y.
+// Everything before x.lo is already proven root-free, so the first root lies in y from x.lo on:
+// that is the enclosure returned, at most twice the tolerance wide.
 bool Search::certify_near(Interval& x, bool continuous) {
   if (continuous && ends_bracket(x)) return true;
   // Never outside the search span: before t0 lies behind the eye or outside the bounds.
@@ -118,13 +119,13 @@ bool Search::certify_near(Interval& x, bool continuous) {
     const IntervalValue fm = fn_.f(m);
     const Interval q = interval::div(fm, df).hull();
     const Interval n{sub_down(m, q.hi), sub_up(m, q.lo)};
-    if (!fm.maybe_undefined() && y.lo <= n.lo && n.hi <= y.hi) {
-      x = n;
+    if (!fm.maybe_undefined() && y.lo <= n.lo && n.hi <= y.hi && x.lo <= n.hi) {
+      x = {std::max(x.lo, n.lo), n.hi};
       return true;
     }
   }
   if (ends_bracket(y)) {
-    x = y;
+    x = {x.lo, y.hi};
     return true;
   }
   return false;

@@ -6,6 +6,7 @@
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -21,7 +22,8 @@ namespace {
 
 // What NVRTC provides implicitly, for a host compiler. Serial only: the "thread" indices are
 // globals set by the caller before each call.
-constexpr const char* kShim = R"(#include <cmath>
+constexpr const char* kShim = R"(#include <cctype>
+#include <cmath>
 #include <cstring>
 #define __device__
 #define __global__
@@ -102,7 +104,7 @@ class EmulatedKernel : public ::testing::TestWithParam<std::string> {};
 TEST_P(EmulatedKernel, RunOnTheHostMatchesTheCpuPath) {
   if (std::system((std::string(ISOTRACE_HOST_CXX) + " --version > /dev/null 2>&1").c_str()) != 0)
     GTEST_SKIP() << "no host compiler at " << ISOTRACE_HOST_CXX;
-  Plan plan = cuda_test::plan_of("scenes/poster/" + GetParam() + ".toml");
+  Plan plan = cuda_test::plan_of("scenes/" + GetParam() + ".toml");
   plan.image = {61, 35};  // odd sizes: partial blocks on both edges
   cuda_test::ScratchDir dir;
   HostKernel k;
@@ -130,7 +132,9 @@ TEST_P(EmulatedKernel, RunOnTheHostMatchesTheCpuPath) {
   }
   std::printf("%s: %zu hit pixels, %zu hit mismatches, max |dZ| %.3g, max |dRGBA| %.3g\n",
               GetParam().c_str(), hits, mismatched, max_dz, max_drgb);
-  EXPECT_GT(hits, cpu.pixel_count() / 20);
+  if (GetParam().rfind("poster/", 0) == 0) {
+    EXPECT_GT(hits, cpu.pixel_count() / 20);
+  }
   // The same core in the same float arithmetic, op by op: only libm and the evaluator's
   // order of operations could separate the two, so the limits are far below issue 5's.
   EXPECT_EQ(mismatched, 0u);
@@ -138,11 +142,21 @@ TEST_P(EmulatedKernel, RunOnTheHostMatchesTheCpuPath) {
   EXPECT_LE(max_drgb, 1e-4);
 }
 
-INSTANTIATE_TEST_SUITE_P(Poster, EmulatedKernel,
-                         ::testing::Values("torus", "blobby", "three-spheres"),
+// Every scene: the hard cases (poles, jumps, NaN domains, double roots) exercise the validity
+// check and the bracket search, which the poster scenes barely reach.
+std::vector<std::string> all_scenes() {
+  std::vector<std::string> names;
+  const std::filesystem::path root = cuda_test::source_root() / "scenes";
+  for (const auto& f : cuda_test::scene_files())
+    names.push_back(std::filesystem::relative(f, root).replace_extension().string());
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, EmulatedKernel, ::testing::ValuesIn(all_scenes()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            std::string n = info.param;
-                           std::replace(n.begin(), n.end(), '-', '_');
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
 

@@ -26,10 +26,23 @@ const Frame& cpu_poster_frame(const std::string& scene) {
   return found->second;
 }
 
-GlslPath& path_for(Variant variant, gl::Backend backend) {
-  // One path (one context, one program cache) per variant and back end for the whole binary.
+// One path (one context, one program cache) per variant and back end for the whole binary,
+// released when the tests end rather than by static destruction at exit, so that every GL
+// context is gone before the drivers unload.
+std::map<std::pair<Variant, gl::Backend>, std::unique_ptr<GlslPath>>& shared_paths() {
   static std::map<std::pair<Variant, gl::Backend>, std::unique_ptr<GlslPath>> paths;
-  auto& p = paths[{variant, backend}];
+  return paths;
+}
+
+class ReleaseSharedPaths : public ::testing::Environment {
+ public:
+  void TearDown() override { shared_paths().clear(); }
+};
+[[maybe_unused]] ::testing::Environment* const kReleaseSharedPaths =
+    ::testing::AddGlobalTestEnvironment(new ReleaseSharedPaths);
+
+GlslPath& path_for(Variant variant, gl::Backend backend) {
+  auto& p = shared_paths()[{variant, backend}];
   if (!p) p = std::make_unique<GlslPath>(GlslPathOptions{variant, backend, false, 8});
   return *p;
 }
@@ -38,6 +51,7 @@ struct Case {
   std::string scene;
   Variant variant;
 };
+void PrintTo(const Case& c, std::ostream* os) { *os << c.scene << " " << glsl::name_of(c.variant); }
 
 class GlslOnLlvmpipe : public ::testing::TestWithParam<Case> {};
 
@@ -110,6 +124,7 @@ TEST(GlslOnLlvmpipe, EverySceneUnderScenesAgreesWithTheCpuPathAtThumbnailSize) {
       const Frame gl = path_for(variant, gl::Backend::egl).render(plan, {}).frame;
       glsl_test::Limits limits = glsl_test::llvmpipe_limits();
       limits.hit_mismatch_share = 1e-3;  // small frames: one pixel is 0.01 %
+      limits.evaluations_rel = 0.05;     // grazing rays (hard/grazing-sphere) amplify an ulp
       glsl_test::expect_agreement(cpu, gl,
                                   std::string(glsl::name_of(variant)) + " vs cpu, " +
                                       file.filename().string() +

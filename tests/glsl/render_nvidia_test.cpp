@@ -17,9 +17,23 @@ namespace {
 
 using glsl::Variant;
 
+// One path per variant for the whole binary, released when the tests end (not by static
+// destruction at exit, after which the driver may already be unloading).
+std::map<Variant, std::unique_ptr<GlslPath>>& shared_paths() {
+  static std::map<Variant, std::unique_ptr<GlslPath>> paths;
+  return paths;
+}
+
+class ReleaseSharedPaths : public ::testing::Environment {
+ public:
+  void TearDown() override { shared_paths().clear(); }
+};
+[[maybe_unused]] ::testing::Environment* const kReleaseSharedPaths =
+    ::testing::AddGlobalTestEnvironment(new ReleaseSharedPaths);
+
 // The path for a variant on the NVIDIA GPU, or nullptr with the reason in `why`.
 GlslPath* nvidia_path(Variant variant, std::string& why) {
-  static std::map<Variant, std::unique_ptr<GlslPath>> paths;
+  auto& paths = shared_paths();
   static std::map<Variant, std::string> reasons;
   if (!paths.count(variant) && !reasons.count(variant)) {
     try {
@@ -50,6 +64,9 @@ struct Case {
   Variant variant;
   int width, height;
 };
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.scene << " " << glsl::name_of(c.variant) << " " << c.width << "x" << c.height;
+}
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   std::string name = info.param.scene + "_" + std::string(glsl::name_of(info.param.variant)) + "_" +

@@ -163,5 +163,28 @@ TEST(Accuracy, CpuPathOnThePosterTorusMissesAlmostNothingAndShadesNoInvalidRoot)
   EXPECT_LE(r.dt.median, plan.march.tolerance);
 }
 
+TEST(Accuracy, HookRendersTheReferenceOnceForAllMarchOptionsOfAScene) {
+  Plan plan = small_plan("scenes/poster/torus.toml", 48, 27);
+  const ReferenceAccuracyHook hook = reference_accuracy_hook({1e-10, 100000, 2});
+  CpuRenderOptions cpu;
+  cpu.threads = 2;
+  cpu.progress = false;
+  const Frame frame = render_frame<float>(plan, cpu);
+  const auto first = hook(plan, frame);
+  EXPECT_GT(first.at("reference.ms"), 0.0);
+  const ReferenceImage ref = render_reference(plan, {1e-10, 100000, 2});
+  const auto direct = accuracy_fields(measure_accuracy(frame, ref, accuracy_options_for(plan)));
+  for (const auto& [name, value] : direct) EXPECT_EQ(first.at(name), value) << name;
+  // Another step and test: same geometry, so the cached reference serves.
+  plan.march.step = 0.1;
+  plan.march.test = IntervalTest::sign;
+  const auto second = hook(plan, render_frame<float>(plan, cpu));
+  EXPECT_EQ(second.at("reference.ms"), 0.0);
+  EXPECT_EQ(second.at("reference_roots"), first.at("reference_roots"));
+  // Another size is another geometry.
+  plan.image = {40, 20};
+  EXPECT_GT(hook(plan, render_frame<float>(plan, cpu)).at("reference.ms"), 0.0);
+}
+
 }  // namespace
 }  // namespace isotrace

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -127,6 +128,29 @@ TEST(ReferencePath, PosterScenesAreCertifiedAlmostEverywhere) {
     EXPECT_GT(image.count(RootStatus::root), image.pixel_count() / 10) << name;
     EXPECT_LE(uncertain, image.pixel_count() / 500) << name;  // at most 0.2 %
   }
+}
+
+// Every hard case (scenes/hard/) at 80x45: the reference decides nearly every pixel, without
+// ever spending a ray's budget; what is left uncertain is a tangency it will not guess.
+TEST(ReferencePath, HardScenesAreCertifiedAlmostEverywhereWithinBudget) {
+  size_t scenes = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(ISOTRACE_SOURCE_DIR) + "/scenes/hard")) {
+    if (entry.path().extension() != ".toml") continue;
+    Scene scene = load_scene(entry.path().string());
+    scene.image = {80, 45};
+    const Plan plan = make_plan(scene);
+    const ReferenceImage image = render_reference(plan, {1e-10, 100000, 2});
+    const size_t uncertain = image.count(RootStatus::uncertain);
+    std::printf("%-16s %5zu roots %5zu none %3zu uncertain, at most %s evaluations a ray\n",
+                scene.name.c_str(), image.count(RootStatus::root), image.count(RootStatus::none),
+                uncertain, image.metadata.at("reference.evaluations.max").c_str());
+    EXPECT_GT(image.count(RootStatus::root), 0u) << scene.name;
+    EXPECT_LE(uncertain, image.pixel_count() / 100) << scene.name;
+    EXPECT_LT(std::stoul(image.metadata.at("reference.evaluations.max")), 100000u) << scene.name;
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 12u);
 }
 
 }  // namespace
