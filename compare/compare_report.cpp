@@ -5,6 +5,7 @@
 #include "common/image/image_file.h"
 #include "compare/build_info.h"
 #include "compare/device_notes.h"
+#include "compare/number_text.h"
 #include "compare/svg_plot.h"
 #include "compare/text_file.h"
 
@@ -36,6 +37,17 @@ std::vector<std::string> comparison_notes(const Comparison& c) {
     host_path |= driver_of(r.result.frame.metadata) == "none (host code)";
   }
   if (std::string hopper = hopper_note(devices); !hopper.empty()) notes.push_back(hopper);
+  for (const PathRun& r : c.runs) {
+    // Seen on llvmpipe: the fragment path's timer queries give 0.05 ms for a 1280x720 frame
+    // whose wall time is 65 ms (0.3 of 4.8 ms at 320x180), while the compute path's bracket
+    // 90 % of its wall time. A GPU time that small beside the wall time is not the frame's cost.
+    if (r.device.find("llvmpipe") == std::string::npos || !(r.gpu_ms.p50 < 0.25 * r.wall_ms.p50))
+      continue;
+    notes.push_back(r.label + " on llvmpipe: its median GPU time (" + fixed(r.gpu_ms.p50, 3) +
+                    " ms) is a small fraction of its wall time (" + fixed(r.wall_ms.p50, 3) +
+                    " ms). Mesa's CPU rasteriser defers the fragment work to the flush, outside "
+                    "the timer queries, so the wall time is this path's cost here.");
+  }
   if (host_path)
     notes.push_back(
         "For paths that run on the host (cpu, reference) the GPU time is the "

@@ -12,16 +12,6 @@ std::string trimmed(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-bool contains(const std::vector<std::string>& list, const std::string& name) {
-  return std::find(list.begin(), list.end(), name) != list.end();
-}
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 }  // namespace
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -60,8 +50,7 @@ PathSelection select_paths(const std::vector<std::string>& requested, const Path
     for (const auto& u : selection.unavailable) already_unavailable |= u.path == name;
     if (already_unavailable) continue;
 
-    std::optional<std::string> why = registry.unavailable(name, options);
-    if (why && !contains(known, name)) *why += " (known paths: " + joined(known) + ")";
+    const std::optional<std::string> why = registry.unavailable(name, options);
     if (why) {
       selection.unavailable.push_back({name, *why, false});
       continue;

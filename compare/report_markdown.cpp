@@ -96,9 +96,9 @@ void diff_table(const Comparison& c, std::ostream& md) {
            sig_cell(d.rgb_max_abs), std::to_string(d.over_threshold),
            sig_cell(d.normal_angle_deg.p95), std::to_string(d.invalid_mismatches)});
   }
-  md << "## Image differences\n\nDepth (abs dZ) and normal angles on the pixels both paths hit; colour "
-        "on linear RGB clamped to [0, 1]; a pixel is over threshold when a channel differs by "
-        "more than "
+  md << "## Image differences\n\nDepth (abs dZ) and normal angles on the pixels both paths "
+        "hit; colour on linear RGB clamped to [0, 1]; a pixel is over threshold when a channel "
+        "differs by more than "
      << sig_cell(c.pairs.front().diff.options.colour_threshold) << ".\n\n"
      << t.str() << "\n";
 }

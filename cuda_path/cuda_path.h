@@ -16,6 +16,7 @@ namespace isotrace::cuda {
 
 class DeviceContext;
 class Module;
+struct DeviceFrame;
 
 struct CudaOptions {
   bool fast_math = false;  // --use_fast_math (GLSL's sin/cos on NVIDIA are the fast ones too)
@@ -49,6 +50,12 @@ class CudaPath : public Path {
   std::string name() const override { return "cuda"; }
   std::string device() const override;  // the device's name, e.g. "NVIDIA H100 80GB HBM3"
   RenderResult render(const Plan& plan, const RenderRequest& request) override;
+
+  // One frame of `plan` into channel buffers the caller owns (the viewer's mapped GL buffer,
+  // cuda_path/gl_interop.h), on the default stream; returns its GPU time in ms from an event
+  // pair around the launch. Nothing is read back. Defined in device_target_render.cpp.
+  float render_to_device(const Plan& plan, const DeviceFrame& target);
+  const DeviceContext& context() const { return *context_; }
 
   const CompileInfo& last_compile() const { return last_compile_; }
   // The architecture kernels are compiled for: options.arch, else the device's.

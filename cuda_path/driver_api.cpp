@@ -39,6 +39,7 @@ struct DriverLoader {
   }
     ISOTRACE_CUDA_DRIVER_FUNCTIONS(ISOTRACE_CUDA_DRIVER_RESOLVE)
 #undef ISOTRACE_CUDA_DRIVER_RESOLVE
+    resolve_gl_interop(lib, path);
 
     if (CUresult r = driver.cuInit(0); r != CUDA_SUCCESS) {
       failure = "cuInit: " + driver.describe(r);
@@ -62,6 +63,22 @@ struct DriverLoader {
       return;
     }
     if (count == 0) failure = "no CUDA device";
+  }
+
+  // Optional: a missing entry point disables interop only (all of its table stays null).
+  void resolve_gl_interop(void* lib, const std::string& path) {
+#define ISOTRACE_CUDA_GL_RESOLVE(name)                                                            \
+  driver.name = reinterpret_cast<decltype(driver.name)>(                                          \
+      dlsym(lib, ISOTRACE_CUDA_STRINGIFY_EXPANDED(name)));                                        \
+  if (!driver.name && !driver.gl_interop_missing_)                                                \
+    driver.gl_interop_missing_ = path + " lacks " ISOTRACE_CUDA_STRINGIFY_EXPANDED(name);
+    ISOTRACE_CUDA_GL_FUNCTIONS(ISOTRACE_CUDA_GL_RESOLVE)
+#undef ISOTRACE_CUDA_GL_RESOLVE
+    if (driver.gl_interop_missing_) {
+#define ISOTRACE_CUDA_GL_CLEAR(name) driver.name = nullptr;
+      ISOTRACE_CUDA_GL_FUNCTIONS(ISOTRACE_CUDA_GL_CLEAR)
+#undef ISOTRACE_CUDA_GL_CLEAR
+    }
   }
 };
 

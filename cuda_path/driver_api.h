@@ -48,6 +48,29 @@ namespace isotrace::cuda {
   X(cuEventElapsedTime)                   \
   X(cuEventDestroy)
 
+// CUDA-GL interop, for the viewer (API-NOTES B7). A second table, resolved apart and optionally:
+// a driver without these entry points (or the tests' stand-in, which has none) still runs every
+// other part of the path, and gl_interop_missing() says what is lacking. cudaGL.h is not
+// included: it pulls in <GL/gl.h>, which must not meet glad's gl.h in the viewer, so the two
+// functions it declares get their types here (GLuint is unsigned int, CUGLDeviceList an int-sized
+// enum). cuGLGetDevices is named by its current ABI, _v2, as cudaGL.h #defines it.
+namespace gl_interop_types {
+using cuGraphicsGLRegisterBuffer = CUresult (*)(CUgraphicsResource*, unsigned int, unsigned int);
+using cuGLGetDevices_v2 = CUresult (*)(unsigned int*, CUdevice*, unsigned int, int);
+using cuGraphicsUnregisterResource = decltype(&::cuGraphicsUnregisterResource);
+using cuGraphicsMapResources = decltype(&::cuGraphicsMapResources);
+using cuGraphicsUnmapResources = decltype(&::cuGraphicsUnmapResources);
+using cuGraphicsResourceGetMappedPointer = decltype(&::cuGraphicsResourceGetMappedPointer);
+}  // namespace gl_interop_types
+
+#define ISOTRACE_CUDA_GL_FUNCTIONS(X) \
+  X(cuGraphicsGLRegisterBuffer)       \
+  X(cuGLGetDevices_v2)                \
+  X(cuGraphicsUnregisterResource)     \
+  X(cuGraphicsMapResources)           \
+  X(cuGraphicsUnmapResources)         \
+  X(cuGraphicsResourceGetMappedPointer)
+
 class Driver {
  public:
   // The process-wide driver: libcuda.so.1 opened, every function resolved and cuInit(0) done,
@@ -71,9 +94,16 @@ class Driver {
   ISOTRACE_CUDA_DRIVER_FUNCTIONS(ISOTRACE_CUDA_DRIVER_MEMBER)
 #undef ISOTRACE_CUDA_DRIVER_MEMBER
 
+  // The interop table: every member null, and the reason here, when the driver lacks one.
+  const std::optional<std::string>& gl_interop_missing() const { return gl_interop_missing_; }
+#define ISOTRACE_CUDA_GL_MEMBER(name) gl_interop_types::name name = nullptr;
+  ISOTRACE_CUDA_GL_FUNCTIONS(ISOTRACE_CUDA_GL_MEMBER)
+#undef ISOTRACE_CUDA_GL_MEMBER
+
  private:
   Driver() = default;
   int version_ = 0;
+  std::optional<std::string> gl_interop_missing_;
   friend struct DriverLoader;
 };
 

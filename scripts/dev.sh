@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's two commands. `demo`: set up, build, run the main job on the default scene.
+# The README's two commands. `demo`: set up, build, compare every path on the default scene.
 # `test`: set up, build, run the whole test suite through CTest.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -19,8 +19,7 @@ cmake --build --preset default -j "$jobs"
 if [[ "$what" == test ]]; then
   ctest --preset default -j "$jobs"
 else
-  mkdir -p out
-  ./build/default/compare/isotrace check scenes/default.toml
-  ./build/default/compare/isotrace render scenes/default.toml --path cpu -o out/default.exr
-  ./build/default/compare/isotrace render scenes/default.toml --path cpu -o out/default.png
+  # Every path this machine can run (CPU only: cpu, glsl and glsl-compute on llvmpipe; a GPU
+  # host: cuda too); the others are named with the reason. The summary ends with the report.
+  ./build/default/compare/isotrace compare scenes/default.toml --paths all -o out/compare
 fi

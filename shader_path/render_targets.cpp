@@ -1,5 +1,7 @@
 #include "shader_path/render_targets.h"
 
+#include <cstring>
+
 #include "common/error.h"
 #include "shader_path/gl_check.h"
 
@@ -44,11 +46,14 @@ RenderTargets::RenderTargets(int width, int height) : width_(width), height_(hei
                     std::to_string(status) + ")",
                 {}, "gl");
   }
-  normal_t_host_.resize(size_t(width) * size_t(height) * 4);
-  counts_host_.resize(size_t(width) * size_t(height) * 2);
+  const size_t pixels = size_t(width) * size_t(height);
+  ISOTRACE_GL(glCreateBuffers(1, &pack_buffer_));
+  ISOTRACE_GL(glNamedBufferData(pack_buffer_, GLsizeiptr(pixels * (8 * sizeof(float) + 8)),
+                                nullptr, GL_STREAM_READ));
 }
 
 RenderTargets::~RenderTargets() {
+  glDeleteBuffers(1, &pack_buffer_);
   glDeleteFramebuffers(1, &framebuffer_);
   const GLuint textures[] = {colour_, normal_t_, counts_};
   glDeleteTextures(3, textures);
@@ -68,25 +73,37 @@ void RenderTargets::bind_as_images() const {
 void RenderTargets::read_into(Frame& frame) {
   if (frame.width != width_ || frame.height != height_) frame.resize(width_, height_);
   const size_t n = frame.pixel_count();
+  const size_t colour_bytes = n * 4 * sizeof(float), normal_t_bytes = colour_bytes;
+  const size_t counts_bytes = n * 2 * sizeof(uint32_t);
   ISOTRACE_GL(glPixelStorei(GL_PACK_ALIGNMENT, 4));
-  // Compute writes reach glGetTextureImage only through this barrier; after a draw it is cheap.
-  ISOTRACE_GL(glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT));
-  ISOTRACE_GL(glGetTextureImage(colour_, 0, GL_RGBA, GL_FLOAT, GLsizei(n * 4 * sizeof(float)),
-                                frame.rgba.data()));
-  ISOTRACE_GL(glGetTextureImage(normal_t_, 0, GL_RGBA, GL_FLOAT,
-                                GLsizei(normal_t_host_.size() * sizeof(float)),
-                                normal_t_host_.data()));
-  ISOTRACE_GL(glGetTextureImage(counts_, 0, GL_RG_INTEGER, GL_UNSIGNED_INT,
-                                GLsizei(counts_host_.size() * sizeof(uint32_t)),
-                                counts_host_.data()));
+  // Compute writes reach the texture reads only through this barrier; after a draw it is cheap.
+  ISOTRACE_GL(glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT));
+  // Into a pixel buffer first, then mapped: the driver copies into memory it owns (a DMA on a
+  // GPU) instead of into pageable host memory, which measured several times slower for these
+  // 40 bytes a pixel.
+  ISOTRACE_GL(glBindBuffer(GL_PIXEL_PACK_BUFFER, pack_buffer_));
+  ISOTRACE_GL(glGetTextureImage(colour_, 0, GL_RGBA, GL_FLOAT, GLsizei(colour_bytes),
+                                reinterpret_cast<void*>(0)));
+  ISOTRACE_GL(glGetTextureImage(normal_t_, 0, GL_RGBA, GL_FLOAT, GLsizei(normal_t_bytes),
+                                reinterpret_cast<void*>(colour_bytes)));
+  ISOTRACE_GL(glGetTextureImage(counts_, 0, GL_RG_INTEGER, GL_UNSIGNED_INT, GLsizei(counts_bytes),
+                                reinterpret_cast<void*>(colour_bytes + normal_t_bytes)));
+  ISOTRACE_GL(glBindBuffer(GL_PIXEL_PACK_BUFFER, 0));
+  const auto* bytes = static_cast<const unsigned char*>(ISOTRACE_GL(glMapNamedBufferRange(
+      pack_buffer_, 0, GLsizeiptr(colour_bytes + normal_t_bytes + counts_bytes), GL_MAP_READ_BIT)));
+  if (!bytes) throw Error("glMapNamedBufferRange gave no pointer for the readback", {}, "gl");
+  std::memcpy(frame.rgba.data(), bytes, colour_bytes);
+  const auto* normal_t = reinterpret_cast<const float*>(bytes + colour_bytes);
+  const auto* counts = reinterpret_cast<const uint32_t*>(bytes + colour_bytes + normal_t_bytes);
   for (size_t k = 0; k < n; ++k) {
-    frame.nx[k] = normal_t_host_[4 * k + 0];
-    frame.ny[k] = normal_t_host_[4 * k + 1];
-    frame.nz[k] = normal_t_host_[4 * k + 2];
-    frame.z[k] = normal_t_host_[4 * k + 3];
-    frame.steps[k] = counts_host_[2 * k + 0];
-    frame.invalid[k] = counts_host_[2 * k + 1];
+    frame.nx[k] = normal_t[4 * k + 0];
+    frame.ny[k] = normal_t[4 * k + 1];
+    frame.nz[k] = normal_t[4 * k + 2];
+    frame.z[k] = normal_t[4 * k + 3];
+    frame.steps[k] = counts[2 * k + 0];
+    frame.invalid[k] = counts[2 * k + 1];
   }
+  ISOTRACE_GL(glUnmapNamedBuffer(pack_buffer_));
 }
 
 }  // namespace isotrace::glsl

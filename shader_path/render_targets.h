@@ -10,7 +10,6 @@
 #include <glad/gl.h>
 
 #include <cstdint>
-#include <vector>
 
 #include "common/image/frame.h"
 
@@ -35,8 +34,7 @@ class RenderTargets {
  private:
   int width_, height_;
   GLuint colour_ = 0, normal_t_ = 0, counts_ = 0, framebuffer_ = 0;
-  std::vector<float> normal_t_host_;
-  std::vector<uint32_t> counts_host_;
+  GLuint pack_buffer_ = 0;  // the readback's pixel buffer: all three targets, one after another
 };
 
 }  // namespace isotrace::glsl

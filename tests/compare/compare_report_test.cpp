@@ -141,7 +141,8 @@ TEST_F(CompareReport, EveryPairIsDiffedAndTimedAndTheRepeatedCpuRunIsIdentical) 
   ASSERT_EQ(pairs.size(), runs * (runs - 1) / 2);
   bool saw_repeat = false;
   for (const json& pair : pairs) {
-    const std::string name = pair.at("a").get<std::string>() + " vs " + pair.at("b").get<std::string>();
+    const std::string name =
+        pair.at("a").get<std::string>() + " vs " + pair.at("b").get<std::string>();
     const json& d = pair.at("diff");
     EXPECT_EQ(d.at("pixels"), 96 * 54) << name;
     EXPECT_EQ(d.at("hit_mismatches").get<size_t>(),

@@ -43,8 +43,7 @@ PathRegistry fake_registry(const std::map<std::string, FakePathSpec>& fakes) {
     if (name == "broken") return "no such device (simulated)";
     return "unknown path '" + name + "'";
   };
-  registry.make = [all](const std::string& name,
-                        const PathOptions&) -> std::unique_ptr<Path> {
+  registry.make = [all](const std::string& name, const PathOptions&) -> std::unique_ptr<Path> {
     if (name == "cpu") return std::make_unique<CpuPath>(CpuRenderOptions{0, false, false});
     auto it = all.find(name);
     if (it == all.end()) throw Error(name + ": unavailable", {}, "--paths");

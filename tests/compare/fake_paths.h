@@ -14,7 +14,7 @@ namespace isotrace::testing {
 struct FakePathSpec {
   std::string device = "Fake CPU";
   std::map<std::string, std::string> metadata;  // added to every frame
-  bool fails = false;                            // render throws isotrace::Error
+  bool fails = false;                           // render throws isotrace::Error
 };
 
 // Known: cpu (the real one), every name in `fakes`, "reference" (a fake too, to see that

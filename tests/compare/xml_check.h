@@ -51,8 +51,10 @@ inline std::string xml_problem(const std::string& xml) {
     for (; k < xml.size(); ++k) {
       const char c = xml[k];
       if (quote) {
-        if (c == quote) quote = 0;
-        else if (c == '<') return "'<' inside an attribute" + at(k);
+        if (c == quote)
+          quote = 0;
+        else if (c == '<')
+          return "'<' inside an attribute" + at(k);
         continue;
       }
       if (c == '"' || c == '\'') {

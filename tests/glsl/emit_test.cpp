@@ -42,6 +42,23 @@ TEST(GlslEmitter, EveryShaderOfEverySceneIsValidGlslInBothVariantsWithBothTests)
   EXPECT_TRUE(validate(emit_fullscreen_vertex_shader().text(), Stage::vertex).ok);
 }
 
+TEST(GlslEmitter, APlanWithoutLightsOrImplicitSurfacesStillGivesValidGlsl) {
+  Plan dark = glsl_test::plan_of("scenes/examples/rounded-cube-shadows.toml");
+  dark.lights.clear();  // shadows asked for, but nothing to cast them
+  const Plan spheres = glsl_test::plan_of("scenes/poster/three-spheres.toml");
+  ASSERT_FALSE(spheres.has_implicit());
+  for (const Plan* plan : {static_cast<const Plan*>(&dark), &spheres}) {
+    for (Variant variant : {Variant::fragment, Variant::compute}) {
+      const ShaderSource source = emit_shader(*plan, variant);
+      const Validation v = validate(source.text(), stage_of(variant));
+      EXPECT_TRUE(v.ok) << plan->scene_name << " " << name_of(variant) << ":\n" << v.log;
+    }
+  }
+  EXPECT_TRUE(contains(emit_shader(dark, Variant::compute).text(), "const int LIGHT_COUNT = 0;"));
+  EXPECT_FALSE(contains(emit_shader(dark, Variant::compute).text(), "Ray shadow"));
+  EXPECT_FALSE(contains(emit_shader(spheres, Variant::compute).text(), "float f_0("));
+}
+
 TEST(GlslEmitter, SignTestShaderContainsNoDerivativeCode) {
   Plan plan = glsl_test::plan_of("scenes/poster/torus.toml");
   plan.march.test = IntervalTest::taylor;

@@ -1,0 +1,282 @@
+// `isotrace bench`: one row per cell of the matrix, in CSV and JSON alike; the poster's table of
+// three scenes x four configurations per path; the diff against the baseline at each cell.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "common/error.h"
+#include "compare/bench_matrix.h"
+#include "compare/bench_output.h"
+#include "compare/commands.h"
+#include "compare/poster_table.h"
+#include "fake_paths.h"
+#include "tests/image/scratch_dir.h"
+
+namespace isotrace {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Splits one CSV line, honouring quotes ("a, b" is one field; "" is a quote).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      fields.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& csv) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(csv);
+  std::string line;
+  while (std::getline(in, line)) rows.push_back(csv_fields(line));
+  return rows;
+}
+
+BenchSpec tiny_matrix(const PathRegistry& registry) {
+  BenchSpec spec;
+  spec.scenes = {"scenes/default.toml", "scenes/examples/sphere-implicit.toml"};
+  spec.paths = {"cpu", "twin"};
+  spec.tests = {"sign", "taylor"};
+  spec.refiners = {"ridders"};
+  spec.steps = {0.3, 0.6};
+  spec.sizes = {{32, 18}};
+  spec.request = RenderRequest{0, 2};
+  spec.registry = registry;
+  return spec;
+}
+
+TEST(BenchMatrix, OneRowPerCellInCsvAndJsonWithItsFrameStatisticsAndDiff) {
+  const PathRegistry registry = testing::fake_registry({{"twin", {"Fake twin", {}, false}}});
+  const BenchSpec spec = tiny_matrix(registry);
+  size_t progress_calls = 0, last_total = 0;
+  BenchSpec with_progress = spec;
+  with_progress.progress = [&](size_t done, size_t total, const std::string&) {
+    ++progress_calls;
+    EXPECT_EQ(done, progress_calls);
+    last_total = total;
+  };
+  const BenchResult result = run_bench_matrix(with_progress);
+  const size_t expected = 2 /*scenes*/ * 2 /*paths*/ * 2 /*tests*/ * 1 * 2 /*steps*/ * 1;
+  ASSERT_EQ(result.rows.size(), expected);
+  EXPECT_EQ(progress_calls, expected);
+  EXPECT_EQ(last_total, expected);
+  EXPECT_EQ(result.baseline, "cpu");
+
+  std::set<std::tuple<std::string, std::string, std::string, double, int>> cells;
+  for (const BenchRow& r : result.rows) {
+    ASSERT_TRUE(r.ok()) << r.error;
+    cells.insert({r.scene, r.path, r.test, r.step, r.width});
+    EXPECT_EQ(r.refine, "ridders");
+    EXPECT_EQ(r.width, 32);
+    EXPECT_EQ(r.gpu_ms.n, 2u);
+    EXPECT_EQ(r.wall_ms.n, 2u);
+    EXPECT_GT(r.fps_mean, 0.0);
+    // Mean of the per-frame rates: at least the rate of the mean time (AM-HM), at most the
+    // rate of the fastest frame.
+    EXPECT_GE(r.fps_mean, 1000.0 / r.gpu_ms.mean * (1 - 1e-12));
+    EXPECT_LE(r.fps_mean, 1000.0 / r.gpu_ms.min * (1 + 1e-12));
+    ASSERT_TRUE(r.diff.has_value());
+    // The twin is the cpu path under another name: identical to the baseline at every cell.
+    EXPECT_EQ(r.diff->hit_mismatches, 0u) << r.scene << " " << r.path;
+    EXPECT_TRUE(r.diff->colour_identical());
+  }
+  EXPECT_EQ(cells.size(), expected) << "every cell is a distinct row";
+
+  const auto csv = csv_rows(bench_csv(result));
+  ASSERT_EQ(csv.size(), expected + 1);
+  EXPECT_EQ(csv[0], bench_csv_columns());
+  for (const auto& row : csv) EXPECT_EQ(row.size(), csv[0].size());
+  const auto column = [&](const std::string& name) {
+    return size_t(std::find(csv[0].begin(), csv[0].end(), name) - csv[0].begin());
+  };
+  EXPECT_EQ(csv[1][column("gpu_n")], "2");
+  EXPECT_EQ(csv[1][column("psnr_db")], "inf");
+  EXPECT_EQ(csv[1][column("hit_mismatches")], "0");
+  EXPECT_EQ(csv[1][column("device")], result.rows[0].device) << "quoted where it has commas";
+
+  const nlohmann::json j = nlohmann::json::parse(bench_json(result, "d"));
+  ASSERT_EQ(j.at("rows").size(), expected);
+  EXPECT_EQ(j.at("baseline"), "cpu");
+  for (const auto& row : j.at("rows")) {
+    EXPECT_EQ(row.at("gpu_ms").at("n"), 2);
+    EXPECT_TRUE(std::isfinite(row.at("gpu_ms").at("p95").get<double>()));
+    EXPECT_TRUE(std::isfinite(row.at("wall_ms").at("p50").get<double>()));
+    EXPECT_EQ(row.at("diff").at("psnr_db"), "inf");
+  }
+}
+
+TEST(BenchMatrix, BaselineOutsideThePathListIsRenderedForTheDiffButIsNoRow) {
+  const PathRegistry registry = testing::fake_registry({{"twin", {"Fake twin", {}, false}}});
+  BenchSpec spec = tiny_matrix(registry);
+  spec.paths = {"twin"};
+  spec.scenes = {"scenes/default.toml"};
+  spec.steps = {};
+  const BenchResult result = run_bench_matrix(spec);
+  ASSERT_EQ(result.rows.size(), 2u);
+  for (const BenchRow& r : result.rows) {
+    EXPECT_EQ(r.path, "twin");
+    EXPECT_EQ(r.baseline, "cpu");
+    EXPECT_EQ(r.step, 0.3) << "no --steps: the scene's own step";
+    ASSERT_TRUE(r.diff.has_value());
+    EXPECT_EQ(r.diff->hit_mismatches, 0u);
+  }
+}
+
+TEST(BenchMatrix, BaselineThatCannotRunIsAnError) {
+  BenchSpec spec = tiny_matrix(testing::fake_registry({{"twin", {}}}));
+  spec.baseline = "broken";
+  EXPECT_THROW(run_bench_matrix(spec), Error);
+}
+
+TEST(BenchMatrix, UnavailableAndFailingPathsAreReportedWhileTheRestRun) {
+  const PathRegistry registry =
+      testing::fake_registry({{"twin", {}}, {"flaky", {"Fake flaky", {}, true}}});
+  BenchSpec spec = tiny_matrix(registry);
+  spec.scenes = {"scenes/default.toml"};
+  spec.steps = {};
+  spec.tests = {};
+  spec.paths = {"cpu", "broken", "flaky"};
+  std::ostringstream log;
+  spec.log = &log;
+  const BenchResult result = run_bench_matrix(spec);
+  ASSERT_EQ(result.rows.size(), 2u);
+  EXPECT_TRUE(result.rows[0].ok());
+  EXPECT_EQ(result.rows[1].path, "flaky");
+  EXPECT_NE(result.rows[1].error.find("simulated failure"), std::string::npos);
+  ASSERT_EQ(result.skipped.size(), 1u);
+  EXPECT_EQ(result.skipped[0].path, "broken");
+  EXPECT_NE(log.str().find("broken: unavailable (no such device (simulated))"), std::string::npos);
+  const auto csv = csv_rows(bench_csv(result));
+  ASSERT_EQ(csv.size(), 3u);
+  EXPECT_EQ(csv[2][1], "flaky");
+  EXPECT_EQ(csv[2].back().find("flaky: simulated failure"), 0u) << csv[2].back();
+  EXPECT_EQ(csv[2][11], "") << "a failed row has no figures";
+}
+
+TEST(BenchMatrix, BadOptionIsAnErrorBeforeAnythingRenders) {
+  const PathRegistry registry = testing::fake_registry({{"twin", {"Fake twin", {}, true}}});
+  BenchSpec spec = tiny_matrix(registry);
+  spec.scenes.push_back("tests/scene/bad/negative-step.toml");
+  int rendered = 0;
+  spec.progress = [&](size_t, size_t, const std::string&) { ++rendered; };
+  EXPECT_THROW(run_bench_matrix(spec), Error);
+  EXPECT_EQ(rendered, 0);
+  EXPECT_THROW(parse_image_size("320x"), Error);
+  EXPECT_THROW(parse_image_size("0x10"), Error);
+  EXPECT_EQ(parse_image_size("320x180").height, 180);
+}
+
+TEST(BenchFps, IsTheMeanAndSampleStdOfPerFrameRates) {
+  double mean = 0, std = 0;
+  fps_of({10.0, 20.0}, mean, std);  // 100 fps and 50 fps
+  EXPECT_DOUBLE_EQ(mean, 75.0);
+  EXPECT_NEAR(std, std::sqrt(1250.0), 1e-12);
+  fps_of({}, mean, std);
+  EXPECT_TRUE(std::isnan(mean));
+}
+
+// Rows of the table under the heading of one path's section.
+size_t table_rows_in_section(const std::string& md, const std::string& heading) {
+  const size_t start = md.find(heading);
+  if (start == std::string::npos) return 0;
+  std::istringstream in(md.substr(start));
+  std::string line;
+  std::getline(in, line);  // the heading
+  size_t rows = 0;
+  bool in_table = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("## ", 0) == 0) break;
+    if (line.rfind("|", 0) != 0) {
+      if (in_table) break;
+      continue;
+    }
+    in_table = true;
+    ++rows;
+  }
+  return rows >= 2 ? rows - 2 : 0;  // header and separator
+}
+
+TEST(PosterTable, ThreeScenesTimesFourConfigurationsPerPathWithFpsAndOurColumns) {
+  const PathRegistry registry = testing::fake_registry({{"twin", {"Fake twin", {}, false}}});
+  BenchSpec spec = poster_spec("scenes/poster");
+  spec.paths = {"cpu", "twin"};
+  spec.sizes = {{24, 14}};
+  spec.request = RenderRequest{0, 1};
+  spec.registry = registry;
+  const BenchResult result = run_bench_matrix(spec);
+  ASSERT_EQ(result.rows.size(), 3u * 4u * 2u);
+  std::set<std::pair<std::string, std::string>> cells;
+  for (const BenchRow& r : result.rows)
+    if (r.path == "cpu") cells.insert({r.scene, r.configuration()});
+  EXPECT_EQ(cells.size(), 12u);
+  EXPECT_TRUE(cells.count({"blobby", "taylor + ridders"}));
+  EXPECT_TRUE(cells.count({"three-spheres", "sign + bisection"}));
+  for (const BenchRow& r : result.rows)
+    if (r.scene == "blobby") {
+      EXPECT_EQ(r.step, 0.5) << "each scene keeps its own step";
+    }
+
+  const std::string md = poster_markdown(result);
+  EXPECT_EQ(table_rows_in_section(md, "## cpu on "), 12u) << md;
+  EXPECT_EQ(table_rows_in_section(md, "## twin on Fake twin"), 12u) << md;
+  for (const char* column :
+       {"mean fps", "std fps", "GPU p50 ms", "GPU p95 ms", "wall p50 ms", "hit mismatches vs cpu"})
+    EXPECT_NE(md.find(column), std::string::npos) << column;
+}
+
+TEST(BenchCommand, WritesCsvJsonAndForThePosterItsMarkdownPrintedLast) {
+  testing::ScratchDir scratch("bench-command");
+  BenchArgs args;
+  args.poster = true;
+  args.paths = "cpu";
+  args.sizes = {"24x14"};
+  args.frames = 1;
+  args.warmup = 0;
+  args.output = scratch.file("poster");
+  std::ostringstream out;
+  ASSERT_EQ(run_bench(args, out, nullptr), 0);
+  for (const char* ext : {".csv", ".json", ".md"})
+    EXPECT_TRUE(fs::exists(args.output + ext)) << ext;
+  const std::string md = read_text(args.output + ".md");
+  const std::string printed = out.str();
+  ASSERT_GE(printed.size(), md.size());
+  EXPECT_EQ(printed.substr(printed.size() - md.size()), md);
+  EXPECT_EQ(csv_rows(read_text(args.output + ".csv")).size(), 1u + 12u);
+  EXPECT_EQ(nlohmann::json::parse(read_text(args.output + ".json")).at("rows").size(), 12u);
+
+  BenchArgs both = args;
+  both.scenes = {"scenes/default.toml"};
+  EXPECT_THROW(run_bench(both, out, nullptr), Error) << "--poster picks its own scenes";
+  BenchArgs none = args;
+  none.poster = false;
+  EXPECT_THROW(run_bench(none, out, nullptr), Error);
+}
+
+}  // namespace
+}  // namespace isotrace
