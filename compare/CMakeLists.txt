@@ -13,3 +13,4 @@ endif()
 
 add_executable(isotrace main.cpp)
 target_link_libraries(isotrace PRIVATE isotrace_compare CLI11::CLI11)
+target_compile_definitions(isotrace_compare PRIVATE ISOTRACE_VERSION="${PROJECT_VERSION}")

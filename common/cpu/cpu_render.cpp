@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -34,15 +36,35 @@ void store(Frame& frame, size_t k, const core::PixelResult<R>& px) {
   frame.invalid[k] = px.invalid;
 }
 
+// Rows finished so far; workers signal each one so the watcher wakes the moment the last row
+// is done (a plain sleep-and-poll would add up to one poll period to every frame time).
+struct RowCounter {
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::atomic<int> done{0};
+
+  void row_finished() {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      ++done;
+    }
+    changed.notify_one();
+  }
+};
+
 // Waits for the workers to finish the rows, printing "cpu: 45% ..." with a carriage return
 // once the frame has taken more than a second (short renders stay quiet).
-void watch_progress(const std::atomic<int>& rows_done, int rows, bool enabled) {
+void watch_progress(RowCounter& rows_done, int rows, bool enabled) {
   const auto start = Clock::now();
   int shown = -1;  // the percentage on the line, -1 before the first
-  while (rows_done.load() < rows) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  while (rows_done.done.load() < rows) {
+    {
+      std::unique_lock<std::mutex> lock(rows_done.mutex);
+      rows_done.changed.wait_for(lock, std::chrono::milliseconds(100),
+                                 [&] { return rows_done.done.load() >= rows; });
+    }
     const double s = std::chrono::duration<double>(Clock::now() - start).count();
-    const int done = rows_done.load();
+    const int done = rows_done.done.load();
     const int percent = 100 * done / rows;
     if (enabled && s > 1.0 && percent != shown) {
       std::fprintf(stderr, "\rcpu: %3d%% (%d/%d rows, %.1f s)", percent, done, rows, s);
@@ -75,13 +97,14 @@ Frame render_frame(const Plan& plan, const CpuRenderOptions& options) {
   surfaces.reserve(size_t(n));
   for (int t = 0; t < n; ++t) surfaces.emplace_back(plan);
 
-  std::atomic<int> next_row{0}, rows_done{0};
+  std::atomic<int> next_row{0};
+  RowCounter rows_done;
   with_methods(plan.march.test, plan.march.refine, [&]<IntervalTest T, Refiner F>() {
     auto worker = [&](const ExprSurfaces<R>& s) {
       for (int j = next_row++; j < height; j = next_row++) {
         for (int i = 0; i < width; ++i)
           store(frame, frame.index(i, j), core::render_pixel<T, F>(scene, s, i, j));
-        ++rows_done;
+        rows_done.row_finished();
       }
     };
     std::vector<std::thread> threads;

@@ -30,13 +30,15 @@ Camera orbit(const Camera& camera, double yaw, double pitch) {
   // Yaw about up keeps the elevation; a negative angle turns the eye to the left of the mouse,
   // so the scene appears to follow the drag.
   offset = rotate(offset, up, -yaw);
-  // Pitch as a change of elevation, clamped short of the poles, about the right vector.
+  // Pitch as a change of elevation (the angle from up), clamped short of the poles. A positive
+  // turn about right = forward x up carries the eye down (right x -forward = -up'), so the
+  // rising eye turns by the negative of the elevation it loses.
   const double elevation = std::acos(std::clamp(glm::dot(offset / distance, up), -1.0, 1.0));
   const double wanted = std::clamp(elevation - pitch, kPoleMargin, M_PI - kPoleMargin);
   glm::dvec3 right = glm::cross(-offset, up);
   if (glm::length(right) > 0.0) {
     right = glm::normalize(right);
-    offset = rotate(offset, right, elevation - wanted);
+    offset = rotate(offset, right, wanted - elevation);
   }
   Camera out = camera;
   out.eye = a(target + glm::normalize(offset) * distance);
