@@ -5,6 +5,7 @@
 
 #include "common/march/method_names.h"
 #include "compare/commands.h"
+#include "compare/viewer/viewer.h"
 
 namespace {
 
@@ -138,6 +139,9 @@ int main(int argc, char** argv) {
                    "FILE_PREFIX: writes FILE_PREFIX.csv, .json (and .md with --poster)")
       ->required();
 
+  ViewArgs view;
+  CLI::App* view_cmd = add_view_command(app, view);
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -156,6 +160,7 @@ int main(int argc, char** argv) {
       return run_compare(compare, std::cout);
     }
     if (*bench_cmd) return run_bench(bench, std::cout, &std::cerr);
+    if (*view_cmd) return run_view(view, std::cout);
   } catch (const Error& e) {
     std::cerr << "isotrace: " << e.format() << "\n";
     return 1;

@@ -67,10 +67,10 @@ struct DriverLoader {
 
   // Optional: a missing entry point disables interop only (all of its table stays null).
   void resolve_gl_interop(void* lib, const std::string& path) {
-#define ISOTRACE_CUDA_GL_RESOLVE(name)                                                            \
-  driver.name = reinterpret_cast<decltype(driver.name)>(                                          \
-      dlsym(lib, ISOTRACE_CUDA_STRINGIFY_EXPANDED(name)));                                        \
-  if (!driver.name && !driver.gl_interop_missing_)                                                \
+#define ISOTRACE_CUDA_GL_RESOLVE(name)                                                             \
+  driver.name =                                                                                    \
+      reinterpret_cast<decltype(driver.name)>(dlsym(lib, ISOTRACE_CUDA_STRINGIFY_EXPANDED(name))); \
+  if (!driver.name && !driver.gl_interop_missing_)                                                 \
     driver.gl_interop_missing_ = path + " lacks " ISOTRACE_CUDA_STRINGIFY_EXPANDED(name);
     ISOTRACE_CUDA_GL_FUNCTIONS(ISOTRACE_CUDA_GL_RESOLVE)
 #undef ISOTRACE_CUDA_GL_RESOLVE

@@ -95,7 +95,9 @@ class Driver {
 #undef ISOTRACE_CUDA_DRIVER_MEMBER
 
   // The interop table: every member null, and the reason here, when the driver lacks one.
-  const std::optional<std::string>& gl_interop_missing() const { return gl_interop_missing_; }
+  const std::optional<std::string>& gl_interop_missing() const {
+    return gl_interop_missing_;
+  }
 #define ISOTRACE_CUDA_GL_MEMBER(name) gl_interop_types::name name = nullptr;
   ISOTRACE_CUDA_GL_FUNCTIONS(ISOTRACE_CUDA_GL_MEMBER)
 #undef ISOTRACE_CUDA_GL_MEMBER

@@ -17,7 +17,8 @@ constexpr unsigned kWriteDiscard = CU_GRAPHICS_REGISTER_FLAGS_WRITE_DISCARD;
 
 std::optional<std::string> gl_interop_unavailable_reason(const DeviceContext& context) {
   const Driver& d = context.driver();
-  if (d.gl_interop_missing()) return "driver has no CUDA-GL interop (" + *d.gl_interop_missing() + ")";
+  if (d.gl_interop_missing())
+    return "driver has no CUDA-GL interop (" + *d.gl_interop_missing() + ")";
   context.make_current();
   constexpr unsigned kMaxDevices = 16;
   unsigned count = 0;
@@ -29,8 +30,8 @@ std::optional<std::string> gl_interop_unavailable_reason(const DeviceContext& co
     return "the GL context is not on a CUDA device (cuGLGetDevices: " + d.describe(r) + ")";
   for (unsigned k = 0; k < count && k < kMaxDevices; ++k)
     if (devices[k] == context.device()) return std::nullopt;
-  return "the GL context runs on " + std::to_string(count) +
-         " GPU(s), none of them CUDA device " + context.name();
+  return "the GL context runs on " + std::to_string(count) + " GPU(s), none of them CUDA device " +
+         context.name();
 }
 
 GlBufferResource::GlBufferResource(const DeviceContext& context, unsigned int gl_buffer)

@@ -48,8 +48,8 @@ RenderTargets::RenderTargets(int width, int height) : width_(width), height_(hei
   }
   const size_t pixels = size_t(width) * size_t(height);
   ISOTRACE_GL(glCreateBuffers(1, &pack_buffer_));
-  ISOTRACE_GL(glNamedBufferData(pack_buffer_, GLsizeiptr(pixels * (8 * sizeof(float) + 8)),
-                                nullptr, GL_STREAM_READ));
+  ISOTRACE_GL(glNamedBufferData(pack_buffer_, GLsizeiptr(pixels * (8 * sizeof(float) + 8)), nullptr,
+                                GL_STREAM_READ));
 }
 
 RenderTargets::~RenderTargets() {

@@ -8,8 +8,12 @@ namespace isotrace::viewer {
 
 namespace {
 
-glm::dvec3 v(const Vec3d& a) { return {a[0], a[1], a[2]}; }
-Vec3d a(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+glm::dvec3 v(const Vec3d& a) {
+  return {a[0], a[1], a[2]};
+}
+Vec3d a(const glm::dvec3& v) {
+  return {v.x, v.y, v.z};
+}
 
 // Rodrigues: `p` turned by `angle` about the unit axis `k`.
 glm::dvec3 rotate(const glm::dvec3& p, const glm::dvec3& k, double angle) {

@@ -26,13 +26,14 @@ class RedrawPolicy {
   // True: this frame renders the paths (not only the panel over the pictures it has).
   bool should_render() const { return picture_dirty_ || measuring_ || frames_left_ > 0; }
 
-  // After each frame drawn; `rendered` when it re-rendered the paths.
-  void drew(bool rendered) {
+  // After the paths were re-rendered.
+  void rendered() {
+    picture_dirty_ = false;
+    if (frames_left_ > 0) --frames_left_;
+  }
+  // After each frame drawn.
+  void drew() {
     if (ui_frames_ > 0) --ui_frames_;
-    if (rendered) {
-      picture_dirty_ = false;
-      if (frames_left_ > 0) --frames_left_;
-    }
   }
 
  private:

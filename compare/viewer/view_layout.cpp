@@ -6,11 +6,16 @@ namespace isotrace::viewer {
 
 std::string_view name_of(ViewMode mode) {
   switch (mode) {
-    case ViewMode::side_by_side: return "side by side";
-    case ViewMode::left_only: return "left only";
-    case ViewMode::right_only: return "right only";
-    case ViewMode::difference: return "|difference|";
-    case ViewMode::hit_mask: return "hit mask";
+    case ViewMode::side_by_side:
+      return "side by side";
+    case ViewMode::left_only:
+      return "left only";
+    case ViewMode::right_only:
+      return "right only";
+    case ViewMode::difference:
+      return "|difference|";
+    case ViewMode::hit_mask:
+      return "hit mask";
   }
   return "?";
 }
@@ -26,8 +31,10 @@ ViewLayout view_layout(int width, int height, ViewMode mode) {
   const int picture_h = height - kLabelHeight;
   l.two_pictures = mode == ViewMode::side_by_side;
   if (l.two_pictures) {
+    // Equal widths (an odd column is left dark): both paths render the very same image, so
+    // their pictures can be compared pixel by pixel.
     const int left_w = std::max(l.view.w / 2, 1);
-    const int right_w = std::max(l.view.w - left_w, 1);
+    const int right_w = left_w;
     l.left_label = {0, 0, left_w, kLabelHeight};
     l.right_label = {left_w, 0, right_w, kLabelHeight};
     l.left = {0, kLabelHeight, left_w, picture_h};

@@ -12,8 +12,8 @@ enum class ViewMode {
   side_by_side,  // left path | right path, each rendered at half the view's width
   left_only,     // one path over the whole view
   right_only,
-  difference,    // |difference| heatmap of the two paths (colour or depth)
-  hit_mask,      // where one path hits and the other misses
+  difference,  // |difference| heatmap of the two paths (colour or depth)
+  hit_mask,    // where one path hits and the other misses
 };
 
 std::string_view name_of(ViewMode mode);
@@ -21,7 +21,9 @@ std::string_view name_of(ViewMode mode);
 // Window pixels, origin at the top left (as GLFW and ImGui count).
 struct Rect {
   int x = 0, y = 0, w = 0, h = 0;
-  bool contains(double px, double py) const { return px >= x && py >= y && px < x + w && py < y + h; }
+  bool contains(double px, double py) const {
+    return px >= x && py >= y && px < x + w && py < y + h;
+  }
 };
 
 inline constexpr int kPanelWidth = 360;  // wide enough for the panel's sliders and graphs
@@ -29,8 +31,8 @@ inline constexpr int kLabelHeight = 20;  // one line of ImGui's default font, wi
 
 struct ViewLayout {
   Rect panel;
-  Rect view;                    // everything left of the panel
-  Rect left, right;             // the pictures (side by side); `left` alone in the other modes
+  Rect view;                     // everything left of the panel
+  Rect left, right;              // the pictures (side by side); `left` alone in the other modes
   Rect left_label, right_label;  // the strips above them that name the paths
   bool two_pictures = false;
 };

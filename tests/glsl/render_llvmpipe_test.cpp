@@ -51,7 +51,9 @@ struct Case {
   std::string scene;
   Variant variant;
 };
-void PrintTo(const Case& c, std::ostream* os) { *os << c.scene << " " << glsl::name_of(c.variant); }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.scene << " " << glsl::name_of(c.variant);
+}
 
 class GlslOnLlvmpipe : public ::testing::TestWithParam<Case> {};
 

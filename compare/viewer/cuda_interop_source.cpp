@@ -1,0 +1,113 @@
+#include "compare/viewer/cuda_interop_source.h"
+
+#ifdef ISOTRACE_HAVE_CUDA
+
+#include <utility>
+
+#include "common/error.h"
+#include "cuda_path/cuda_path.h"
+#include "cuda_path/gl_interop.h"
+#include "cuda_path/packed_frame.h"
+#include "shader_path/gl_check.h"
+
+namespace isotrace::viewer {
+namespace {
+
+cuda::CudaOptions cuda_options(bool fast_math) {
+  cuda::CudaOptions options;
+  options.fast_math = fast_math;
+  return options;
+}
+
+class CudaInteropSource final : public ViewSource {
+ public:
+  CudaInteropSource(const gl::Context& window, bool fast_math) : path_(cuda_options(fast_math)) {
+    // cuGLGetDevices would refuse Mesa's GL too, but naming the renderer says it plainly.
+    if (!window.is_nvidia())
+      throw Error("the window's GL is " + window.renderer() + ", not NVIDIA's", {}, "interop");
+    if (auto why = cuda::gl_interop_unavailable_reason(path_.context()))
+      throw Error(*why, {}, "interop");
+  }
+  ~CudaInteropSource() override {
+    resource_.reset();  // unregistered before GL deletes the buffer
+    if (buffer_) glDeleteBuffers(1, &buffer_);
+    if (texture_) glDeleteTextures(1, &texture_);
+  }
+
+  std::string name() const override { return "cuda"; }
+  std::string device() const override { return path_.device(); }
+  std::string route() const override {
+    return "CUDA-GL interop: mapped GL buffer, no CPU round trip";
+  }
+  std::string route_tag() const override { return "CUDA-GL interop"; }
+  std::string clock() const override { return "CUDA events"; }
+
+  void prepare(const Plan& plan) override { render(plan); }
+
+  void render(const Plan& plan) override {
+    resize(plan.image.width, plan.image.height);
+    const size_t pixels = size_t(width_) * size_t(height_);
+    {
+      cuda::MappedGlBuffer mapped(*resource_);
+      if (mapped.bytes() < pixels * cuda::kPackedBytesPerPixel)
+        throw Error("cuda: the mapped GL buffer is smaller than a frame", {}, "interop");
+      times_.push_back(
+          path_.render_to_device(plan, cuda::packed_device_frame(mapped.pointer(), pixels)));
+    }  // unmapped: GL may read the buffer now
+    // The colour channel leads the packed buffer: an RGBA32F image GL copies on the GPU.
+    ISOTRACE_GL(glBindBuffer(GL_PIXEL_UNPACK_BUFFER, buffer_));
+    ISOTRACE_GL(glPixelStorei(GL_UNPACK_ALIGNMENT, 4));
+    ISOTRACE_GL(
+        glTextureSubImage2D(texture_, 0, 0, 0, width_, height_, GL_RGBA, GL_FLOAT, nullptr));
+    ISOTRACE_GL(glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0));
+  }
+
+  std::vector<double> take_times() override { return std::exchange(times_, {}); }
+  GLuint texture() const override { return texture_; }
+
+  Frame read_frame() override {
+    Frame frame;
+    if (!buffer_) return frame;
+    std::vector<unsigned char> bytes(size_t(width_) * size_t(height_) * cuda::kPackedBytesPerPixel);
+    ISOTRACE_GL(glGetNamedBufferSubData(buffer_, 0, GLsizeiptr(bytes.size()), bytes.data()));
+    cuda::unpack_frame(bytes.data(), width_, height_, frame);
+    return frame;
+  }
+
+ private:
+  // A new size needs a new buffer, a new registration and a new texture.
+  void resize(int width, int height) {
+    if (resource_ && width == width_ && height == height_) return;
+    resource_.reset();
+    if (buffer_) glDeleteBuffers(1, &buffer_);
+    if (texture_) glDeleteTextures(1, &texture_);
+    buffer_ = texture_ = 0;
+    const size_t bytes = size_t(width) * size_t(height) * cuda::kPackedBytesPerPixel;
+    ISOTRACE_GL(glCreateBuffers(1, &buffer_));
+    // DYNAMIC_COPY: written by the device (CUDA), read by the device (the texture upload).
+    ISOTRACE_GL(glNamedBufferData(buffer_, GLsizeiptr(bytes), nullptr, GL_DYNAMIC_COPY));
+    ISOTRACE_GL(glCreateTextures(GL_TEXTURE_2D, 1, &texture_));
+    ISOTRACE_GL(glTextureStorage2D(texture_, 1, GL_RGBA32F, width, height));
+    ISOTRACE_GL(glTextureParameteri(texture_, GL_TEXTURE_MIN_FILTER, GL_NEAREST));
+    ISOTRACE_GL(glTextureParameteri(texture_, GL_TEXTURE_MAG_FILTER, GL_NEAREST));
+    resource_ = std::make_unique<cuda::GlBufferResource>(path_.context(), buffer_);
+    width_ = width;
+    height_ = height;
+  }
+
+  cuda::CudaPath path_;
+  std::unique_ptr<cuda::GlBufferResource> resource_;
+  GLuint buffer_ = 0, texture_ = 0;
+  int width_ = 0, height_ = 0;
+  std::vector<double> times_;
+};
+
+}  // namespace
+
+std::unique_ptr<ViewSource> make_cuda_interop_source(const gl::Context& window, bool fast_math) {
+  return std::make_unique<CudaInteropSource>(window, fast_math);
+}
+
+}  // namespace isotrace::viewer
+
+#endif

@@ -1,0 +1,46 @@
+// `isotrace view SCENE`: the side-by-side viewer (issue 8). glsl on the left, rendered in the
+// window's own GL context; cuda on the right through CUDA-GL interop where GL and CUDA share the
+// GPU, by host copy elsewhere, and glsl-compute (or cpu) where CUDA cannot run. Modes: side by
+// side, one path over the whole view, |difference| heatmap, hit-mask disagreement. The mouse
+// orbits (left), pans (right, middle or shift+left) and zooms (wheel); the panel changes the
+// march options, the parameters (live, as uniforms) and the expressions (rebuilt on Enter).
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "common/plan.h"
+
+namespace CLI {
+class App;
+}
+
+namespace isotrace {
+
+struct ViewArgs {
+  std::string scene;
+  Overrides overrides;             // --step --test --refine --tolerance; the window sets the size
+  int width = 1440, height = 720;  // --window WIDTHxHEIGHT, in pixels, panel included
+  std::string right = "auto";      // auto | cuda | glsl-compute | glsl | cpu
+  std::string mode = "side-by-side";  // side-by-side | left | right | difference | hit-mask
+  std::string difference = "colour";  // colour | depth
+  bool fast_math = false;
+  bool highlight_invalid = false;
+  float scale = 1.0f;      // render scale: pictures render at this fraction of their pixels
+  std::string screenshot;  // --screenshot FILE.png: render `frames` frames, save, exit
+  int frames = 3;
+  // After the first frame, this text is entered into the first expression field as if typed
+  // and Enter pressed: a scripted edit, so a test can see a good edit rebuild both paths and a
+  // bad one leave the last good picture.
+  std::string type_expression;
+};
+
+// Registers `view` on the command line (flags into `args`); the CLI calls run_view when it ran.
+CLI::App* add_view_command(CLI::App& app, ViewArgs& args);
+
+// Opens the window and runs until it is closed, or until a screenshot run has saved its
+// picture. Prints the frame-time summary of both paths at the end. Throws isotrace::Error (a
+// bad scene, no display, no GL 4.5).
+int run_view(const ViewArgs& args, std::ostream& out);
+
+}  // namespace isotrace
