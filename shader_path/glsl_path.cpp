@@ -135,7 +135,7 @@ RenderResult GlslPath::render(const Plan& plan, const RenderRequest& request) {
   result.frame.metadata["device"] = device();
   result.frame.metadata["gl.backend"] = context_->backend();
   result.frame.metadata["gl.version"] = context_->version();
-  result.frame.metadata["highlight_invalid"] = options_.highlight_invalid ? "true" : "false";
+  result.frame.metadata["highlight_invalid"] = scene.highlight_invalid ? "true" : "false";
   return result;
 }
 
