@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <list>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -129,6 +130,7 @@ std::map<std::string, double> accuracy_fields(const AccuracyReport& r) {
       {"false_hits", double(r.false_hits)},
       {"early_hits", double(r.early_hits)},
       {"wrong_roots", double(r.wrong_roots)},
+      {"wrong_pixels", double(r.missed_roots + r.false_hits + r.early_hits + r.wrong_roots)},
       {"invalid_flagged", double(r.invalid_flagged)},
       {"invalid_roots", double(r.invalid_roots)},
       {"invalid_shaded", double(r.invalid_shaded)},
@@ -142,14 +144,21 @@ std::map<std::string, double> accuracy_fields(const AccuracyReport& r) {
   };
 }
 
-ReferenceAccuracyHook reference_accuracy_hook(const reference::ReferenceOptions& options) {
-  struct Cache {
-    std::mutex mutex;
+ReferenceAccuracyHook reference_accuracy_hook(const reference::ReferenceOptions& options,
+                                              size_t cache_pixels) {
+  // A few references, most recently used first. One entry would do for a single cell, but the
+  // bench matrix visits sizes innermost (scene, test, refiner, step, size): with two sizes a
+  // one-entry cache would render the reference again for every (test, refiner, step) row.
+  struct Entry {
     std::string key;
     std::shared_ptr<const ReferenceImage> image;
   };
+  struct Cache {
+    std::mutex mutex;
+    std::list<Entry> entries;
+  };
   auto cache = std::make_shared<Cache>();
-  return [cache, options](const Plan& plan, const Frame& frame) {
+  return [cache, options, cache_pixels](const Plan& plan, const Frame& frame) {
     const std::string key = geometry_key(plan);
     std::shared_ptr<const ReferenceImage> image;
     double ms = 0.0;
@@ -157,15 +166,27 @@ ReferenceAccuracyHook reference_accuracy_hook(const reference::ReferenceOptions&
       // One reference at a time: it uses every core already, and a second caller with the
       // same geometry should wait for it rather than render it again.
       std::lock_guard<std::mutex> lock(cache->mutex);
-      if (cache->image && cache->key == key) {
-        image = cache->image;
+      auto& entries = cache->entries;
+      auto it = std::find_if(entries.begin(), entries.end(),
+                             [&](const Entry& e) { return e.key == key; });
+      if (it != entries.end()) {
+        entries.splice(entries.begin(), entries, it);
+        image = it->image;
       } else {
         const auto start = std::chrono::steady_clock::now();
         image = std::make_shared<const ReferenceImage>(render_reference(plan, options));
         ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                  .count();
-        cache->key = key;
-        cache->image = image;
+        entries.push_front(Entry{key, image});
+        // Evict the least recently used beyond the budget, always keeping the newest.
+        size_t kept = 0;
+        for (auto e = entries.begin(); e != entries.end();) {
+          kept += e->image->pixel_count();
+          if (e != entries.begin() && kept > cache_pixels)
+            e = entries.erase(e);
+          else
+            ++e;
+        }
       }
     }
     std::map<std::string, double> fields = accuracy_fields(measure_accuracy(

@@ -83,17 +83,25 @@ struct AccuracyReport {
 AccuracyReport measure_accuracy(const Frame& path, const ReferenceImage& reference,
                                 const AccuracyOptions& options = {}, const RootProbe& probe = {});
 
-// Every figure by a stable name ("missed_roots", "dt.median", ...), for report.json and CSV.
+// Every figure by a stable name ("missed_roots", "dt.median", ...), for report.json and CSV;
+// "wrong_pixels" is missed + false + early + wrong: the pixels whose depth is not the first
+// root's.
 std::map<std::string, double> accuracy_fields(const AccuracyReport& report);
 
 // The harness's accuracy hook (compare/comparison.h's AccuracyHook): for each (plan, frame) it
-// renders the reference for the plan's geometry -- once, then from a cache, since the march
-// options (test, refiner, step, tolerance) that vary between runs do not change the reference
-// -- and returns accuracy_fields(measure_accuracy(frame, reference, accuracy_options_for(plan),
+// renders the reference for the plan's geometry -- once per geometry (camera, image size,
+// surfaces, bounds, params), then from a cache, since the march options (test, refiner, step,
+// tolerance) that vary between runs do not change the reference -- and returns
+// accuracy_fields(measure_accuracy(frame, reference, accuracy_options_for(plan),
 // reference_probe(plan))) plus "reference.ms" (the reference render's time for this call, 0
-// when cached) and "reference.uncertain". Safe to call from several threads.
+// when cached) and "reference.uncertain". The cache keeps the most recently used references up
+// to `cache_pixels` pixels in all (about 72 bytes each; the newest is always kept), so that a
+// bench matrix over several sizes renders each (scene, size) once. Safe to call from several
+// threads.
 using ReferenceAccuracyHook =
     std::function<std::map<std::string, double>(const Plan& plan, const Frame& frame)>;
-ReferenceAccuracyHook reference_accuracy_hook(const reference::ReferenceOptions& options = {});
+inline constexpr size_t kReferenceCachePixels = size_t(4) * 1920 * 1080;
+ReferenceAccuracyHook reference_accuracy_hook(const reference::ReferenceOptions& options = {},
+                                              size_t cache_pixels = kReferenceCachePixels);
 
 }  // namespace isotrace

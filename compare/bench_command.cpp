@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "compare/accuracy.h"
 #include "compare/bench_matrix.h"
 #include "compare/bench_output.h"
 #include "compare/commands.h"
@@ -36,6 +37,7 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
   spec.request.frames = args.frames;
   spec.path_options = args.path_options;
   spec.baseline = args.baseline;
+  if (args.accuracy) spec.accuracy = reference_accuracy_hook();
   spec.log = progress;
 
   std::optional<ProgressBar> bar;

@@ -1,9 +1,12 @@
 #include "compare/bench_matrix.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <tuple>
 
 #include "common/march/method_names.h"
 #include "common/scene/scene_loader.h"
@@ -75,7 +78,7 @@ BenchRow row_of(const Cell& cell, const std::string& path, const RenderRequest& 
   row.height = cell.plan.image.height;
   row.warmup = request.warmup;
   row.frames = request.frames;
-  row.fps_mean = row.fps_std = std::numeric_limits<double>::quiet_NaN();
+  row.fps_mean = row.fps_std = row.evals_per_pixel = std::numeric_limits<double>::quiet_NaN();
   return row;
 }
 
@@ -126,6 +129,13 @@ void fps_of(const std::vector<double>& gpu_ms, double& mean, double& std) {
   std = d.std;
 }
 
+double evaluations_per_pixel(const Frame& frame) {
+  if (frame.steps.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0;
+  for (std::uint32_t n : frame.steps) sum += double(n);
+  return sum / double(frame.steps.size());
+}
+
 BenchSpec poster_spec(const std::string& scene_dir) {
   BenchSpec spec;
   for (const char* name : {"three-spheres", "torus", "blobby"})
@@ -160,10 +170,24 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
   for (const PathChoice& c : selection.runnable)
     if (c.path != result.baseline) order.push_back(c.path);
 
+  // Cells render grouped by geometry (scene, then size), so that everything that depends only
+  // on the geometry -- the accuracy hook's reference above all, seconds per frame -- is
+  // computed once per (scene, size) and serves every test, refiner and step row while it is
+  // the newest. The rows still come out in the documented order.
+  std::vector<size_t> render_order(cells.size());
+  for (size_t i = 0; i < cells.size(); ++i) render_order[i] = i;
+  std::stable_sort(render_order.begin(), render_order.end(), [&](size_t a, size_t b) {
+    const Plan &pa = cells[a].plan, &pb = cells[b].plan;
+    return std::tuple(cells[a].scene, pa.image.width, pa.image.height) <
+           std::tuple(cells[b].scene, pb.image.width, pb.image.height);
+  });
+
   LivePaths live(spec, result);
+  std::vector<std::vector<BenchRow>> rows_of_cell(cells.size());
   const size_t total = cells.size() * order.size();
   size_t done = 0;
-  for (const Cell& cell : cells) {
+  for (size_t c : render_order) {
+    const Cell& cell = cells[c];
     std::optional<Frame> baseline_frame;
     if (!baseline_is_row) {
       if (Path* p = live.get(result.baseline)) {
@@ -189,6 +213,7 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
         row.gpu_ms = stats::summarize(r.times.gpu_ms);
         row.wall_ms = stats::summarize(r.times.wall_ms);
         fps_of(r.times.gpu_ms, row.fps_mean, row.fps_std);
+        row.evals_per_pixel = evaluations_per_pixel(r.frame);
         if (name == result.baseline) baseline_frame = r.frame;
         if (baseline_frame) row.diff = diff_frames(r.frame, *baseline_frame);
         if (spec.accuracy) row.accuracy = spec.accuracy(cell.plan, r.frame);
@@ -197,10 +222,12 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
         row.gpu_ms = row.wall_ms = stats::Distribution{};
         if (spec.log) *spec.log << cell.label << " " << name << ": failed: " << row.error << "\n";
       }
-      result.rows.push_back(std::move(row));
+      rows_of_cell[c].push_back(std::move(row));
       if (spec.progress) spec.progress(++done, total, cell.label + " " + name);
     }
   }
+  for (auto& rows : rows_of_cell)
+    for (BenchRow& row : rows) result.rows.push_back(std::move(row));
   return result;
 }
 

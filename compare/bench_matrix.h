@@ -51,6 +51,9 @@ struct BenchRow {
   // Frames per second from the GPU time, 1000 / ms per frame, then their mean and sample
   // standard deviation: what the poster's table gives. NaN when the row has no positive time.
   double fps_mean = 0, fps_std = 0;
+  // Mean of the frame's `steps` channel: function evaluations a pixel cost. The price of a
+  // configuration that does not depend on the device or on the machine's load.
+  double evals_per_pixel = 0;
   std::string baseline;                    // the path diffed against
   std::optional<FrameDiff> diff;           // missing when the baseline could not render this cell
   std::map<std::string, double> accuracy;  // issue 7's columns
@@ -75,6 +78,9 @@ BenchResult run_bench_matrix(const BenchSpec& spec);
 
 // "1920x1080" -> {1920, 1080}; isotrace::Error naming `key` otherwise.
 ImageSize parse_image_size(const std::string& text, const std::string& key = "--sizes");
+
+// The mean of Frame::steps over the frame's pixels; NaN for an empty frame.
+double evaluations_per_pixel(const Frame& frame);
 
 // fps statistics of one row's GPU times (mean, std), as BenchRow documents them.
 void fps_of(const std::vector<double>& gpu_ms, double& mean, double& std);

@@ -53,6 +53,7 @@ std::vector<std::string> csv_cells(const BenchRow& r) {
       num(r.wall_ms.p95),
       num(r.fps_mean),
       num(r.fps_std),
+      num(r.evals_per_pixel),
       r.baseline,
       diffed ? std::to_string(r.diff->hit_mismatches) : "",
       diffed ? sig(r.diff->abs_dz.p50) : "",
@@ -69,7 +70,7 @@ const std::vector<std::string>& bench_csv_columns() {
       "scene",          "path",          "device",      "test",       "refine",    "step",
       "width",          "height",        "warmup",      "frames",     "cuda_math", "gpu_n",
       "gpu_mean_ms",    "gpu_std_ms",    "gpu_p50_ms",  "gpu_p95_ms", "wall_n",    "wall_mean_ms",
-      "wall_std_ms",    "wall_p50_ms",   "wall_p95_ms", "fps_mean",   "fps_std",   "baseline",
+      "wall_std_ms",    "wall_p50_ms",   "wall_p95_ms", "fps_mean",   "fps_std",   "evals_per_pixel", "baseline",
       "hit_mismatches", "median_abs_dz", "psnr_db",     "rgb_rmse",   "error"};
   return columns;
 }
@@ -113,6 +114,7 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
       j["gpu_ms"] = json_distribution(r.gpu_ms);
       j["wall_ms"] = json_distribution(r.wall_ms);
       j["fps"] = {{"mean", json_number(r.fps_mean)}, {"std", json_number(r.fps_std)}};
+      j["evals_per_pixel"] = json_number(r.evals_per_pixel);
       j["diff"] = r.diff ? json_diff(*r.diff) : nlohmann::json(nullptr);
     } else {
       j["error"] = r.error;

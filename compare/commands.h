@@ -37,6 +37,9 @@ struct CompareArgs {
   PathOptions path_options;
   int warmup = 3;
   int frames = 20;
+  // Accuracy of every path against the certified reference (compare/accuracy.h): one reference
+  // render of the scene, about 1 s per 320x180 on 2 cores, growing with the pixels.
+  bool accuracy = true;
 };
 
 struct BenchArgs {
@@ -52,6 +55,23 @@ struct BenchArgs {
   PathOptions path_options;
   int warmup = 2;
   int frames = 10;
+  // The reference's error columns (compare/accuracy.h), one reference render per (scene, size)
+  // shared by all the rows of that geometry.
+  bool accuracy = true;
+};
+
+struct ParetoArgs {
+  std::string scene;
+  std::string paths = "cpu";
+  std::vector<std::string> tests, refiners;  // empty: every test, every refiner
+  std::vector<double> steps;                 // at least two
+  std::string size;                          // WIDTHxHEIGHT; empty: the scene's own
+  std::string metric = "wrong_pixels";       // compare/accuracy_figures.h
+  std::string cost = "time";                 // time | evals
+  std::string output;                        // DIR: pareto.svg, pareto.csv, pareto.json
+  PathOptions path_options;
+  int warmup = 1;
+  int frames = 5;
 };
 
 // Loads a scene file (or an --expr scene) and applies command-line overrides.
@@ -69,5 +89,7 @@ int run_compare(const CompareArgs& args, std::ostream& out);
 // Writes <output>.csv and <output>.json (and <output>.md for --poster, also printed last);
 // `progress` (stderr from the CLI; may be null) gets the progress bar.
 int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress);
+// Writes DIR/pareto.svg, .csv and .json (compare/pareto.h) and prints the front.
+int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* progress);
 
 }  // namespace isotrace

@@ -1,5 +1,6 @@
 #include <filesystem>
 
+#include "compare/accuracy.h"
 #include "compare/commands.h"
 #include "compare/compare_report.h"
 
@@ -19,6 +20,7 @@ int run_compare(const CompareArgs& args, std::ostream& out) {
   spec.request.warmup = args.warmup;
   spec.request.frames = args.frames;
   spec.path_options = args.path_options;
+  if (args.accuracy) spec.accuracy = reference_accuracy_hook();
   const Comparison c = run_comparison(plan, spec);
   const ReportFiles files = write_compare_report(c, args.output);
   print_compare_summary(c, out);

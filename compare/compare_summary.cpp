@@ -22,6 +22,19 @@ void print_compare_summary(const Comparison& c, std::ostream& out) {
         << std::setw(9) << fixed(r.gpu_ms.p50, 3) << " ms, std " << std::setw(8)
         << fixed(r.gpu_ms.std, 3) << " ms, wall median " << std::setw(9) << fixed(r.wall_ms.p50, 3)
         << " ms  (" << r.device << ")\n";
+  for (const PathRun& r : c.runs) {
+    if (r.accuracy.empty()) continue;
+    auto figure = [&](const char* name) {
+      auto it = r.accuracy.find(name);
+      return it == r.accuracy.end() ? std::string("-") : sig_cell(it->second);
+    };
+    out << "  " << r.label << " vs reference: " << figure("missed_roots") << " missed, "
+        << figure("false_hits") << " false, " << figure("wrong_roots") << " wrong, "
+        << figure("early_hits") << " early; |dt| median " << figure("dt.median") << " p99 "
+        << figure("dt.p99") << " max " << figure("dt.max") << "; invalid "
+        << figure("invalid_flagged") << " flagged, " << figure("invalid_shaded")
+        << " shaded; " << figure("uncertain") << " uncertain\n";
+  }
   for (const SkippedPath& s : c.skipped) out << "  " << skipped_line(s) << "\n";
   for (const PairComparison& pair : c.pairs) {
     const FrameDiff& d = pair.diff;

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common/march/method_names.h"
+#include "compare/accuracy_figures.h"
 #include "compare/commands.h"
 #include "compare/viewer/viewer.h"
 
@@ -98,6 +99,8 @@ int main(int argc, char** argv) {
   compare_cmd->add_flag("--fast-math", compare.path_options.fast_math, "cuda: --use_fast_math");
   compare_cmd->add_flag("--no-cache", compare.path_options.no_cache,
                         "cuda: bypass the module cache");
+  compare_cmd->add_flag("--accuracy,!--no-accuracy", compare.accuracy,
+                        "measure every path against the certified reference (default: on)");
   compare_flags.add_to(*compare_cmd);
 
   BenchArgs bench;
@@ -134,9 +137,47 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
   bench_cmd->add_flag("--fast-math", bench.path_options.fast_math, "cuda: --use_fast_math");
   bench_cmd->add_flag("--no-cache", bench.path_options.no_cache, "cuda: bypass the module cache");
+  bench_cmd->add_flag("--accuracy,!--no-accuracy", bench.accuracy,
+                      "error columns against the certified reference, one reference render per "
+                      "scene and size (default: on)");
   bench_cmd
       ->add_option("-o,--output", bench.output,
                    "FILE_PREFIX: writes FILE_PREFIX.csv, .json (and .md with --poster)")
+      ->required();
+
+  ParetoArgs pareto;
+  CLI::App* pareto_cmd = app.add_subcommand(
+      "pareto", "speed against error for one scene: a curve per test x refiner over the steps");
+  pareto_cmd->add_option("scene", pareto.scene, "scene file (TOML)")->required();
+  pareto_cmd->add_option("--paths", pareto.paths, "comma-separated paths")->capture_default_str();
+  pareto_cmd->add_option("--tests", pareto.tests, "interval tests (default: all)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(interval_test_names()));
+  pareto_cmd->add_option("--refiners", pareto.refiners, "refiners (default: all)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(refiner_names()));
+  pareto_cmd->add_option("--steps", pareto.steps, "marching steps, at least two")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber)
+      ->required();
+  pareto_cmd->add_option("--size", pareto.size, "WIDTHxHEIGHT (default: the scene's)");
+  pareto_cmd
+      ->add_option("--metric", pareto.metric,
+                   "error figure on x: " + std::string(accuracy_metric_list()))
+      ->capture_default_str();
+  pareto_cmd->add_option("--cost", pareto.cost, "y: time (median ms) or evals (per pixel)")
+      ->check(CLI::IsMember({"time", "evals"}))
+      ->capture_default_str();
+  pareto_cmd->add_option("--warmup", pareto.warmup, "frames rendered and dropped per point")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  pareto_cmd->add_option("--frames", pareto.frames, "frames timed per point")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  pareto_cmd->add_option("--gl", pareto.path_options.gl, "GL context for glsl paths")
+      ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
+  pareto_cmd->add_flag("--fast-math", pareto.path_options.fast_math, "cuda: --use_fast_math");
+  pareto_cmd->add_option("-o,--output", pareto.output, "folder for pareto.svg, .csv, .json")
       ->required();
 
   ViewArgs view;
@@ -160,6 +201,7 @@ int main(int argc, char** argv) {
       return run_compare(compare, std::cout);
     }
     if (*bench_cmd) return run_bench(bench, std::cout, &std::cerr);
+    if (*pareto_cmd) return run_pareto_command(pareto, std::cout, &std::cerr);
     if (*view_cmd) return run_view(view, std::cout);
   } catch (const Error& e) {
     std::cerr << "isotrace: " << e.format() << "\n";

@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "compare/accuracy_figures.h"
 #include "compare/build_info.h"
 #include "compare/compare_report.h"
 #include "compare/device_notes.h"
@@ -103,26 +104,38 @@ void diff_table(const Comparison& c, std::ostream& md) {
      << t.str() << "\n";
 }
 
-// Issue 7's columns: whatever the accuracy hook returned, one column per figure name.
+// Issue 7's figures, one row per figure and one column per path (there are far more figures
+// than paths): the error figures of accuracy_figures() first, in its order, then whatever else
+// the hook returned (pixel counts, thresholds, the reference's own time) by name.
 void accuracy_table(const Comparison& c, std::ostream& md) {
   std::set<std::string> keys;
   for (const PathRun& r : c.runs)
     for (const auto& kv : r.accuracy) keys.insert(kv.first);
   if (keys.empty()) return;
-  std::vector<std::string> header{"path"};
-  header.insert(header.end(), keys.begin(), keys.end());
-  std::string align(keys.size() + 1, 'r');
+  std::vector<std::pair<std::string, std::string>> rows;  // (field, heading)
+  for (const AccuracyFigure& f : accuracy_figures())
+    if (keys.erase(f.field)) rows.push_back({f.field, f.label});
+  for (const std::string& k : keys) rows.push_back({k, k});
+  std::vector<std::string> header{"figure"};
+  for (const PathRun& r : c.runs) header.push_back(code(r.label));
+  std::string align(c.runs.size() + 1, 'r');
   align[0] = 'l';
   MarkdownTable t(header, align);
-  for (const PathRun& r : c.runs) {
-    std::vector<std::string> row{code(r.label)};
-    for (const std::string& k : keys) {
-      auto it = r.accuracy.find(k);
+  for (const auto& [field, heading] : rows) {
+    std::vector<std::string> row{heading};
+    for (const PathRun& r : c.runs) {
+      auto it = r.accuracy.find(field);
       row.push_back(it == r.accuracy.end() ? "-" : sig_cell(it->second));
     }
     t.add(row);
   }
-  md << "## Accuracy against the reference\n\n" << t.str() << "\n";
+  md << "## Accuracy against the reference\n\nEvery path's last frame against the certified "
+        "reference (double precision, interval arithmetic). Counts are pixels; uncertain "
+        "pixels (the reference could not certify them) are left out of every other count. A "
+        "hit is correct within max(100 x tolerance, 1e-4 t); |dt| is over the correct hits, in "
+        "scene units. A wrong root is a hit behind the first root, an early hit one before it; "
+        "invalid shaded (roots that failed the validity check, shaded as surface) must be 0.\n\n"
+     << t.str() << "\n";
 }
 
 void pictures(const Comparison& c, const ReportFiles& f, std::ostream& md) {

@@ -130,16 +130,28 @@ std::string svg_curves(const std::string& title, const std::vector<Curve>& curve
   const double W = 720, H = 480, left = 80, right = 170, top = 40, bottom = 50;
   double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo, ylo = xlo, yhi = -xlo;
   auto usable = [](double v, bool log) { return std::isfinite(v) && (!log || v > 0); };
+  const bool floor_zero = axes.log_x && axes.zero_floor_x;
+  bool zeros = false;
   for (const auto& c : curves)
-    for (size_t k = 0; k < c.x.size() && k < c.y.size(); ++k)
-      if (usable(c.x[k], axes.log_x) && usable(c.y[k], axes.log_y)) {
+    for (size_t k = 0; k < c.x.size() && k < c.y.size(); ++k) {
+      if (!usable(c.y[k], axes.log_y)) continue;
+      if (floor_zero && c.x[k] == 0) {
+        zeros = true;
+        ylo = std::min(ylo, c.y[k]), yhi = std::max(yhi, c.y[k]);
+      } else if (usable(c.x[k], axes.log_x)) {
         xlo = std::min(xlo, c.x[k]), xhi = std::max(xhi, c.x[k]);
         ylo = std::min(ylo, c.y[k]), yhi = std::max(yhi, c.y[k]);
       }
-  if (!std::isfinite(xlo)) xlo = 1, xhi = 10, ylo = 1, yhi = 10;
+    }
+  if (zeros && !std::isfinite(xlo)) xlo = xhi = 1;  // only zeros: any decade will do
+  if (zeros) xlo /= 10;                              // the floor, where the zeros go
+  if (!std::isfinite(xlo)) xlo = 1, xhi = 10;
+  if (!std::isfinite(ylo)) ylo = 1, yhi = 10;
   pad_range(xlo, xhi, axes.log_x);
   pad_range(ylo, yhi, axes.log_y);
-  const Scale x{xlo, xhi, left, W - right, axes.log_x};
+  const Scale x_scale{xlo, xhi, left, W - right, axes.log_x};
+  auto x = [&](double v) { return x_scale(zeros && v == 0 ? xlo : v); };
+  auto x_usable = [&](double v) { return (zeros && v == 0) || usable(v, axes.log_x); };
   const Scale y{ylo, yhi, H - bottom, top, axes.log_y};
 
   std::ostringstream s;
@@ -152,7 +164,7 @@ std::string svg_curves(const std::string& title, const std::vector<Curve>& curve
   for (int t = 0; t <= 4; ++t) {
     const double fx = axes.log_x ? xlo * std::pow(xhi / xlo, t / 4.0) : xlo + (xhi - xlo) * t / 4;
     const double fy = axes.log_y ? ylo * std::pow(yhi / ylo, t / 4.0) : ylo + (yhi - ylo) * t / 4;
-    text(s, x(fx), H - bottom + 16, fmt(fx), "middle", 11);
+    text(s, x(fx), H - bottom + 16, zeros && t == 0 ? "0" : fmt(fx), "middle", 11);
     text(s, left - 6, y(fy) + 4, fmt(fy), "end", 11);
   }
   text(s, (left + W - right) / 2, H - 10, axes.x_label, "middle", 12);
@@ -163,7 +175,7 @@ std::string svg_curves(const std::string& title, const std::vector<Curve>& curve
     const Curve& c = curves[i];
     std::string points;
     for (size_t k = 0; k < c.x.size() && k < c.y.size(); ++k) {
-      if (!usable(c.x[k], axes.log_x) || !usable(c.y[k], axes.log_y)) continue;
+      if (!x_usable(c.x[k]) || !usable(c.y[k], axes.log_y)) continue;
       points += fmt(x(c.x[k])) + "," + fmt(y(c.y[k])) + " ";
       s << "<circle cx=\"" << fmt(x(c.x[k])) << "\" cy=\"" << fmt(y(c.y[k]))
         << "\" r=\"3.5\" fill=\"" << colour(i) << "\"/>\n";

@@ -26,6 +26,10 @@ struct Curve {
 struct Axes {
   std::string x_label, y_label;
   bool log_x = false, log_y = false;
+  // With log_x: an x of exactly 0 (an error figure that is 0) is drawn at the axis' low end, a
+  // decade below the smallest positive x, and that tick reads "0". Without it, such points are
+  // left out, as any value a log axis cannot show.
+  bool zero_floor_x = false;
 };
 
 std::string svg_curves(const std::string& title, const std::vector<Curve>& curves,

@@ -3,7 +3,6 @@
 #include <glad/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 
 #include "common/error.h"
 #include "common/image/png.h"
