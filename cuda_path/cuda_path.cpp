@@ -107,14 +107,13 @@ const Module& CudaPath::module_for(const Plan& plan) {
   return *it->second;
 }
 
-RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
+const Module& CudaPath::prepare_launch(const Plan& plan) {
   const int width = plan.image.width, height = plan.image.height;
   if (width <= 0 || height <= 0)
     throw Error("cuda: image size " + std::to_string(width) + "x" + std::to_string(height) +
                     " has no pixels",
                 {plan.scene_path, 0, 0}, "image");
   context_->make_current();
-  const Driver& d = context_->driver();
   const Module& module = module_for(plan);
 
   // Scene and parameters go to __constant__ memory: moving a parameter re-uploads 128 bytes
@@ -126,6 +125,13 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   const std::vector<float> values = plan.param_values();
   for (size_t i = 0; i < values.size() && i < params.size(); ++i) params[i] = values[i];
   module.upload_global(kParamsSymbol, params.data(), sizeof params);
+  return module;
+}
+
+RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
+  const Module& module = prepare_launch(plan);
+  const int width = plan.image.width, height = plan.image.height;
+  const Driver& d = context_->driver();
 
   RenderResult result;
   result.frame.resize(width, height);

@@ -63,6 +63,9 @@ class CudaPath : public Path {
 
  private:
   const Module& module_for(const Plan& plan);
+  // What every launch needs first: a non-empty image, this path's context current, the plan's
+  // module, and the scene and parameters in its __constant__ memory.
+  const Module& prepare_launch(const Plan& plan);
 
   CudaOptions options_;
   std::unique_ptr<DeviceContext> context_;

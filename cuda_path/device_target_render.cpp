@@ -1,7 +1,5 @@
 // CudaPath::render_to_device: the launch of CudaPath::render without its buffers and readback,
 // for a caller that owns the destination (the viewer writes through CUDA-GL interop).
-#include <array>
-
 #include "common/device_scene.h"
 #include "common/error.h"
 #include "cuda_path/cuda_path.h"
@@ -11,24 +9,9 @@
 namespace isotrace::cuda {
 
 float CudaPath::render_to_device(const Plan& plan, const DeviceFrame& target) {
+  const Module& module = prepare_launch(plan);
   const int width = plan.image.width, height = plan.image.height;
-  if (width <= 0 || height <= 0)
-    throw Error("cuda: image size " + std::to_string(width) + "x" + std::to_string(height) +
-                    " has no pixels",
-                {plan.scene_path, 0, 0}, "image");
-  context_->make_current();
   const Driver& d = context_->driver();
-  const Module& module = module_for(plan);
-
-  // As in render(): scene and parameters go to __constant__ memory, so a moved parameter or
-  // camera re-uploads a few hundred bytes and recompiles nothing.
-  const core::SceneData<float> scene =
-      make_scene_data<float>(plan, SceneDataOptions{plan.shading.highlight_invalid});
-  module.upload_global(kSceneSymbol, &scene, sizeof scene);
-  std::array<float, kMaxParams> params{};
-  const std::vector<float> values = plan.param_values();
-  for (size_t i = 0; i < values.size() && i < params.size(); ++i) params[i] = values[i];
-  module.upload_global(kParamsSymbol, params.data(), sizeof params);
 
   DeviceFrame pointers = target;
   void* args[] = {&pointers};
