@@ -1,0 +1,42 @@
+// Shared by every test area that reads the repository's scenes: where the sources are (also
+// from a GPU bundle), which scene files exist, and plans at test size.
+#pragma once
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/plan.h"
+#include "common/scene/scene_loader.h"
+
+namespace isotrace::test_support {
+
+// The repository root: $ISOTRACE_SOURCE_DIR when set (a bundle on a GPU host carries scenes/
+// and common/march/ and sets it), else the source tree this binary was built from.
+inline std::filesystem::path source_root() {
+  if (const char* dir = std::getenv("ISOTRACE_SOURCE_DIR"); dir && *dir) return dir;
+  return ISOTRACE_SOURCE_DIR;
+}
+
+// Every scene file under scenes/, recursively, sorted.
+inline std::vector<std::filesystem::path> scene_files() {
+  std::vector<std::filesystem::path> files;
+  const std::filesystem::path dir = source_root() / "scenes";
+  if (!std::filesystem::is_directory(dir)) return files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir))
+    if (entry.is_regular_file() && entry.path().extension() == ".toml")
+      files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// The plan of a scene given relative to the root, at width x height when width > 0.
+inline Plan plan_of(const std::string& relative_path, int width = 0, int height = 0) {
+  Scene scene = load_scene((source_root() / relative_path).string());
+  if (width > 0) scene.image = {width, height};
+  return make_plan(scene);
+}
+
+}  // namespace isotrace::test_support
