@@ -31,7 +31,8 @@ const AccuracyFigure* find_accuracy_figure(std::string_view name) {
 std::string_view accuracy_metric_list() {
   static const std::string list = [] {
     std::string s;
-    for (const AccuracyFigure& f : accuracy_figures()) s += (s.empty() ? "" : ", ") + std::string(f.metric);
+    for (const AccuracyFigure& f : accuracy_figures())
+      s += (s.empty() ? "" : ", ") + std::string(f.metric);
     return s;
   }();
   return list;

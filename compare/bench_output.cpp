@@ -67,11 +67,14 @@ std::vector<std::string> csv_cells(const BenchRow& r) {
 
 const std::vector<std::string>& bench_csv_columns() {
   static const std::vector<std::string> columns = {
-      "scene",          "path",          "device",      "test",       "refine",    "step",
-      "width",          "height",        "warmup",      "frames",     "cuda_math", "gpu_n",
-      "gpu_mean_ms",    "gpu_std_ms",    "gpu_p50_ms",  "gpu_p95_ms", "wall_n",    "wall_mean_ms",
-      "wall_std_ms",    "wall_p50_ms",   "wall_p95_ms", "fps_mean",   "fps_std",   "evals_per_pixel", "baseline",
-      "hit_mismatches", "median_abs_dz", "psnr_db",     "rgb_rmse",   "error"};
+      "scene",       "path",           "device",        "test",
+      "refine",      "step",           "width",         "height",
+      "warmup",      "frames",         "cuda_math",     "gpu_n",
+      "gpu_mean_ms", "gpu_std_ms",     "gpu_p50_ms",    "gpu_p95_ms",
+      "wall_n",      "wall_mean_ms",   "wall_std_ms",   "wall_p50_ms",
+      "wall_p95_ms", "fps_mean",       "fps_std",       "evals_per_pixel",
+      "baseline",    "hit_mismatches", "median_abs_dz", "psnr_db",
+      "rgb_rmse",    "error"};
   return columns;
 }
 

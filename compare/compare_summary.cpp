@@ -32,8 +32,8 @@ void print_compare_summary(const Comparison& c, std::ostream& out) {
         << figure("false_hits") << " false, " << figure("wrong_roots") << " wrong, "
         << figure("early_hits") << " early; |dt| median " << figure("dt.median") << " p99 "
         << figure("dt.p99") << " max " << figure("dt.max") << "; invalid "
-        << figure("invalid_flagged") << " flagged, " << figure("invalid_shaded")
-        << " shaded; " << figure("uncertain") << " uncertain\n";
+        << figure("invalid_flagged") << " flagged, " << figure("invalid_shaded") << " shaded; "
+        << figure("uncertain") << " uncertain\n";
   }
   for (const SkippedPath& s : c.skipped) out << "  " << skipped_line(s) << "\n";
   for (const PairComparison& pair : c.pairs) {

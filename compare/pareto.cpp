@@ -54,8 +54,8 @@ void mark_pareto_front(std::vector<ParetoSeries>& series) {
 ParetoResult run_pareto(const ParetoSpec& spec) {
   const AccuracyFigure* metric = find_accuracy_figure(spec.metric);
   if (!metric)
-    throw Error("unknown error metric '" + spec.metric + "' (known: " +
-                    std::string(accuracy_metric_list()) + ")",
+    throw Error("unknown error metric '" + spec.metric +
+                    "' (known: " + std::string(accuracy_metric_list()) + ")",
                 {}, "--metric");
   if (spec.steps.size() < 2)
     throw Error("a Pareto curve needs at least two steps, e.g. --steps 0.05,0.1,0.2,0.4", {},
@@ -74,6 +74,11 @@ ParetoResult run_pareto(const ParetoSpec& spec) {
   // geometry) and shared by every row.
   bench.accuracy = reference_accuracy_hook(spec.reference);
   bench.registry = spec.registry;
+  // The figure reads no diff against a baseline: let the first path be its own, so that no
+  // other path (cpu at 1920x1080, on a GPU host) renders every cell just to be diffed against.
+  if (!spec.paths.empty() && spec.paths.front() != "all" &&
+      !spec.registry.unavailable(spec.paths.front(), spec.path_options))
+    bench.baseline = spec.paths.front();
   bench.log = spec.log;
   bench.progress = spec.progress;
 

@@ -27,8 +27,8 @@ struct ParetoSpec {
   std::vector<std::string> paths{"cpu"};
   // Empty: every interval test, every refiner of common/march/methods.h.
   std::vector<std::string> tests, refiners;
-  std::vector<double> steps;           // at least two, else there is no curve
-  std::optional<ImageSize> size;       // empty: the scene's own
+  std::vector<double> steps;            // at least two, else there is no curve
+  std::optional<ImageSize> size;        // empty: the scene's own
   std::string metric = "wrong_pixels";  // an accuracy_figures() metric or field name
   ParetoCost cost = ParetoCost::time;
   RenderRequest request{1, 5};
@@ -40,11 +40,11 @@ struct ParetoSpec {
 };
 
 struct ParetoPoint {
-  size_t row = 0;         // index into ParetoResult::bench.rows
+  size_t row = 0;  // index into ParetoResult::bench.rows
   double step = 0;
-  double cost = 0;        // y
-  double error = 0;       // x: the metric's value
-  bool optimal = false;   // on its path's Pareto front
+  double cost = 0;       // y
+  double error = 0;      // x: the metric's value
+  bool optimal = false;  // on its path's Pareto front
 };
 
 struct ParetoSeries {

@@ -39,8 +39,8 @@ int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* 
   if (bar) bar->finish();
 
   const std::vector<std::string> files = write_pareto_files(result, args.output);
-  out << result.scene << " " << result.width << "x" << result.height << ", "
-      << result.metric.label << " against " << cost_label(result.cost) << "; on the front:\n";
+  out << result.scene << " " << result.width << "x" << result.height << ", " << result.metric.label
+      << " against " << cost_label(result.cost) << "; on the front:\n";
   for (const ParetoSeries& s : result.series)
     for (const ParetoPoint& p : s.points)
       if (p.optimal)

@@ -46,29 +46,17 @@ std::string pareto_svg(const ParetoResult& r) {
     for (const ParetoPoint& p : s.points) {
       c.x.push_back(p.error);
       c.y.push_back(p.cost);
-      c.labels.push_back(sig(p.step));
+      // The step, starred where the point is on the front: a separate front line would hide
+      // the curves it runs along.
+      c.labels.push_back(sig(p.step) + (p.optimal ? "*" : ""));
       positive_x |= p.error > 0;
     }
     curves.push_back(std::move(c));
   }
-  // The front of each path, from the cheapest point to the most accurate one.
-  for (const std::string& path : paths) {
-    std::vector<const ParetoPoint*> front;
-    for (const ParetoSeries& s : r.series)
-      if (s.path == path)
-        for (const ParetoPoint& p : s.points)
-          if (p.optimal) front.push_back(&p);
-    std::sort(front.begin(), front.end(),
-              [](const ParetoPoint* a, const ParetoPoint* b) { return a->error < b->error; });
-    Curve c{"front (" + path + ")", {}, {}, {}};
-    for (const ParetoPoint* p : front) c.x.push_back(p->error), c.y.push_back(p->cost);
-    if (!c.x.empty()) curves.push_back(std::move(c));
-  }
   Axes axes{x_label(r), cost_label(r.cost), positive_x, true, true};
-  std::string title = r.scene + " " + std::to_string(r.width) + "x" + std::to_string(r.height) +
-                      ": " + (r.cost == ParetoCost::time ? "frame time" : "evaluations") +
-                      " against " + r.metric.label + "; points are the step";
-  if (paths.size() == 1) title += "; " + paths[0] + " on " + device_of(r, paths[0]);
+  std::string title = r.scene + " " + std::to_string(r.width) + "x" + std::to_string(r.height);
+  for (size_t i = 0; i < paths.size(); ++i) title += (i ? ", " : " on ") + paths[i];
+  title += ": labels are the step, * on the Pareto front";
   return svg_curves(title, curves, axes);
 }
 

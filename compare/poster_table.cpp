@@ -32,9 +32,14 @@ const char* const kPosterFigures[] = {"missed_roots",   "wrong_roots", "dt.media
                                       "invalid_shaded", "uncertain"};
 
 MarkdownTable path_table(const BenchResult& result, const std::string& path) {
-  std::vector<std::string> header = {"scene",       "configuration", "mean fps",
-                                     "std fps",     "GPU p50 ms",    "GPU p95 ms",
-                                     "wall p50 ms", "hit mismatches vs " + result.baseline,
+  std::vector<std::string> header = {"scene",
+                                     "configuration",
+                                     "mean fps",
+                                     "std fps",
+                                     "GPU p50 ms",
+                                     "GPU p95 ms",
+                                     "wall p50 ms",
+                                     "hit mismatches vs " + result.baseline,
                                      "median abs dZ vs " + result.baseline};
   std::string align = "llrrrrrrr";
   const bool accuracy = has_accuracy(result);

@@ -27,7 +27,8 @@ nlohmann::json json_run(const PathRun& r, const ReportFiles::Images& files) {
       {"hit_pixels", r.hit_pixels},
       {"invalid_pixels", r.invalid_pixels},
       {"files", {{"exr", files.exr}, {"png", files.png}}},
-      // Issue 7: accuracy against the reference, by accuracy_fields() name; {} until wired.
+      // Issue 7: accuracy against the reference, by accuracy_fields() name; {} with
+      // --no-accuracy.
       {"accuracy", accuracy},
   };
 }

@@ -12,7 +12,9 @@ namespace {
 // Okabe-Ito: distinguishable for colour-blind readers, in a fixed order per series.
 const char* const kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
                                 "#E69F00", "#56B4E9", "#F0E442", "#000000"};
-const char* colour(size_t i) { return kColours[i % (sizeof kColours / sizeof *kColours)]; }
+const char* colour(size_t i) {
+  return kColours[i % (sizeof kColours / sizeof *kColours)];
+}
 
 std::string fmt(double v) {
   char buf[32];
@@ -24,11 +26,20 @@ std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -70,6 +81,40 @@ void pad_range(double& lo, double& hi, bool log) {
       hi += 0.5;
     }
   }
+}
+
+// Widens [lo, hi] by 4% of its span (in log on a log axis) at the top, and at the bottom too
+// unless `low_end` is false.
+void widen(double& lo, double& hi, bool log, bool low_end) {
+  if (log) {
+    const double f = std::pow(hi / lo, 0.04);
+    hi *= f;
+    if (low_end) lo /= f;
+  } else {
+    const double d = 0.04 * (hi - lo);
+    hi += d;
+    if (low_end) lo -= d;
+  }
+}
+
+// Tick values over [lo, hi]: five evenly spaced (in log on a log axis); or, on a log axis over
+// a factor of three or more, the round values 1, 2, 5 x 10^k inside it (1 x 10^k alone past
+// four decades), which a reader can read figures off.
+std::vector<double> ticks(double lo, double hi, bool log) {
+  std::vector<double> out;
+  if (log && hi / lo >= 3) {
+    const bool sparse = std::log10(hi / lo) > 4;
+    for (int k = int(std::floor(std::log10(lo))); k <= int(std::ceil(std::log10(hi))); ++k)
+      for (double m : {1.0, 2.0, 5.0}) {
+        const double v = m * std::pow(10.0, k);
+        if ((m == 1.0 || !sparse) && v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) out.push_back(v);
+      }
+    if (out.size() >= 2) return out;
+    out.clear();
+  }
+  for (int t = 0; t <= 4; ++t)
+    out.push_back(log ? lo * std::pow(hi / lo, t / 4.0) : lo + (hi - lo) * t / 4);
+  return out;
 }
 
 }  // namespace
@@ -144,11 +189,15 @@ std::string svg_curves(const std::string& title, const std::vector<Curve>& curve
       }
     }
   if (zeros && !std::isfinite(xlo)) xlo = xhi = 1;  // only zeros: any decade will do
-  if (zeros) xlo /= 10;                              // the floor, where the zeros go
+  if (zeros) xlo /= 10;                             // the floor, where the zeros go
   if (!std::isfinite(xlo)) xlo = 1, xhi = 10;
   if (!std::isfinite(ylo)) ylo = 1, yhi = 10;
   pad_range(xlo, xhi, axes.log_x);
   pad_range(ylo, yhi, axes.log_y);
+  // A margin, so that no point sits on the frame under its neighbour's label; the zeros' floor
+  // stays the left end, where its tick is.
+  widen(xlo, xhi, axes.log_x, !zeros);
+  widen(ylo, yhi, axes.log_y, true);
   const Scale x_scale{xlo, xhi, left, W - right, axes.log_x};
   auto x = [&](double v) { return x_scale(zeros && v == 0 ? xlo : v); };
   auto x_usable = [&](double v) { return (zeros && v == 0) || usable(v, axes.log_x); };
@@ -161,12 +210,11 @@ std::string svg_curves(const std::string& title, const std::vector<Curve>& curve
   text(s, (left + W - right) / 2, 22, title, "middle", 15);
   s << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << W - right - left
     << "\" height=\"" << H - bottom - top << "\" fill=\"none\" stroke=\"#888\"/>\n";
-  for (int t = 0; t <= 4; ++t) {
-    const double fx = axes.log_x ? xlo * std::pow(xhi / xlo, t / 4.0) : xlo + (xhi - xlo) * t / 4;
-    const double fy = axes.log_y ? ylo * std::pow(yhi / ylo, t / 4.0) : ylo + (yhi - ylo) * t / 4;
-    text(s, x(fx), H - bottom + 16, zeros && t == 0 ? "0" : fmt(fx), "middle", 11);
-    text(s, left - 6, y(fy) + 4, fmt(fy), "end", 11);
-  }
+  if (zeros) text(s, x(xlo), H - bottom + 16, "0", "middle", 11);
+  for (double fx : ticks(xlo, xhi, axes.log_x))
+    // Off the zero's tick by at least a fifth of a decade, so that labels do not collide.
+    if (!zeros || fx > xlo * 1.6) text(s, x(fx), H - bottom + 16, fmt(fx), "middle", 11);
+  for (double fy : ticks(ylo, yhi, axes.log_y)) text(s, left - 6, y(fy) + 4, fmt(fy), "end", 11);
   text(s, (left + W - right) / 2, H - 10, axes.x_label, "middle", 12);
   s << "<text transform=\"translate(18," << (top + H - bottom) / 2
     << ") rotate(-90)\" font-size=\"12\" text-anchor=\"middle\" font-family=\"sans-serif\">"
@@ -179,8 +227,7 @@ std::string svg_curves(const std::string& title, const std::vector<Curve>& curve
       points += fmt(x(c.x[k])) + "," + fmt(y(c.y[k])) + " ";
       s << "<circle cx=\"" << fmt(x(c.x[k])) << "\" cy=\"" << fmt(y(c.y[k]))
         << "\" r=\"3.5\" fill=\"" << colour(i) << "\"/>\n";
-      if (k < c.labels.size())
-        text(s, x(c.x[k]) + 5, y(c.y[k]) - 5, c.labels[k], "start", 9);
+      if (k < c.labels.size()) text(s, x(c.x[k]) + 5, y(c.y[k]) - 5, c.labels[k], "start", 9);
     }
     s << "<polyline points=\"" << points << "\" fill=\"none\" stroke=\"" << colour(i)
       << "\" stroke-width=\"1.5\"/>\n";
