@@ -172,7 +172,12 @@ std::string svg_histograms(const std::string& title, const std::vector<NamedSamp
 
 std::string svg_curves(const std::string& title, const std::vector<Curve>& curves,
                        const Axes& axes) {
-  const double W = 720, H = 480, left = 80, right = 170, top = 40, bottom = 50;
+  // The legend sits right of the plot: its width follows the longest series name (about 7 px
+  // a character at 12 px sans-serif), so names are never cut at the figure's edge.
+  size_t longest = 0;
+  for (const auto& c : curves) longest = std::max(longest, c.name.size());
+  const double right = std::max(170.0, 45.0 + 7.0 * double(longest));
+  const double W = 550 + right, H = 480, left = 80, top = 40, bottom = 50;
   double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo, ylo = xlo, yhi = -xlo;
   auto usable = [](double v, bool log) { return std::isfinite(v) && (!log || v > 0); };
   const bool floor_zero = axes.log_x && axes.zero_floor_x;
