@@ -40,13 +40,7 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
   if (args.accuracy) spec.accuracy = reference_accuracy_hook();
   spec.log = progress;
 
-  std::optional<ProgressBar> bar;
-  if (progress) {
-    bar.emplace(*progress, progress == &std::cerr && stderr_is_terminal());
-    spec.progress = [&](size_t done, size_t total, const std::string& what) {
-      bar->update(done, total, what);
-    };
-  }
+  const std::unique_ptr<ProgressBar> bar = attach_progress_bar(progress, spec.progress);
   const BenchResult result = run_bench_matrix(spec);
   if (bar) bar->finish();
 

@@ -28,13 +28,7 @@ int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* 
   spec.path_options = args.path_options;
   spec.log = progress;
 
-  std::optional<ProgressBar> bar;
-  if (progress) {
-    bar.emplace(*progress, progress == &std::cerr && stderr_is_terminal());
-    spec.progress = [&](size_t done, size_t total, const std::string& what) {
-      bar->update(done, total, what);
-    };
-  }
+  const std::unique_ptr<ProgressBar> bar = attach_progress_bar(progress, spec.progress);
   const ParetoResult result = run_pareto(spec);
   if (bar) bar->finish();
 

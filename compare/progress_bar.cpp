@@ -1,5 +1,7 @@
 #include "compare/progress_bar.h"
 
+#include <iostream>
+
 #include <unistd.h>
 
 namespace isotrace {
@@ -25,6 +27,17 @@ void ProgressBar::finish() {
 
 bool stderr_is_terminal() {
   return ::isatty(STDERR_FILENO) == 1;
+}
+
+std::unique_ptr<ProgressBar> attach_progress_bar(std::ostream* progress,
+                                                 ProgressCallback& callback) {
+  if (!progress) return nullptr;
+  auto bar =
+      std::make_unique<ProgressBar>(*progress, progress == &std::cerr && stderr_is_terminal());
+  callback = [b = bar.get()](size_t done, size_t total, const std::string& what) {
+    b->update(done, total, what);
+  };
+  return bar;
 }
 
 }  // namespace isotrace

@@ -2,6 +2,8 @@
 // the stream is a log file, so CI logs stay readable.
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <ostream>
 #include <string>
 
@@ -23,5 +25,12 @@ class ProgressBar {
 
 // True when stderr is a terminal.
 bool stderr_is_terminal();
+
+using ProgressCallback = std::function<void(size_t done, size_t total, const std::string& row)>;
+
+// A bar on `progress` (none when it is null), redrawn in place when it is a terminal's stderr,
+// and `callback` set to drive it. The bar must outlive the run that calls the callback.
+std::unique_ptr<ProgressBar> attach_progress_bar(std::ostream* progress,
+                                                 ProgressCallback& callback);
 
 }  // namespace isotrace
