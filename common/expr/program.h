@@ -47,6 +47,8 @@ class Evaluator {
   // inputs: x y z dx dy dz (kInputCount values); params: the plan's parameter values;
   // outputs: program.outputs.size() values.
   void run(const R* inputs, const R* params, R* outputs);
+  // Every instruction's value from the last run (index = instruction), for error analysis.
+  const std::vector<R>& values() const { return values_; }
 
  private:
   const Program* program_;

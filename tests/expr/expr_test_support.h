@@ -44,25 +44,12 @@ inline double run_double(const Program& p, const double* inputs, const double* p
 // The largest magnitude of any intermediate value: the scale that rounding errors are
 // relative to (a difference of two large terms can be small, its error is not).
 inline double magnitude(const Program& p, const double* inputs, const double* params) {
-  std::vector<double> v(p.code.size());
+  Evaluator<double> e(p);
+  std::vector<double> out(p.outputs.size());
+  e.run(inputs, params, out.data());
   double m = 0.0;
-  for (std::size_t i = 0; i < p.code.size(); ++i) {
-    const Instr& in = p.code[i];
-    switch (in.op) {
-      case Op::constant:
-        v[i] = in.value;
-        break;
-      case Op::input:
-        v[i] = inputs[in.index];
-        break;
-      case Op::param:
-        v[i] = params[in.index];
-        break;
-      default:
-        v[i] = apply_op<double>(in.op, v[in.a], in.b >= 0 ? v[in.b] : 0.0);
-    }
-    if (std::isfinite(v[i])) m = std::max(m, std::fabs(v[i]));
-  }
+  for (double v : e.values())
+    if (std::isfinite(v)) m = std::max(m, std::fabs(v));
   return m;
 }
 
