@@ -12,9 +12,11 @@ set(ISOTRACE_CORE_SOURCE_CPP "${CMAKE_CURRENT_BINARY_DIR}/generated/core_source.
 add_custom_command(
   OUTPUT "${ISOTRACE_CORE_SOURCE_CPP}"
   COMMAND "${CMAKE_COMMAND}" "-DROOT=${PROJECT_SOURCE_DIR}"
-          "-DOUTPUT=${ISOTRACE_CORE_SOURCE_CPP}" "-DHEADERS=${ISOTRACE_CORE_HEADERS}"
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/embed_core_source.cmake"
-  DEPENDS ${ISOTRACE_CORE_HEADERS} "${CMAKE_CURRENT_SOURCE_DIR}/embed_core_source.cmake"
+          "-DOUTPUT=${ISOTRACE_CORE_SOURCE_CPP}" "-DFILES=${ISOTRACE_CORE_HEADERS}"
+          "-DINCLUDE=cuda_path/core_source.h" "-DNAMESPACE=isotrace::cuda"
+          "-DFUNCTION=core_source_files" "-DSOURCE_NOTE=common/march/*.h"
+          -P "${PROJECT_SOURCE_DIR}/common/embed_text_files.cmake"
+  DEPENDS ${ISOTRACE_CORE_HEADERS} "${PROJECT_SOURCE_DIR}/common/embed_text_files.cmake"
   COMMENT "Embedding common/march/*.h for NVRTC"
   VERBATIM)
 add_library(isotrace_core_source STATIC "${ISOTRACE_CORE_SOURCE_CPP}")

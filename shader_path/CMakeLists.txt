@@ -7,10 +7,12 @@ file(GLOB ISOTRACE_GLSL_TEMPLATES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}
 set(ISOTRACE_GLSL_TEMPLATES_CPP "${CMAKE_CURRENT_BINARY_DIR}/generated/glsl_templates_data.cpp")
 add_custom_command(
   OUTPUT "${ISOTRACE_GLSL_TEMPLATES_CPP}"
-  COMMAND "${CMAKE_COMMAND}" "-DOUTPUT=${ISOTRACE_GLSL_TEMPLATES_CPP}"
-          "-DTEMPLATES=${ISOTRACE_GLSL_TEMPLATES}"
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake"
-  DEPENDS ${ISOTRACE_GLSL_TEMPLATES} "${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake"
+  COMMAND "${CMAKE_COMMAND}" "-DROOT=${CMAKE_CURRENT_SOURCE_DIR}/templates"
+          "-DOUTPUT=${ISOTRACE_GLSL_TEMPLATES_CPP}" "-DFILES=${ISOTRACE_GLSL_TEMPLATES}"
+          "-DINCLUDE=shader_path/glsl_templates.h" "-DNAMESPACE=isotrace::glsl"
+          "-DFUNCTION=all_templates" "-DSOURCE_NOTE=shader_path/templates/*.glsl"
+          -P "${PROJECT_SOURCE_DIR}/common/embed_text_files.cmake"
+  DEPENDS ${ISOTRACE_GLSL_TEMPLATES} "${PROJECT_SOURCE_DIR}/common/embed_text_files.cmake"
   COMMENT "Embedding shader_path/templates/*.glsl"
   VERBATIM)
 

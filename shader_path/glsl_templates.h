@@ -1,16 +1,16 @@
 // The hand-written GLSL of the marcher (shader_path/templates/*.glsl), embedded at build time
-// by shader_path/embed_templates.cmake. The emitter splices generated code between them.
+// by common/embed_text_files.cmake. The emitter splices generated code between them.
 #pragma once
 
 #include <span>
 #include <string_view>
 
+#include "common/embedded_text.h"
+
 namespace isotrace::glsl {
 
-struct GlslTemplate {
-  std::string_view name;  // file name, e.g. "march.glsl"
-  std::string_view text;  // its exact bytes
-};
+// Named by its file name, e.g. "march.glsl".
+using GlslTemplate = EmbeddedText;
 
 std::span<const GlslTemplate> all_templates();
 
