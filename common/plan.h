@@ -34,6 +34,7 @@ struct Plan {
   bool needs_df_dt() const { return traits_of(march.test).uses_derivative; }
   bool needs_range() const { return traits_of(march.test).uses_range; }
   bool needs_affine() const { return traits_of(march.test).uses_affine; }
+  bool needs_slope_range() const { return traits_of(march.test).uses_slope_range; }
   bool needs_shadows() const { return shading.shadows && !lights.empty(); }
   bool has_implicit() const;
 

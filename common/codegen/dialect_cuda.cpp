@@ -64,6 +64,7 @@ const Dialect& cuda_dialect() {
           .core_after_dispatch = {"cuda/surfaces.cu"},
           .range_template = "",
           .affine_template = "",
+          .fixed_step_template = "",
           .fragment_entry = "",
           .compute_entry = "",
           .kernel_entry = "cuda/main_kernel.cu",

@@ -61,10 +61,13 @@ struct Dialect {
   std::string array_literal;   // "{type}[{count}]({parts})", "{{parts}}"
   std::string vec3_literal;    // "vec3({0}, {1}, {2})", "{{0}, {1}, {2}}"
   // The core's templates under common/march/, before the surfaces' code (what it calls) and
-  // after the dispatch (what calls it), with {test}, {refine}; and the interval arithmetic's,
-  // printed before the surfaces when the test reads f_range.
+  // after the dispatch (what calls it), with {test}, {refine} and {sample} ("f", or "f_dfdt"
+  // when the test reads the slope); the interval and affine arithmetic's, printed before the
+  // surfaces when the test reads an extension; and the fixed step's, printed before the
+  // template that names {test} when the test marches at the fixed step. Empty where the core
+  // has them (CUDA includes march_core.h).
   std::vector<std::string> core_before_surfaces, core_after_dispatch;
-  std::string range_template, affine_template;
+  std::string range_template, affine_template, fixed_step_template;
   // The entry point's template per target, and its work-group line: {x}, {y}, {threads}.
   std::string fragment_entry, compute_entry, kernel_entry;
   std::string work_group;

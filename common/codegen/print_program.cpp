@@ -302,6 +302,11 @@ class Printer {
                 "affine arithmetic.\n" +
                 emit_extension_function(sf.surface->code.f, d_, "f_affine_" + n, p_.param_names,
                                         Extension::affine);
+      if (p_.core.slope_range)
+        code += "\n// Surface " + n + ": df/dt over the ray segment o + [t0, t1] d, in interval "
+                "arithmetic.\n" +
+                emit_extension_function(expr::slope_program(sf.surface->code), d_, "f_slope_range_" + n,
+                                        p_.param_names, Extension::range);
       out_.append("\n" + code, "surface " + s.name, sf.index);
     }
   }
@@ -317,7 +322,9 @@ class Printer {
                     " d, " + d_.scalar + " t0, " + d_.scalar + " t1) {\n";
     std::string a = q + d_.affine_type + " surface_f_affine(int k, " + d_.vec3 + " o, " +
                     d_.vec3 + " d, " + d_.scalar + " t0, " + d_.scalar + " t1) {\n";
-    std::string cases_f, cases_fd, cases_g, cases_r, cases_a;
+    std::string sr = q + d_.range_type + " surface_f_slope_range(int k, " + d_.vec3 + " o, " +
+                     d_.vec3 + " d, " + d_.scalar + " t0, " + d_.scalar + " t1) {\n";
+    std::string cases_f, cases_fd, cases_g, cases_r, cases_a, cases_sr;
     for (const SurfaceFunctions& sf : p_.surfaces) {
       const std::string n = std::to_string(sf.index);
       cases_f += "    case " + n + ": return f_" + n + "(p);\n";
@@ -325,6 +332,7 @@ class Printer {
       cases_g += "    case " + n + ": return grad_f_" + n + "(p);\n";
       cases_r += "    case " + n + ": return f_range_" + n + "(o, d, t0, t1);\n";
       cases_a += "    case " + n + ": return f_affine_" + n + "(o, d, t0, t1);\n";
+      cases_sr += "    case " + n + ": return f_slope_range_" + n + "(o, d, t0, t1);\n";
     }
     if (!p_.surfaces.empty()) {
       f += "  switch (k) {\n" + cases_f + "  }\n";
@@ -332,6 +340,7 @@ class Printer {
       g += "  switch (k) {\n" + cases_g + "  }\n";
       r += "  switch (k) {\n" + cases_r + "  }\n";
       a += "  switch (k) {\n" + cases_a + "  }\n";
+      sr += "  switch (k) {\n" + cases_sr + "  }\n";
     }
     const std::string zero = format_literal(0.0, d_);
     f += "  return " + d_.nan + ";\n}\n";
@@ -341,13 +350,14 @@ class Printer {
     g += "  return " + zero_vec + ";\n}\n";
     r += "  return " + substitute(substitute(d_.range_ctor, "0", d_.nan), "1", d_.nan) + ";\n}\n";
     a += "  return a_point(" + d_.nan + ");\n}\n";
+    sr += "  return " + substitute(substitute(d_.range_ctor, "0", d_.nan), "1", d_.nan) + ";\n}\n";
     std::string out =
         "\n// ---- The surfaces by index, as the marching core asks for them. Closed-form surfaces\n"
         "// never reach these; an index without an implicit surface gets f = NaN (an invalid\n"
         "// root, were one ever asked for), a zero gradient and a NaN range, the same in every\n"
         "// dialect.\n";
     out_.append(out + f + (p_.core.df_dt ? fd : "") + g + (p_.core.range ? r : "") +
-                    (p_.core.affine ? a : ""),
+                    (p_.core.affine ? a : "") + (p_.core.slope_range ? sr : ""),
                 "dispatch");
   }
 
@@ -369,6 +379,11 @@ class Printer {
                          "  __device__ Affinef f_affine(int k, Vec3f o, Vec3f d, float t0, float t1) "
                          "const {\n    return surface_f_affine(k, o, d, t0, t1);\n  }",
                          "cuda/surfaces.cu"});
+    if (p_.core.slope_range)
+      splices.push_back({"f_slope_range",
+                         "  __device__ Rangef f_slope_range(int k, Vec3f o, Vec3f d, float t0, "
+                         "float t1) const {\n    return surface_f_slope_range(k, o, d, t0, t1);\n  }",
+                         "cuda/surfaces.cu"});
     if (p_.core.range)
       splices.push_back({"f_range",
                          "  __device__ Rangef f_range(int k, Vec3f o, Vec3f d, float t0, float t1) "
@@ -377,6 +392,7 @@ class Printer {
     for (std::string name : names) {
       name = substitute(name, "test", std::string(isotrace::name_of(p_.core.test)));
       name = substitute(name, "refine", std::string(isotrace::name_of(p_.core.refine)));
+      name = substitute(name, "sample", p_.core.df_dt ? "f_dfdt" : "f");
       out_.append("\n", name);
       append_template(out_, name, splices);
     }
@@ -385,13 +401,22 @@ class Printer {
   void core_before_surfaces() {
     std::vector<std::string> names = d_.core_before_surfaces;
     // Affine arithmetic falls back on intervals for what it does not keep linear.
-    if ((p_.core.range || p_.core.affine) && !d_.range_template.empty())
+    if ((p_.core.range || p_.core.affine || p_.core.slope_range) && !d_.range_template.empty())
       names.push_back(d_.range_template);
     if (p_.core.affine && !d_.affine_template.empty()) names.push_back(d_.affine_template);
     append_templates(names);
   }
 
-  void core_after_dispatch() { append_templates(d_.core_after_dispatch); }
+  void core_after_dispatch() {
+    std::vector<std::string> names;
+    for (const std::string& name : d_.core_after_dispatch) {
+      if (p_.core.fixed_step && !d_.fixed_step_template.empty() &&
+          name.find("{test}") != std::string::npos)
+        names.push_back(d_.fixed_step_template);
+      names.push_back(name);
+    }
+    append_templates(names);
+  }
 
   void entry() {
     const ProgramOptions& o = p_.options;

@@ -59,6 +59,8 @@ GpuProgram describe_program(const Plan& plan, const ProgramOptions& options) {
   p.core.df_dt = plan.needs_df_dt();
   p.core.range = plan.needs_range();
   p.core.affine = plan.needs_affine();
+  p.core.slope_range = plan.needs_slope_range();
+  p.core.fixed_step = traits_of(plan.march.test).fixed_step;
   p.core.shadows = plan.needs_shadows();
   p.core.split_depth = plan.march.max_split;
   return p;

@@ -21,6 +21,11 @@ ExprSurfaces<R>::ExprSurfaces(const Plan& plan) : surfaces_(plan.surfaces.size()
     surfaces_[k].grad.emplace(code.grad);
     surfaces_[k].f_range.emplace(code.f);
     surfaces_[k].f_affine.emplace(code.f);
+    if (code.f_dfdt.outputs.size() == 2) {
+      auto slope = std::make_shared<const expr::Program>(expr::slope_program(code));
+      surfaces_[k].slope = slope;
+      surfaces_[k].f_slope_range.emplace(*slope);
+    }
     if (code.f_dfdt.outputs.size() == 2) surfaces_[k].f_dfdt.emplace(code.f_dfdt);
   }
 }
@@ -59,6 +64,12 @@ template <class R>
 core::Affine<R> ExprSurfaces<R>::f_affine(int k, core::Vec3<R> o, core::Vec3<R> d, R t0,
                                           R t1) const {
   return surfaces_[k].f_affine->run(o, d, t0, t1, params_.data());
+}
+
+template <class R>
+core::Range<R> ExprSurfaces<R>::f_slope_range(int k, core::Vec3<R> o, core::Vec3<R> d, R t0,
+                                              R t1) const {
+  return surfaces_[k].f_slope_range->run(o, d, t0, t1, params_.data());
 }
 
 template class ExprSurfaces<float>;

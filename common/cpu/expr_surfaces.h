@@ -6,6 +6,7 @@
 // the core's const calls write into it. Build one ExprSurfaces per thread.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -29,12 +30,18 @@ class ExprSurfaces {
   // arithmetic (the `affine` test).
   core::Range<R> f_range(int k, core::Vec3<R> o, core::Vec3<R> d, R t0, R t1) const;
   core::Affine<R> f_affine(int k, core::Vec3<R> o, core::Vec3<R> d, R t0, R t1) const;
+  // df/dt over o + [t0, t1] d in interval arithmetic (segment tracing, the `lipschitz` test).
+  core::Range<R> f_slope_range(int k, core::Vec3<R> o, core::Vec3<R> d, R t0, R t1) const;
 
  private:
   struct Programs {
     std::optional<expr::Evaluator<R>> f, f_dfdt, grad;
     std::optional<RangeEvaluator<R>> f_range;
     std::optional<AffineEvaluator<R>> f_affine;
+    // df/dt alone, from the program of f and df/dt; shared so that a copy of this object still
+    // points its evaluator at a live program.
+    std::shared_ptr<const expr::Program> slope;
+    std::optional<RangeEvaluator<R>> f_slope_range;
   };
   mutable std::vector<Programs> surfaces_;  // index k; empty programs for analytic surfaces
   std::vector<R> params_;

@@ -24,6 +24,11 @@ struct SurfaceCode {
 // besides x, y, z (their index in this list is Instr::index). Errors are isotrace::Error whose
 // message shows the expression with a caret under the offending column; `where` locates the
 // expression's text in its file (the column is added to it).
+// df/dt alone (outputs {"df_dt"}): the second output of `code.f_dfdt`, whose interval
+// extension bounds the slope along a ray segment (segment tracing, the `lipschitz` test).
+// Throws isotrace::Error if no program of df/dt was compiled.
+Program slope_program(const SurfaceCode& code);
+
 SurfaceCode compile_surface(std::string_view text, const std::vector<std::string>& params,
                             const SourceLocation& where = {});
 

@@ -13,9 +13,9 @@
 //             R       f_dfdt(int k, Vec3<R> p, Vec3<R> d, R& df_dt)   f, and df/dt = grad f . d
 //             Vec3<R> grad(int k, Vec3<R> p)                          grad f (normals)
 //             Range<R> f_range(int k, Vec3<R> o, Vec3<R> d, R t0, R t1)  f over o + [t0, t1] d
-//           f_dfdt is called only when IntervalTestRule<TEST>::kUsesDerivative (the `taylor`
-//           test) and f_range only when kUsesRange (the `interval` test), so a kernel need not
-//           define what its test does not read.
+//             Affine<R> f_affine(...), Range<R> f_slope_range(...)      likewise, affine; df/dt
+//           each called only when IntervalTestRule<TEST> says it reads it (kUsesDerivative,
+//           kUsesRange, ...), so a kernel need not define what its test does not read.
 //
 // The algorithm, per pixel:
 //  1. Ray. primary_ray (camera.h): docs/design.md "Camera and pixels"; dir is unit, t is distance.
@@ -23,8 +23,10 @@
 //     planes are solved in closed form (geometry.h); an implicit surface is marched over its
 //     bounds clipped to [0, best], so a later surface never searches beyond a nearer hit.
 //  3. March (march_surface). The bounds (sphere or box) give [t0, t1], t0 >= 0. Intervals
-//     [a, b], b = min(a + step, t1), at most max_steps of them. f (or f and df/dt, for the
-//     Taylor test) is evaluated once per interval end, each evaluation counted.
+//     [a, b], b = min(a + h, t1), at most max_steps of them, h the test's step: the plan's
+//     fixed step for most tests, a Lipschitz distance for `lipschitz`, an adapted one for `amp`.
+//     f (or f and df/dt, for the tests that read the slope) is evaluated once per interval
+//     end, each evaluation counted.
 //  4. Bracket (find_bracket). A sign change of f across [a, b] is the bracket. Otherwise, if the
 //     interval test fires, [a, b] is split depth-first, left half first (nearer the eye, so the
 //     first root is found first), applying the same test to the halves, down to max_split levels
@@ -181,16 +183,17 @@ ISOTRACE_HD inline Found<R> search_leaf(const Fn& fn, Bracket<R> leaf, const Mar
 
 // Step 4: what [a, b] holds: a bracket (a sign change), a tangent root (never-missing tests
 // only, from a leaf the split depth stopped at; see search_leaf), or nothing.
-template <IntervalTest TEST, class R, class S, class Fn>
+template <IntervalTest TEST, class R, class S, class Fn, class State>
 ISOTRACE_HD inline Found<R> find_bracket(const S& s, const Fn& fn, const MarchData<R>& m, int k,
-                                         Ray<R> ray, Sample<R> a, Sample<R> b, Tally& tally) {
+                                         Ray<R> ray, Sample<R> a, Sample<R> b, State& st,
+                                         Tally& tally) {
   using Test = IntervalTestRule<TEST>;
   Found<R> found{kFoundNothing, Bracket<R>{a.t, b.t, a.f, b.f}, a.t};
   if (sign_change(a.f, b.f)) {
     found.kind = kFoundBracket;
     return found;
   }
-  if (!Test::fires(s, k, ray, a, b, tally)) return found;
+  if (!Test::fires(s, k, ray, a, b, st, tally)) return found;
 
   // Depth-first, left half first: [lo, hi] is the interval in hand, and the stack holds the
   // right halves still pending, nearest on top. Together they tile [lo, b] in order, so an
@@ -218,7 +221,7 @@ ISOTRACE_HD inline Found<R> find_bracket(const S& s, const Fn& fn, const MarchDa
     // [a, b] itself fired above. Below it a test is asked again only where its answer counts:
     // to split, or, for a test that never misses, to search a leaf at the split depth.
     const bool fired = n == 0 || ((depth < depth_cap || Test::kNeverMisses) &&
-                                  Test::fires(s, k, ray, lo, hi, tally));
+                                  Test::fires(s, k, ray, lo, hi, st, tally));
     if (fired && depth < depth_cap) {
       const Sample<R> mid = sample_at<TEST>(s, k, ray, R(0.5) * (lo.t + hi.t), tally);
       ++tally.splits;
@@ -275,16 +278,22 @@ ISOTRACE_HD inline SurfaceRoot<R> march_surface(const SceneData<R>& sc, const S&
   if (span.empty()) return out;
 
   const MarchData<R>& m = sc.march;
+  using Test = IntervalTestRule<TEST>;
   const RayFunction<R, S> fn{&s, k, ray, &tally};
   Sample<R> a = sample_at<TEST>(s, k, ray, span.t0, tally);
+  typename Test::template State<R> st;
+  Test::begin(sc, s, k, ray, a, st, tally);
   for (int i = 0; i < m.max_steps && a.t < span.t1; ++i) {
-    const Sample<R> b = sample_at<TEST>(s, k, ray, core_min(a.t + m.step, span.t1), tally);
-    const Found<R> found = find_bracket<TEST>(s, fn, m, k, ray, a, b, tally);
+    const R h = Test::step(sc, s, k, ray, a, span.t1, st, tally);
+    const Sample<R> b = sample_at<TEST>(s, k, ray, core_min(a.t + h, span.t1), tally);
+    Test::check(sc, k, a, b, st, tally);
+    const Found<R> found = find_bracket<TEST>(s, fn, m, k, ray, a, b, st, tally);
     if (found.kind != kFoundNothing) {
       // A tangent root was validated by the leaf search itself; a bracket is refined here.
-      const RootVerdict<R> root = found.kind == kFoundTangent
-                                      ? RootVerdict<R>{found.t, true}
-                                      : refine_root<REFINE>(fn, found.bracket, m);
+      const RootVerdict<R> root =
+          found.kind == kFoundTangent
+              ? RootVerdict<R>{found.t, true}
+              : refine_root<REFINE>(fn, Test::widen(st, found.bracket), m);
       if (root.valid) {
         out.t = root.t;
         return out;

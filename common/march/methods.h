@@ -9,7 +9,9 @@
   X(sign)                          \
   X(taylor)                        \
   X(interval)                      \
-  X(affine)
+  X(affine)                        \
+  X(lipschitz)                     \
+  X(amp)
 
 #define ISOTRACE_REFINERS(X) \
   X(bisection)               \

@@ -56,6 +56,7 @@ inline bool isnan(float x) { return std::isnan(x); }
 inline float min(float x, float y) { return y < x ? y : x; }
 inline float max(float x, float y) { return x < y ? y : x; }
 inline int clamp(int x, int lo, int hi) { return x < lo ? lo : (x > hi ? hi : x); }
+inline float clamp(float x, float lo, float hi) { return min(max(x, lo), hi); }
 inline float abs(float x) { return std::fabs(x); }
 inline float sqrt(float x) { return std::sqrt(x); }
 inline float pow(float x, float y) { return std::pow(x, y); }

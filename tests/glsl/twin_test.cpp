@@ -18,6 +18,7 @@
 
 #include "common/codegen/templates.h"
 #include "common/march/method_names.h"
+#include "common/march/method_traits.h"
 #include "glsl_agreement.h"
 #include "glsl_test_support.h"
 #include "shader_path/glsl_path.h"
@@ -45,7 +46,10 @@ const std::map<std::string, std::string>& twin_table() {
       {"clip_sphere", "clip_sphere"}, {"clip_slab", "clip_slab"}, {"clip_box", "clip_box"},
       {"clip_to_bounds", "clip_to_bounds"},
       // interval_tests.h, refiners.h: one template per method (see the method test below).
-      {"fires", "test_fires"}, {"narrow", "narrow"}, {"refine", "refine"},
+      {"fires", "test_fires"}, {"begin", "test_begin"}, {"step", "test_step"},
+      {"check", "test_check"}, {"widen", "test_widen"}, {"distance_step", "distance_step"},
+      {"taylor_fires", "taylor_fires"}, {"narrow", "narrow"},
+      {"refine", "refine"},
       // march_core.h
       {"operator()", "ray_f"}, {"sample_at", "sample_at"}, {"find_bracket", "find_bracket"},
       {"refine_root", "refine_root"}, {"march_surface", "march_surface"},
@@ -145,8 +149,16 @@ TEST(CoreTwins, EveryMethodOfTheTablesHasItsRuleInTheCoreAndItsGlslTemplate) {
   for (const std::string& name : interval_test_names()) {
     EXPECT_NE(tests.find("struct IntervalTestRule<IntervalTest::" + name + ">"), std::string::npos)
         << name;
-    const std::set<std::string> f = template_functions(codegen::template_text("glsl/test_" + name + ".glsl"));
-    EXPECT_TRUE(f.count("test_fires") && f.count("sample_at")) << name;
+    // A test at the fixed step takes test_begin, test_step and test_check from fixed_step.glsl;
+    // one with steps of its own defines them. Its samples come from sample_f.glsl or
+    // sample_f_dfdt.glsl, as it reads the slope or not.
+    const std::set<std::string> f =
+        template_functions(codegen::template_text("glsl/test_" + name + ".glsl"));
+    const TestTraits traits = traits_of(*parse_interval_test(name));
+    EXPECT_TRUE(f.count("test_fires")) << name;
+    for (const char* march_fn : {"test_begin", "test_step", "test_check", "test_widen"})
+      EXPECT_EQ(f.count(march_fn) == 1, !traits.fixed_step) << name << " " << march_fn;
+    EXPECT_FALSE(f.count("sample_at")) << name << ": samples come from sample_f*.glsl";
   }
   for (const std::string& name : refiner_names()) {
     EXPECT_NE(refiners.find("struct RefinerRule<Refiner::" + name + ">"), std::string::npos) << name;
@@ -204,9 +216,18 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
           // (seen: median |dZ| 8e-5, PSNR 81 dB, Ridders' evaluations 8 % apart); under
           // `runtime` the same scene agrees to the bit. Large coordinates are float's weak spot
           // either way (scenes/hard/far-object.toml).
+          // A test whose step reads f's value (lipschitz, amp) marches through that noise
+          // itself: the two roundings take different steps, meet different noise crossings
+          // and judge different ones invalid (seen, lipschitz: PSNR 35 dB, 16 of 2304 pixels'
+          // invalid counts apart, the hit masks equal; amp: evaluations 11 % apart).
           if (file.stem() == "far-object" && run.policy == codegen::Specialization::constants) {
             these.psnr_db = 75.0;
             these.evaluations_rel = 0.1;
+            if (!traits_of(test).fixed_step) {
+              these.psnr_db = 30.0;
+              these.evaluations_rel = 0.15;
+              these.invalid_mismatch_share = 0.01;
+            }
           }
           // The tiny object (a sphere of radius 0.002 three units away, through a 0.2 degree
           // lens) under `constants`: the same folding moves its silhouette rays by an ulp of

@@ -74,13 +74,13 @@ Found search_leaf(int k, Ray ray, Bracket leaf, inout Tally tally) {
 // found first). [lo, hi] is the interval in hand; the stack holds the pending right halves,
 // nearest on top, at strictly growing depths: at most kSplitStackDepth of them (the plan's
 // max_split; the array has at least one entry).
-Found find_bracket(int k, Ray ray, Sample a, Sample b, inout Tally tally) {
+Found find_bracket(int k, Ray ray, Sample a, Sample b, inout TestState st, inout Tally tally) {
   Found found = Found(kFoundNothing, Bracket(a.t, b.t, a.f, b.f), a.t);
   if (sign_change(a.f, b.f)) {
     found.kind = kFoundBracket;
     return found;
   }
-  if (!test_fires(k, ray, a, b, tally)) return found;
+  if (!test_fires(k, ray, a, b, st, tally)) return found;
 
   Pending stack[kSplitStackDepth > 0 ? kSplitStackDepth : 1];
   int depth_cap = clamp(sc.march.max_split, 0, kSplitStackDepth);
@@ -98,7 +98,7 @@ Found find_bracket(int k, Ray ray, Sample a, Sample b, inout Tally tally) {
     }
     // [a, b] itself fired above; below it the test is asked only where its answer counts.
     bool fired = n == 0 || ((depth < depth_cap || kNeverMisses) &&
-                            test_fires(k, ray, lo, hi, tally));
+                            test_fires(k, ray, lo, hi, st, tally));
     if (fired && depth < depth_cap) {
       Sample mid = sample_at(k, ray, 0.5 * (lo.t + hi.t), tally);
       ++tally.splits;
@@ -153,13 +153,18 @@ SurfaceRoot march_surface(int k, Ray ray, float t_max, inout Tally tally) {
   if (span_empty(span)) return outr;
 
   Sample a = sample_at(k, ray, span.t0, tally);
+  TestState st;
+  test_begin(k, ray, a, st, tally);
   for (int i = 0; i < sc.march.max_steps && a.t < span.t1; ++i) {
-    Sample b = sample_at(k, ray, min(a.t + sc.march.step, span.t1), tally);
-    Found found = find_bracket(k, ray, a, b, tally);
+    float h = test_step(k, ray, a, span.t1, st, tally);
+    Sample b = sample_at(k, ray, min(a.t + h, span.t1), tally);
+    test_check(k, a, b, st, tally);
+    Found found = find_bracket(k, ray, a, b, st, tally);
     if (found.kind != kFoundNothing) {
       // A tangent root was validated by the leaf search itself; a bracket is refined here.
-      RootVerdict root = found.kind == kFoundTangent ? RootVerdict(found.t, true)
-                                                     : refine_root(k, ray, found.bracket, tally);
+      RootVerdict root = found.kind == kFoundTangent
+                             ? RootVerdict(found.t, true)
+                             : refine_root(k, ray, test_widen(st, found.bracket), tally);
       if (root.valid) {
         outr.t = root.t;
         return outr;

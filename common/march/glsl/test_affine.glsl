@@ -5,13 +5,7 @@
 
 const bool kNeverMisses = true;
 
-Sample sample_at(int k, Ray ray, float t, inout Tally tally) {
-  ++tally.evals;
-  vec3 p = along(ray.origin, ray.dir, t);
-  return Sample(t, surface_f(k, p), 0.0);
-}
-
-bool test_fires(int k, Ray ray, Sample a, Sample b, inout Tally tally) {
+bool test_fires(int k, Ray ray, Sample a, Sample b, inout TestState st, inout Tally tally) {
   if (sign_change(a.f, b.f)) return true;
   ++tally.evals;
   return a_contains_zero(surface_f_affine(k, ray.origin, ray.dir, a.t, b.t));

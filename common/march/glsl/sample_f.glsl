@@ -1,0 +1,8 @@
+// ---- sample_f.glsl: the samples of a test that reads f alone (march_core.h, sample_at): this
+// program never computes a slope.
+
+Sample sample_at(int k, Ray ray, float t, inout Tally tally) {
+  ++tally.evals;
+  vec3 p = along(ray.origin, ray.dir, t);
+  return Sample(t, surface_f(k, p), 0.0);
+}
