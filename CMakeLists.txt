@@ -8,6 +8,10 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(ISOTRACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ISOTRACE_WERROR "Treat warnings as errors" OFF)
+# The fuzz build (preset `fuzz`, docs/fuzzing.md): clang, libFuzzer, ASan + UBSan with no
+# recovery, assertions on, toml++ compiled from its headers so that its code is instrumented
+# too. It builds the libraries and tests/fuzz only; the rest of the tree is the other presets'.
+option(ISOTRACE_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
 if(ISOTRACE_WERROR)
@@ -15,6 +19,14 @@ if(ISOTRACE_WERROR)
 endif()
 if(ISOTRACE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ISOTRACE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ISOTRACE_FUZZ needs clang (libFuzzer); configure with the `fuzz` preset")
+  endif()
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -63,5 +75,9 @@ add_subdirectory(shader_path)
 if(ISOTRACE_HAVE_CUDA)
   add_subdirectory(cuda_path)
 endif()
-add_subdirectory(compare)
-add_subdirectory(tests)
+if(ISOTRACE_FUZZ)
+  add_subdirectory(tests/fuzz)
+else()
+  add_subdirectory(compare)
+  add_subdirectory(tests)
+endif()

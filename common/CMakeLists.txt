@@ -21,8 +21,18 @@ function(isotrace_common_part name)
   target_link_libraries(${name} PUBLIC ${P_LIBS})
 endfunction()
 
+# toml++ is a shared library in the usual builds. The fuzz build compiles it from its headers
+# instead, so that the sanitizers and its own assertions watch its parser too.
+if(ISOTRACE_FUZZ)
+  add_library(isotrace_toml INTERFACE)
+  target_compile_definitions(isotrace_toml INTERFACE TOML_HEADER_ONLY=1)
+else()
+  add_library(isotrace_toml INTERFACE)
+  target_link_libraries(isotrace_toml INTERFACE tomlplusplus::tomlplusplus)
+endif()
+
 isotrace_common_part(isotrace_expr DIRS expr codegen)
-isotrace_common_part(isotrace_scene DIRS scene march LIBS tomlplusplus::tomlplusplus)
+isotrace_common_part(isotrace_scene DIRS scene march LIBS isotrace_toml)
 isotrace_common_part(isotrace_image DIRS image LIBS OpenEXR::OpenEXR PNG::PNG)
 isotrace_common_part(isotrace_stats DIRS stats)
 isotrace_common_part(isotrace_common DIRS . cpu

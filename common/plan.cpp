@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "common/image/image_limits.h"
 #include "common/march/method_names.h"
 
 namespace isotrace {
@@ -92,6 +93,7 @@ Plan make_plan(const Scene& scene) {
   if (int(scene.params.size()) > kMaxParams)
     throw Error("at most " + std::to_string(kMaxParams) + " params are supported",
                 {scene.path, 0, 0}, "params");
+  check_image_size(scene.image.width, scene.image.height, {scene.path, 0, 0}, "image");
 
   Plan plan;
   plan.scene_name = scene.name;
@@ -119,8 +121,14 @@ Plan make_plan(const Scene& scene) {
 }
 
 void apply_overrides(Scene& scene, const Overrides& o) {
-  if (o.width > 0) scene.image.width = o.width;
-  if (o.height > 0) scene.image.height = o.height;
+  if (o.width > 0 || o.height > 0) {
+    // Checked before the scene changes, as the size the render would get.
+    const int width = o.width > 0 ? o.width : scene.image.width;
+    const int height = o.height > 0 ? o.height : scene.image.height;
+    check_image_size(width, height, {}, "--size");
+    scene.image.width = width;
+    scene.image.height = height;
+  }
   if (o.step > 0) scene.march.step = o.step;
   if (o.tolerance > 0) scene.march.tolerance = o.tolerance;
   if (!o.test.empty()) {

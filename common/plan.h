@@ -9,6 +9,7 @@
 
 #include "common/expr/surface_code.h"
 #include "common/scene/scene.h"
+#include "common/scene/scene_limits.h"  // kMaxSurfaces, kMaxLights, kMaxParams
 
 namespace isotrace {
 
@@ -41,11 +42,6 @@ struct Plan {
   // so a result can be reproduced from its file alone.
   std::map<std::string, std::string> options() const;
 };
-
-// Limits of the fixed-size device-side scene description (march_core.h).
-inline constexpr int kMaxSurfaces = 16;
-inline constexpr int kMaxLights = 8;
-inline constexpr int kMaxParams = 32;
 
 // Compiles every implicit surface's expression. Expression errors are reported against the
 // scene: file, line and column of the offending character inside the `f` string.

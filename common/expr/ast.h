@@ -18,6 +18,10 @@ struct Ast {
   int index = -1;      // Op::input: int(Input); Op::param: index into the parameter names
   int offset = 0;      // 0-based offset of the node's token in the expression text
   std::vector<std::unique_ptr<Ast>> args;
+
+  // Frees the subtree with an explicit stack: the implicit destructor would recurse once per
+  // level, and a flat chain (x + x + ...) is as many levels deep as it has terms.
+  ~Ast();
 };
 
 // Parses `text`. Identifiers are x y z, the names in `params`, `pi`, and the functions of

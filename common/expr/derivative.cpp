@@ -2,6 +2,7 @@
 // it can (d exp(u) = exp(u) du, d(a/b) = (da - (a/b) db) / b), so the derivative shares
 // work with f and the emitted f_dfdt computes those parts once.
 #include <unordered_map>
+#include <vector>
 
 #include "common/expr/graph.h"
 
@@ -13,15 +14,43 @@ class Differentiator {
  public:
   Differentiator(Graph& g, Input wrt) : g_(g), wrt_(wrt) {}
 
-  NodeId d(NodeId f) {
-    if (auto it = memo_.find(f); it != memo_.end()) return it->second;
-    const NodeId result = rule(f);
-    memo_.emplace(f, result);
-    return result;
+  // d(root), with every node below it differentiated first, operands before the node that
+  // uses them, from an explicit stack: a chain of N terms is N levels deep, far more than the
+  // call stack could take.
+  NodeId d(NodeId root) {
+    std::vector<NodeId> stack{root};
+    while (!stack.empty()) {
+      const NodeId f = stack.back();
+      if (memo_.count(f)) {
+        stack.pop_back();
+        continue;
+      }
+      const Node n = g_.node(f);
+      bool operands_ready = true;
+      if (reads_operand_derivatives(n.op)) {
+        // b first, so that a is differentiated first, as a recursive walk would.
+        for (const NodeId operand : {n.b, n.a}) {
+          if (operand >= 0 && !memo_.count(operand)) {
+            stack.push_back(operand);
+            operands_ready = false;
+          }
+        }
+      }
+      if (!operands_ready) continue;
+      stack.pop_back();
+      memo_.emplace(f, rule(f));
+    }
+    return memo_.at(root);
   }
 
  private:
   NodeId c(double v) { return g_.constant(v); }
+
+  // Leaves, floor and sign have a derivative that does not depend on their operands'.
+  static bool reads_operand_derivatives(Op op) {
+    return op_info(op).arity > 0 && op != Op::floor && op != Op::sign;
+  }
+  NodeId derived(NodeId operand) const { return memo_.at(operand); }
 
   NodeId rule(NodeId f) {
     const Node n = g_.node(f);  // a copy: building nodes may grow the graph
@@ -38,8 +67,8 @@ class Differentiator {
         break;
     }
     const NodeId a = n.a, b = n.b;
-    const NodeId da = d(a);
-    const NodeId db = op_info(n.op).arity == 2 ? d(b) : c(0.0);
+    const NodeId da = derived(a);
+    const NodeId db = op_info(n.op).arity == 2 ? derived(b) : c(0.0);
     switch (n.op) {
       case Op::add:
         return g_.add(da, db);

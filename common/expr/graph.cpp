@@ -3,6 +3,9 @@
 
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace isotrace::expr {
 
@@ -65,20 +68,48 @@ NodeId Graph::param(int index) {
   return intern(n);
 }
 
-NodeId Graph::from_ast(const Ast& ast) {
-  switch (ast.op) {
-    case Op::constant:
-      return constant(ast.value);
-    case Op::input:
-      return input(static_cast<Input>(ast.index));
-    case Op::param:
-      return param(ast.index);
-    default:
-      break;
+NodeId Graph::from_ast(const Ast& root) {
+  // Post-order with an explicit stack: a node is built once its operands are, and operands
+  // are visited first to last, so node ids come out as a recursive walk would number them.
+  struct Visit {
+    const Ast* ast;
+    bool operands_done;
+  };
+  std::vector<Visit> todo{{&root, false}};
+  std::vector<NodeId> built;  // ids of finished subtrees, operands of the next node on top
+  while (!todo.empty()) {
+    const Visit v = todo.back();
+    todo.pop_back();
+    const Ast& ast = *v.ast;
+    switch (ast.op) {
+      case Op::constant:
+        built.push_back(constant(ast.value));
+        continue;
+      case Op::input:
+        built.push_back(input(static_cast<Input>(ast.index)));
+        continue;
+      case Op::param:
+        built.push_back(param(ast.index));
+        continue;
+      default:
+        break;
+    }
+    const std::size_t arity = ast.args.size();
+    if (arity < 1 || arity > 2)
+      throw std::logic_error("from_ast: an operation node with " + std::to_string(arity) +
+                             " operands");
+    if (!v.operands_done) {
+      todo.push_back({&ast, true});
+      for (std::size_t i = arity; i-- > 0;) todo.push_back({ast.args[i].get(), false});
+      continue;
+    }
+    const NodeId b = arity > 1 ? built.back() : -1;
+    if (arity > 1) built.pop_back();
+    const NodeId a = built.back();
+    built.pop_back();
+    built.push_back(apply(ast.op, a, b));
   }
-  const NodeId a = from_ast(*ast.args.at(0));
-  const NodeId b = ast.args.size() > 1 ? from_ast(*ast.args[1]) : -1;
-  return apply(ast.op, a, b);
+  return built.back();
 }
 
 NodeId Graph::make(Op op, NodeId a, NodeId b) {

@@ -10,17 +10,13 @@
 
 #include "common/expr/ast.h"
 #include "common/expr/lexer.h"
+#include "common/expr/limits.h"
 #include "common/expr/suggest.h"
 #include "common/expr/text.h"
 
 namespace isotrace::expr {
 
 namespace {
-
-// Deeper trees are refused: every later pass recurses over the tree, and a bound here keeps
-// them all far from the stack's limit. `depth` below counts brackets, call arguments, signs
-// and exponents: the places where the parser itself recurses.
-constexpr int kMaxDepth = 1000;
 
 std::optional<Op> function_named(std::string_view name) {
 #define ISOTRACE_OP_FUNCTION(op, spelling, arity, cost) \
@@ -38,7 +34,6 @@ class Parser {
   std::unique_ptr<Ast> parse_all() {
     if (peek().kind == TokenKind::end) fail("empty expression", peek().offset);
     auto root = sum(0);
-    check_height(*root);
     if (peek().kind == TokenKind::rparen) fail("unbalanced ')': no '(' to close", peek().offset);
     if (peek().kind != TokenKind::end)
       fail(cat({"unexpected ", describe(peek()), " after a complete expression"}), peek().offset);
@@ -65,28 +60,35 @@ class Parser {
       return cat({"'", t.text, "'"});
     return std::string(token_kind_name(t.kind));
   }
-  // Long chains (a+b+c+...) build deep trees without deep recursion here, so the tree's own
-  // height is checked too, without recursion.
-  void check_height(const Ast& root) const {
-    std::vector<std::pair<const Ast*, int>> stack{{&root, 1}};
-    while (!stack.empty()) {
-      auto [n, depth] = stack.back();
-      stack.pop_back();
-      check_depth(depth, n->offset);
-      for (const auto& a : n->args) stack.push_back({a.get(), depth + 1});
-    }
-  }
+  // `depth` counts brackets, call arguments, signs and exponents: the places where the parser
+  // itself recurses. Chains (a + b + c ...) are loops here and in every later pass, so their
+  // length is bounded by the node count alone, not by this.
   void check_depth(int depth, int offset) const {
-    if (depth > kMaxDepth)
-      fail(cat({"expression nested too deeply (more than ", std::to_string(kMaxDepth), " levels)"}),
+    if (depth > kMaxExpressionDepth)
+      fail(cat({"expression nested too deeply: more than ", std::to_string(kMaxExpressionDepth),
+                " levels of brackets, call arguments, signs or exponents"}),
+           offset);
+  }
+  // Called for every node made, so the tree never grows past the cap.
+  void count_node(int offset) {
+    if (++nodes_ > kMaxExpressionNodes)
+      fail(cat({"expression too large: more than ", std::to_string(kMaxExpressionNodes),
+                " operations and operands (at most ", std::to_string(kMaxExpressionNodes),
+                " are supported)"}),
            offset);
   }
 
-  static std::unique_ptr<Ast> node(Op op, int offset, std::unique_ptr<Ast> a,
-                                   std::unique_ptr<Ast> b = nullptr) {
+  std::unique_ptr<Ast> make_node(int offset) {
+    count_node(offset);
     auto n = std::make_unique<Ast>();
-    n->op = op;
     n->offset = offset;
+    return n;
+  }
+
+  std::unique_ptr<Ast> node(Op op, int offset, std::unique_ptr<Ast> a,
+                            std::unique_ptr<Ast> b = nullptr) {
+    auto n = make_node(offset);
+    n->op = op;
     n->args.push_back(std::move(a));
     if (b) n->args.push_back(std::move(b));
     return n;
@@ -149,9 +151,8 @@ class Parser {
     const Token& t = next();
     switch (t.kind) {
       case TokenKind::number: {
-        auto n = std::make_unique<Ast>();
+        auto n = make_node(t.offset);
         n->value = t.value;
-        n->offset = t.offset;
         return n;
       }
       case TokenKind::identifier:
@@ -181,9 +182,8 @@ class Parser {
     }
     const int arity = op_info(*op).arity;
     next();  // '('
-    auto n = std::make_unique<Ast>();
+    auto n = make_node(name.offset);
     n->op = *op;
-    n->offset = name.offset;
     if (peek().kind != TokenKind::rparen) {
       do {
         n->args.push_back(sum(depth + 1));
@@ -200,8 +200,7 @@ class Parser {
   }
 
   std::unique_ptr<Ast> variable(const Token& t) {
-    auto n = std::make_unique<Ast>();
-    n->offset = t.offset;
+    auto n = make_node(t.offset);
     for (int i = 0; i < 3; ++i) {
       if (input_name(static_cast<Input>(i)) == t.text) {
         n->op = Op::input;
@@ -230,6 +229,7 @@ class Parser {
   const SourceLocation& where_;
   std::vector<Token> tokens_;
   std::size_t pos_ = 0;
+  int nodes_ = 0;
 };
 
 }  // namespace
@@ -240,6 +240,12 @@ bool is_reserved_name(std::string_view name) {
 
 std::unique_ptr<Ast> parse(std::string_view text, const std::vector<std::string>& params,
                            const SourceLocation& where) {
+  // Checked before the text is split into tokens, the first step whose cost grows with it.
+  if (text.size() > kMaxExpressionBytes)
+    throw expression_error(cat({"expression too long: ", std::to_string(text.size()),
+                                " bytes (at most ", std::to_string(kMaxExpressionBytes),
+                                " are supported)"}),
+                           text, 0, where);
   return Parser(text, params, where).parse_all();
 }
 

@@ -3,6 +3,8 @@
 // derivative could otherwise print exponentially long.
 #include <cmath>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "common/expr/graph.h"
 
@@ -18,8 +20,18 @@ class NodePrinter {
  public:
   NodePrinter(const Graph& g, const std::vector<std::string>& params) : g_(g), params_(params) {}
 
-  std::string run(NodeId id) {
-    print(id);
+  std::string run(NodeId root) {
+    // An explicit stack of pieces to write, pushed in reverse so that they pop in reading
+    // order: a flat chain of N terms is N levels deep, more than the call stack could take.
+    stack_.push_back({root, {}});
+    while (!stack_.empty() && out_.size() <= kMaxChars) {
+      const Piece piece = stack_.back();
+      stack_.pop_back();
+      if (piece.id < 0)
+        out_ += piece.text;
+      else
+        print(piece.id);
+    }
     if (out_.size() > kMaxChars) {
       out_.resize(kMaxChars);
       out_ += " ...";
@@ -28,6 +40,12 @@ class NodePrinter {
   }
 
  private:
+  // A node to print bare (its caller decided the brackets), or literal text when id < 0.
+  struct Piece {
+    NodeId id = -1;
+    std::string_view text;
+  };
+
   bool is_square(const Node& n) const { return n.op == Op::mul && n.a == n.b; }
 
   int precedence(NodeId id) const {
@@ -51,11 +69,12 @@ class NodePrinter {
     }
   }
 
+  void text(std::string_view t) { stack_.push_back({-1, t}); }
   void child(NodeId id, int min_precedence) {
     const bool parens = precedence(id) < min_precedence;
-    if (parens) out_ += '(';
-    print(id);
-    if (parens) out_ += ')';
+    if (parens) text(")");
+    stack_.push_back({id, {}});
+    if (parens) text("(");
   }
 
   void constant(double v) {
@@ -68,8 +87,8 @@ class NodePrinter {
       out_ += format_number(v);
   }
 
+  // Writes what comes before the node's first operand and pushes the rest, last piece first.
   void print(NodeId id) {
-    if (out_.size() > kMaxChars) return;
     const Node& n = g_.node(id);
     switch (n.op) {
       case Op::constant:
@@ -89,39 +108,41 @@ class NodePrinter {
         break;
     }
     if (is_square(n)) {  // x*x reads as x^2 (and parses back to the same node)
+      text("^2");
       child(n.a, kAtom);
-      out_ += "^2";
       return;
     }
     const bool infix = n.op == Op::add || n.op == Op::sub || n.op == Op::mul || n.op == Op::div;
     if (infix) {
       const int p = precedence(id);
-      child(n.a, p);
-      out_ += p == kSum ? " " : "";
-      out_ += op_info(n.op).spelling;
-      out_ += p == kSum ? " " : "";
       child(n.b, precedence(n.b) == kUnary ? kAtom : p + 1);
+      if (p == kSum)
+        text(n.op == Op::add ? " + " : " - ");
+      else
+        text(op_info(n.op).spelling);
+      child(n.a, p);
       return;
     }
     if (n.op == Op::pow) {
-      child(n.a, kAtom);
-      out_ += '^';
       child(n.b, kUnary);
+      text("^");
+      child(n.a, kAtom);
       return;
     }
     out_ += op_info(n.op).spelling;
     out_ += '(';
-    print(n.a);
+    text(")");
     if (n.b >= 0) {
-      out_ += ", ";
-      print(n.b);
+      stack_.push_back({n.b, {}});
+      text(", ");
     }
-    out_ += ')';
+    stack_.push_back({n.a, {}});
   }
 
   const Graph& g_;
   const std::vector<std::string>& params_;
   std::string out_;
+  std::vector<Piece> stack_;
 };
 
 }  // namespace

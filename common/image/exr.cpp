@@ -19,8 +19,6 @@ namespace {
 
 // OpenEXR stores attribute names of at most 255 characters (with the long-names flag).
 constexpr size_t kMaxAttributeName = 255;
-// A corrupt header must not make the reader allocate without bound: 2^28 pixels is 16K x 16K.
-constexpr int64_t kMaxPixels = int64_t(1) << 28;
 
 // One scalar channel of a Frame: its EXR name, pixel type and buffer.
 struct ScalarChannel {
@@ -110,11 +108,9 @@ Frame read_exr(const std::string& path) {
     const Imath::Box2i dw = header.dataWindow();
     const int64_t width = int64_t(dw.max.x) - dw.min.x + 1,
                   height = int64_t(dw.max.y) - dw.min.y + 1;
-    if (width <= 0 || height <= 0 || width * height > kMaxPixels) {
-      throw Error("EXR data window " + std::to_string(width) + "x" + std::to_string(height) +
-                      " is empty or larger than this reader accepts",
-                  {path});
-    }
+    // A corrupt header must not make the reader allocate without bound.
+    const std::string problem = image_size_problem(width, height);
+    if (!problem.empty()) throw Error("EXR data window: " + problem, {path});
     Frame frame{int(width), int(height)};
     Imf::FrameBuffer fb;
     describe_frame(frame, dw, fb);

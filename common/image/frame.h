@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "common/image/image_limits.h"
+
 namespace isotrace {
 
 struct Frame {
@@ -23,7 +25,10 @@ struct Frame {
   Frame() = default;
   Frame(int w, int h) { resize(w, h); }
 
+  // 0 x 0 is the empty frame; any other size must pass check_image_size (an isotrace::Error
+  // otherwise, before anything is allocated).
   void resize(int w, int h) {
+    if (w != 0 || h != 0) check_image_size(w, h, {}, "frame");
     width = w;
     height = h;
     const size_t n = size_t(w) * size_t(h);

@@ -8,6 +8,7 @@
 #include "common/error.h"
 #include "common/image/atomic_file.h"
 #include "common/image/frame_check.h"
+#include "common/image/image_limits.h"
 
 namespace isotrace {
 
@@ -73,6 +74,13 @@ Rgb8Image read_png_rgb8(const std::string& path) {
     throw Error("cannot read PNG: " + message, {path});
   }
   png.format = PNG_FORMAT_RGB;
+  // The header's size is checked before the pixels are allocated: a corrupt or hostile file
+  // may claim a million pixels a side.
+  const std::string problem = image_size_problem(png.width, png.height);
+  if (!problem.empty()) {
+    png_image_free(&png);
+    throw Error("PNG header: " + problem, {path});
+  }
   Rgb8Image image(int(png.width), int(png.height));
   const png_color black{0, 0, 0};
   const int ok =

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <toml++/toml.h>
 
+#include "common/scene/scene_limits.h"
 #include "common/scene/scene_sections.h"
+#include "common/scene/scene_text.h"
 #include "common/scene/toml_table.h"
 
 namespace isotrace {
@@ -47,7 +47,7 @@ void read_surfaces(const TomlTable& root, std::string_view text, std::vector<Sur
   if (!root.has("surface"))
     throw Error("the scene has no surface; add at least one [[surface]] table",
                 SourceLocation{root.where().file, 1, 1}, "surface");
-  const std::vector<TomlTable> tables = root.tables("surface");
+  const std::vector<TomlTable> tables = root.tables("surface", kMaxSurfaces, "surfaces");
   if (tables.empty()) root.fail("surface", "the scene has no surface; the array is empty");
   for (size_t i = 0; i < tables.size(); ++i) out.push_back(read_surface(tables[i], int(i), text));
 }
@@ -55,7 +55,7 @@ void read_surfaces(const TomlTable& root, std::string_view text, std::vector<Sur
 }  // namespace
 
 Scene parse_scene(std::string_view text, const std::string& path) {
-  const toml::table document = parse_toml(text, path);
+  const toml::table document = parse_toml(checked_scene_text(text, path), path);
   const TomlTable root(document, "", path);
   check_top_level_keys(root);
 
@@ -68,22 +68,15 @@ Scene parse_scene(std::string_view text, const std::string& path) {
   if (auto t = root.table("params")) read_params(*t, scene.params);
   if (auto t = root.table("march")) read_march(*t, scene.march);
   if (auto t = root.table("shading")) read_shading(*t, scene.shading);
-  for (const TomlTable& t : root.tables("light")) read_light(t, scene.lights.emplace_back());
+  for (const TomlTable& t : root.tables("light", kMaxLights, "lights"))
+    read_light(t, scene.lights.emplace_back());
   if (scene.lights.empty()) scene.lights.emplace_back();
   read_surfaces(root, text, scene.surfaces);
   return scene;
 }
 
 Scene load_scene(const std::string& path) {
-  const SourceLocation at{path, 0, 0};
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw Error("no such scene file", at);
-  if (std::filesystem::is_directory(path, ec)) throw Error("is a directory, not a scene file", at);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open the scene file for reading", at);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scene(text.str(), path);
+  return parse_scene(read_scene_file(path), path);
 }
 
 Scene scene_from_expression(const std::string& f, double bounds_radius) {

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/image/image_limits.h"
 #include "common/march/method_names.h"
 #include "common/march/scene_data.h"
 #include "common/scene/key_suggestion.h"
+#include "common/scene/scene_limits.h"
 
 namespace isotrace {
 namespace {
@@ -94,15 +96,26 @@ void read_camera(const TomlTable& table, Camera& camera) {
 
 void read_image(const TomlTable& table, ImageSize& image) {
   table.require_known_keys(keys_of("image"));
-  // The cap keeps a typo such as 12800000 from becoming a multi-gigabyte allocation.
-  constexpr int kMaxSide = 16384;
-  if (table.read("width", image.width)) require_in_range(table, "width", image.width, 1, kMaxSide);
+  // The caps keep a typo such as 12800000 from becoming a multi-gigabyte allocation.
+  if (table.read("width", image.width))
+    require_in_range(table, "width", image.width, 1, kMaxImageSide);
   if (table.read("height", image.height))
-    require_in_range(table, "height", image.height, 1, kMaxSide);
+    require_in_range(table, "height", image.height, 1, kMaxImageSide);
+  const std::string problem = image_size_problem(image.width, image.height);
+  if (!problem.empty()) table.fail(table.has("height") ? "height" : "width", problem);
 }
 
 void read_params(const TomlTable& table, std::vector<Param>& params) {
   // Every key is a parameter name, so there is no list of known keys to check against.
+  // The count is checked first, before any name is looked at: a file of a million params
+  // fails here at once.
+  if (table.size() > std::size_t(kMaxParams)) {
+    const std::vector<std::string> names = table.unknown_keys({});
+    const std::string& extra = names[std::size_t(kMaxParams)];
+    throw Error("at most " + std::to_string(kMaxParams) + " params are supported, [params] has " +
+                    std::to_string(names.size()),
+                table.key_where(extra), table.key_path(extra));
+  }
   const std::vector<std::string> names = table.unknown_keys({});
   for (const std::string& name : names) {
     if (!is_identifier(name))

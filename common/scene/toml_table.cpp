@@ -194,7 +194,12 @@ std::optional<TomlTable> TomlTable::table(std::string_view key) const {
   return TomlTable(*t, key_path(key), *file_);
 }
 
-std::vector<TomlTable> TomlTable::tables(std::string_view key) const {
+std::size_t TomlTable::size() const {
+  return table_->size();
+}
+
+std::vector<TomlTable> TomlTable::tables(std::string_view key, std::size_t at_most,
+                                         std::string_view what) const {
   std::vector<TomlTable> out;
   const toml::node* n = node(key);
   if (!n) return out;
@@ -202,6 +207,11 @@ std::vector<TomlTable> TomlTable::tables(std::string_view key) const {
   if (!array)
     fail(key,
          "expected an array of tables ([[" + std::string(key) + "]]), got " + describe_type(*n));
+  if (array->size() > at_most) {
+    fail_at(*array->get(at_most), *file_, key_path(key) + "[" + std::to_string(at_most) + "]",
+            "at most " + std::to_string(at_most) + " " + std::string(what) +
+                " are supported, the scene has " + std::to_string(array->size()));
+  }
   for (size_t i = 0; i < array->size(); ++i) {
     const std::string element = key_path(key) + "[" + std::to_string(i) + "]";
     auto t = array->get(i)->as_table();

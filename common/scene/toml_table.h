@@ -3,6 +3,8 @@
 // so the section readers only state what they expect, never how to report it.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -43,8 +45,13 @@ class TomlTable {
 
   // A sub-table (inline or not); nullopt when absent, an error when present but not a table.
   std::optional<TomlTable> table(std::string_view key) const;
-  // The elements of an array of tables ([[light]]); empty when absent.
-  std::vector<TomlTable> tables(std::string_view key) const;
+  // The elements of an array of tables ([[light]]); empty when absent. More than `at_most`
+  // is an error at the first one too many, saying "at most <at_most> <what> are supported";
+  // checked before any element is looked at.
+  std::vector<TomlTable> tables(std::string_view key, std::size_t at_most = SIZE_MAX,
+                                std::string_view what = {}) const;
+  // How many entries the table has.
+  std::size_t size() const;
 
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
   [[noreturn]] void fail(const std::string& message) const;  // about the table itself

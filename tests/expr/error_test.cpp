@@ -99,9 +99,12 @@ TEST(ExpressionErrors, DeepNestingIsRefusedInsteadOfOverflowingTheStack) {
   EXPECT_NO_THROW(compile_surface(fine, kParams));
   const std::string nested = std::string(5000, '(') + "x" + std::string(5000, ')');
   EXPECT_NE(error_of(nested).message().find("nested too deeply"), std::string::npos);
+}
+
+TEST(ExpressionErrors, ALongFlatChainIsNotNestingAndCompiles) {
   std::string chain = "x";
   for (int i = 0; i < 5000; ++i) chain += "+x";
-  EXPECT_NE(error_of(chain).message().find("nested too deeply"), std::string::npos);
+  EXPECT_NO_THROW(compile_surface(chain, kParams));
 }
 
 TEST(ExpressionErrors, ParameterNamedLikeAVariableOrFunctionIsRefused) {
