@@ -27,7 +27,10 @@ if(ISOTRACE_FUZZ)
   endif()
   add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -g -O1)
-  add_link_options(-fsanitize=address,undefined)
+  # --as-needed, which Debian's GCC applies by default and clang does not: without it the
+  # targets would need CUDA's stub libcuda.so.1, which CUDA::nvrtc names but nothing calls
+  # (the path loads the driver at run time).
+  add_link_options(-fsanitize=address,undefined -Wl,--as-needed)
 endif()
 
 # --- Dependencies (Debian 12 / Ubuntu 24.04 packages: scripts/packages.txt) ---

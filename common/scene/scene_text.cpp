@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 #include "common/error.h"
 #include "common/scene/scene_limits.h"
@@ -123,6 +124,235 @@ class TextChecker {
   int column_ = 1;
 };
 
+bool is_bare_key_character(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-';
+}
+
+// The second pass: the places where toml++ 3.3 *assumes* something of the next character
+// instead of checking it. Each assumption that fails is an assertion in a debug build and
+// undefined behaviour (an "unreachable" point, or a false __builtin_assume) in a release one,
+// and each was reached by fuzzing (docs/fuzzing.md):
+//   - its table-header reader hands the character after "[" or "[[" (and blanks) to its key
+//     reader, which assumes a key starts there: "[[[a]]", "[&", "[=" break that;
+//   - its array reader assumes that what follows "[" or "," (after blanks, line ends and
+//     comments) is a value or "]": "[1.5,}" breaks that;
+//   - its test for non-ASCII whitespace reaches an "unreachable" point for most code points in
+//     U+00A1..U+0499, U+2CCE..U+30C7 and U+FBF6..U+FEFE (a generator bug in its Unicode
+//     tables), and it is asked about every character outside strings and comments, and about
+//     the character that resumes a line continued by a backslash in a multi-line string.
+// So the text is walked as toml++ reads it (statements at line starts at the top level;
+// strings, comments and arrays that span lines skipped whole) and refused, with a message of
+// its own, wherever one of those assumptions would be broken. Valid TOML 1.0 is refused at one
+// place only: a continued line that resumes with a non-ASCII character; the message says how
+// to write it instead. Everything else is toml++'s to judge. The text is valid UTF-8 without
+// control characters by now, and every TOML delimiter is ASCII.
+class TomlAssumptionChecker {
+ public:
+  TomlAssumptionChecker(std::string_view text, const std::string& path)
+      : text_(text), path_(path) {}
+
+  void run() {
+    while (at_ < text_.size()) {
+      skip_blanks();
+      if (at_ >= text_.size()) break;
+      const char c = text_[at_];
+      if (c == '\n') {
+        ++at_;
+      } else if (c == '#') {
+        skip_comment();
+      } else if (c == '[') {
+        check_header();
+        skip_statement(/*spans_lines=*/false);
+      } else {
+        skip_statement(/*spans_lines=*/true);
+      }
+    }
+  }
+
+ private:
+  static bool is_ascii(char c) { return static_cast<unsigned char>(c) < 0x80; }
+  static bool is_blank(char c) { return c == ' ' || c == '\t'; }
+
+  void skip_blanks() {
+    while (at_ < text_.size() && is_blank(text_[at_])) ++at_;
+  }
+  void skip_comment() {
+    while (at_ < text_.size() && text_[at_] != '\n') ++at_;
+  }
+
+  [[noreturn]] void fail_non_ascii(std::size_t i) const {
+    throw Error(
+        "a non-ASCII character outside a string or a comment; TOML keys and values other than "
+        "strings are ASCII (a key with other characters is written quoted, \"...\")",
+        location_of(i));
+  }
+
+  void check_header() {
+    std::size_t i = at_ + 1;
+    const std::size_t first = i;
+    while (i < text_.size() && is_blank(text_[i])) ++i;
+    if (i < text_.size() && text_[i] == '[') {
+      if (i != first) return;  // "[ [": toml++ reports it as an error of its own
+      ++i;
+      while (i < text_.size() && is_blank(text_[i])) ++i;
+    }
+    if (i >= text_.size()) return;
+    const char c = text_[i];
+    if (is_bare_key_character(c) || c == '"' || c == '\'' || c == ']') return;
+    if (!is_ascii(c)) fail_non_ascii(i);
+    const std::string found = c == '\n' ? "the end of the line" : std::string("'") + c + "'";
+    throw Error(
+        "a table header must begin with a key (letters, digits, _ and -, or a quoted key), "
+        "found " + found,
+        location_of(i));
+  }
+
+  // Past the end of the statement at at_: its line, and for a key = value the following lines
+  // too while an array (or an inline table) is open. Strings and comments are skipped whole,
+  // so neither a bracket nor a line end inside one counts. A quote opens a string where a key
+  // or a value begins; inside a value token ("64abc'...") toml++ reads a quote as one more
+  // character of the token, and so does this.
+  void skip_statement(bool spans_lines) {
+    std::vector<char> open;  // the brackets of the value still open, innermost last
+    bool in_value = false;     // past the '=' (or inside an array), rather than in a key
+    bool token_start = true;   // at the start of a key or value token
+    while (at_ < text_.size()) {
+      const char c = text_[at_];
+      if ((c == '"' || c == '\'') && (!in_value || token_start)) {
+        skip_string();
+        token_start = false;
+        continue;
+      }
+      if (!is_ascii(c)) fail_non_ascii(at_);
+      ++at_;
+      if (c == '#') {
+        skip_comment();
+      } else if (c == '\n') {
+        if (!spans_lines || open.empty()) return;
+        token_start = true;
+      } else if (is_blank(c)) {
+        token_start = true;
+      } else if (!spans_lines) {
+        token_start = false;
+      } else if (c == '=') {
+        in_value = token_start = true;
+      } else if (c == '[' || c == '{') {
+        open.push_back(c);
+        in_value = c == '[';
+        token_start = true;
+        if (c == '[') check_array_element();
+      } else if ((c == ']' || c == '}') && !open.empty()) {
+        open.pop_back();
+        in_value = true;
+        token_start = false;
+      } else if (c == ',' && !open.empty()) {
+        in_value = open.back() == '[';
+        token_start = true;
+        if (in_value) check_array_element();
+      } else {
+        token_start = false;
+      }
+    }
+  }
+
+  // Where an array expects its next element (after "[" or ","), toml++ skips blanks, line ends
+  // and comments and then assumes that what follows is a value or "]"; a "}" breaks that.
+  void check_array_element() const {
+    std::size_t i = at_;
+    while (i < text_.size()) {
+      if (is_blank(text_[i]) || text_[i] == '\n' || text_[i] == '\r') {
+        ++i;
+      } else if (text_[i] == '#') {
+        while (i < text_.size() && text_[i] != '\n') ++i;
+      } else {
+        break;
+      }
+    }
+    if (i < text_.size() && text_[i] == '}')
+      throw Error("an array expects a value or ']' here, found '}'", location_of(i));
+  }
+
+  // A basic ("...", with escapes) or literal ('...') string, single- or multi-line, from its
+  // opening quote at at_ to just past its closing one (or the line end or the end of the text,
+  // where an unterminated one stops toml++ too).
+  void skip_string() {
+    const char quote = text_[at_];
+    const bool basic = quote == '"';
+    const std::string triple(3, quote);
+    const bool multi_line = text_.substr(at_, 3) == triple;
+    at_ += multi_line ? 3 : 1;
+    while (at_ < text_.size()) {
+      const char c = text_[at_];
+      if (basic && c == '\\') {
+        if (multi_line)
+          skip_escape_in_multi_line_string();
+        else
+          at_ += 2;
+        continue;
+      }
+      if (!multi_line && c == '\n') return;
+      if (c == quote && (!multi_line || text_.substr(at_, 3) == triple)) {
+        at_ += multi_line ? 3 : 1;
+        // """a"""" is a quote then the end: up to two more quotes belong to the content.
+        for (int extra = 0; multi_line && extra < 2 && at_ < text_.size() && text_[at_] == quote;
+             ++extra)
+          ++at_;
+        return;
+      }
+      ++at_;
+    }
+  }
+
+  // The backslash at at_ in a multi-line basic string. toml++ asks whether the character after
+  // it is whitespace, and after a line-ending backslash whether the first character of the
+  // resumed text is: both must be ASCII for that question to be safe.
+  void skip_escape_in_multi_line_string() {
+    const std::size_t next = at_ + 1;
+    if (next >= text_.size()) {
+      at_ = next;
+      return;
+    }
+    if (!is_ascii(text_[next]))
+      throw Error(
+          "a backslash followed by a non-ASCII character in a multi-line string; the escapes "
+          "are \\b \\t \\n \\f \\r \\\" \\\\ \\uXXXX and \\UXXXXXXXX",
+          location_of(next));
+    if (!is_blank(text_[next]) && text_[next] != '\n' && text_[next] != '\r') {
+      at_ = next + 1;  // an ordinary escape; whether it is a valid one is toml++'s to judge
+      return;
+    }
+    std::size_t i = next;
+    while (i < text_.size() && (is_blank(text_[i]) || text_[i] == '\n' || text_[i] == '\r')) ++i;
+    if (i < text_.size() && !is_ascii(text_[i]))
+      throw Error(
+          "a line continued with a backslash in a multi-line string resumes with a non-ASCII "
+          "character, which the TOML reader cannot take; end the line without the backslash, or "
+          "begin the next one with an ASCII character",
+          location_of(i));
+    at_ = i;
+  }
+
+  // Line and column (in characters) of byte i.
+  SourceLocation location_of(std::size_t i) const {
+    int line = 1, column = 1;
+    for (std::size_t k = 0; k < i; ++k) {
+      const unsigned char b = static_cast<unsigned char>(text_[k]);
+      if (b == '\n') {
+        ++line;
+        column = 1;
+      } else if ((b & 0xC0) != 0x80) {  // not a UTF-8 continuation byte
+        ++column;
+      }
+    }
+    return SourceLocation{path_, line, column};
+  }
+
+  std::string_view text_;
+  const std::string& path_;
+  std::size_t at_ = 0;
+};
+
 }  // namespace
 
 std::string_view checked_scene_text(std::string_view text, const std::string& path) {
@@ -133,6 +363,7 @@ std::string_view checked_scene_text(std::string_view text, const std::string& pa
   TextChecker(text, path).run();
   constexpr std::string_view kBom = "\xEF\xBB\xBF";
   if (text.substr(0, kBom.size()) == kBom) text.remove_prefix(kBom.size());
+  TomlAssumptionChecker(text, path).run();
   return text;
 }
 

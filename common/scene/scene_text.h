@@ -1,6 +1,7 @@
 // The bytes of a scene file, checked before the TOML reader sees them. toml++ is only asked to
-// read text that is no larger than kMaxSceneFileBytes, valid UTF-8, and free of control
-// characters (other than tab and line ends) and of byte-order marks after the first character:
+// read text that is no larger than kMaxSceneFileBytes, valid UTF-8, free of control characters
+// (other than tab and line ends) and of byte-order marks after the first character, and free of
+// the few shapes that break an assumption of toml++ 3.3's parser (scene_text.cpp lists them):
 // its assertion and "unreachable" paths lie behind exactly those inputs, so none of them is
 // reachable from a scene file.
 #pragma once

@@ -173,5 +173,28 @@ TEST(Exr, MetadataKeyTooLongForAnAttributeNameIsAnError) {
   EXPECT_EQ(dir.entries(), 0u);
 }
 
+// Found by the image_metadata fuzz target: OpenEXR keeps attribute names as C strings, so a
+// key "8\0th" was written as "isotrace/8" and read back as another key (and two such keys would
+// have shared one attribute). Such a key is refused, and the message shows the NUL.
+TEST(Exr, MetadataKeyWithANulIsAnErrorNotATruncatedAttribute) {
+  testing::ScratchDir dir("exr-nul-key");
+  Frame f = distinct_frame(2, 2);
+  f.metadata[std::string("8\0th", 4)] = "glsl-compute";
+  try {
+    write_exr(f, dir.file("f.exr"));
+    FAIL() << "a key with a NUL was written";
+  } catch (const Error& e) {
+    EXPECT_NE(e.message().find("metadata key '8\\x00th' cannot be an EXR attribute name"),
+              std::string::npos)
+        << e.message();
+  }
+  EXPECT_EQ(dir.entries(), 0u);
+  // NULs and other bytes in values are stored exactly.
+  Frame g = distinct_frame(2, 2);
+  g.metadata["scene"] = std::string("a\0b\x01\xff", 5);
+  write_exr(g, dir.file("g.exr"));
+  EXPECT_EQ(read_exr(dir.file("g.exr")).metadata, g.metadata);
+}
+
 }  // namespace
 }  // namespace isotrace

@@ -197,5 +197,68 @@ TEST(SceneLimits, TabsLineEndsAndUnicodeTextStillLoad) {
   EXPECT_EQ(scene.name, "Tore \xC3\xA0 trou");
 }
 
+// Shapes that break an assumption of toml++ 3.3's parser (an assertion in a debug build,
+// undefined behaviour in a release one), each found by the scene_loader fuzz target
+// (docs/fuzzing.md) and refused before toml++ runs.
+TEST(SceneLimits, ATableHeaderThatDoesNotBeginWithAKeyIsRefusedBeforeTomlSeesIt) {
+  // The fuzzer's input: a third bracket where the header's key should begin.
+  expect_at(error_of("[march]\ntolerance = 0\n\n[[[camera]]\nf = \"x^2\"\n"), 4, 3,
+            "a table header must begin with a key (letters, digits, _ and -, or a quoted key), "
+            "found '['");
+  expect_at(error_of("[&"), 1, 2, "found '&'");
+  expect_at(error_of("[[ =]]\n"), 1, 4, "found '='");
+  expect_at(error_of("[\n"), 1, 2, "found the end of the line");
+  // The same characters inside strings, comments and arrays are not headers.
+  const Scene scene = parse_scene("name = \"[[[x]]\" # [[[y]]\n[params]\nk = 1\n"
+                                  "t = 2\n" + kSphere,
+                                  "fine.toml");
+  EXPECT_EQ(scene.name, "[[[x]]");
+  EXPECT_THROW(parse_scene("[params]\nk = [\n[[[z]]]\n]\n" + kSphere, "array.toml"), Error);
+}
+
+TEST(SceneLimits, NonAsciiOutsideStringsAndCommentsIsRefusedBeforeTomlSeesIt) {
+  // The fuzzer's input began with U+FCFF, for which toml++'s whitespace test reaches an
+  // "unreachable" point; so do most characters of U+00A1..U+0499, "é" among them.
+  expect_at(error_of("\xEF\xB3\xBF[[surface]]\nkind = \"plane\"\n"), 1, 1,
+            "a non-ASCII character outside a string or a comment");
+  expect_at(error_of("[march]\nstep = 0.3\xC3\xA9\n"), 2, 11, "outside a string or a comment");
+  expect_at(error_of("[params]\n\xC3\xA9t\xC3\xA9 = 1\n"), 2, 1, "written quoted");
+  // Inside strings and comments any character is fine.
+  EXPECT_NO_THROW(parse_scene("# \xEF\xB3\xBF \xC3\xA9\nname = '\xEF\xB3\xBF'\n" + kSphere,
+                              "strings.toml"));
+}
+
+TEST(SceneLimits, AnArrayClosedByABraceIsRefusedBeforeTomlSeesIt) {
+  // From the fuzzer: "max = [1.5,}", where toml++ assumes a value or ']' follows the comma.
+  expect_at(error_of("[[surface]]\nf = \"x\"\nbounds = { min = [-1, -1, -1], max = [1.5,}\n"), 3,
+            43, "an array expects a value or ']' here, found '}'");
+  expect_at(error_of("[camera]\neye = [\n  # nothing yet\n}\n"), 4, 1, "found '}'");
+  // Braces inside strings, and inline tables as elements, are fine.
+  EXPECT_NO_THROW(parse_scene("name = \"[1,}\"\n" + kSphere, "strings.toml"));
+}
+
+TEST(SceneLimits, AQuoteInsideAValueTokenDoesNotHideWhatFollowsIt) {
+  // From the fuzzer: toml++ reads "64imagence'..." as one token, quote and all, and asks its
+  // whitespace test about every character of it; so the non-ASCII one after the quote is
+  // refused, not skipped as if it were inside a string.
+  expect_at(error_of("[image]\nwidth = 64abc'\xD9\x9D'\n"), 2, 15,
+            "a non-ASCII character outside a string or a comment");
+  expect_at(error_of("[march]\nstep = 1.'\xC3\xA9'\n"), 2, 11, "outside a string");
+  // A quote where a value begins opens a string, as ever.
+  const Scene scene = parse_scene("name = '\xD9\x9D'\n" + kSphere, "value.toml");
+  EXPECT_EQ(scene.name, "\xD9\x9D");
+}
+
+TEST(SceneLimits, AContinuedLineInAMultiLineStringMustResumeWithAsciiForTheTomlReader) {
+  expect_at(error_of("name = \"\"\"a \\\n  \xC3\xA9t\xC3\xA9\"\"\"\n"), 2, 3,
+            "a line continued with a backslash in a multi-line string resumes with a non-ASCII "
+            "character");
+  expect_at(error_of("name = \"\"\"a \\\xC3\xA9\"\"\"\n"), 1, 14,
+            "a backslash followed by a non-ASCII character in a multi-line string");
+  const Scene scene =
+      parse_scene("name = \"\"\"a \\\n  b\xC3\xA9\"\"\"\n" + kSphere, "continued.toml");
+  EXPECT_EQ(scene.name, "a b\xC3\xA9");
+}
+
 }  // namespace
 }  // namespace isotrace
