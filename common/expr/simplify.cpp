@@ -3,6 +3,7 @@
 // differ only where x is infinite, NaN or zero: places a marcher cannot use anyway.
 // Nodes are copied, not referenced, below: building a node may grow the node vector.
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "common/expr/graph.h"
@@ -17,6 +18,21 @@ bool commutative(Op op) {
 
 // Largest integer exponent expanded into multiplications (by squaring, so at most ~34 of them).
 constexpr double kMaxExpandedExponent = 65536.0;
+
+// Whether two constants that the expression applies one after the other may be combined into
+// one: only when the combined constant is as representable as the steps it replaces. 2 * (1e308
+// * x) is 2e308 * x = inf * x folded, but a finite 2e308-ish product of x and the constants
+// where x is small; and 1e-200 * (1e-200 * x) would fold to 0 * x, then to 0. Such a rule then
+// keeps the constants apart (found by the expression fuzz target, docs/fuzzing.md).
+bool sum_foldable(double sum) {
+  return std::isfinite(sum);
+}
+bool product_foldable(double c1, double c2) {
+  const double p = c1 * c2;
+  if (!std::isfinite(p)) return false;
+  if (c1 == 0.0 || c2 == 0.0) return true;
+  return std::fabs(p) >= std::numeric_limits<double>::min();  // no underflow to 0 or subnormal
+}
 
 }  // namespace
 
@@ -71,7 +87,8 @@ NodeId Graph::simplify_add(NodeId a, NodeId b) {
   if (a == b) return mul(constant(2.0), a);  // exact: x + x == 2 * x
   if (negative_multiple(b)) return sub(a, mul(constant(-node(nb.a).value), nb.b));
   if (negative_multiple(a)) return sub(b, mul(constant(-node(na.a).value), na.b));
-  if (na.op == Op::constant && (nb.op == Op::add || nb.op == Op::sub) && is_constant(nb.a)) {
+  if (na.op == Op::constant && (nb.op == Op::add || nb.op == Op::sub) && is_constant(nb.a) &&
+      sum_foldable(na.value + node(nb.a).value)) {
     const NodeId c = constant(na.value + node(nb.a).value);  // c1 + (c2 +- x)
     return apply(nb.op, c, nb.b);
   }
@@ -87,11 +104,14 @@ NodeId Graph::simplify_sub(NodeId a, NodeId b) {
   if (nb.op == Op::neg) return add(a, nb.a);
   if (negative_multiple(b)) return add(a, mul(constant(-node(nb.a).value), nb.b));
   if (na.op == Op::neg) return neg(add(na.a, b));
-  if (nb.op == Op::constant && (na.op == Op::add || na.op == Op::sub) && is_constant(na.a))
+  if (nb.op == Op::constant && (na.op == Op::add || na.op == Op::sub) && is_constant(na.a) &&
+      sum_foldable(node(na.a).value - nb.value))
     return apply(na.op, constant(node(na.a).value - nb.value), na.b);  // (c1 +- x) - c2
-  if (na.op == Op::constant && nb.op == Op::sub && is_constant(nb.a))  // c1 - (c2 - x)
+  const bool fold_c1_c2 = na.op == Op::constant && (nb.op == Op::sub || nb.op == Op::add) &&
+                          is_constant(nb.a) && sum_foldable(na.value - node(nb.a).value);
+  if (fold_c1_c2 && nb.op == Op::sub)  // c1 - (c2 - x)
     return add(constant(na.value - node(nb.a).value), nb.b);
-  if (na.op == Op::constant && nb.op == Op::add && is_constant(nb.a))  // c1 - (c2 + x)
+  if (fold_c1_c2 && nb.op == Op::add)  // c1 - (c2 + x)
     return sub(constant(na.value - node(nb.a).value), nb.b);
   return make(Op::sub, a, b);
 }
@@ -103,8 +123,8 @@ NodeId Graph::simplify_mul(NodeId a, NodeId b) {
     if (na.value == 0.0) return a;
     if (na.value == 1.0) return b;
     if (na.value == -1.0) return neg(b);
-    if ((nb.op == Op::mul || nb.op == Op::div) &&
-        is_constant(nb.a))  // c1 * (c2 * x), c1 * (c2 / x)
+    if ((nb.op == Op::mul || nb.op == Op::div) && is_constant(nb.a) &&
+        product_foldable(na.value, node(nb.a).value))  // c1 * (c2 * x), c1 * (c2 / x)
       return apply(nb.op, constant(na.value * node(nb.a).value), nb.b);
     if (nb.op == Op::neg) return mul(constant(-na.value), nb.a);
     return make(Op::mul, a, b);

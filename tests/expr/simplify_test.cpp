@@ -124,5 +124,26 @@ TEST(ExprSimplify, RandomExpressionsKeepTheirValues) {
   for (int i = 0; i < 200; ++i) expect_same_values(gen.make(5), 50, 100 + i);
 }
 
+// Found by the expression fuzz target: "R*1e308*r*2 - pi" moved the 2 outward to meet 1e308
+// and folded them to inf, so the program gave inf where the expression, step by step, is about
+// 1.17e308. Constants are combined only when the combination is as representable as the steps.
+TEST(ExprSimplify, CombiningConstantsNeverOverflowsOrUnderflowsWhereTheStepsDoNot) {
+  const SurfaceCode code = compile_surface("R*1e308*r*2 - pi", {"R", "r"});
+  const double in[kInputCount] = {0, 0, 0, 0, 0, 1};
+  const double params[2] = {1.3, 0.45};
+  EXPECT_NEAR(test::run_double(code.f, in, params) / 1.17e308, 1.0, 1e-12);
+
+  const SurfaceCode tiny = compile_surface("1e-200*(1e-200*x)", {});
+  const double big_x[kInputCount] = {1e300, 0, 0, 0, 0, 1};
+  EXPECT_NEAR(test::run_double(tiny.f, big_x, nullptr) / 1e-100, 1.0, 1e-12);
+
+  const SurfaceCode sum = compile_surface("1e308 + (1e308 - x)", {});
+  const double x_big[kInputCount] = {1e308, 0, 0, 0, 0, 1};
+  EXPECT_EQ(test::run_double(sum.f, x_big, nullptr), 1e308);
+  // Representable combinations still fold.
+  EXPECT_EQ(simplified("2*(1e300*x)"), "2e+300*x");
+  EXPECT_EQ(simplified("1e300 + (1e300 + x)"), "2e+300 + x");
+}
+
 }  // namespace
 }  // namespace isotrace::expr
