@@ -137,6 +137,8 @@ bool is_bare_key_character(char c) {
 //     reader, which assumes a key starts there: "[[[a]]", "[&", "[=" break that;
 //   - its array reader assumes that what follows "[" or "," (after blanks, line ends and
 //     comments) is a value or "]": "[1.5,}" breaks that;
+//   - its value reader, having read a date and a space, assumes a time follows the next digit:
+//     "1979-05-27 7" breaks that;
 //   - its test for non-ASCII whitespace reaches an "unreachable" point for most code points in
 //     U+00A1..U+0499, U+2CCE..U+30C7 and U+FBF6..U+FEFE (a generator bug in its Unicode
 //     tables), and it is asked about every character outside strings and comments, and about
@@ -225,6 +227,7 @@ class TomlAssumptionChecker {
         continue;
       }
       if (!is_ascii(c)) fail_non_ascii(at_);
+      if (in_value && token_start && c >= '0' && c <= '9') check_date_like_token(at_);
       ++at_;
       if (c == '#') {
         skip_comment();
@@ -254,6 +257,32 @@ class TomlAssumptionChecker {
         token_start = false;
       }
     }
+  }
+
+  static bool ends_value_token(char c) {
+    return is_blank(c) || c == '\n' || c == '\r' || c == ']' || c == '}' || c == ',' || c == '#';
+  }
+
+  // The value token that starts with the digit at i. toml++ reads a token up to its end, and
+  // when it has ten characters (underscores aside) with '-' fifth and eighth, like a date, it
+  // reads on past one space as a date-time; a single digit and then the token's end there
+  // break its assumption that more follows.
+  void check_date_like_token(std::size_t i) const {
+    std::size_t j = i;
+    int counted = 0;
+    char chars[10] = {};
+    for (; j < text_.size() && !ends_value_token(text_[j]); ++j) {
+      if (text_[j] == '_') continue;
+      if (counted < 10) chars[counted] = text_[j];
+      ++counted;
+    }
+    if (counted != 10 || chars[4] != '-' || chars[7] != '-') return;
+    if (j + 2 < text_.size() && text_[j] == ' ' && text_[j + 1] >= '0' && text_[j + 1] <= '9' &&
+        ends_value_token(text_[j + 2]))
+      throw Error(
+          "a date followed by a space and a single digit; a date-time is written "
+          "1979-05-27 07:32:00 or 1979-05-27T07:32:00",
+          location_of(j + 1));
   }
 
   // Where an array expects its next element (after "[" or ","), toml++ skips blanks, line ends

@@ -249,6 +249,17 @@ TEST(SceneLimits, AQuoteInsideAValueTokenDoesNotHideWhatFollowsIt) {
   EXPECT_EQ(scene.name, "\xD9\x9D");
 }
 
+TEST(SceneLimits, ADateFollowedByASpaceAndOneDigitIsRefusedBeforeTomlSeesIt) {
+  // From the fuzzer: "sadk= 14------(x 3", read by toml++ as a date, a space and the start of
+  // a time, where it assumes more than one digit follows.
+  expect_at(error_of("sadk= 14------(x 3\n-"), 1, 18,
+            "a date followed by a space and a single digit; a date-time is written");
+  expect_at(error_of("[params]\nk = [1979-05-27 7]\n"), 2, 17, "a single digit");
+  // A real date-time with a space is toml++'s to read (and [params] then says it is no number).
+  expect_at(error_of("[params]\nk = 1979-05-27 07:32:00\n" + kSphere), 2, 5,
+            "expected a number, got a date-time");
+}
+
 TEST(SceneLimits, AContinuedLineInAMultiLineStringMustResumeWithAsciiForTheTomlReader) {
   expect_at(error_of("name = \"\"\"a \\\n  \xC3\xA9t\xC3\xA9\"\"\"\n"), 2, 3,
             "a line continued with a backslash in a multi-line string resumes with a non-ASCII "
