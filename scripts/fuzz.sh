@@ -63,7 +63,7 @@ run_target() {
   local found
   found=$(find "$findings" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
   local runs
-  runs=$(grep -ho 'stat::number_of_executed_units: *[0-9]*' "$log" "$findings"/fuzz-*.log 2>/dev/null | awk '{s+=$2} END {print s+0}')
+  runs=$({ grep -ho 'stat::number_of_executed_units: *[0-9]*' "$log" "$findings"/fuzz-*.log 2>/dev/null || true; } | awk '{s+=$2} END {print s+0}')
   echo "fuzz: $target ran $((SECONDS - start))s, $runs inputs, exit $status, $found finding(s) in $findings"
   return "$status"
 }

@@ -212,13 +212,14 @@ class TomlAssumptionChecker {
 
   // Past the end of the statement at at_: its line, and for a key = value the following lines
   // too while an array (or an inline table) is open. Strings and comments are skipped whole,
-  // so neither a bracket nor a line end inside one counts. A quote opens a string where a key
-  // or a value begins; inside a value token ("64abc'...") toml++ reads a quote as one more
-  // character of the token, and so does this.
+  // so neither a bracket nor a line end inside one counts. Where a value begins, anything but
+  // a string, an array or an inline table is one token up to the next space, line end, ']',
+  // '}', ',' or '#', as toml++ reads it: quotes and brackets inside it ("64abc'[x") are just
+  // characters of the token.
   void skip_statement(bool spans_lines) {
     std::vector<char> open;  // the brackets of the value still open, innermost last
     bool in_value = false;     // past the '=' (or inside an array), rather than in a key
-    bool token_start = true;   // at the start of a key or value token
+    bool token_start = true;   // where a key or a value may begin
     while (at_ < text_.size()) {
       const char c = text_[at_];
       if ((c == '"' || c == '\'') && (!in_value || token_start)) {
@@ -227,7 +228,11 @@ class TomlAssumptionChecker {
         continue;
       }
       if (!is_ascii(c)) fail_non_ascii(at_);
-      if (in_value && token_start && c >= '0' && c <= '9') check_date_like_token(at_);
+      if (spans_lines && in_value && token_start && !ends_value_token(c) && c != '[' && c != '{') {
+        skip_value_token();
+        token_start = false;
+        continue;
+      }
       ++at_;
       if (c == '#') {
         skip_comment();
@@ -263,22 +268,24 @@ class TomlAssumptionChecker {
     return is_blank(c) || c == '\n' || c == '\r' || c == ']' || c == '}' || c == ',' || c == '#';
   }
 
-  // The value token that starts with the digit at i. toml++ reads a token up to its end, and
-  // when it has ten characters (underscores aside) with '-' fifth and eighth, like a date, it
-  // reads on past one space as a date-time; a single digit and then the token's end there
-  // break its assumption that more follows.
-  void check_date_like_token(std::size_t i) const {
-    std::size_t j = i;
+  // The value token at at_ (a number, date, boolean, inf or nan, or something that is none of
+  // them), to its end. toml++ asks its whitespace test about each of its characters, so each
+  // must be ASCII. And when the token has ten characters (underscores aside) with '-' fifth and
+  // eighth, like a date, toml++ reads on past one space as a date-time: a single digit and then
+  // the token's end there break its assumption that more follows.
+  void skip_value_token() {
     int counted = 0;
     char chars[10] = {};
-    for (; j < text_.size() && !ends_value_token(text_[j]); ++j) {
-      if (text_[j] == '_') continue;
-      if (counted < 10) chars[counted] = text_[j];
+    for (; at_ < text_.size() && !ends_value_token(text_[at_]); ++at_) {
+      if (!is_ascii(text_[at_])) fail_non_ascii(at_);
+      if (text_[at_] == '_') continue;
+      if (counted < 10) chars[counted] = text_[at_];
       ++counted;
     }
-    if (counted != 10 || chars[4] != '-' || chars[7] != '-') return;
-    if (j + 2 < text_.size() && text_[j] == ' ' && text_[j + 1] >= '0' && text_[j + 1] <= '9' &&
-        ends_value_token(text_[j + 2]))
+    const std::size_t j = at_;
+    if (counted == 10 && chars[0] >= '0' && chars[0] <= '9' && chars[4] == '-' &&
+        chars[7] == '-' && j + 2 < text_.size() && text_[j] == ' ' && text_[j + 1] >= '0' &&
+        text_[j + 1] <= '9' && ends_value_token(text_[j + 2]))
       throw Error(
           "a date followed by a space and a single digit; a date-time is written "
           "1979-05-27 07:32:00 or 1979-05-27T07:32:00",

@@ -244,6 +244,8 @@ TEST(SceneLimits, AQuoteInsideAValueTokenDoesNotHideWhatFollowsIt) {
   expect_at(error_of("[image]\nwidth = 64abc'\xD9\x9D'\n"), 2, 15,
             "a non-ASCII character outside a string or a comment");
   expect_at(error_of("[march]\nstep = 1.'\xC3\xA9'\n"), 2, 11, "outside a string");
+  // Nor does a bracket: "23i''['''0ag2..." is one token to toml++, the "['''" included.
+  expect_at(error_of("w = 23i''['''0ag2\xEF\xBB\x88" "e]\n'''\n"), 1, 18, "outside a string");
   // A quote where a value begins opens a string, as ever.
   const Scene scene = parse_scene("name = '\xD9\x9D'\n" + kSphere, "value.toml");
   EXPECT_EQ(scene.name, "\xD9\x9D");
