@@ -29,6 +29,13 @@ configure_and_build() {
   cmake --build --preset fuzz -j "${FUZZ_BUILD_JOBS:-2}"
 }
 
+max_len_of() {
+  case "$1" in
+    emitters) echo 512 ;;  # NVRTC costs a second an input; longer ones cost minutes
+    *) echo 4096 ;;
+  esac
+}
+
 dict_of() {
   case "$1" in
     scene_loader) echo scene.dict ;;
@@ -56,8 +63,8 @@ run_target() {
   mapfile -t seeds < <(seeds_of "$target")
   (cd "$findings" && \
     LSAN_OPTIONS="suppressions=$root/tests/fuzz/lsan.supp" \
-    "$build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=3072 \
-      -max_len=4096 -print_final_stats=1 -dict="$root/tests/fuzz/dict/$(dict_of "$target")" \
+    "$build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=120 -rss_limit_mb=3072 \
+      -max_len="$(max_len_of "$target")" -print_final_stats=1 -dict="$root/tests/fuzz/dict/$(dict_of "$target")" \
       -artifact_prefix="$findings/" "${extra[@]}" "$work" "${seeds[@]/#/$root/}") \
     >"$log" 2>&1 || status=$?
   local found

@@ -3,6 +3,7 @@
 #include "common/expr/surface_code.h"
 
 #include "common/expr/graph.h"
+#include "common/expr/limits.h"
 #include "common/expr/text.h"
 
 namespace isotrace::expr {
@@ -35,6 +36,16 @@ SurfaceCode compile_surface(std::string_view text, const std::vector<std::string
   sc.f = lower(g, {f}, {"f"});
   sc.f_dfdt = lower(g, {f, dt}, {"f", "df_dt"});
   sc.grad = lower(g, {gx, gy, gz}, {"gx", "gy", "gz"});
+  const int transcendental = sc.f.op_counts().transcendental +
+                             sc.f_dfdt.op_counts().transcendental +
+                             sc.grad.op_counts().transcendental;
+  if (transcendental > kMaxTranscendentalOps)
+    throw expression_error(
+        cat({"expression too costly to compile: f, df/dt and the gradient need ",
+             std::to_string(transcendental),
+             " transcendental operations (sin, cos, exp, log, pow, ...) together, at most ",
+             std::to_string(kMaxTranscendentalOps), " are supported"}),
+        text, 0, where);
   return sc;
 }
 

@@ -25,4 +25,13 @@ inline constexpr int kMaxExpressionNodes = 20000;
 // Deepest nesting of brackets, call arguments, unary signs and exponents.
 inline constexpr int kMaxExpressionDepth = 1000;
 
+// Most transcendental operations (sin, cos, tan, asin, acos, atan, atan2, exp, log, pow) in the
+// three programs of one surface together (f, f with df/dt, the gradient), after simplification
+// and sharing. Checked by compile_surface once the programs exist, before any code is emitted:
+// NVRTC spends about 0.15 s of CPU and 25 MB per such operation on the generated kernel
+// (precise sinf and its kin inline a long slow path at every call site; measured on this
+// project's kernel, CUDA 13.0), against about 1 ms per add or multiply, so this is the count
+// that bounds the cuda path's compile. The scenes in scenes/ need at most 15.
+inline constexpr int kMaxTranscendentalOps = 256;
+
 }  // namespace isotrace::expr

@@ -125,7 +125,7 @@ TEST(ExpressionLimits, AFlatSumOfDistinctTermsIsNotCalledNestedTooDeeply) {
   EXPECT_NE(message.find("expression too large"), std::string::npos) << message.substr(0, 200);
   // Below the cap the same shape is an ordinary expression.
   std::string fine;
-  for (int i = 0; i < 1000; ++i) fine += "sin(x*" + std::to_string(i) + ")+";
+  for (int i = 0; i < 2000; ++i) fine += "abs(x*" + std::to_string(i) + ")+";
   fine += "1";
   EXPECT_NO_THROW(compile_surface(fine, kParams));
 }
@@ -170,6 +170,30 @@ TEST(ExpressionLimits, AnErrorFarIntoALongLineShowsAWindowWithTheCaretUnderTheCo
     EXPECT_EQ(line[caret.size() - 1], 'q');
     EXPECT_EQ(e.where().column, 5 + int(text.size()) - 1);
   }
+}
+
+// Transcendental operations are what the CUDA compiler pays for (common/expr/limits.h), so
+// they are counted over the three programs once they exist, after sharing: sin(x) in f and
+// cos(x) in its derivative are two, and the cap is met before any code is emitted.
+TEST(ExpressionLimits, TranscendentalOperationsBeyondTheCapAreRefusedWithTheCap) {
+  auto sines = [](int terms) {
+    std::string out = "0";
+    for (int i = 1; i <= terms; ++i) out += " + sin(" + std::to_string(i) + "*x)";
+    return out;
+  };
+  // Each term: sin in f, sin and cos in f with df/dt, cos in the gradient.
+  const SurfaceCode ok = compile_surface(sines(kMaxTranscendentalOps / 4), kParams);
+  EXPECT_EQ(ok.f.op_counts().transcendental + ok.f_dfdt.op_counts().transcendental +
+                ok.grad.op_counts().transcendental,
+            kMaxTranscendentalOps);
+  const std::string message = error_of(sines(kMaxTranscendentalOps / 4 + 1));
+  EXPECT_EQ(message.substr(0, message.find('\n')),
+            "expression too costly to compile: f, df/dt and the gradient need " +
+                std::to_string(kMaxTranscendentalOps + 4) +
+                " transcendental operations (sin, cos, exp, log, pow, ...) together, at most " +
+                std::to_string(kMaxTranscendentalOps) + " are supported");
+  // A shared sub-expression counts once per program, however often it is written.
+  EXPECT_NO_THROW(compile_surface(chain("sin(x)", 1000), kParams));
 }
 
 }  // namespace

@@ -10,10 +10,13 @@
 # `fuzz_replay.<name>` that runs the stored corpus through it once, so a fixed finding stays
 # fixed under GCC and the asan preset too.
 
-# isotrace_fuzz_target(NAME SECONDS s [DICT file] [SEEDS dir...] LIBS ...)
+# isotrace_fuzz_target(NAME SECONDS s [DICT file] [MAX_LEN bytes] [SEEDS dir...] LIBS ...)
 #   SEEDS: more corpus folders, relative to the repository root (read recursively).
 function(isotrace_fuzz_target name)
-  cmake_parse_arguments(F "" "SECONDS;DICT" "SEEDS;LIBS" ${ARGN})
+  cmake_parse_arguments(F "" "SECONDS;DICT;MAX_LEN" "SEEDS;LIBS" ${ARGN})
+  if(NOT F_MAX_LEN)
+    set(F_MAX_LEN 4096)
+  endif()
   set(corpus "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
   foreach(dir ${F_SEEDS})
     list(APPEND corpus "${PROJECT_SOURCE_DIR}/${dir}")
@@ -33,8 +36,8 @@ function(isotrace_fuzz_target name)
     # alone and takes the same time.
     add_test(NAME fuzz.${name}
       COMMAND bash -c "rm -rf \"$0\" && mkdir -p \"$0\" && exec \"$@\"" "${scratch}"
-              $<TARGET_FILE:fuzz_${name}> -max_total_time=${F_SECONDS} -timeout=60
-              -rss_limit_mb=3072 -max_len=4096 -print_final_stats=1 ${dict}
+              $<TARGET_FILE:fuzz_${name}> -max_total_time=${F_SECONDS} -timeout=120
+              -rss_limit_mb=3072 -max_len=${F_MAX_LEN} -print_final_stats=1 ${dict}
               "-artifact_prefix=${artifacts}/${name}-" "${scratch}" ${corpus})
     set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 600
       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
@@ -57,5 +60,5 @@ if(ISOTRACE_HAVE_CUDA)
   list(APPEND emitter_libs isotrace_cuda)
 endif()
 # Each input costs a glslang parse of two shaders and an NVRTC compile (about a second), so
-# this slice is longer and its stored corpus small.
-isotrace_fuzz_target(emitters SECONDS 45 DICT expression.dict LIBS ${emitter_libs})
+# this slice is longer, its stored corpus small and its inputs short.
+isotrace_fuzz_target(emitters SECONDS 60 DICT expression.dict MAX_LEN 512 LIBS ${emitter_libs})

@@ -39,9 +39,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)glsl::emit_checked_shader(plan, glsl::Variant::fragment);
     (void)glsl::emit_checked_shader(plan, glsl::Variant::compute);
 #if ISOTRACE_HAVE_CUDA
-    cuda::CompileOptions options;
-    options.no_cache = true;
-    (void)cuda::compile_kernel(cuda::generate_kernel_source(plan), options);
+    // NVRTC spends about 0.15 s per transcendental operation (common/expr/limits.h): past a
+    // few dozen an input would take longer than the fuzzer's time-out, so such inputs are
+    // checked against glslang only. The code they generate differs only in how many calls
+    // it holds, not in kind.
+    int transcendental = 0;
+    for (const PlannedSurface& s : plan.surfaces)
+      transcendental += s.code.f.op_counts().transcendental +
+                        s.code.f_dfdt.op_counts().transcendental +
+                        s.code.grad.op_counts().transcendental;
+    if (transcendental <= 48) {
+      cuda::CompileOptions options;
+      options.no_cache = true;
+      (void)cuda::compile_kernel(cuda::generate_kernel_source(plan), options);
+    }
 #endif
   } catch (const Error& e) {
     fuzz::finding("accepted expression, rejected generated code: " + text + "\n" + e.format());
