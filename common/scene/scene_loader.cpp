@@ -62,7 +62,7 @@ Scene parse_scene(std::string_view text, const std::string& path) {
   Scene scene;
   scene.path = path;
   scene.name = path.empty() ? "scene" : std::filesystem::path(path).stem().string();
-  if (root.read("name", scene.name) && scene.name.empty()) root.fail("name", "must not be empty");
+  read_name(root, scene.name);
   if (auto t = root.table("camera")) read_camera(*t, scene.camera);
   if (auto t = root.table("image")) read_image(*t, scene.image);
   if (auto t = root.table("params")) read_params(*t, scene.params);

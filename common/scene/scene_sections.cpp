@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "common/image/image_limits.h"
@@ -55,6 +56,28 @@ const std::vector<std::string>& keys_of(std::string_view section) {
   for (const SectionKeys& s : section_keys())
     if (s.name == section) return s.keys;
   throw std::logic_error("no key list for section " + std::string(section));
+}
+
+bool read_name(const TomlTable& table, std::string& name) {
+  if (!table.read("name", name)) return false;
+  if (name.empty()) table.fail("name", "must not be empty");
+  int character = 0;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const unsigned char b = static_cast<unsigned char>(name[i]);
+    if ((b & 0xC0) != 0x80) ++character;  // count characters, not UTF-8 continuation bytes
+    // C0 controls and DEL, and the C1 controls U+0080..U+009F (0xC2 0x80..0x9F in UTF-8).
+    const bool c1 = b == 0xC2 && i + 1 < name.size() &&
+                    static_cast<unsigned char>(name[i + 1]) >= 0x80 &&
+                    static_cast<unsigned char>(name[i + 1]) <= 0x9F;
+    if (b < 0x20 || b == 0x7F || c1) {
+      const unsigned code = c1 ? static_cast<unsigned char>(name[i + 1]) : b;
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "U+%04X", code);
+      table.fail("name", "must be one line of text without control characters; character " +
+                             std::to_string(character) + " is " + hex);
+    }
+  }
+  return true;
 }
 
 void require_positive(const TomlTable& table, std::string_view key, double value) {

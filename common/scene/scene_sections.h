@@ -32,6 +32,13 @@ void read_light(const TomlTable& table, Light& light);
 // whole file, needed to find where the f string's characters start inside its quotes.
 Surface read_surface(const TomlTable& table, int index, std::string_view text);
 
+// A name (the scene's, a surface's): read as a string that must be non-empty and one line of
+// text without control characters. Names are written into generated GLSL and CUDA comments,
+// image metadata and reports; a TOML escape such as "\n" or "\u0000" in one would otherwise
+// end a comment line there and put the rest of the name into the code. Returns whether the
+// key was present.
+bool read_name(const TomlTable& table, std::string& name);
+
 // Shared range checks: each fails at `key` with a message saying what was expected.
 void require_positive(const TomlTable& table, std::string_view key, double value);
 void require_non_negative(const TomlTable& table, std::string_view key, double value);

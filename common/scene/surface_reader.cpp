@@ -147,8 +147,7 @@ Surface read_surface(const TomlTable& table, int index, std::string_view text) {
     surface.kind = Surface::Kind(found - names.begin());
   }
   check_surface_keys(table, surface.kind);
-  if (table.read("name", surface.name) && surface.name.empty())
-    table.fail("name", "must not be empty");
+  read_name(table, surface.name);
   if (auto material = table.table("material")) read_material(*material, surface.material);
   switch (surface.kind) {
     case Surface::Kind::implicit:

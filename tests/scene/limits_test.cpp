@@ -273,5 +273,23 @@ TEST(SceneLimits, AContinuedLineInAMultiLineStringMustResumeWithAsciiForTheTomlR
   EXPECT_EQ(scene.name, "a b\xC3\xA9");
 }
 
+// A TOML escape puts any character into a string, and names are written into the generated
+// CUDA and GLSL comments: "evil\n#error injected" as a scene name put an #error line into the
+// kernel's source. Names are one line of text without control characters.
+TEST(SceneLimits, ANameWithALineBreakOrAControlCharacterIsRefused) {
+  Error e = error_of("name = \"evil\\n#error injected\"\n" + kSphere);
+  EXPECT_EQ(e.key(), "name");
+  EXPECT_NE(e.message().find("must be one line of text without control characters; character 5 "
+                             "is U+000A"),
+            std::string::npos)
+      << e.format();
+  e = error_of("[[surface]]\nname = \"s\\u0000x\"\nkind = \"sphere\"\nradius = 1.0\n");
+  EXPECT_EQ(e.key(), "surface[0].name");
+  EXPECT_NE(e.message().find("character 2 is U+0000"), std::string::npos) << e.format();
+  e = error_of("name = \"\\u00e9\\u0085\"\n" + kSphere);
+  EXPECT_NE(e.message().find("character 2 is U+0085"), std::string::npos) << e.format();
+  EXPECT_NO_THROW(parse_scene("name = \"tab\\u00e9 \\u2014 ok\"\n" + kSphere, "name.toml"));
+}
+
 }  // namespace
 }  // namespace isotrace
