@@ -3,6 +3,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -96,9 +97,20 @@ std::vector<Token> tokenize(std::string_view text, const SourceLocation& where) 
         case ',':
           t.kind = TokenKind::comma;
           break;
-        default:
+        default: {
+          // A byte that is not printable ASCII is named by its value: quoting it would put half
+          // a UTF-8 character, or a control character, into the message.
+          const unsigned char b = static_cast<unsigned char>(c);
+          if (b < 0x20 || b >= 0x7F) {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "0x%02X", b);
+            throw expression_error(cat({"unexpected byte ", hex,
+                                        "; expressions are ASCII: numbers, names, + - * / ^ ( ) ,"}),
+                                   text, static_cast<int>(i), where);
+          }
           throw expression_error(std::string("unexpected character '") + c + "'", text,
                                  static_cast<int>(i), where);
+        }
       }
       t.text = text.substr(i, 1);
       ++i;

@@ -71,6 +71,8 @@ TEST(ExpressionErrors, TrailingGarbageAndMissingOperandsAreRejected) {
   EXPECT_EQ(error_of("x +").message(),
             "expression ends where a number, a name or '(' was expected" + caret_lines("x +", 3));
   EXPECT_EQ(error_of("x $ 2").message(), "unexpected character '$'" + caret_lines("x $ 2", 2));
+  EXPECT_EQ(error_of("x \xC3\xA9").message().substr(0, 70),
+            "unexpected byte 0xC3; expressions are ASCII: numbers, names, + - * / ^");
   EXPECT_EQ(error_of("1e+ 2").message(),
             "malformed number: exponent without digits" + caret_lines("1e+ 2", 0));
   EXPECT_EQ(error_of("1e999").message(), "number too large: '1e999'" + caret_lines("1e999", 0));
