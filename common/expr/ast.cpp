@@ -96,9 +96,7 @@ void print(const Ast& root, const std::vector<std::string>& params, std::string&
       // and its exponent may be a unary minus (x^-2). A negated right operand reads better
       // bracketed: a*(-b), a - (-b).
       const int left_min = n.op == Op::pow ? kAtom : p;
-      const int right_min = n.op == Op::pow                                ? kUnary
-                            : n.args[1]->op == Op::neg                     ? kAtom
-                                                                           : p + 1;
+      const int right_min = n.op == Op::pow ? kUnary : n.args[1]->op == Op::neg ? kAtom : p + 1;
       push_child(stack, *n.args[1], right_min);
       if (p == kSum)
         stack.push_back({nullptr, n.op == Op::add ? " + " : " - "});

@@ -37,7 +37,8 @@ Error expression_error(std::string_view what, std::string_view text, int offset,
   }
   const std::string before = shown_start > line_start ? "..." : "";
   const std::string after = shown_end < line_end ? "..." : "";
-  std::string line = before + std::string(text.substr(shown_start, shown_end - shown_start)) + after;
+  std::string line =
+      before + std::string(text.substr(shown_start, shown_end - shown_start)) + after;
   for (char& c : line)
     if (c == '\t' || c == '\r') c = ' ';  // one column each, so the caret stays aligned
 

@@ -104,9 +104,10 @@ std::vector<Token> tokenize(std::string_view text, const SourceLocation& where) 
           if (b < 0x20 || b >= 0x7F) {
             char hex[8];
             std::snprintf(hex, sizeof hex, "0x%02X", b);
-            throw expression_error(cat({"unexpected byte ", hex,
-                                        "; expressions are ASCII: numbers, names, + - * / ^ ( ) ,"}),
-                                   text, static_cast<int>(i), where);
+            throw expression_error(
+                cat({"unexpected byte ", hex,
+                     "; expressions are ASCII: numbers, names, + - * / ^ ( ) ,"}),
+                text, static_cast<int>(i), where);
           }
           throw expression_error(std::string("unexpected character '") + c + "'", text,
                                  static_cast<int>(i), where);

@@ -242,10 +242,10 @@ std::unique_ptr<Ast> parse(std::string_view text, const std::vector<std::string>
                            const SourceLocation& where) {
   // Checked before the text is split into tokens, the first step whose cost grows with it.
   if (text.size() > kMaxExpressionBytes)
-    throw expression_error(cat({"expression too long: ", std::to_string(text.size()),
-                                " bytes (at most ", std::to_string(kMaxExpressionBytes),
-                                " are supported)"}),
-                           text, 0, where);
+    throw expression_error(
+        cat({"expression too long: ", std::to_string(text.size()), " bytes (at most ",
+             std::to_string(kMaxExpressionBytes), " are supported)"}),
+        text, 0, where);
   return Parser(text, params, where).parse_all();
 }
 

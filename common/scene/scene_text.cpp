@@ -27,11 +27,16 @@ std::string code_point_name(unsigned cp) {
   std::snprintf(buf, sizeof buf, "U+%04X", cp);
   std::string name = buf;
   switch (cp) {
-    case 0x00: return name + " (NUL)";
-    case 0x0D: return name + " (carriage return)";
-    case 0x1B: return name + " (escape)";
-    case 0x7F: return name + " (delete)";
-    default: return name;
+    case 0x00:
+      return name + " (NUL)";
+    case 0x0D:
+      return name + " (carriage return)";
+    case 0x1B:
+      return name + " (escape)";
+    case 0x7F:
+      return name + " (delete)";
+    default:
+      return name;
   }
 }
 
@@ -50,8 +55,8 @@ class TextChecker {
       const std::size_t start = at_;
       const unsigned cp = next_code_point();
       if (cp < 0x20 || (cp >= 0x7F && cp < 0xA0)) {
-        const bool allowed = cp == '\t' || cp == '\n' ||
-                             (cp == '\r' && at_ < text_.size() && text_[at_] == '\n');
+        const bool allowed =
+            cp == '\t' || cp == '\n' || (cp == '\r' && at_ < text_.size() && text_[at_] == '\n');
         if (!allowed) {
           fail(cp == '\r' ? "a carriage return not followed by a line feed is not allowed in a "
                             "scene file (line ends are LF or CR LF)"
@@ -206,7 +211,8 @@ class TomlAssumptionChecker {
     const std::string found = c == '\n' ? "the end of the line" : std::string("'") + c + "'";
     throw Error(
         "a table header must begin with a key (letters, digits, _ and -, or a quoted key), "
-        "found " + found,
+        "found " +
+            found,
         location_of(i));
   }
 
@@ -217,9 +223,9 @@ class TomlAssumptionChecker {
   // '}', ',' or '#', as toml++ reads it: quotes and brackets inside it ("64abc'[x") are just
   // characters of the token.
   void skip_statement(bool spans_lines) {
-    std::vector<char> open;  // the brackets of the value still open, innermost last
-    bool in_value = false;     // past the '=' (or inside an array), rather than in a key
-    bool token_start = true;   // where a key or a value may begin
+    std::vector<char> open;   // the brackets of the value still open, innermost last
+    bool in_value = false;    // past the '=' (or inside an array), rather than in a key
+    bool token_start = true;  // where a key or a value may begin
     while (at_ < text_.size()) {
       const char c = text_[at_];
       if ((c == '"' || c == '\'') && (!in_value || token_start)) {
@@ -283,9 +289,9 @@ class TomlAssumptionChecker {
       ++counted;
     }
     const std::size_t j = at_;
-    if (counted == 10 && chars[0] >= '0' && chars[0] <= '9' && chars[4] == '-' &&
-        chars[7] == '-' && j + 2 < text_.size() && text_[j] == ' ' && text_[j + 1] >= '0' &&
-        text_[j + 1] <= '9' && ends_value_token(text_[j + 2]))
+    if (counted == 10 && chars[0] >= '0' && chars[0] <= '9' && chars[4] == '-' && chars[7] == '-' &&
+        j + 2 < text_.size() && text_[j] == ' ' && text_[j + 1] >= '0' && text_[j + 1] <= '9' &&
+        ends_value_token(text_[j + 2]))
       throw Error(
           "a date followed by a space and a single digit; a date-time is written "
           "1979-05-27 07:32:00 or 1979-05-27T07:32:00",
@@ -422,12 +428,13 @@ std::string read_scene_file(const std::string& path) {
     throw Error(std::string("cannot read the scene file: ") + std::strerror(errno), at);
   if (S_ISDIR(st.st_mode)) throw Error("is a directory, not a scene file", at);
   if (!S_ISREG(st.st_mode)) {
-    const char* kind = S_ISFIFO(st.st_mode)  ? "a FIFO (named pipe)"
-                       : S_ISCHR(st.st_mode) ? "a character device"
-                       : S_ISBLK(st.st_mode) ? "a block device"
+    const char* kind = S_ISFIFO(st.st_mode)   ? "a FIFO (named pipe)"
+                       : S_ISCHR(st.st_mode)  ? "a character device"
+                       : S_ISBLK(st.st_mode)  ? "a block device"
                        : S_ISSOCK(st.st_mode) ? "a socket"
                                               : "not a regular file";
-    throw Error(std::string("is ") + kind + ", not a regular file; a scene must be a file of at most " +
+    throw Error(std::string("is ") + kind +
+                    ", not a regular file; a scene must be a file of at most " +
                     size_text(kMaxSceneFileBytes),
                 at);
   }

@@ -107,8 +107,8 @@ TEST(ExpressionLimits, AOneMegabyteFlatSumIsRefusedByTheNodeCapNotAsNestedTooDee
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(message.find("nested"), std::string::npos) << message.substr(0, 200);
-  EXPECT_NE(message.find("expression too large: more than " +
-                         std::to_string(kMaxExpressionNodes) + " operations and operands"),
+  EXPECT_NE(message.find("expression too large: more than " + std::to_string(kMaxExpressionNodes) +
+                         " operations and operands"),
             std::string::npos)
       << message.substr(0, 200);
   EXPECT_LT(seconds, 2.0) << "the cap must be met before the expensive work";
@@ -134,13 +134,14 @@ TEST(ExpressionLimits, TextLongerThanTheCapIsRefusedBeforeItIsRead) {
   const std::string text(kMaxExpressionBytes + 1, ' ');
   const std::string message = error_of(text);
   EXPECT_EQ(message.substr(0, message.find('\n')),
-            "expression too long: " + std::to_string(kMaxExpressionBytes + 1) +
-                " bytes (at most " + std::to_string(kMaxExpressionBytes) + " are supported)");
+            "expression too long: " + std::to_string(kMaxExpressionBytes + 1) + " bytes (at most " +
+                std::to_string(kMaxExpressionBytes) + " are supported)");
 }
 
 TEST(ExpressionLimits, NestingUpToTheBoundParsesAndBeyondItIsRefusedWithTheBound) {
   const int n = kMaxExpressionDepth;
-  const std::string deepest = std::string(std::size_t(n), '(') + "x" + std::string(std::size_t(n), ')');
+  const std::string deepest =
+      std::string(std::size_t(n), '(') + "x" + std::string(std::size_t(n), ')');
   EXPECT_NO_THROW(compile_surface(deepest, kParams));
   const std::string expected = "expression nested too deeply: more than " + std::to_string(n) +
                                " levels of brackets, call arguments, signs or exponents";

@@ -19,7 +19,8 @@ namespace {
 // A folder of this process's own, removed at exit.
 const std::string& scratch_dir() {
   static const std::string dir = [] {
-    std::string pattern = (std::filesystem::temp_directory_path() / "isotrace-fuzz-XXXXXX").string();
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "isotrace-fuzz-XXXXXX").string();
     if (!::mkdtemp(pattern.data())) isotrace::fuzz::finding("cannot make a scratch folder");
     return pattern;
   }();
@@ -33,10 +34,18 @@ const std::string& scratch_dir() {
 }
 
 float pixel_value(unsigned pattern, std::size_t k) {
-  static const float kValues[] = {0.0f, 0.5f, 1.0f, -1.0f, 1e30f, -0.0f,
+  static const float kValues[] = {0.0f,
+                                  0.5f,
+                                  1.0f,
+                                  -1.0f,
+                                  1e30f,
+                                  -0.0f,
                                   std::numeric_limits<float>::infinity(),
                                   -std::numeric_limits<float>::infinity(),
-                                  std::numeric_limits<float>::quiet_NaN(), 1e-40f, 2.0f, 0.25f};
+                                  std::numeric_limits<float>::quiet_NaN(),
+                                  1e-40f,
+                                  2.0f,
+                                  0.25f};
   return kValues[(pattern + 7 * k) % (sizeof kValues / sizeof kValues[0])];
 }
 
@@ -90,8 +99,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (back.width != frame.width || back.height != frame.height)
       fuzz::finding("EXR size changed on the way");
     if (!same_bits(back.rgba, frame.rgba) || !same_bits(back.z, frame.z) ||
-        !same_bits(back.nx, frame.nx) || back.steps != frame.steps ||
-        back.invalid != frame.invalid)
+        !same_bits(back.nx, frame.nx) || back.steps != frame.steps || back.invalid != frame.invalid)
       fuzz::finding("EXR pixels changed on the way");
     if (back.metadata != frame.metadata) {
       std::string diff;

@@ -133,8 +133,7 @@ TEST(ImageLimits, APngWhoseHeaderClaimsAHugeImageIsRefusedBeforeItsPixelsAreRead
     FAIL() << "read a 1000000x1000000 PNG";
   } catch (const Error& e) {
     EXPECT_EQ(e.where().file, path);
-    EXPECT_NE(e.message().find("PNG header: image 1000000x1000000 is too large"),
-              std::string::npos)
+    EXPECT_NE(e.message().find("PNG header: image 1000000x1000000 is too large"), std::string::npos)
         << e.format();
   }
 }

@@ -132,8 +132,7 @@ TEST(SceneLimits, AMegabyteOfParamsFailsFast) {
   const auto start = std::chrono::steady_clock::now();
   const Error e = error_of(text);
   EXPECT_LT(seconds_since(start), 5.0);  // a few hundred ms, sanitizers included
-  EXPECT_NE(e.message().find("at most 32 params are supported"), std::string::npos)
-      << e.format();
+  EXPECT_NE(e.message().find("at most 32 params are supported"), std::string::npos) << e.format();
 }
 
 TEST(SceneLimits, LightsAndSurfacesBeyondTheirCapsAreRefusedAtTheFirstOneTooMany) {
@@ -165,9 +164,14 @@ TEST(SceneLimits, NulBytesAreRefusedAtTheirLineAndColumn) {
 
 TEST(SceneLimits, AByteOrderMarkIsAcceptedFirstAndRefusedAnywhereElse) {
   EXPECT_NO_THROW(parse_scene("\xEF\xBB\xBF" + kSphere, "bom.toml"));
-  expect_at(error_of("[image]\nwi\xEF\xBB\xBF" "dth = 3\n" + kSphere), 2, 3,
-            "a byte-order mark (U+FEFF) is allowed only as the first character");
-  expect_at(error_of("[\xEF\xBB\xBF" "camera]\n" + kSphere), 1, 2, "byte-order mark");
+  expect_at(error_of("[image]\nwi\xEF\xBB\xBF"
+                     "dth = 3\n" +
+                     kSphere),
+            2, 3, "a byte-order mark (U+FEFF) is allowed only as the first character");
+  expect_at(error_of("[\xEF\xBB\xBF"
+                     "camera]\n" +
+                     kSphere),
+            1, 2, "byte-order mark");
   expect_at(error_of("\xEF\xBB\xBF\xEF\xBB\xBF" + kSphere), 1, 1, "byte-order mark");
 }
 
@@ -191,8 +195,10 @@ TEST(SceneLimits, OtherControlCharactersAndBareCarriageReturnsAreRefused) {
 }
 
 TEST(SceneLimits, TabsLineEndsAndUnicodeTextStillLoad) {
-  const std::string text = "# Tore \xC3\xA0 trou \xE2\x88\x9E \xF0\x9F\x99\x82\r\n"
-                           "name = \"Tore \xC3\xA0 trou\"\t# tab\r\n" + kSphere;
+  const std::string text =
+      "# Tore \xC3\xA0 trou \xE2\x88\x9E \xF0\x9F\x99\x82\r\n"
+      "name = \"Tore \xC3\xA0 trou\"\t# tab\r\n" +
+      kSphere;
   const Scene scene = parse_scene(text, "unicode.toml");
   EXPECT_EQ(scene.name, "Tore \xC3\xA0 trou");
 }
@@ -209,9 +215,11 @@ TEST(SceneLimits, ATableHeaderThatDoesNotBeginWithAKeyIsRefusedBeforeTomlSeesIt)
   expect_at(error_of("[[ =]]\n"), 1, 4, "found '='");
   expect_at(error_of("[\n"), 1, 2, "found the end of the line");
   // The same characters inside strings, comments and arrays are not headers.
-  const Scene scene = parse_scene("name = \"[[[x]]\" # [[[y]]\n[params]\nk = 1\n"
-                                  "t = 2\n" + kSphere,
-                                  "fine.toml");
+  const Scene scene = parse_scene(
+      "name = \"[[[x]]\" # [[[y]]\n[params]\nk = 1\n"
+      "t = 2\n" +
+          kSphere,
+      "fine.toml");
   EXPECT_EQ(scene.name, "[[[x]]");
   EXPECT_THROW(parse_scene("[params]\nk = [\n[[[z]]]\n]\n" + kSphere, "array.toml"), Error);
 }
@@ -224,8 +232,8 @@ TEST(SceneLimits, NonAsciiOutsideStringsAndCommentsIsRefusedBeforeTomlSeesIt) {
   expect_at(error_of("[march]\nstep = 0.3\xC3\xA9\n"), 2, 11, "outside a string or a comment");
   expect_at(error_of("[params]\n\xC3\xA9t\xC3\xA9 = 1\n"), 2, 1, "written quoted");
   // Inside strings and comments any character is fine.
-  EXPECT_NO_THROW(parse_scene("# \xEF\xB3\xBF \xC3\xA9\nname = '\xEF\xB3\xBF'\n" + kSphere,
-                              "strings.toml"));
+  EXPECT_NO_THROW(
+      parse_scene("# \xEF\xB3\xBF \xC3\xA9\nname = '\xEF\xB3\xBF'\n" + kSphere, "strings.toml"));
 }
 
 TEST(SceneLimits, AnArrayClosedByABraceIsRefusedBeforeTomlSeesIt) {
@@ -245,7 +253,9 @@ TEST(SceneLimits, AQuoteInsideAValueTokenDoesNotHideWhatFollowsIt) {
             "a non-ASCII character outside a string or a comment");
   expect_at(error_of("[march]\nstep = 1.'\xC3\xA9'\n"), 2, 11, "outside a string");
   // Nor does a bracket: "23i''['''0ag2..." is one token to toml++, the "['''" included.
-  expect_at(error_of("w = 23i''['''0ag2\xEF\xBB\x88" "e]\n'''\n"), 1, 18, "outside a string");
+  expect_at(error_of("w = 23i''['''0ag2\xEF\xBB\x88"
+                     "e]\n'''\n"),
+            1, 18, "outside a string");
   // A quote where a value begins opens a string, as ever.
   const Scene scene = parse_scene("name = '\xD9\x9D'\n" + kSphere, "value.toml");
   EXPECT_EQ(scene.name, "\xD9\x9D");

@@ -31,9 +31,10 @@ TEST(PlanLimits, AnOverrideBeyondTheImageBoundIsRefusedAndLeavesTheSceneAsItWas)
   // One side given: the other is the scene's, and the product is what is checked.
   o.width = 16384;
   o.height = 0;
-  Scene tall = parse_scene("[image]\nheight = 16384\n[[surface]]\nkind = \"sphere\"\n"
-                           "radius = 1.0\n",
-                           "tall.toml");
+  Scene tall = parse_scene(
+      "[image]\nheight = 16384\n[[surface]]\nkind = \"sphere\"\n"
+      "radius = 1.0\n",
+      "tall.toml");
   tall.image.height = 4096;
   EXPECT_THROW(apply_overrides(tall, o), Error);
   o.width = 1920;
@@ -54,9 +55,10 @@ TEST(PlanLimits, APlanOfAnImageBeyondTheBoundIsRefused) {
 
 TEST(PlanLimits, ASceneImageWhoseSidesPassButWhosePixelsDoNotIsRefusedAtHeight) {
   try {
-    parse_scene("[image]\nwidth = 16384\nheight = 16384\n[[surface]]\nkind = \"sphere\"\n"
-                "radius = 1.0\n",
-                "big.toml");
+    parse_scene(
+        "[image]\nwidth = 16384\nheight = 16384\n[[surface]]\nkind = \"sphere\"\n"
+        "radius = 1.0\n",
+        "big.toml");
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.key(), "image.height");
