@@ -9,6 +9,11 @@ namespace isotrace::expr {
 
 namespace {
 
+// Names longer than this get no suggestion, and are suggested to no one: a typo of a
+// 64-character name is not worth the edit-distance table of a megabyte-long one (quadratic in
+// the lengths), which an expression and a parameter name could otherwise ask for.
+constexpr std::size_t kMaxSuggestedLength = 64;
+
 int edit_distance(std::string_view a, std::string_view b) {
   std::vector<int> row(b.size() + 1);
   std::iota(row.begin(), row.end(), 0);
@@ -28,6 +33,7 @@ int edit_distance(std::string_view a, std::string_view b) {
 
 std::string suggestion(std::string_view name, const std::vector<std::string>& params,
                        bool functions_first) {
+  if (name.size() > kMaxSuggestedLength) return "";
   std::vector<std::string> functions;
 #define ISOTRACE_OP_NAME(op, spelling, arity, cost) \
   if (arity > 0 && std::string_view(spelling).size() > 1) functions.emplace_back(spelling);
@@ -44,6 +50,7 @@ std::string suggestion(std::string_view name, const std::vector<std::string>& pa
   const auto& second = functions_first ? variables : functions;
   for (const auto* list : {&first, &second}) {
     for (const std::string& candidate : *list) {
+      if (candidate.size() > kMaxSuggestedLength) continue;
       const int d = edit_distance(name, candidate);
       if (d < best_distance && d < static_cast<int>(std::max(name.size(), candidate.size()))) {
         best = candidate;

@@ -34,6 +34,10 @@ int edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::string closest_name(std::string_view word, const std::vector<std::string>& known) {
+  // Within two edits of a known name means within two characters of its length; anything
+  // longer is no typo, and its edit-distance table (quadratic in the lengths) is not built.
+  constexpr std::size_t kMaxWordLength = 64;
+  if (word.size() > kMaxWordLength) return {};
   const std::string w = lower(word);
   std::string best;
   int best_distance = 3;  // more than 2 edits is no longer a typo

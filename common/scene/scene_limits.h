@@ -17,5 +17,8 @@ inline constexpr std::size_t kMaxSceneFileBytes = std::size_t(1) << 20;
 inline constexpr int kMaxSurfaces = 16;
 inline constexpr int kMaxLights = 8;
 inline constexpr int kMaxParams = 32;
+// Longest parameter name. A name becomes an identifier in the generated GLSL ("u_<name>"),
+// where glslang refuses identifiers past 1024 characters, and in every report; 64 is plenty.
+inline constexpr std::size_t kMaxParamNameLength = 64;
 
 }  // namespace isotrace

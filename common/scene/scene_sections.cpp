@@ -143,6 +143,10 @@ void read_params(const TomlTable& table, std::vector<Param>& params) {
   for (const std::string& name : names) {
     if (!is_identifier(name))
       table.fail(name, "parameter names must be identifiers (letters, digits, _)");
+    if (name.size() > kMaxParamNameLength)
+      throw Error("parameter names may have at most " + std::to_string(kMaxParamNameLength) +
+                      " characters, this one has " + std::to_string(name.size()),
+                  table.key_where(name), table.key_path(name));
     if (name == "x" || name == "y" || name == "z")
       table.fail(name, "'" + name + "' is a coordinate variable and cannot be a parameter");
     Param param{name, 0.0};

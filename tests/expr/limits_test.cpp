@@ -197,5 +197,25 @@ TEST(ExpressionLimits, TranscendentalOperationsBeyondTheCapAreRefusedWithTheCap)
   EXPECT_NO_THROW(compile_surface(chain("sin(x)", 1000), kParams));
 }
 
+// "Did you mean" compares names by edit distance, quadratic in their lengths: an unknown name
+// and a parameter name of 300000 characters each would have cost 9e10 steps. Long names get
+// no suggestion, and the error comes at once.
+TEST(ExpressionLimits, AnUnknownLongNameIsRefusedAtOnceWithoutASuggestion) {
+  const std::vector<std::string> params = {std::string(300000, 'p') + "1"};
+  const std::string text = std::string(300000, 'p') + "2 + x";
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    compile_surface(text, params);
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    const std::string first_line = e.message().substr(0, e.message().find('\n'));
+    EXPECT_EQ(first_line.substr(0, 14), "unknown name '");
+    EXPECT_EQ(first_line.find("did you mean"), std::string::npos);
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
+  // Short names still get their suggestion.
+  EXPECT_NE(error_of("x + Rr").find("(did you mean 'R'?)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace isotrace::expr

@@ -125,6 +125,14 @@ TEST(SceneLimits, ParamsBeyondTheCapAreRefusedAtTheFirstOneTooMany) {
   EXPECT_EQ(e.key(), "params.p32");
 }
 
+TEST(SceneLimits, AParamNameLongerThanTheCapIsRefusedWithTheCap) {
+  const std::string name(kMaxParamNameLength + 1, 'k');
+  const Error e = error_of("[params]\n" + name + " = 1\n" + kSphere);
+  expect_at(e, 2, 1, "parameter names may have at most 64 characters, this one has 65");
+  EXPECT_NO_THROW(
+      parse_scene("[params]\n" + name.substr(1) + " = 1\n" + kSphere, "long-name.toml"));
+}
+
 TEST(SceneLimits, AMegabyteOfParamsFailsFast) {
   std::string text = "[params]\n";
   for (int i = 0; text.size() < kMaxSceneFileBytes - 100; ++i)
