@@ -75,22 +75,28 @@ run_target() {
   return "$status"
 }
 
-case "${1:-}" in
-  --list) printf '%s\n' "${targets[@]}" ;;
-  --ci)
-    configure_and_build
-    ctest --preset fuzz
-    ;;
-  "" | -h | --help) usage ;;
-  *)
-    target="$1" seconds="${2:-1800}" jobs="${3:-1}"
-    configure_and_build >/dev/null
-    if [[ "$target" == all ]]; then
-      status=0
-      for t in "${targets[@]}"; do run_target "$t" "$seconds" "$jobs" || status=1; done
-      exit "$status"
-    fi
-    [[ " ${targets[*]} " == *" $target "* ]] || { echo "fuzz: unknown target '$target' (--list)" >&2; exit 2; }
-    run_target "$target" "$seconds" "$jobs"
-    ;;
-esac
+# Everything runs from main, called on the last line: bash reads a script as it goes, and a
+# session lasts hours, so an edit to this file during one must not change what it runs next.
+main() {
+  case "${1:-}" in
+    --list) printf '%s\n' "${targets[@]}" ;;
+    --ci)
+      configure_and_build
+      ctest --preset fuzz
+      ;;
+    "" | -h | --help) usage ;;
+    *)
+      target="$1" seconds="${2:-1800}" jobs="${3:-1}"
+      configure_and_build >/dev/null
+      if [[ "$target" == all ]]; then
+        status=0
+        for t in "${targets[@]}"; do run_target "$t" "$seconds" "$jobs" || status=1; done
+        exit "$status"
+      fi
+      [[ " ${targets[*]} " == *" $target "* ]] || { echo "fuzz: unknown target '$target' (--list)" >&2; exit 2; }
+      run_target "$target" "$seconds" "$jobs"
+      ;;
+  esac
+}
+
+main "$@"; exit
