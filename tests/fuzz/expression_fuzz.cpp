@@ -3,6 +3,7 @@
 // program is well formed; and the simplified program computes what the tree says, wherever
 // the tree's own arithmetic stays finite (the simplifier's one promise, common/expr/simplify.cpp).
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "common/expr/ast.h"
@@ -23,7 +24,10 @@ const Point kPoints[] = {{{0.37, -1.21, 0.83, 0, 0, 1}, {1.3, 0.45, -0.7}},
                          {{1.7, 0.29, -0.64, 0, 1, 0}, {0.8, 2.25, 3.1}}};
 
 // The tree's value as written (no simplification), and the largest magnitude met on the way;
-// nullopt-like NaN when any step leaves the finite numbers.
+// NaN when any step leaves the finite numbers, or underflows: a product, quotient, power or
+// exponential of non-zero operands that comes out zero or subnormal. Past an underflow the
+// order of operations decides the result (x^-21610 taken as 1/x^21610 is inf where pow gives
+// 0), and the simplifier promises its values only up to rounding, which assumes neither.
 double eval_tree(const Ast& root, const Point& p, double& magnitude) {
   struct Visit {
     const Ast* n;
@@ -53,6 +57,10 @@ double eval_tree(const Ast& root, const Point& p, double& magnitude) {
       const double a = values.back();
       values.pop_back();
       value = apply_op<double>(n.op, a, b);
+      const bool scales = n.op == Op::mul || n.op == Op::div || n.op == Op::pow || n.op == Op::exp;
+      if (scales && std::fabs(value) < std::numeric_limits<double>::min() && a != 0.0 &&
+          (n.op != Op::mul || b != 0.0))
+        finite = false;
     }
     finite = finite && std::isfinite(value);
     if (std::isfinite(value)) magnitude = std::max(magnitude, std::fabs(value));
