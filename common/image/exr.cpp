@@ -19,8 +19,6 @@ namespace {
 
 // OpenEXR stores attribute names of at most 255 characters (with the long-names flag).
 constexpr size_t kMaxAttributeName = 255;
-// A corrupt header must not make the reader allocate without bound: 2^28 pixels is 16K x 16K.
-constexpr int64_t kMaxPixels = int64_t(1) << 28;
 
 // One scalar channel of a Frame: its EXR name, pixel type and buffer.
 struct ScalarChannel {
@@ -42,6 +40,22 @@ std::vector<ScalarChannel> scalar_channels(Frame& f) {
           {"N.Y", Imf::FLOAT, fp(f.ny), 0.0},     {"N.Z", Imf::FLOAT, fp(f.nz), 0.0},
           {"steps", Imf::UINT, up(f.steps), 0.0}, {"invalid", Imf::UINT, up(f.invalid), 0.0},
           {"uncertain", Imf::UINT, up(f.uncertain), 0.0}, {"splits", Imf::UINT, up(f.splits), 0.0}};
+}
+
+// A key as a message can show it: bytes outside printable ASCII written as \xNN.
+std::string printable(const std::string& key) {
+  std::string out;
+  for (unsigned char c : key) {
+    if (c >= 0x20 && c < 0x7F) {
+      out += char(c);
+    } else {
+      static const char* kHex = "0123456789ABCDEF";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  return out;
 }
 
 size_t pixel_size(Imf::PixelType t) {
@@ -73,9 +87,11 @@ void write_exr(const Frame& frame, const std::string& path) {
   const size_t prefix_size = std::string(kExrMetadataPrefix).size();
   for (const auto& [key, value] : frame.metadata) {
     const std::string name = kExrMetadataPrefix + key;
-    if (key.empty() || name.size() > kMaxAttributeName) {
-      throw Error("metadata key '" + key + "' cannot be an EXR attribute name (1 to " +
-                      std::to_string(kMaxAttributeName - prefix_size) + " characters)",
+    // OpenEXR keeps attribute names as C strings: a NUL would cut the name short, and two
+    // keys could then land on one attribute, so such a key is refused rather than mangled.
+    if (key.empty() || name.size() > kMaxAttributeName || key.find('\0') != std::string::npos) {
+      throw Error("metadata key '" + printable(key) + "' cannot be an EXR attribute name (1 to " +
+                      std::to_string(kMaxAttributeName - prefix_size) + " characters, no NUL)",
                   {path});
     }
     header.insert(name, Imf::StringAttribute(value));
@@ -111,11 +127,9 @@ Frame read_exr(const std::string& path) {
     const Imath::Box2i dw = header.dataWindow();
     const int64_t width = int64_t(dw.max.x) - dw.min.x + 1,
                   height = int64_t(dw.max.y) - dw.min.y + 1;
-    if (width <= 0 || height <= 0 || width * height > kMaxPixels) {
-      throw Error("EXR data window " + std::to_string(width) + "x" + std::to_string(height) +
-                      " is empty or larger than this reader accepts",
-                  {path});
-    }
+    // A corrupt header must not make the reader allocate without bound.
+    const std::string problem = image_size_problem(width, height);
+    if (!problem.empty()) throw Error("EXR data window: " + problem, {path});
     Frame frame{int(width), int(height)};
     Imf::FrameBuffer fb;
     describe_frame(frame, dw, fb);

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
+#include "common/image/image_limits.h"
 #include "common/march/method_names.h"
 #include "common/march/scene_data.h"
 #include "common/scene/key_suggestion.h"
+#include "common/scene/scene_limits.h"
 
 namespace isotrace {
 namespace {
@@ -55,6 +58,28 @@ const std::vector<std::string>& keys_of(std::string_view section) {
   throw std::logic_error("no key list for section " + std::string(section));
 }
 
+bool read_name(const TomlTable& table, std::string& name) {
+  if (!table.read("name", name)) return false;
+  if (name.empty()) table.fail("name", "must not be empty");
+  int character = 0;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const unsigned char b = static_cast<unsigned char>(name[i]);
+    if ((b & 0xC0) != 0x80) ++character;  // count characters, not UTF-8 continuation bytes
+    // C0 controls and DEL, and the C1 controls U+0080..U+009F (0xC2 0x80..0x9F in UTF-8).
+    const bool c1 = b == 0xC2 && i + 1 < name.size() &&
+                    static_cast<unsigned char>(name[i + 1]) >= 0x80 &&
+                    static_cast<unsigned char>(name[i + 1]) <= 0x9F;
+    if (b < 0x20 || b == 0x7F || c1) {
+      const unsigned code = c1 ? static_cast<unsigned char>(name[i + 1]) : b;
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "U+%04X", code);
+      table.fail("name", "must be one line of text without control characters; character " +
+                             std::to_string(character) + " is " + hex);
+    }
+  }
+  return true;
+}
+
 void require_positive(const TomlTable& table, std::string_view key, double value) {
   if (!(value > 0.0)) table.fail(key, "must be positive, got " + number_text(value));
 }
@@ -94,19 +119,34 @@ void read_camera(const TomlTable& table, Camera& camera) {
 
 void read_image(const TomlTable& table, ImageSize& image) {
   table.require_known_keys(keys_of("image"));
-  // The cap keeps a typo such as 12800000 from becoming a multi-gigabyte allocation.
-  constexpr int kMaxSide = 16384;
-  if (table.read("width", image.width)) require_in_range(table, "width", image.width, 1, kMaxSide);
+  // The caps keep a typo such as 12800000 from becoming a multi-gigabyte allocation.
+  if (table.read("width", image.width))
+    require_in_range(table, "width", image.width, 1, kMaxImageSide);
   if (table.read("height", image.height))
-    require_in_range(table, "height", image.height, 1, kMaxSide);
+    require_in_range(table, "height", image.height, 1, kMaxImageSide);
+  const std::string problem = image_size_problem(image.width, image.height);
+  if (!problem.empty()) table.fail(table.has("height") ? "height" : "width", problem);
 }
 
 void read_params(const TomlTable& table, std::vector<Param>& params) {
   // Every key is a parameter name, so there is no list of known keys to check against.
+  // The count is checked first, before any name is looked at: a file of a million params
+  // fails here at once.
+  if (table.size() > std::size_t(kMaxParams)) {
+    const std::vector<std::string> names = table.unknown_keys({});
+    const std::string& extra = names[std::size_t(kMaxParams)];
+    throw Error("at most " + std::to_string(kMaxParams) + " params are supported, [params] has " +
+                    std::to_string(names.size()),
+                table.key_where(extra), table.key_path(extra));
+  }
   const std::vector<std::string> names = table.unknown_keys({});
   for (const std::string& name : names) {
     if (!is_identifier(name))
       table.fail(name, "parameter names must be identifiers (letters, digits, _)");
+    if (name.size() > kMaxParamNameLength)
+      throw Error("parameter names may have at most " + std::to_string(kMaxParamNameLength) +
+                      " characters, this one has " + std::to_string(name.size()),
+                  table.key_where(name), table.key_path(name));
     if (name == "x" || name == "y" || name == "z")
       table.fail(name, "'" + name + "' is a coordinate variable and cannot be a parameter");
     Param param{name, 0.0};
