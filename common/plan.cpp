@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "common/expr/ray_polynomial.h"
 #include "common/image/image_limits.h"
 #include "common/march/method_names.h"
 
@@ -80,6 +81,35 @@ std::map<std::string, std::string> Plan::options() const {
   return o;
 }
 
+std::string test_refusal(IntervalTest test, const PlannedSurface& s) {
+  if (s.surface.kind != Surface::Kind::implicit) return "";
+  const expr::SurfaceCode& code = s.code;
+  switch (test) {
+    case IntervalTest::descartes:
+      if (code.ray_degree < 0)
+        return "it needs f to be a polynomial in x, y, z of degree at most " +
+               std::to_string(expr::kMaxRayDegree) + ", and f has " + code.not_polynomial;
+      return "";
+    case IntervalTest::lipschitz:
+      if (s.surface.lipschitz > 0) return "";
+      for (const expr::Instr& in : code.f.code)
+        if (in.op == expr::Op::floor || in.op == expr::Op::sign)
+          return std::string("without a stated bound (lipschitz = ... in the surface) it bounds "
+                             "the slope by the interval extension of df/dt, which cannot see "
+                             "the jumps of ") +
+                 std::string(expr::op_info(in.op).name) + " in f";
+      return "";
+    default:
+      return "";
+  }
+}
+
+bool test_applies(IntervalTest test, const Plan& plan) {
+  for (const PlannedSurface& s : plan.surfaces)
+    if (!test_refusal(test, s).empty()) return false;
+  return true;
+}
+
 Plan make_plan(const Scene& scene) {
   if (scene.surfaces.empty())
     throw Error("a scene needs at least one [[surface]]", {scene.path, 0, 0}, "surface");
@@ -115,6 +145,11 @@ Plan make_plan(const Scene& scene) {
         throw Error(e.message(), e.where(), s.name + ".f");
       }
     }
+    const std::string refusal = test_refusal(plan.march.test, planned);
+    if (!refusal.empty())
+      throw Error("surface '" + s.name + "': the " + std::string(name_of(plan.march.test)) +
+                      " test does not apply: " + refusal,
+                  s.f_where, "march.test");
     plan.surfaces.push_back(std::move(planned));
   }
   return plan;

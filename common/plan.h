@@ -36,6 +36,7 @@ struct Plan {
   bool needs_range() const { return traits_of(march.test).uses_range; }
   bool needs_affine() const { return traits_of(march.test).uses_affine; }
   bool needs_slope_range() const { return traits_of(march.test).uses_slope_range; }
+  bool needs_ray_poly() const { return traits_of(march.test).uses_ray_poly; }
   bool needs_shadows() const { return shading.shadows && !lights.empty(); }
   bool has_implicit() const;
 
@@ -47,7 +48,15 @@ struct Plan {
   std::map<std::string, std::string> options() const;
 };
 
-// Compiles every implicit surface's expression. Expression errors are reported against the
+// Why `test` cannot march the implicit surface `s` ("" when it can): `descartes` needs f to be a
+// polynomial in x, y, z of degree at most 12; `lipschitz` without a stated bound needs a slope
+// that the interval extension of df/dt bounds, which a jump (floor, sign) does not have.
+std::string test_refusal(IntervalTest test, const PlannedSurface& s);
+// True when the plan's surfaces all take `test` (the plan itself may use another).
+bool test_applies(IntervalTest test, const Plan& plan);
+
+// Compiles every implicit surface's expression, and refuses a test that does not apply to one
+// of them (test_refusal), naming the surface, the test and why. Expression errors are reported against the
 // scene: file, line and column of the offending character inside the `f` string.
 Plan make_plan(const Scene& scene);
 

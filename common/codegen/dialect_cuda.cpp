@@ -25,6 +25,8 @@ const Dialect& cuda_dialect() {
           .range_type = "Rangef",
           .range_ctor = "Rangef{{0}, {1}}",
           .affine_type = "Affinef",
+          .ray_poly_type = "RayPolyf",
+          .inout_param = "{type}& {name}",
           .prologue = "",
           // The core is compiled from the very headers the cpu path compiles: NVRTC receives
           // them as in-memory headers under these names (cuda_path/core_source.h).
@@ -38,6 +40,7 @@ const Dialect& cuda_dialect() {
               "using isotrace::core::Vec3f;\n"
               "using Rangef = isotrace::core::Range<float>;\n"
               "using Affinef = isotrace::core::Affine<float>;\n"
+              "using RayPolyf = isotrace::core::RayPoly<float>;\n"
               "// The other range and affine functions are found by argument-dependent lookup.\n"
               "using isotrace::core::a_point;\n"
               "using isotrace::core::a_segment;\n"
@@ -65,6 +68,7 @@ const Dialect& cuda_dialect() {
           .range_template = "",
           .affine_template = "",
           .fixed_step_template = "",
+          .ray_poly_template = "",
           .fragment_entry = "",
           .compute_entry = "",
           .kernel_entry = "cuda/main_kernel.cu",

@@ -43,6 +43,10 @@ struct Dialect {
   std::string range_type;   // "Range", "Rangef"
   std::string range_ctor;   // "Range({0}, {1})", "Rangef{{0}, {1}}"
   std::string affine_type;  // "Affine", "Affinef"
+  // The ray's polynomial in t (common/march/ray_poly.h and its GLSL twin), and how a function
+  // takes a record it writes into.
+  std::string ray_poly_type;  // "RayPoly", "RayPolyf"
+  std::string inout_param;    // "inout {type} {name}", "{type}& {name}"
 
   // --- The program around the surface code (print_program.cpp).
   std::string prologue;  // the first lines: GLSL's #version
@@ -67,7 +71,7 @@ struct Dialect {
   // template that names {test} when the test marches at the fixed step. Empty where the core
   // has them (CUDA includes march_core.h).
   std::vector<std::string> core_before_surfaces, core_after_dispatch;
-  std::string range_template, affine_template, fixed_step_template;
+  std::string range_template, affine_template, fixed_step_template, ray_poly_template;
   // The entry point's template per target, and its work-group line: {x}, {y}, {threads}.
   std::string fragment_entry, compute_entry, kernel_entry;
   std::string work_group;
@@ -114,6 +118,12 @@ std::string emit_extension_function(const expr::Program& program, const Dialect&
                                     const std::string& name,
                                     const std::vector<std::string>& param_names,
                                     Extension extension);
+
+// The coefficients of surface k's polynomial along the ray o + t d, c0 returned and the others
+// as out parameters: "float ray_poly_<k>(vec3 p, vec3 d, out float c1, ...)" after a comment
+// with the degree; empty for a surface that is not a polynomial (SurfaceCode::ray_degree -1).
+std::string emit_ray_poly_function(const expr::SurfaceCode& surface, int k, const Dialect& d,
+                                   const std::vector<std::string>& param_names);
 
 // The function an op becomes in an extension: "r_add", "a_sin".
 std::string extension_function_of(expr::Op op, Extension extension);

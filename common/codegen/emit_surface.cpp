@@ -49,4 +49,15 @@ std::string emit_surface_functions(const expr::SurfaceCode& surface, int k, cons
   return out;
 }
 
+std::string emit_ray_poly_function(const expr::SurfaceCode& surface, int k, const Dialect& d,
+                                   const std::vector<std::string>& param_names) {
+  if (surface.ray_degree < 0) return "";
+  const std::string n = std::to_string(k);
+  std::string out = expr::cat({"// Surface ", n, ": f(p + t d) = c0 + c1 t + ... , of degree ",
+                               std::to_string(surface.ray_degree), " in t.\n"});
+  out += cost_comment(surface.ray_poly);
+  out += emit_function(surface.ray_poly, d, {"ray_poly_" + n, true, 1}, param_names);
+  return out;
+}
+
 }  // namespace isotrace::codegen

@@ -307,6 +307,7 @@ class Printer {
                 "arithmetic.\n" +
                 emit_extension_function(expr::slope_program(sf.surface->code), d_, "f_slope_range_" + n,
                                         p_.param_names, Extension::range);
+      if (p_.core.ray_poly) code += "\n" + emit_ray_poly_function(sf.surface->code, sf.index, d_, p_.param_names);
       out_.append("\n" + code, "surface " + s.name, sf.index);
     }
   }
@@ -324,7 +325,12 @@ class Printer {
                     d_.vec3 + " d, " + d_.scalar + " t0, " + d_.scalar + " t1) {\n";
     std::string sr = q + d_.range_type + " surface_f_slope_range(int k, " + d_.vec3 + " o, " +
                      d_.vec3 + " d, " + d_.scalar + " t0, " + d_.scalar + " t1) {\n";
-    std::string cases_f, cases_fd, cases_g, cases_r, cases_a, cases_sr;
+    // The polynomial's coefficients go into the record the core keeps per ray (its
+    // TestState); an index without a polynomial gets degree 0 and a NaN coefficient.
+    std::string rp = q + "void surface_ray_poly(int k, " + d_.vec3 + " o, " + d_.vec3 + " d, " +
+                     substitute(substitute(d_.inout_param, "type", d_.ray_poly_type), "name", "poly") +
+                     ") {\n";
+    std::string cases_f, cases_fd, cases_g, cases_r, cases_a, cases_sr, cases_rp;
     for (const SurfaceFunctions& sf : p_.surfaces) {
       const std::string n = std::to_string(sf.index);
       cases_f += "    case " + n + ": return f_" + n + "(p);\n";
@@ -333,6 +339,13 @@ class Printer {
       cases_r += "    case " + n + ": return f_range_" + n + "(o, d, t0, t1);\n";
       cases_a += "    case " + n + ": return f_affine_" + n + "(o, d, t0, t1);\n";
       cases_sr += "    case " + n + ": return f_slope_range_" + n + "(o, d, t0, t1);\n";
+      const int degree = sf.surface->code.ray_degree;
+      if (degree >= 0) {
+        std::string call = "poly.c[0] = ray_poly_" + n + "(o, d";
+        for (int i = 1; i <= degree; ++i) call += ", poly.c[" + std::to_string(i) + "]";
+        cases_rp += "    case " + n + ":\n      poly.n = " + std::to_string(degree) + ";\n      " +
+                    call + ");\n      return;\n";
+      }
     }
     if (!p_.surfaces.empty()) {
       f += "  switch (k) {\n" + cases_f + "  }\n";
@@ -341,6 +354,7 @@ class Printer {
       r += "  switch (k) {\n" + cases_r + "  }\n";
       a += "  switch (k) {\n" + cases_a + "  }\n";
       sr += "  switch (k) {\n" + cases_sr + "  }\n";
+      if (!cases_rp.empty()) rp += "  switch (k) {\n" + cases_rp + "  }\n";
     }
     const std::string zero = format_literal(0.0, d_);
     f += "  return " + d_.nan + ";\n}\n";
@@ -351,13 +365,14 @@ class Printer {
     r += "  return " + substitute(substitute(d_.range_ctor, "0", d_.nan), "1", d_.nan) + ";\n}\n";
     a += "  return a_point(" + d_.nan + ");\n}\n";
     sr += "  return " + substitute(substitute(d_.range_ctor, "0", d_.nan), "1", d_.nan) + ";\n}\n";
+    rp += "  poly.n = 0;\n  poly.c[0] = " + d_.nan + ";\n}\n";
     std::string out =
         "\n// ---- The surfaces by index, as the marching core asks for them. Closed-form surfaces\n"
         "// never reach these; an index without an implicit surface gets f = NaN (an invalid\n"
         "// root, were one ever asked for), a zero gradient and a NaN range, the same in every\n"
         "// dialect.\n";
     out_.append(out + f + (p_.core.df_dt ? fd : "") + g + (p_.core.range ? r : "") +
-                    (p_.core.affine ? a : "") + (p_.core.slope_range ? sr : ""),
+                    (p_.core.affine ? a : "") + (p_.core.slope_range ? sr : "") + (p_.core.ray_poly ? rp : ""),
                 "dispatch");
   }
 
@@ -384,6 +399,11 @@ class Printer {
                          "  __device__ Rangef f_slope_range(int k, Vec3f o, Vec3f d, float t0, "
                          "float t1) const {\n    return surface_f_slope_range(k, o, d, t0, t1);\n  }",
                          "cuda/surfaces.cu"});
+    if (p_.core.ray_poly)
+      splices.push_back({"ray_poly",
+                         "  __device__ void ray_poly(int k, Vec3f o, Vec3f d, RayPolyf& poly) const "
+                         "{\n    surface_ray_poly(k, o, d, poly);\n  }",
+                         "cuda/surfaces.cu"});
     if (p_.core.range)
       splices.push_back({"f_range",
                          "  __device__ Rangef f_range(int k, Vec3f o, Vec3f d, float t0, float t1) "
@@ -404,6 +424,7 @@ class Printer {
     if ((p_.core.range || p_.core.affine || p_.core.slope_range) && !d_.range_template.empty())
       names.push_back(d_.range_template);
     if (p_.core.affine && !d_.affine_template.empty()) names.push_back(d_.affine_template);
+    if (p_.core.ray_poly && !d_.ray_poly_template.empty()) names.push_back(d_.ray_poly_template);
     append_templates(names);
   }
 

@@ -60,6 +60,7 @@ GpuProgram describe_program(const Plan& plan, const ProgramOptions& options) {
   p.core.range = plan.needs_range();
   p.core.affine = plan.needs_affine();
   p.core.slope_range = plan.needs_slope_range();
+  p.core.ray_poly = plan.needs_ray_poly();
   p.core.fixed_step = traits_of(plan.march.test).fixed_step;
   p.core.shadows = plan.needs_shadows();
   p.core.split_depth = plan.march.max_split;

@@ -43,6 +43,7 @@ struct CoreSelection {
   bool range = false;    // the test reads the interval extension of f over a segment
   bool affine = false;   // the test reads the affine extension of f over a segment
   bool slope_range = false;  // the test reads the interval extension of df/dt
+  bool ray_poly = false;     // the test reads f along the ray as a polynomial in t
   bool fixed_step = true;    // every step of the march is the plan's fixed step
   bool shadows = false;  // shadow rays are traced: the scene asks for them and has lights
   int split_depth = 0;   // the split stack's capacity: the plan's max_split

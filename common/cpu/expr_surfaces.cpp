@@ -27,6 +27,10 @@ ExprSurfaces<R>::ExprSurfaces(const Plan& plan) : surfaces_(plan.surfaces.size()
       surfaces_[k].f_slope_range.emplace(*slope);
     }
     if (code.f_dfdt.outputs.size() == 2) surfaces_[k].f_dfdt.emplace(code.f_dfdt);
+    if (code.ray_degree >= 0) {
+      surfaces_[k].ray_poly.emplace(code.ray_poly);
+      surfaces_[k].ray_degree = code.ray_degree;
+    }
   }
 }
 
@@ -36,6 +40,20 @@ R ExprSurfaces<R>::f(int k, core::Vec3<R> p) const {
   R out[1];
   surfaces_[k].f->run(in, params_.data(), out);
   return out[0];
+}
+
+template <class R>
+void ExprSurfaces<R>::ray_poly(int k, core::Vec3<R> o, core::Vec3<R> d,
+                               core::RayPoly<R>& out) const {
+  std::optional<expr::Evaluator<R>>& poly = surfaces_[k].ray_poly;
+  if (!poly) {
+    out.n = 0;
+    out.c[0] = R(__builtin_nan(""));
+    return;
+  }
+  const R in[expr::kInputCount] = {o.x, o.y, o.z, d.x, d.y, d.z};
+  poly->run(in, params_.data(), out.c);
+  out.n = surfaces_[k].ray_degree;
 }
 
 template <class R>

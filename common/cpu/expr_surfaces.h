@@ -12,6 +12,7 @@
 
 #include "common/cpu/extension_evaluator.h"
 #include "common/expr/program.h"
+#include "common/march/ray_poly.h"
 #include "common/march/vec.h"
 #include "common/plan.h"
 
@@ -32,6 +33,9 @@ class ExprSurfaces {
   core::Affine<R> f_affine(int k, core::Vec3<R> o, core::Vec3<R> d, R t0, R t1) const;
   // df/dt over o + [t0, t1] d in interval arithmetic (segment tracing, the `lipschitz` test).
   core::Range<R> f_slope_range(int k, core::Vec3<R> o, core::Vec3<R> d, R t0, R t1) const;
+  // f(o + t d) as a polynomial in t (the `descartes` test): its degree and coefficients; a
+  // surface without one gets degree 0 and a NaN coefficient, as on the GPU paths.
+  void ray_poly(int k, core::Vec3<R> o, core::Vec3<R> d, core::RayPoly<R>& out) const;
 
  private:
   struct Programs {
@@ -42,6 +46,8 @@ class ExprSurfaces {
     // points its evaluator at a live program.
     std::shared_ptr<const expr::Program> slope;
     std::optional<RangeEvaluator<R>> f_slope_range;
+    std::optional<expr::Evaluator<R>> ray_poly;  // outputs c0 ... c<degree>
+    int ray_degree = -1;
   };
   mutable std::vector<Programs> surfaces_;  // index k; empty programs for analytic surfaces
   std::vector<R> params_;

@@ -4,6 +4,7 @@
 
 #include "common/expr/graph.h"
 #include "common/expr/limits.h"
+#include "common/expr/ray_polynomial.h"
 #include "common/expr/text.h"
 
 namespace isotrace::expr {
@@ -36,6 +37,10 @@ SurfaceCode compile_surface(std::string_view text, const std::vector<std::string
   sc.f = lower(g, {f}, {"f"});
   sc.f_dfdt = lower(g, {f, dt}, {"f", "df_dt"});
   sc.grad = lower(g, {gx, gy, gz}, {"gx", "gy", "gz"});
+  RayPolynomial poly = ray_polynomial(g, f);
+  sc.ray_degree = poly.degree;
+  sc.not_polynomial = std::move(poly.not_polynomial);
+  sc.ray_poly = std::move(poly.coefficients);
   const int transcendental = sc.f.op_counts().transcendental +
                              sc.f_dfdt.op_counts().transcendental +
                              sc.grad.op_counts().transcendental;

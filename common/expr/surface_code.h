@@ -1,5 +1,6 @@
 // Everything the later stages need of one implicit surface's expression: the simplified
-// expression, its symbolic derivatives, and three SSA programs (f; f with df/dt; grad f).
+// expression, its symbolic derivatives, and its SSA programs (f; f with df/dt; grad f; the
+// coefficients of f along a ray, where f is a polynomial).
 #pragma once
 
 #include <string>
@@ -18,6 +19,10 @@ struct SurfaceCode {
   Program f;       // outputs {"f"}; reads x y z
   Program f_dfdt;  // outputs {"f", "df_dt"}; reads x y z dx dy dz; df/dt = grad f . d
   Program grad;    // outputs {"gx", "gy", "gz"}
+  // f(o + t d) as a polynomial in t (ray_polynomial.h): its degree, or -1 and why not.
+  int ray_degree = -1;
+  std::string not_polynomial;
+  Program ray_poly;  // outputs {"c0", ..., "c<degree>"}; reads x y z as o, dx dy dz as d
 };
 
 // Parses, simplifies and differentiates `text`. `params` are the names an expression may use

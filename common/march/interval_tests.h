@@ -9,6 +9,7 @@
 //   kUsesRange        it reads the surfaces' interval extension f_range over [a, b]
 //   kUsesAffine       it reads the surfaces' affine extension f_affine over [a, b]
 //   kUsesSlopeRange   it reads the interval extension of df/dt, f_slope_range, over a segment
+//   kUsesRayPoly      it reads f along the ray as a polynomial in t, ray_poly (ray_poly.h)
 //   kFixedStep        every step is the plan's fixed `step` (FixedStep's own step, begin and
 //                     check; a rule that defines its own sets it false, and its GLSL twin
 //                     defines TestState, test_begin, test_step and test_check itself)
@@ -30,6 +31,7 @@
 #include "common/march/camera.h"
 #include "common/march/methods.h"
 #include "common/march/range.h"
+#include "common/march/ray_poly.h"
 #include "common/march/refiners.h"
 #include "common/march/scene_data.h"
 
@@ -64,6 +66,7 @@ struct FixedStep {
   static constexpr bool kUsesRange = false;
   static constexpr bool kUsesAffine = false;
   static constexpr bool kUsesSlopeRange = false;
+  static constexpr bool kUsesRayPoly = false;
   static constexpr bool kFixedStep = true;
   static constexpr bool kNeverMisses = false;
 
@@ -310,6 +313,45 @@ struct IntervalTestRule<IntervalTest::amp> : FixedStep {
   ISOTRACE_HD static bool fires(const S&, int, const Ray<R>&, const Sample<R>& a,
                                 const Sample<R>& b, State<R>&, Tally&) {
     return taylor_fires(a, b);
+  }
+};
+
+// `descartes`, for surfaces whose f is a polynomial in x, y, z (the plan refuses others): the
+// ray's polynomial p(t) = f(o + t d) is evaluated once per ray and surface, at the march's entry
+// into the bounds (its coefficients generated per surface, ray_poly.h), and Descartes' rule of
+// signs on each step's [a, b] (ray_poly.h) proves it root-free or lets it be split, as
+// `interval` does. The steps are the plan's; the state is the polynomial. The coefficients
+// cost one evaluation, each interval's count another.
+template <>
+struct IntervalTestRule<IntervalTest::descartes> : FixedStep {
+  static constexpr bool kUsesRayPoly = true;
+  static constexpr bool kFixedStep = false;  // a state and a begin of its own; the plan's steps
+  static constexpr bool kNeverMisses = true;
+
+  template <class R>
+  using State = RayPoly<R>;
+
+  template <class R, class S>
+  ISOTRACE_HD static void begin(const SceneData<R>&, const S& s, int k, const Ray<R>& ray,
+                                const Sample<R>& a, State<R>& st, Tally& tally) {
+    // Coefficients in t - a.t, from the entry point: t and the shifts stay small.
+    s.ray_poly(k, ray.origin + a.t * ray.dir, ray.dir, st);
+    st.t0 = a.t;
+    ++tally.evals;
+  }
+
+  template <class R, class S>
+  ISOTRACE_HD static R step(const SceneData<R>& sc, const S&, int, const Ray<R>&,
+                            const Sample<R>&, R, State<R>&, Tally&) {
+    return sc.march.step;
+  }
+
+  template <class R, class S>
+  ISOTRACE_HD static bool fires(const S&, int, const Ray<R>&, const Sample<R>& a,
+                                const Sample<R>& b, State<R>& st, Tally& tally) {
+    if (sign_change(a.f, b.f)) return true;
+    ++tally.evals;
+    return descartes_may_have_root(st, a.t - st.t0, b.t - st.t0);
   }
 };
 

@@ -14,6 +14,7 @@
 //             Vec3<R> grad(int k, Vec3<R> p)                          grad f (normals)
 //             Range<R> f_range(int k, Vec3<R> o, Vec3<R> d, R t0, R t1)  f over o + [t0, t1] d
 //             Affine<R> f_affine(...), Range<R> f_slope_range(...)      likewise, affine; df/dt
+//             void ray_poly(int k, Vec3<R> o, Vec3<R> d, RayPoly<R>& p)  f(o + t d) in powers of t
 //           each called only when IntervalTestRule<TEST> says it reads it (kUsesDerivative,
 //           kUsesRange, ...), so a kernel need not define what its test does not read.
 //

@@ -12,6 +12,7 @@ struct TestTraits {
   bool uses_range;       // the interval extension f_range is generated
   bool uses_affine;      // the affine extension f_affine is generated
   bool uses_slope_range; // the interval extension of df/dt, f_slope_range, is generated
+  bool uses_ray_poly;    // f along the ray as a polynomial in t, ray_poly, is generated
   bool fixed_step;       // every step is the plan's fixed one (FixedStep's begin, step, check)
   bool never_misses;     // leaves at the split depth are searched and counted as uncertain
 };
@@ -24,12 +25,13 @@ inline TestTraits traits_of(IntervalTest test) {
                       core::IntervalTestRule<IntervalTest::name>::kUsesRange,      \
                       core::IntervalTestRule<IntervalTest::name>::kUsesAffine,     \
                       core::IntervalTestRule<IntervalTest::name>::kUsesSlopeRange, \
+                      core::IntervalTestRule<IntervalTest::name>::kUsesRayPoly,    \
                       core::IntervalTestRule<IntervalTest::name>::kFixedStep,      \
                       core::IntervalTestRule<IntervalTest::name>::kNeverMisses};
     ISOTRACE_INTERVAL_TESTS(ISOTRACE_TEST_TRAITS)
 #undef ISOTRACE_TEST_TRAITS
   }
-  return TestTraits{false, false, false, false, true, false};
+  return TestTraits{false, false, false, false, false, true, false};
 }
 
 }  // namespace isotrace

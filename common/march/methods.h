@@ -11,7 +11,8 @@
   X(interval)                      \
   X(affine)                        \
   X(lipschitz)                     \
-  X(amp)
+  X(amp)                           \
+  X(descartes)
 
 #define ISOTRACE_REFINERS(X) \
   X(bisection)               \

@@ -71,6 +71,14 @@ void print_plan(const Plan& plan, std::ostream& out) {
     print_counts("f", c.f, out);
     if (plan.needs_df_dt()) print_counts("f+df/dt", c.f_dfdt, out);
     print_counts("grad", c.grad, out);
+    if (c.ray_degree >= 0)
+      out << "    along a ray: a polynomial of degree " << c.ray_degree << " in t (descartes applies)\n";
+    else
+      out << "    along a ray: not a polynomial (" << c.not_polynomial << "; descartes refused)\n";
+    for (const std::string& name : interval_test_names()) {
+      const std::string why = test_refusal(*parse_interval_test(name), ps);
+      if (!why.empty()) out << "    test " << name << " does not apply: " << why << "\n";
+    }
   }
 }
 

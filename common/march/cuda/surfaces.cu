@@ -6,5 +6,6 @@ struct SceneSurfaces {
 // @splice f_range
 // @splice f_affine
 // @splice f_slope_range
+// @splice ray_poly
   __device__ Vec3f grad(int k, Vec3f p) const { return surface_grad(k, p); }
 };
