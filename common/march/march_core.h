@@ -28,7 +28,8 @@
 //     fixed step for most tests, a Lipschitz distance for `lipschitz`, an adapted one for `amp`.
 //     f (or f and df/dt, for the tests that read the slope) is evaluated once per interval
 //     end, each evaluation counted.
-//  4. Bracket (find_bracket). A sign change of f across [a, b] is the bracket. Otherwise, if the
+//  4. Bracket (find_bracket). A sign change of f across [a, b] is the bracket (for a test that
+//     never misses, only at the split depth: it splits on towards the first root). Otherwise, if the
 //     interval test fires, [a, b] is split depth-first, left half first (nearer the eye, so the
 //     first root is found first), applying the same test to the halves, down to max_split levels
 //     (an explicit stack of at most max_split pending right halves). The first sub-interval with
@@ -140,13 +141,38 @@ struct Found {
 //     sixteenth of |f|;
 //   - a search that has narrowed to a quarter of the leaf with |f| still above that bound
 //     stops: a loose bound, not a root, and the bracket search goes on to the next interval.
+// A leaf with f undefined (NaN) at one end only holds a domain boundary; the extension, taken
+// over the part of the leaf where f is defined, still held 0, so a root may lie between the
+// finite end and the boundary (scenes/hard/nan-domain.toml): the leaf is bisected towards the
+// boundary, a sign change against the finite end's being the bracket.
 // Every leaf searched is counted as uncertain.
 template <class R, class Fn>
 ISOTRACE_HD inline Found<R> search_leaf(const Fn& fn, Bracket<R> leaf, const MarchData<R>& m,
                                         Tally& tally) {
   ++tally.uncertain;
-  const R g = R(0.38196601125010515);  // 1 - 1 / golden ratio
   const R width = leaf.hi - leaf.lo;
+  if (is_nan(leaf.f_lo) != is_nan(leaf.f_hi)) {
+    const bool nan_hi = is_nan(leaf.f_hi);
+    R ok = nan_hi ? leaf.lo : leaf.hi, bad = nan_hi ? leaf.hi : leaf.lo;
+    R f_ok = nan_hi ? leaf.f_lo : leaf.f_hi;
+    const R tol = core_min(m.tolerance, width / R(16));
+    for (int it = 0; it < m.max_refine && core_abs(bad - ok) > tol; ++it) {
+      const R mid = R(0.5) * (ok + bad);
+      const R f_mid = fn(mid);
+      if (is_nan(f_mid)) {
+        bad = mid;
+      } else if (sign_change(f_ok, f_mid)) {
+        const Bracket<R> br = nan_hi ? Bracket<R>{ok, mid, f_ok, f_mid}
+                                     : Bracket<R>{mid, ok, f_mid, f_ok};
+        return Found<R>{kFoundBracket, br, mid};
+      } else {
+        ok = mid;
+        f_ok = f_mid;
+      }
+    }
+    return Found<R>{kFoundNothing, leaf, leaf.lo};
+  }
+  const R g = R(0.38196601125010515);  // 1 - 1 / golden ratio
   const R start = core_min(core_abs(leaf.f_lo), core_abs(leaf.f_hi));
   R lo = leaf.lo, hi = leaf.hi, f_lo = leaf.f_lo, f_hi = leaf.f_hi;
   R x1 = lo + g * (hi - lo), x2 = hi - g * (hi - lo);
@@ -190,7 +216,11 @@ ISOTRACE_HD inline Found<R> find_bracket(const S& s, const Fn& fn, const MarchDa
                                          Tally& tally) {
   using Test = IntervalTestRule<TEST>;
   Found<R> found{kFoundNothing, Bracket<R>{a.t, b.t, a.f, b.f}, a.t};
-  if (sign_change(a.f, b.f)) {
+  // A sign change across [a, b] is the bracket, except for a test that never misses: [a, b]
+  // may hold three roots, of which the refiner would find any. Such a test splits on, left
+  // half first, and its bracket is the first leaf at the split depth that changes sign (or
+  // the first leaf it searches): the first root, to a leaf's width.
+  if (!Test::kNeverMisses && sign_change(a.f, b.f)) {
     found.kind = kFoundBracket;
     return found;
   }
@@ -214,7 +244,7 @@ ISOTRACE_HD inline Found<R> find_bracket(const S& s, const Fn& fn, const MarchDa
   // One interval of the binary tree per pass: at most 2^(depth_cap + 1) - 1 of them.
   const int intervals = (2 << depth_cap) - 1;
   for (int n = 0; n < intervals; ++n) {
-    if (sign_change(lo.f, hi.f)) {
+    if (sign_change(lo.f, hi.f) && (!Test::kNeverMisses || depth == depth_cap)) {
       found.kind = kFoundBracket;
       found.bracket = Bracket<R>{lo.t, hi.t, lo.f, hi.f};
       return found;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <tuple>
 
 #include "common/march/method_names.h"
@@ -29,9 +30,14 @@ std::vector<std::optional<T>> or_keep(const std::vector<T>& values) {
   return out;
 }
 
-std::vector<Cell> plan_cells(const BenchSpec& spec) {
+std::vector<Cell> plan_cells(const BenchSpec& spec, std::vector<std::string>& refused) {
   std::vector<Scene> scenes;
   for (const std::string& file : spec.scenes) scenes.push_back(load_scene(file));
+  // Each scene compiled once under its own test: whether another test applies is a property
+  // of the compiled surfaces (test_refusal), not of the test the scene names.
+  std::vector<Plan> compiled;
+  for (const Scene& scene : scenes) compiled.push_back(make_plan(scene));
+  std::optional<Error> first_refusal;
   std::vector<Cell> cells;
   for (size_t s = 0; s < scenes.size(); ++s)
     for (const auto& test : or_keep(spec.tests))
@@ -45,6 +51,20 @@ std::vector<Cell> plan_cells(const BenchSpec& spec) {
             if (size) o.width = size->width, o.height = size->height;
             Scene scene = scenes[s];
             apply_overrides(scene, o);
+            if (!test_applies(scene.march.test, compiled[s])) {
+              std::string why;
+              try {
+                make_plan(scene);
+              } catch (const Error& e) {
+                why = e.message();
+                if (!first_refusal) first_refusal = e;
+              }
+              const std::string line = scene.name + ": " + std::string(name_of(scene.march.test)) +
+                                       " left out: " + why;
+              if (std::find(refused.begin(), refused.end(), line) == refused.end())
+                refused.push_back(line);
+              continue;
+            }
             Cell cell{s, make_plan(scene), ""};
             const auto opts = cell.plan.options();
             cell.label = cell.plan.scene_name + " " + opts.at("march.test") + "+" +
@@ -52,6 +72,7 @@ std::vector<Cell> plan_cells(const BenchSpec& spec) {
                          opts.at("image.width") + "x" + opts.at("image.height");
             cells.push_back(std::move(cell));
           }
+  if (cells.empty() && first_refusal) throw *first_refusal;
   return cells;
 }
 
@@ -80,7 +101,8 @@ BenchRow row_of(const Cell& cell, const std::string& path, const RenderRequest& 
   row.height = cell.plan.image.height;
   row.warmup = request.warmup;
   row.frames = request.frames;
-  row.fps_mean = row.fps_std = row.evals_per_pixel = std::numeric_limits<double>::quiet_NaN();
+  row.fps_mean = row.fps_std = row.evals_per_pixel = row.splits_per_pixel =
+      std::numeric_limits<double>::quiet_NaN();
   return row;
 }
 
@@ -136,11 +158,18 @@ double evaluations_per_pixel(const Frame& frame) {
   return sum / double(frame.steps.size());
 }
 
+double splits_per_pixel(const Frame& frame) {
+  if (frame.splits.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0;
+  for (std::uint32_t n : frame.splits) sum += double(n);
+  return sum / double(frame.splits.size());
+}
+
 BenchSpec poster_spec(const std::string& scene_dir) {
   BenchSpec spec;
   for (const char* name : {"three-spheres", "torus", "blobby"})
     spec.scenes.push_back(scene_dir + "/" + name + ".toml");
-  spec.tests = {"sign", "taylor"};
+  spec.tests = interval_test_names();
   spec.refiners = {"bisection", "ridders"};
   return spec;
 }
@@ -148,9 +177,11 @@ BenchSpec poster_spec(const std::string& scene_dir) {
 BenchResult run_bench_matrix(const BenchSpec& spec) {
   if (spec.scenes.empty()) throw Error("no scene to benchmark", {}, "scenes");
   if (spec.request.frames < 1) throw Error("--frames must be at least 1", {}, "--frames");
-  const std::vector<Cell> cells = plan_cells(spec);
-
   BenchResult result;
+  const std::vector<Cell> cells = plan_cells(spec, result.refused);
+  if (spec.log)
+    for (const std::string& line : result.refused) *spec.log << line << "\n";
+
   result.request = spec.request;
   result.path_options = spec.path_options;
   const PathSelection selection =
@@ -217,6 +248,7 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
         row.wall_ms = stats::summarize(r.times.wall_ms);
         fps_of(r.times.gpu_ms, row.fps_mean, row.fps_std);
         row.evals_per_pixel = evaluations_per_pixel(r.frame);
+        row.splits_per_pixel = splits_per_pixel(r.frame);
         if (name == result.baseline) baseline_frame = r.frame;
         if (baseline_frame) row.diff = diff_frames(r.frame, *baseline_frame);
         if (spec.accuracy) row.accuracy = spec.accuracy(cell.plan, r.frame);

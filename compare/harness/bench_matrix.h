@@ -56,6 +56,7 @@ struct BenchRow {
   // Mean of the frame's `steps` channel: function evaluations a pixel cost. The price of a
   // configuration that does not depend on the device or on the machine's load.
   double evals_per_pixel = 0;
+  double splits_per_pixel = 0;  // the mean of Frame::splits: bracket-search bisections
   std::string baseline;                    // the path diffed against
   std::optional<FrameDiff> diff;           // missing when the baseline could not render this cell
   std::map<std::string, double> accuracy;  // the accuracy hook's columns
@@ -68,6 +69,10 @@ struct BenchRow {
 struct BenchResult {
   std::vector<BenchRow> rows;  // scene, then test, refiner, step, size, then path
   std::vector<SkippedPath> skipped;
+  // Cells whose test does not apply to the scene's surfaces (descartes on a non-polynomial):
+  // "blobby: descartes: <why>". Left out of a matrix of several cells; a bench with no cell
+  // left is refused as the test's own error.
+  std::vector<std::string> refused;
   std::string baseline;
   RenderRequest request;
   PathOptions path_options;
@@ -84,11 +89,16 @@ ImageSize parse_image_size(const std::string& text, const std::string& key = "--
 // The mean of Frame::steps over the frame's pixels; NaN for an empty frame.
 double evaluations_per_pixel(const Frame& frame);
 
+// The mean of Frame::splits over the frame's pixels; NaN for an empty frame.
+double splits_per_pixel(const Frame& frame);
+
 // fps statistics of one row's GPU times (mean, std), as BenchRow documents them.
 void fps_of(const std::vector<double>& gpu_ms, double& mean, double& std);
 
 // The poster's experiment: its three scenes (three-spheres, torus, blobby under `scene_dir`)
-// x the four configurations (sign | taylor x bisection | ridders), each scene at its own step.
+// x every interval test (the poster's sign and taylor, and those added since) x bisection |
+// ridders, each scene at its own step. A test that does not apply to a scene (descartes on
+// blobby) is left out and listed in BenchResult::refused.
 BenchSpec poster_spec(const std::string& scene_dir);
 
 }  // namespace isotrace

@@ -122,6 +122,7 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
       j["wall_ms"] = json_distribution(r.wall_ms);
       j["fps"] = {{"mean", json_number(r.fps_mean)}, {"std", json_number(r.fps_std)}};
       j["evals_per_pixel"] = json_number(r.evals_per_pixel);
+      j["splits_per_pixel"] = json_number(r.splits_per_pixel);
       j["diff"] = r.diff ? json_diff(*r.diff) : nlohmann::json(nullptr);
     } else {
       j["error"] = r.error;
@@ -142,6 +143,7 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
         {"fast_math", result.path_options.fast_math},
         {"specialize", codegen::name_of(result.path_options.specialize)}}},
       {"unavailable", skipped},
+      {"refused", result.refused},
       {"rows", rows},
   };
   return doc.dump(2) + "\n";

@@ -129,6 +129,7 @@ std::string pareto_json(const ParetoResult& r, const std::string& date) {
       {"series", series},
       {"failed", failed},
       {"unavailable", skipped},
+      {"refused", r.bench.refused},
   };
   return doc.dump(2) + "\n";
 }

@@ -39,9 +39,11 @@ MarkdownTable path_table(const BenchResult& result, const std::string& path) {
                                      "GPU p50 ms",
                                      "GPU p95 ms",
                                      "wall p50 ms",
+                                     "evaluations / pixel",
+                                     "splits / pixel",
                                      "hit mismatches vs " + result.baseline,
                                      "median abs dZ vs " + result.baseline};
-  std::string align = "llrrrrrrr";
+  std::string align = "llrrrrrrrrr";
   const bool accuracy = has_accuracy(result);
   if (accuracy)
     for (const char* field : kPosterFigures) {
@@ -53,7 +55,7 @@ MarkdownTable path_table(const BenchResult& result, const std::string& path) {
     if (r.path != path) continue;
     std::vector<std::string> cells;
     if (!r.ok()) {
-      cells = {r.scene, r.configuration(), "failed", "-", "-", "-", "-", "-", r.error};
+      cells = {r.scene, r.configuration(), "failed", "-", "-", "-", "-", "-", "-", "-", r.error};
     } else {
       const bool diffed = r.diff.has_value();
       cells = {r.scene,
@@ -63,6 +65,8 @@ MarkdownTable path_table(const BenchResult& result, const std::string& path) {
                fixed(r.gpu_ms.p50, 3),
                fixed(r.gpu_ms.p95, 3),
                fixed(r.wall_ms.p50, 3),
+               sig_cell(r.evals_per_pixel),
+               sig_cell(r.splits_per_pixel),
                diffed ? std::to_string(r.diff->hit_mismatches) : "-",
                diffed ? sig_cell(r.diff->abs_dz.p50) : "-"};
     }
@@ -91,8 +95,8 @@ std::string poster_markdown(const BenchResult& result) {
   }
   std::ostringstream md;
   md << "# The poster's experiment\n\n"
-     << "Three scenes x four configurations (interval test + refiner), each scene at its own "
-        "step; "
+     << "Three scenes x every configuration (interval test + refiner) that applies to each, "
+        "each scene at its own step; "
      << sizes_of(result) << ", " << result.request.frames << " frames timed after "
      << result.request.warmup
      << " warm-up frames per row; GPU programs specialised on "
@@ -114,6 +118,7 @@ std::string poster_markdown(const BenchResult& result) {
        << path_table(result, paths[i]).str() << "\n";
   }
   for (const SkippedPath& s : result.skipped) md << "- " << skipped_line(s) << "\n";
+  for (const std::string& line : result.refused) md << "- " << line << "\n";
   return md.str();
 }
 

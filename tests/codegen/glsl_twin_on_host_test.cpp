@@ -154,7 +154,11 @@ TEST_P(GlslTwinOnTheHost, SpendsTheCoresEvaluationsAndFindsItsRootsOnEveryPixelW
     GTEST_SKIP() << "no host compiler at " << ISOTRACE_HOST_CXX;
   Scene scene = load_scene(GetParam().string());
   scene.image = {48, 27};
+  const Plan compiled = make_plan(scene);
   for (const std::string& test_name : interval_test_names()) {
+    // A test that does not apply to the scene (descartes on a non-polynomial) is refused by
+    // make_plan: PlanRefusals tests that.
+    if (!test_applies(*parse_interval_test(test_name), compiled)) continue;
     for (const std::string& refine_name : refiner_names()) {
       const IntervalTest test = *parse_interval_test(test_name);
       const Refiner refine = *parse_refiner(refine_name);

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "common/error.h"
+#include "common/march/method_names.h"
 #include "compare/harness/bench_matrix.h"
 #include "compare/report/bench_output.h"
 #include "compare/cli/commands.h"
@@ -228,11 +229,16 @@ TEST(PosterTable, ThreeScenesTimesFourConfigurationsPerPathWithFpsAndOurColumns)
   spec.request = RenderRequest{0, 1};
   spec.registry = registry;
   const BenchResult result = run_bench_matrix(spec);
-  ASSERT_EQ(result.rows.size(), 3u * 4u * 2u);
+  // Every test on each scene, but descartes on blobby (not a polynomial): left out, listed.
+  const size_t configurations = (3u * interval_test_names().size() - 1u) * 2u;
+  ASSERT_EQ(result.rows.size(), configurations * 2u);
+  ASSERT_EQ(result.refused.size(), 1u);
   std::set<std::pair<std::string, std::string>> cells;
   for (const BenchRow& r : result.rows)
     if (r.path == "cpu") cells.insert({r.scene, r.configuration()});
-  EXPECT_EQ(cells.size(), 12u);
+  EXPECT_EQ(cells.size(), configurations);
+  EXPECT_TRUE(cells.count({"torus", "descartes + ridders"}));
+  EXPECT_TRUE(cells.count({"blobby", "interval + bisection"}));
   EXPECT_TRUE(cells.count({"blobby", "taylor + ridders"}));
   EXPECT_TRUE(cells.count({"three-spheres", "sign + bisection"}));
   for (const BenchRow& r : result.rows)
@@ -241,8 +247,8 @@ TEST(PosterTable, ThreeScenesTimesFourConfigurationsPerPathWithFpsAndOurColumns)
     }
 
   const std::string md = poster_markdown(result);
-  EXPECT_EQ(table_rows_in_section(md, "## cpu on "), 12u) << md;
-  EXPECT_EQ(table_rows_in_section(md, "## twin on Fake twin"), 12u) << md;
+  EXPECT_EQ(table_rows_in_section(md, "## cpu on "), configurations) << md;
+  EXPECT_EQ(table_rows_in_section(md, "## twin on Fake twin"), configurations) << md;
   for (const char* column :
        {"mean fps", "std fps", "GPU p50 ms", "GPU p95 ms", "wall p50 ms", "hit mismatches vs cpu"})
     EXPECT_NE(md.find(column), std::string::npos) << column;
@@ -265,8 +271,10 @@ TEST(BenchCommand, WritesCsvJsonAndForThePosterItsMarkdownPrintedLast) {
   const std::string printed = out.str();
   ASSERT_GE(printed.size(), md.size());
   EXPECT_EQ(printed.substr(printed.size() - md.size()), md);
-  EXPECT_EQ(csv_rows(test_support::read_text_file(args.output + ".csv")).size(), 1u + 12u);
-  EXPECT_EQ(nlohmann::json::parse(test_support::read_text_file(args.output + ".json")).at("rows").size(), 12u);
+  // Every configuration that applies to each poster scene (descartes not on blobby).
+  const size_t rows = (3u * interval_test_names().size() - 1u) * 2u;
+  EXPECT_EQ(csv_rows(test_support::read_text_file(args.output + ".csv")).size(), 1u + rows);
+  EXPECT_EQ(nlohmann::json::parse(test_support::read_text_file(args.output + ".json")).at("rows").size(), rows);
 
   BenchArgs both = args;
   both.scenes = {"scenes/default.toml"};
@@ -274,6 +282,22 @@ TEST(BenchCommand, WritesCsvJsonAndForThePosterItsMarkdownPrintedLast) {
   BenchArgs none = args;
   none.poster = false;
   EXPECT_THROW(run_bench(none, out, nullptr), Error);
+}
+
+TEST(BenchRefusals, ABenchLeavesOutTheCellsATestRefusesAndRefusesABenchOfNoneLeft) {
+  BenchSpec spec = poster_spec("scenes/poster");
+  spec.tests = {"descartes"};
+  spec.refiners = {"bisection"};
+  spec.paths = {"cpu"};
+  spec.sizes = {{16, 9}};
+  spec.request = RenderRequest{0, 1};
+  spec.registry = testing::fake_registry({});
+  const BenchResult r = run_bench_matrix(spec);
+  EXPECT_EQ(r.rows.size(), 2u);  // three-spheres and torus
+  ASSERT_EQ(r.refused.size(), 1u);
+  EXPECT_NE(r.refused[0].find("blobby"), std::string::npos) << r.refused[0];
+  spec.scenes = {"scenes/poster/blobby.toml"};
+  EXPECT_THROW(run_bench_matrix(spec), Error);
 }
 
 }  // namespace

@@ -49,6 +49,8 @@ const std::map<std::string, std::string>& twin_table() {
       {"fires", "test_fires"}, {"begin", "test_begin"}, {"step", "test_step"},
       {"check", "test_check"}, {"widen", "test_widen"}, {"distance_step", "distance_step"},
       {"taylor_fires", "taylor_fires"}, {"narrow", "narrow"},
+      // ray_poly.h, twinned by glsl/ray_poly.glsl
+      {"descartes_slack", "descartes_slack"}, {"descartes_may_have_root", "descartes_may_have_root"},
       {"refine", "refine"},
       // march_core.h
       {"operator()", "ray_f"}, {"sample_at", "sample_at"}, {"find_bracket", "find_bracket"},
@@ -200,7 +202,9 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
   for (const auto& file : glsl_test::scene_files()) {
     Scene scene = load_scene(file.string());
     scene.image = {64, 36};
+    const Plan compiled = make_plan(scene);
     for (const std::string& test_name : interval_test_names()) {
+      if (!test_applies(*parse_interval_test(test_name), compiled)) continue;  // refused
       for (const std::string& refine_name : refiner_names()) {
         const IntervalTest test = *parse_interval_test(test_name);
         const Refiner refine = *parse_refiner(refine_name);
@@ -223,7 +227,9 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
           if (file.stem() == "far-object" && run.policy == codegen::Specialization::constants) {
             these.psnr_db = 75.0;
             these.evaluations_rel = 0.1;
-            if (!traits_of(test).fixed_step) {
+            // A test that never misses splits every bracket down to its first leaf, so it meets
+            // the same noise at each of those ends (interval, affine, descartes).
+            if (!traits_of(test).fixed_step || traits_of(test).never_misses) {
               these.psnr_db = 30.0;
               these.evaluations_rel = 0.15;
               these.invalid_mismatch_share = 0.01;
@@ -236,6 +242,11 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
           // masks equal, max |dZ| 2e-6).
           if (file.stem() == "tiny-object" && run.policy == codegen::Specialization::constants)
             these.psnr_db = 30.0;
+          // Ripples of sin(60 x) sin(60 z) under `constants`: llvmpipe folds the known bounds
+          // into the sines and the splits of the never-missing tests end a few ulps apart
+          // (seen: PSNR 58 dB, max |dZ| 6e-5, the hit masks equal).
+          if (file.stem() == "steep-ripples" && run.policy == codegen::Specialization::constants)
+            these.psnr_db = 50.0;
           glsl_test::expect_agreement(cpu, run.path->render(plan, {}).frame,
                                       file.filename().string() + " " + std::string(name_of(test)) +
                                           " + " + std::string(name_of(refine)) + " (" +

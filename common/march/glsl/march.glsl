@@ -26,10 +26,32 @@ struct Found {
 // search_leaf): golden-section search for the least |f|; a sign change met on the way is a
 // bracket; a least |f| that fell to validity_shrink of the smaller end |f| while the search
 // narrowed to a quarter of the leaf is a tangent root; otherwise the bound was loose.
+// A leaf with a NaN at one end only is bisected towards the domain boundary it holds.
 Found search_leaf(int k, Ray ray, Bracket leaf, inout Tally tally) {
   ++tally.uncertain;
-  float g = 0.38196601125010515;  // 1 - 1 / golden ratio
   float width = leaf.hi - leaf.lo;
+  if (is_nan(leaf.f_lo) != is_nan(leaf.f_hi)) {
+    bool nan_hi = is_nan(leaf.f_hi);
+    float ok = nan_hi ? leaf.lo : leaf.hi;
+    float bad = nan_hi ? leaf.hi : leaf.lo;
+    float f_ok = nan_hi ? leaf.f_lo : leaf.f_hi;
+    float tol = min(sc.march.tolerance, width / 16.0);
+    for (int it = 0; it < sc.march.max_refine && abs(bad - ok) > tol; ++it) {
+      float mid = 0.5 * (ok + bad);
+      float f_mid = ray_f(k, ray, mid, tally);
+      if (is_nan(f_mid)) {
+        bad = mid;
+      } else if (sign_change(f_ok, f_mid)) {
+        Bracket br = nan_hi ? Bracket(ok, mid, f_ok, f_mid) : Bracket(mid, ok, f_mid, f_ok);
+        return Found(kFoundBracket, br, mid);
+      } else {
+        ok = mid;
+        f_ok = f_mid;
+      }
+    }
+    return Found(kFoundNothing, leaf, leaf.lo);
+  }
+  float g = 0.38196601125010515;  // 1 - 1 / golden ratio
   float start = min(abs(leaf.f_lo), abs(leaf.f_hi));
   float lo = leaf.lo;
   float hi = leaf.hi;
@@ -76,7 +98,8 @@ Found search_leaf(int k, Ray ray, Bracket leaf, inout Tally tally) {
 // max_split; the array has at least one entry).
 Found find_bracket(int k, Ray ray, Sample a, Sample b, inout TestState st, inout Tally tally) {
   Found found = Found(kFoundNothing, Bracket(a.t, b.t, a.f, b.f), a.t);
-  if (sign_change(a.f, b.f)) {
+  // A test that never misses splits a sign change on to the first leaf (march_core.h).
+  if (!kNeverMisses && sign_change(a.f, b.f)) {
     found.kind = kFoundBracket;
     return found;
   }
@@ -91,7 +114,7 @@ Found find_bracket(int k, Ray ray, Sample a, Sample b, inout TestState st, inout
   // One interval of the binary tree per pass: at most 2^(depth_cap + 1) - 1 of them.
   int intervals = (2 << depth_cap) - 1;
   for (int n = 0; n < intervals; ++n) {
-    if (sign_change(lo.f, hi.f)) {
+    if (sign_change(lo.f, hi.f) && (!kNeverMisses || depth == depth_cap)) {
       found.kind = kFoundBracket;
       found.bracket = Bracket(lo.t, hi.t, lo.f, hi.f);
       return found;
