@@ -56,6 +56,7 @@ std::vector<std::string> csv_cells(const BenchRow& r) {
       num(r.fps_mean),
       num(r.fps_std),
       num(r.evals_per_pixel),
+      num(r.splits_per_pixel),
       r.baseline,
       diffed ? std::to_string(r.diff->hit_mismatches) : "",
       diffed ? sig(r.diff->abs_dz.p50) : "",
@@ -75,7 +76,7 @@ const std::vector<std::string>& bench_csv_columns() {
       "specialize",  "gpu_n",       "gpu_mean_ms",    "gpu_std_ms",    "gpu_p50_ms",
       "gpu_p95_ms",  "wall_n",         "wall_mean_ms",  "wall_std_ms",
       "wall_p50_ms", "wall_p95_ms",    "fps_mean",      "fps_std",
-      "evals_per_pixel", "baseline",   "hit_mismatches", "median_abs_dz",
+      "evals_per_pixel", "splits_per_pixel", "baseline",   "hit_mismatches", "median_abs_dz",
       "psnr_db",     "rgb_rmse",       "error"};
   return columns;
 }
