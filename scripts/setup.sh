@@ -4,9 +4,21 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 
+# A name ending in "?" is optional: installed where the registry has it (Debian's `chromium`;
+# Ubuntu 24.04 ships Chromium as a snap only), skipped with a message elsewhere. What needs it
+# skips its tests there, saying why.
 missing=()
 while read -r pkg; do
   [[ -z "$pkg" || "$pkg" == \#* ]] && continue
+  if [[ "$pkg" == *\? ]]; then
+    pkg="${pkg%\?}"
+    if ! apt-cache show "$pkg" >/dev/null 2>&1 ||
+        apt-cache policy "$pkg" | grep -q "Candidate: (none)"; then
+      dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" ||
+        echo "setup: optional package $pkg is not in this system's registry; skipped"
+      continue
+    fi
+  fi
   if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
     missing+=("$pkg")
   fi

@@ -22,6 +22,17 @@ const std::vector<AccuracyFigure>& accuracy_figures() {
   return figures;
 }
 
+const std::vector<ContextFigure>& accuracy_context_figures() {
+  static const std::vector<ContextFigure> figures = {
+      {"compared", "pixels compared (certified by the reference)"},
+      {"reference_roots", "pixels with a certified root"},
+      {"path_hits", "pixels the path hit"},
+      {"correct_hits", "correct hits"},
+      {"invalid_roots", "invalid roots met (all pixels)"},
+  };
+  return figures;
+}
+
 const AccuracyFigure* find_accuracy_figure(std::string_view name) {
   for (const AccuracyFigure& f : accuracy_figures())
     if (name == f.metric || name == f.field) return &f;

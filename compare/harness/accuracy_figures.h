@@ -19,6 +19,17 @@ struct AccuracyFigure {
 // the validity check did, what the reference could not certify.
 const std::vector<AccuracyFigure>& accuracy_figures();
 
+// The figures that give the error figures their context, in reading order, each with the
+// heading a reader sees: how many pixels were compared, how many had a root, how many the
+// path hit and got right, how many invalid roots it met. Everything else the accuracy hook
+// returns (thresholds, the reference's own time, |dt|'s sample size) is said in a report's
+// prose or stays in report.json under its field name.
+struct ContextFigure {
+  const char* field;  // accuracy_fields() name
+  const char* label;  // row heading
+};
+const std::vector<ContextFigure>& accuracy_context_figures();
+
 // By metric or field name ("dt_p99" or "dt.p99"); null when there is no such figure.
 const AccuracyFigure* find_accuracy_figure(std::string_view name);
 

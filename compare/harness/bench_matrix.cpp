@@ -12,6 +12,7 @@
 #include "common/scene/scene_loader.h"
 #include "common/size_text.h"
 #include "compare/harness/device_notes.h"
+#include "compare/harness/gpu_clock.h"
 
 namespace isotrace {
 namespace {
@@ -206,6 +207,7 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
       }
       BenchRow row = row_of(cell, name, spec.request);
       row.device = path->device();
+      row.gpu_time_na = gpu_time_not_meaningful(name, row.device);
       row.baseline = result.baseline;
       try {
         RenderResult r = path->render(cell.plan, spec.request);
@@ -215,7 +217,7 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
           row.gl_work_group = g->second;
         row.gpu_ms = stats::summarize(r.times.gpu_ms);
         row.wall_ms = stats::summarize(r.times.wall_ms);
-        fps_of(r.times.gpu_ms, row.fps_mean, row.fps_std);
+        if (row.gpu_time_na.empty()) fps_of(r.times.gpu_ms, row.fps_mean, row.fps_std);
         row.evals_per_pixel = evaluations_per_pixel(r.frame);
         if (name == result.baseline) baseline_frame = r.frame;
         if (baseline_frame) row.diff = diff_frames(r.frame, *baseline_frame);

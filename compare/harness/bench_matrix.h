@@ -50,6 +50,9 @@ struct BenchRow {
   int width = 0, height = 0;
   int warmup = 0, frames = 0;
   stats::Distribution gpu_ms, wall_ms;  // n == 0 when the row failed
+  // Non-empty when the GPU clock does not bracket this path's work (gpu_clock.h): the GPU
+  // figures and the fps are then "n/a" in the tables, empty in the CSV, null in the JSON.
+  std::string gpu_time_na;
   // Frames per second from the GPU time, 1000 / ms per frame, then their mean and sample
   // standard deviation: what the poster's table gives. NaN when the row has no positive time.
   double fps_mean = 0, fps_std = 0;

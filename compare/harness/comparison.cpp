@@ -1,5 +1,7 @@
 #include "compare/harness/comparison.h"
 
+#include "compare/harness/gpu_clock.h"
+
 namespace isotrace {
 namespace {
 
@@ -64,6 +66,7 @@ Comparison run_comparison(const Plan& plan, const CompareSpec& spec) {
     }
     run.result.frame.metadata["path"] = run.path;
     run.result.frame.metadata["device"] = run.device;
+    run.gpu_time_na = gpu_time_not_meaningful(run.path, run.device);
     run.hit_pixels = count_hits(run.result.frame);
     run.invalid_pixels = count_invalid(run.result.frame);
     if (spec.accuracy) run.accuracy = spec.accuracy(plan, run.result.frame);
@@ -83,7 +86,11 @@ Comparison run_comparison(const Plan& plan, const CompareSpec& spec) {
       pair.diff = diff_frames(c.runs[a].result.frame, c.runs[b].result.frame);
       const FrameTimes& ta = c.runs[a].result.times;
       const FrameTimes& tb = c.runs[b].result.times;
-      pair.gpu_ratio = ratio_or_note(ta.gpu_ms, tb.gpu_ms, "gpu", pair.ratio_note);
+      for (const PathRun* r : {&c.runs[a], &c.runs[b]})
+        if (!r->gpu_time_na.empty() && pair.gpu_ratio_na.empty())
+          pair.gpu_ratio_na = r->label + ": " + r->gpu_time_na;
+      if (pair.gpu_ratio_na.empty())
+        pair.gpu_ratio = ratio_or_note(ta.gpu_ms, tb.gpu_ms, "gpu", pair.ratio_note);
       pair.wall_ratio = ratio_or_note(ta.wall_ms, tb.wall_ms, "wall", pair.ratio_note);
       c.pairs.push_back(std::move(pair));
     }

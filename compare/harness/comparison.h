@@ -34,6 +34,9 @@ struct PathRun {
   std::string device;   // Path::device()
   RenderResult result;  // the last measured frame and every measured frame's times
   stats::Distribution gpu_ms, wall_ms;
+  // Non-empty when the GPU clock does not bracket this path's work (gpu_clock.h): its GPU
+  // figures are then shown as "n/a" with this reason, the wall time in their place.
+  std::string gpu_time_na;
   size_t hit_pixels = 0;
   size_t invalid_pixels = 0;               // pixels whose ray met at least one invalid root
   std::map<std::string, double> accuracy;  // empty unless CompareSpec::accuracy is set
@@ -46,6 +49,9 @@ struct PairComparison {
   // ratio_note) when a sample cannot give one, e.g. a median of 0 ms.
   std::optional<stats::RatioEstimate> gpu_ratio, wall_ratio;
   std::string ratio_note;
+  // Non-empty (and gpu_ratio missing) when either path's GPU time means nothing: the path's
+  // label and gpu_time_na. The wall-time ratio is the one to read then.
+  std::string gpu_ratio_na;
 };
 
 struct CompareSpec {

@@ -28,6 +28,8 @@ std::set<std::string> accuracy_keys(const BenchResult& result) {
 std::vector<std::string> csv_cells(const BenchRow& r) {
   const bool ok = r.ok();
   auto num = [&](double v) { return ok ? sig(v) : std::string(); };
+  // GPU figures of a clock that does not bracket the work are left empty (gpu_clock.h).
+  auto gpu_num = [&](double v) { return r.gpu_time_na.empty() ? num(v) : std::string(); };
   const bool diffed = ok && r.diff;
   std::vector<std::string> cells = {
       r.scene,
@@ -44,23 +46,24 @@ std::vector<std::string> csv_cells(const BenchRow& r) {
       r.gl_work_group,
       r.specialize,
       ok ? std::to_string(r.gpu_ms.n) : "",
-      num(r.gpu_ms.mean),
-      num(r.gpu_ms.std),
-      num(r.gpu_ms.p50),
-      num(r.gpu_ms.p95),
+      gpu_num(r.gpu_ms.mean),
+      gpu_num(r.gpu_ms.std),
+      gpu_num(r.gpu_ms.p50),
+      gpu_num(r.gpu_ms.p95),
       ok ? std::to_string(r.wall_ms.n) : "",
       num(r.wall_ms.mean),
       num(r.wall_ms.std),
       num(r.wall_ms.p50),
       num(r.wall_ms.p95),
-      num(r.fps_mean),
-      num(r.fps_std),
+      gpu_num(r.fps_mean),
+      gpu_num(r.fps_std),
       num(r.evals_per_pixel),
       r.baseline,
       diffed ? std::to_string(r.diff->hit_mismatches) : "",
       diffed ? sig(r.diff->abs_dz.p50) : "",
       diffed ? psnr_text(r.diff->psnr_db, r.diff->colour_identical()) : "",
       diffed ? sig(r.diff->rgb_rmse) : "",
+      r.gpu_time_na,
       r.error};
   return cells;
 }
@@ -76,7 +79,7 @@ const std::vector<std::string>& bench_csv_columns() {
       "gpu_p95_ms",  "wall_n",         "wall_mean_ms",  "wall_std_ms",
       "wall_p50_ms", "wall_p95_ms",    "fps_mean",      "fps_std",
       "evals_per_pixel", "baseline",   "hit_mismatches", "median_abs_dz",
-      "psnr_db",     "rgb_rmse",       "error"};
+      "psnr_db",     "rgb_rmse",       "gpu_time_na",   "error"};
   return columns;
 }
 
@@ -119,6 +122,7 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
     };
     if (r.ok()) {
       j["gpu_ms"] = json_distribution(r.gpu_ms);
+      if (!r.gpu_time_na.empty()) j["gpu_time_na"] = r.gpu_time_na;
       j["wall_ms"] = json_distribution(r.wall_ms);
       j["fps"] = {{"mean", json_number(r.fps_mean)}, {"std", json_number(r.fps_std)}};
       j["evals_per_pixel"] = json_number(r.evals_per_pixel);

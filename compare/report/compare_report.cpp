@@ -38,17 +38,11 @@ std::vector<std::string> comparison_notes(const Comparison& c) {
     host_path |= driver_of(r.result.frame.metadata) == "none (host code)";
   }
   if (std::string hopper = hopper_note(devices); !hopper.empty()) notes.push_back(hopper);
-  for (const PathRun& r : c.runs) {
-    // Seen on llvmpipe: the fragment path's timer queries give 0.05 ms for a 1280x720 frame
-    // whose wall time is 65 ms (0.3 of 4.8 ms at 320x180), while the compute path's bracket
-    // 90 % of its wall time. A GPU time that small beside the wall time is not the frame's cost.
-    if (r.device.find("llvmpipe") == std::string::npos || !(r.gpu_ms.p50 < 0.25 * r.wall_ms.p50))
-      continue;
-    notes.push_back(r.label + " on llvmpipe: its median GPU time (" + fixed(r.gpu_ms.p50, 3) +
-                    " ms) is a small fraction of its wall time (" + fixed(r.wall_ms.p50, 3) +
-                    " ms). Mesa's CPU rasteriser defers the fragment work to the flush, outside "
-                    "the timer queries, so the wall time is this path's cost here.");
-  }
+  for (const PathRun& r : c.runs)
+    if (!r.gpu_time_na.empty())
+      notes.push_back(r.label + " on " + r.device + ": GPU time n/a. " + r.gpu_time_na +
+                      ". Its GPU-time ratios are n/a as well; the wall-time ratios are the ones "
+                      "to read.");
   if (host_path)
     notes.push_back(
         "For paths that run on the host (cpu, reference) the GPU time is the "
@@ -67,16 +61,16 @@ std::string pair_math_mode(const Comparison& c, const PairComparison& pair) {
 }
 
 std::string frame_time_svg(const Comparison& c, FrameClock clock) {
-  std::vector<NamedSamples> series;
+  const bool gpu = clock == FrameClock::gpu;
+  std::vector<TimeSeries> series;
   for (const PathRun& r : c.runs)
-    series.push_back({r.label + " (" + r.device + ")",
-                      clock == FrameClock::gpu ? r.result.times.gpu_ms : r.result.times.wall_ms});
-  const std::string what = clock == FrameClock::gpu
-                               ? ": GPU time per frame, "
-                               : ": wall time per frame (issue to readback), ";
-  return svg_histograms(c.plan.scene_name + what + std::to_string(c.plan.image.width) + "x" +
-                            std::to_string(c.plan.image.height),
-                        series, "ms");
+    series.push_back({r.label, r.device, gpu ? r.result.times.gpu_ms : r.result.times.wall_ms,
+                      gpu ? r.gpu_time_na : ""});
+  const std::string size =
+      std::to_string(c.plan.image.width) + "x" + std::to_string(c.plan.image.height);
+  return svg_time_cdf(c.plan.scene_name + " " + size +
+                          (gpu ? ": GPU time per frame" : ": wall time per frame, issue to readback"),
+                      series, gpu ? "GPU time per frame (ms)" : "wall time per frame (ms)", "ms");
 }
 
 ReportFiles write_compare_report(const Comparison& c, const std::string& dir) {

@@ -1,5 +1,6 @@
 // The few lines `isotrace compare` prints: enough to read the result without opening the
-// report, and the report's name for the rest.
+// report, and the report's name for the rest. A GPU figure whose clock does not bracket the
+// work is "n/a" here as in the report (gpu_clock.h), and the wall-time ratio stands beside it.
 #include <iomanip>
 #include <ostream>
 
@@ -7,6 +8,13 @@
 #include "compare/report/number_text.h"
 
 namespace isotrace {
+namespace {
+
+std::string ratio_text(const stats::RatioEstimate& r) {
+  return fixed(r.ratio, 3) + " [" + fixed(r.lo, 3) + ", " + fixed(r.hi, 3) + "]";
+}
+
+}  // namespace
 
 void print_compare_summary(const Comparison& c, std::ostream& out) {
   const Plan& p = c.plan;
@@ -18,11 +26,14 @@ void print_compare_summary(const Comparison& c, std::ostream& out) {
       << codegen::name_of(c.path_options.specialize) << "\n";
   size_t width = 4;
   for (const PathRun& r : c.runs) width = std::max(width, r.label.size());
-  for (const PathRun& r : c.runs)
+  for (const PathRun& r : c.runs) {
+    const bool gpu = r.gpu_time_na.empty();
+    auto gpu_ms = [&](double v) { return gpu ? fixed(v, 3) + " ms" : std::string("n/a"); };
     out << "  " << std::left << std::setw(int(width)) << r.label << std::right << "  gpu median "
-        << std::setw(9) << fixed(r.gpu_ms.p50, 3) << " ms, std " << std::setw(8)
-        << fixed(r.gpu_ms.std, 3) << " ms, wall median " << std::setw(9) << fixed(r.wall_ms.p50, 3)
-        << " ms  (" << r.device << ")\n";
+        << std::setw(12) << gpu_ms(r.gpu_ms.p50) << ", std " << std::setw(11) << gpu_ms(r.gpu_ms.std)
+        << ", wall median " << std::setw(9) << fixed(r.wall_ms.p50, 3) << " ms  (" << r.device
+        << ")\n";
+  }
   for (const PathRun& r : c.runs) {
     if (r.accuracy.empty()) continue;
     auto figure = [&](const char* name) {
@@ -42,9 +53,13 @@ void print_compare_summary(const Comparison& c, std::ostream& out) {
     out << "  " << c.runs[pair.a].label << " vs " << c.runs[pair.b].label << ": "
         << d.hit_mismatches << " hit mismatches, median |dZ| " << sig_cell(d.abs_dz.p50)
         << ", PSNR " << psnr_text(d.psnr_db, d.colour_identical()) << " dB";
-    if (pair.gpu_ratio)
-      out << ", gpu time ratio " << fixed(pair.gpu_ratio->ratio, 3) << " ["
-          << fixed(pair.gpu_ratio->lo, 3) << ", " << fixed(pair.gpu_ratio->hi, 3) << "]";
+    if (pair.gpu_ratio) out << ", gpu time ratio " << ratio_text(*pair.gpu_ratio);
+    if (!pair.gpu_ratio_na.empty()) {
+      // The reason in full is the note below; here, whose clock it is.
+      const PathRun& na = c.runs[c.runs[pair.a].gpu_time_na.empty() ? pair.b : pair.a];
+      out << ", gpu time ratio n/a (" << na.label << "'s GPU clock does not bracket its work)";
+    }
+    if (pair.wall_ratio) out << ", wall time ratio " << ratio_text(*pair.wall_ratio);
     if (const std::string math = pair_math_mode(c, pair); !math.empty()) out << " (" << math << ")";
     out << "\n";
   }

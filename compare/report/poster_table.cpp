@@ -56,12 +56,14 @@ MarkdownTable path_table(const BenchResult& result, const std::string& path) {
       cells = {r.scene, r.configuration(), "failed", "-", "-", "-", "-", "-", r.error};
     } else {
       const bool diffed = r.diff.has_value();
+      // A GPU clock that does not bracket the work gives no frame rate (gpu_clock.h).
+      const bool gpu = r.gpu_time_na.empty();
       cells = {r.scene,
                r.configuration(),
-               fixed(r.fps_mean, 1),
-               fixed(r.fps_std, 1),
-               fixed(r.gpu_ms.p50, 3),
-               fixed(r.gpu_ms.p95, 3),
+               gpu ? fixed(r.fps_mean, 1) : "n/a",
+               gpu ? fixed(r.fps_std, 1) : "n/a",
+               gpu ? fixed(r.gpu_ms.p50, 3) : "n/a",
+               gpu ? fixed(r.gpu_ms.p95, 3) : "n/a",
                fixed(r.wall_ms.p50, 3),
                diffed ? std::to_string(r.diff->hit_mismatches) : "-",
                diffed ? sig_cell(r.diff->abs_dz.p50) : "-"};
@@ -109,9 +111,13 @@ std::string poster_markdown(const BenchResult& result) {
     std::string math;
     for (const BenchRow& r : result.rows)
       if (r.path == paths[i] && !r.cuda_math.empty()) math = r.cuda_math;
+    std::string na;
+    for (const BenchRow& r : result.rows)
+      if (r.path == paths[i] && !r.gpu_time_na.empty()) na = r.gpu_time_na;
     md << "## " << paths[i] << " on " << devices[i].device
-       << (math.empty() ? "" : " (CUDA " + math + ")") << "\n\n"
-       << path_table(result, paths[i]).str() << "\n";
+       << (math.empty() ? "" : " (CUDA " + math + ")") << "\n\n";
+    if (!na.empty()) md << "GPU time and fps n/a: " << na << ".\n\n";
+    md << path_table(result, paths[i]).str() << "\n";
   }
   for (const SkippedPath& s : result.skipped) md << "- " << skipped_line(s) << "\n";
   return md.str();

@@ -23,6 +23,9 @@ nlohmann::json json_run(const PathRun& r, const ReportFiles::Images& files) {
       {"metadata", metadata},
       {"frames", r.gpu_ms.n},
       {"gpu_ms", json_distribution(r.gpu_ms)},
+      // Empty when the GPU time is the frame's cost; else why it is not (gpu_clock.h), and
+      // every GPU-time ratio of this path is null with that reason.
+      {"gpu_time_na", r.gpu_time_na},
       {"wall_ms", json_distribution(r.wall_ms)},
       {"samples", {{"gpu_ms", r.result.times.gpu_ms}, {"wall_ms", r.result.times.wall_ms}}},
       {"hit_pixels", r.hit_pixels},
@@ -45,6 +48,7 @@ nlohmann::json json_pair(const Comparison& c, const PairComparison& p, const Hea
       {"heatmaps", {{"colour", f.colour}, {"depth", f.depth}, {"hit_mask", f.hit_mask}}},
   };
   if (!p.ratio_note.empty()) j["ratio_note"] = p.ratio_note;
+  if (!p.gpu_ratio_na.empty()) j["gpu_ratio_na"] = p.gpu_ratio_na;
   return j;
 }
 

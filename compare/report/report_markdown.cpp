@@ -2,6 +2,7 @@
 // then the tables (paths, what did not run, speed ratios, image differences, accuracy when
 // the accuracy hook supplies it), the pictures by relative link, and every option, so that the file
 // says how to reproduce its own result.
+#include <cmath>
 #include <set>
 #include <sstream>
 
@@ -11,6 +12,7 @@
 #include "compare/harness/device_notes.h"
 #include "compare/report/markdown_table.h"
 #include "compare/report/number_text.h"
+#include "compare/report/option_labels.h"
 
 namespace isotrace {
 namespace {
@@ -49,8 +51,10 @@ void paths_table(const Comparison& c, std::ostream& md) {
     if (!math.empty()) driver += ", " + math;
     const std::string policy = specialization_of(r.result.frame.metadata);
     if (!policy.empty()) driver += ", specialised on " + policy;
-    t.add({code(r.label), r.device, driver, std::to_string(r.gpu_ms.n), ms(r.gpu_ms.p50),
-           ms(r.gpu_ms.mean), ms(r.gpu_ms.std), ms(r.gpu_ms.p95), ms(r.gpu_ms.max),
+    // A GPU clock that does not bracket the work prints no GPU figure (gpu_clock.h).
+    auto gpu = [&](double v) { return r.gpu_time_na.empty() ? ms(v) : std::string("n/a"); };
+    t.add({code(r.label), r.device, driver, std::to_string(r.gpu_ms.n), gpu(r.gpu_ms.p50),
+           gpu(r.gpu_ms.mean), gpu(r.gpu_ms.std), gpu(r.gpu_ms.p95), gpu(r.gpu_ms.max),
            ms(r.wall_ms.p50), ms(r.wall_ms.p95), std::to_string(r.hit_pixels),
            std::to_string(r.invalid_pixels)});
   }
@@ -64,7 +68,8 @@ void paths_table(const Comparison& c, std::ostream& md) {
   md << "\n";
 }
 
-std::string ratio_cell(const std::optional<stats::RatioEstimate>& r) {
+std::string ratio_cell(const std::optional<stats::RatioEstimate>& r, bool not_meaningful = false) {
+  if (not_meaningful) return "n/a";
   if (!r) return "-";
   return fixed(r->ratio, 3) + " [" + fixed(r->lo, 3) + ", " + fixed(r->hi, 3) + "]";
 }
@@ -74,11 +79,16 @@ void ratio_table(const Comparison& c, std::ostream& md) {
   MarkdownTable t(
       {"a / b", "GPU time ratio [95% CI]", "wall time ratio [95% CI]", "CUDA math", "note"},
       "lrrll");
-  for (const PairComparison& p : c.pairs)
-    t.add({code(c.runs[p.a].label) + " / " + code(c.runs[p.b].label), ratio_cell(p.gpu_ratio),
-           ratio_cell(p.wall_ratio), pair_math_mode(c, p), p.ratio_note});
-  const int confidence =
-      c.pairs.front().gpu_ratio ? int(c.pairs.front().gpu_ratio->confidence * 100 + 0.5) : 95;
+  for (const PairComparison& p : c.pairs) {
+    std::string note = p.gpu_ratio_na.empty() ? "" : "GPU time n/a: " + p.gpu_ratio_na;
+    if (!p.ratio_note.empty()) note += (note.empty() ? "" : "; ") + p.ratio_note;
+    t.add({code(c.runs[p.a].label) + " / " + code(c.runs[p.b].label),
+           ratio_cell(p.gpu_ratio, !p.gpu_ratio_na.empty()), ratio_cell(p.wall_ratio),
+           pair_math_mode(c, p), note});
+  }
+  const auto& first = c.pairs.front();
+  const auto& estimate = first.gpu_ratio ? first.gpu_ratio : first.wall_ratio;
+  const int confidence = estimate ? int(estimate->confidence * 100 + 0.5) : 95;
   md << "## Speed ratios\n\nRatio of medians, median(a) / median(b): above 1, a is slower. "
      << "Percentile bootstrap " << confidence << "% interval.\n\n"
      << t.str() << "\n";
@@ -107,17 +117,17 @@ void diff_table(const Comparison& c, std::ostream& md) {
 }
 
 // The accuracy figures, one row per figure and one column per path (there are far more figures
-// than paths): the error figures of accuracy_figures() first, in its order, then whatever else
-// the hook returned (pixel counts, thresholds, the reference's own time) by name.
+// than paths): the error figures of accuracy_figures() in its order, then their context
+// (accuracy_context_figures()), each under its reader's name. The rest of what the hook returns
+// (thresholds, the reference's time) is said in the prose, or is in report.json only.
 void accuracy_table(const Comparison& c, std::ostream& md) {
-  std::set<std::string> keys;
+  const PathRun* measured = nullptr;
   for (const PathRun& r : c.runs)
-    for (const auto& kv : r.accuracy) keys.insert(kv.first);
-  if (keys.empty()) return;
+    if (!r.accuracy.empty() && !measured) measured = &r;
+  if (!measured) return;
   std::vector<std::pair<std::string, std::string>> rows;  // (field, heading)
-  for (const AccuracyFigure& f : accuracy_figures())
-    if (keys.erase(f.field)) rows.push_back({f.field, f.label});
-  for (const std::string& k : keys) rows.push_back({k, k});
+  for (const AccuracyFigure& f : accuracy_figures()) rows.push_back({f.field, f.label});
+  for (const ContextFigure& f : accuracy_context_figures()) rows.push_back({f.field, f.label});
   std::vector<std::string> header{"figure"};
   for (const PathRun& r : c.runs) header.push_back(code(r.label));
   std::string align(c.runs.size() + 1, 'r');
@@ -125,18 +135,33 @@ void accuracy_table(const Comparison& c, std::ostream& md) {
   MarkdownTable t(header, align);
   for (const auto& [field, heading] : rows) {
     std::vector<std::string> row{heading};
+    bool any = false;
     for (const PathRun& r : c.runs) {
       auto it = r.accuracy.find(field);
+      any |= it != r.accuracy.end();
       row.push_back(it == r.accuracy.end() ? "-" : sig_cell(it->second));
     }
-    t.add(row);
+    if (any) t.add(row);
   }
+  auto figure = [&](const char* name) {
+    auto it = measured->accuracy.find(name);
+    return it == measured->accuracy.end() ? std::nan("") : it->second;
+  };
+  double reference_ms = 0;
+  for (const PathRun& r : c.runs)
+    if (auto it = r.accuracy.find("reference.ms"); it != r.accuracy.end()) reference_ms += it->second;
   md << "## Accuracy against the reference\n\nEvery path's last frame against the certified "
         "reference (double precision, interval arithmetic). Counts are pixels; uncertain "
         "pixels (the reference could not certify them) are left out of every other count. A "
-        "hit is correct within max(100 x tolerance, 1e-4 t); |dt| is over the correct hits, in "
-        "scene units. A wrong root is a hit behind the first root, an early hit one before it; "
-        "invalid shaded (roots that failed the validity check, shaded as surface) must be 0.\n\n"
+        "hit is correct within max("
+     << sig_cell(figure("threshold.absolute")) << ", " << sig_cell(figure("threshold.relative"))
+     << " t) of the certified root, t its distance from the eye; |dt| is over the correct "
+        "hits, in scene units. A wrong root is a hit behind the first root, an early hit one "
+        "before it; invalid shaded (roots that failed the validity check, shaded as surface) "
+        "must be 0. "
+     << (reference_ms > 0 ? "The reference took " + fixed(reference_ms / 1000, 1) + " s."
+                          : "The reference was read from its cache.")
+     << "\n\n"
      << t.str() << "\n";
 }
 
@@ -157,13 +182,13 @@ void pictures(const Comparison& c, const ReportFiles& f, std::ostream& md) {
 
 void options_table(const Comparison& c, std::ostream& md) {
   MarkdownTable t({"option", "value"});
-  for (const auto& [key, value] : c.plan.options()) t.add({code(key), value});
-  t.add({code("frames"), std::to_string(c.request.frames)});
-  t.add({code("warmup"), std::to_string(c.request.warmup)});
-  t.add({code("gl"), c.path_options.gl});
-  t.add({code("fast_math"), c.path_options.fast_math ? "true" : "false"});
-  t.add({code("specialize"), std::string(codegen::name_of(c.path_options.specialize))});
-  t.add({code("gl_workgroup"), c.path_options.gl_workgroup});
+  for (const auto& [key, value] : c.plan.options()) t.add({option_label(key), value});
+  t.add({option_label("frames"), std::to_string(c.request.frames)});
+  t.add({option_label("warmup"), std::to_string(c.request.warmup)});
+  t.add({option_label("gl"), c.path_options.gl});
+  t.add({option_label("fast_math"), c.path_options.fast_math ? "on" : "off"});
+  t.add({option_label("specialize"), std::string(codegen::name_of(c.path_options.specialize))});
+  t.add({option_label("gl_workgroup"), c.path_options.gl_workgroup});
   md << "## Options\n\n" << t.str();
 }
 

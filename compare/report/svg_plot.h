@@ -1,6 +1,9 @@
-// Figures as generated SVG: no plotting dependency, readable in any browser and in report.md.
-// Two kinds: per-path frame-time histograms (one row per path, shared time axis) and x-y
-// curves (speed against error: one polyline per series, optional log axes).
+// Figures as generated SVG: no plotting dependency, so the installed binary alone writes every
+// figure of a report, byte for byte the same for the same figures, readable in any browser and
+// in report.md. Two kinds: frame-time distributions (an empirical CDF per path on one time
+// axis, median and p95 marked) and x-y curves (speed against error: one polyline per series,
+// optional log axes). Every canvas is sized to its text (text_extent.h), so that no label is
+// cut at its edge, whatever the number of series or the length of a device's name.
 #pragma once
 
 #include <string>
@@ -8,14 +11,18 @@
 
 namespace isotrace {
 
-struct NamedSamples {
-  std::string name;
-  std::vector<double> values;
+struct TimeSeries {
+  std::string name;            // the path's label: what the curve is called
+  std::string device;          // said in the legend, after the median and p95
+  std::vector<double> values;  // one per frame
+  std::string na;              // non-empty: no curve; the legend says "n/a" and why
 };
 
-// Frame-time histograms, one panel per path, with the median marked. `unit` labels the axis.
-std::string svg_histograms(const std::string& title, const std::vector<NamedSamples>& series,
-                           const std::string& unit, int bins = 40);
+// Empirical CDFs of `series` on one time axis (log when the times span more than a factor of
+// ten), the median and the p95 of each marked on its curve and given in its legend line.
+// `x_label` names the axis with its unit.
+std::string svg_time_cdf(const std::string& title, const std::vector<TimeSeries>& series,
+                         const std::string& x_label, const std::string& unit);
 
 struct Curve {
   std::string name;

@@ -144,12 +144,18 @@ TEST_F(CompareReport, EveryPairIsDiffedAndTimedAndTheRepeatedCpuRunIsIdentical) 
               d.at("only_a").get<size_t>() + d.at("only_b").get<size_t>())
         << name;
     EXPECT_EQ(d.at("abs_dz").at("n"), d.at("common_hits")) << name;
-    const json& r = pair.at("gpu_ratio");
-    ASSERT_TRUE(r.is_object()) << name;
-    EXPECT_LE(r.at("lo").get<double>(), r.at("ratio").get<double>()) << name;
-    EXPECT_LE(r.at("ratio").get<double>(), r.at("hi").get<double>()) << name;
-    EXPECT_EQ(r.at("confidence"), 0.95) << name;
     ASSERT_TRUE(pair.at("wall_ratio").is_object()) << name;
+    if (pair.contains("gpu_ratio_na")) {
+      // A path whose GPU clock does not bracket its work: no GPU ratio, its reason instead.
+      EXPECT_TRUE(pair.at("gpu_ratio").is_null()) << name;
+      EXPECT_FALSE(pair.at("gpu_ratio_na").get<std::string>().empty()) << name;
+    } else {
+      const json& r = pair.at("gpu_ratio");
+      ASSERT_TRUE(r.is_object()) << name;
+      EXPECT_LE(r.at("lo").get<double>(), r.at("ratio").get<double>()) << name;
+      EXPECT_LE(r.at("ratio").get<double>(), r.at("hi").get<double>()) << name;
+      EXPECT_EQ(r.at("confidence"), 0.95) << name;
+    }
     for (const char* kind : {"colour", "depth", "hit_mask"})
       EXPECT_TRUE(fs::exists(fs::path(dir_) / pair.at("heatmaps").at(kind).get<std::string>()))
           << name << " " << kind;
@@ -188,8 +194,9 @@ TEST_F(CompareReport, FrameTimeFiguresAreWellFormedSvgNamingEveryPath) {
     const std::string svg = test_support::read_text_file(fs::path(dir_) / name);
     EXPECT_EQ(testing::xml_problem(svg), "") << name;
     EXPECT_EQ(svg.rfind("<svg", 0), 0u) << name;
+    // Each legend entry starts with the path's label.
     for (const json& p : report_.at("paths"))
-      EXPECT_NE(svg.find(p.at("label").get<std::string>() + " ("), std::string::npos)
+      EXPECT_NE(svg.find(">" + p.at("label").get<std::string>() + ": "), std::string::npos)
           << name << ": " << p.at("label");
   }
   EXPECT_NE(test_support::read_text_file(fs::path(dir_) / "frame-times.svg").find("GPU time per frame"),
