@@ -1,9 +1,13 @@
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "compare/harness/accuracy.h"
 #include "compare/harness/bench_matrix.h"
+#include "compare/report/bench_markdown.h"
 #include "compare/report/bench_output.h"
+#include "compare/report/build_info.h"
+#include "compare/report/html_page.h"
 #include "compare/cli/commands.h"
 #include "compare/report/poster_table.h"
 #include "compare/cli/progress_bar.h"
@@ -47,12 +51,16 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
   if (bar) bar->finish();
 
   const std::vector<std::string> files = write_bench_files(result, args.output);
-  out << result.rows.size() << " rows -> " << files[0] << ", " << files[1] << "\n";
-  if (args.poster) {
-    const std::string md = poster_markdown(result);
-    write_text_file(args.output + ".md", md);
-    out << "-> " << args.output << ".md\n\n" << md;
-  }
+  // The tables for a reader, as Markdown and as one self-contained page beside it.
+  const std::string md = args.poster ? poster_markdown(result) : bench_markdown(result, utc_timestamp());
+  write_text_file(args.output + ".md", md);
+  const std::filesystem::path prefix(args.output);
+  const std::string dir = prefix.has_parent_path() ? prefix.parent_path().string() : ".";
+  write_html_report(args.poster ? "The poster's experiment" : "isotrace bench", md, dir,
+                    prefix.filename().string() + ".html");
+  out << result.rows.size() << " rows -> " << files[0] << ", " << files[1] << ", "
+      << args.output << ".md, " << args.output << ".html\n";
+  if (args.poster) out << "\n" << md;
   return 0;
 }
 

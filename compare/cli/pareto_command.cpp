@@ -44,7 +44,7 @@ int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* 
       if (p.optimal)
         out << "  " << s.name() << " step " << sig(p.step) << ": " << sig_cell(p.error) << ", "
             << sig_cell(p.cost) << "\n";
-  out << "-> " << files[0] << ", " << files[1] << ", " << files[2] << "\n";
+  out << "-> " << files[0] << ", " << files[1] << ", " << files[2] << ", " << files[4] << "\n";
   return 0;
 }
 

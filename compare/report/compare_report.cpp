@@ -5,6 +5,7 @@
 #include "common/image/image_file.h"
 #include "compare/report/build_info.h"
 #include "compare/harness/device_notes.h"
+#include "compare/report/html_page.h"
 #include "compare/report/number_text.h"
 #include "compare/report/stale_report_files.h"
 #include "compare/report/svg_plot.h"
@@ -99,10 +100,12 @@ ReportFiles write_compare_report(const Comparison& c, const std::string& dir) {
   write_text_file((root / files.frame_times).string(), frame_time_svg(c, FrameClock::gpu));
   write_text_file((root / files.wall_times).string(), frame_time_svg(c, FrameClock::wall));
   const std::string date = utc_timestamp();
-  write_text_file((root / files.markdown).string(), report_markdown(c, files, date));
+  const std::string markdown = report_markdown(c, files, date);
+  write_text_file((root / files.markdown).string(), markdown);
+  write_html_report("isotrace compare: " + c.plan.scene_name, markdown, root.string(), files.html);
   write_text_file((root / files.json).string(), report_json(c, files, date));
   std::set<std::string> written = {files.frame_times, files.wall_times, files.markdown,
-                                   files.json};
+                                   files.html, files.json};
   for (const ReportFiles::Images& r : files.runs) written.insert({r.exr, r.png});
   for (const HeatmapFiles& h : files.pairs) written.insert({h.colour, h.depth, h.hit_mask});
   remove_stale_report_files(dir, earlier, written);

@@ -22,6 +22,7 @@ struct ReportFiles {
   std::string wall_times = "wall-times.svg";  // issue to readback, per frame
   std::string json = "report.json";
   std::string markdown = "report.md";
+  std::string html = "report.html";  // report.md as one self-contained page (html_page.h)
 };
 
 ReportFiles report_file_names(const Comparison& c);

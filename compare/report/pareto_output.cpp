@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "compare/report/build_info.h"
+#include "compare/report/html_page.h"
 #include "compare/report/json_figures.h"
 #include "compare/report/number_text.h"
 #include "compare/report/svg_plot.h"
@@ -142,8 +143,12 @@ std::vector<std::string> write_pareto_files(const ParetoResult& r, const std::st
                     json = (d / "pareto.json").string();
   write_text_file(svg, pareto_svg(r));
   write_text_file(csv, pareto_csv(r));
-  write_text_file(json, pareto_json(r, utc_timestamp()));
-  return {svg, csv, json};
+  const std::string date = utc_timestamp();
+  write_text_file(json, pareto_json(r, date));
+  const std::string md = pareto_markdown(r, "pareto.svg", date);
+  write_text_file((d / "report.md").string(), md);
+  const std::string html = (d / write_html_report("isotrace pareto: " + r.scene, md, dir)).string();
+  return {svg, csv, json, (d / "report.md").string(), html};
 }
 
 }  // namespace isotrace

@@ -13,9 +13,12 @@ namespace isotrace {
 std::string pareto_svg(const ParetoResult& result);
 std::string pareto_csv(const ParetoResult& result);
 std::string pareto_json(const ParetoResult& result, const std::string& date);
+// report.md: the figure (linked as `svg_file`), the front and every point (pareto_markdown.cpp).
+std::string pareto_markdown(const ParetoResult& result, const std::string& svg_file,
+                            const std::string& date);
 
-// Creates `dir` if needed and writes pareto.svg, pareto.csv and pareto.json there atomically;
-// returns their paths.
+// Creates `dir` if needed and writes pareto.svg, pareto.csv, pareto.json, report.md and
+// report.html (html_page.h) there atomically; returns their paths.
 std::vector<std::string> write_pareto_files(const ParetoResult& result, const std::string& dir);
 
 }  // namespace isotrace

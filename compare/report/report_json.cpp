@@ -85,7 +85,8 @@ std::string report_json(const Comparison& c, const ReportFiles& files, const std
       {"figures",
        {{"frame_times", files.frame_times},
         {"wall_times", files.wall_times},
-        {"markdown", files.markdown}}},
+        {"markdown", files.markdown},
+        {"html", files.html}}},
   };
   return j.dump(2) + "\n";
 }

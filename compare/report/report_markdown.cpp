@@ -174,9 +174,19 @@ void pictures(const Comparison& c, const ReportFiles& f, std::ostream& md) {
        << ")\n\n";
   for (size_t i = 0; i < c.pairs.size(); ++i) {
     const HeatmapFiles& h = f.pairs[i];
-    md << "### " << c.runs[c.pairs[i].a].label << " vs " << c.runs[c.pairs[i].b].label
-       << "\n\n![colour difference](" << h.colour << ") ![depth difference](" << h.depth
-       << ") ![hit mask](" << h.hit_mask << ")\n\n";
+    const PairComparison& p = c.pairs[i];
+    const std::string a = c.runs[p.a].label, b = c.runs[p.b].label;
+    // The scale of each colour bar in words: the pictures' own labels are a few pixels high.
+    md << "### " << a << " vs " << b << "\n\n![colour difference](" << h.colour
+       << ") ![depth difference](" << h.depth << ") ![hit mask](" << h.hit_mask << ")\n\n"
+       << "Left: colour difference, the largest of |R|, |G|, |B| differences (linear, clamped "
+          "to [0, 1]), viridis from 0 (dark, left end of the bar) to "
+       << sig_cell(p.diff.rgb_max_abs) << " (yellow, right end). Middle: depth difference "
+       << "|dZ| in scene units on the pixels both hit, from 0 to " << sig_cell(p.diff.abs_dz.max)
+       << "; grey where not both hit. Right: hit mask, dark where both miss, grey where both "
+          "hit, orange where only "
+       << a << " hits (" << p.diff.only_a << " pixels), blue where only " << b << " hits ("
+       << p.diff.only_b << ").\n\n";
   }
 }
 

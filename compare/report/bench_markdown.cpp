@@ -1,0 +1,80 @@
+#include "compare/report/bench_markdown.h"
+
+#include <sstream>
+
+#include "compare/harness/device_notes.h"
+#include "compare/report/build_info.h"
+#include "compare/report/markdown_table.h"
+#include "compare/report/number_text.h"
+
+namespace isotrace {
+namespace {
+
+std::string figure(const BenchRow& r, const char* field) {
+  auto it = r.accuracy.find(field);
+  return it == r.accuracy.end() ? "-" : sig_cell(it->second);
+}
+
+std::string path_section(const BenchResult& result, const std::string& path) {
+  MarkdownTable t({"scene", "configuration", "step", "size", "GPU p50 ms", "GPU p95 ms",
+                   "wall p50 ms", "wall p95 ms", "mean fps", "evaluations per pixel",
+                   "hit mismatches vs " + result.baseline, "wrong pixels vs reference",
+                   "|dt| p99", "invalid shaded"},
+                  "llrlrrrrrrrrrr");
+  std::string device, na;
+  for (const BenchRow& r : result.rows) {
+    if (r.path != path) continue;
+    device = r.device;
+    if (!r.gpu_time_na.empty()) na = r.gpu_time_na;
+    const std::string size = std::to_string(r.width) + "x" + std::to_string(r.height);
+    if (!r.ok()) {
+      t.add({r.scene, r.configuration(), sig(r.step), size, "failed: " + r.error, "-", "-", "-",
+             "-", "-", "-", "-", "-", "-"});
+      continue;
+    }
+    const bool gpu = r.gpu_time_na.empty();
+    auto gpu_ms = [&](double v) { return gpu ? fixed(v, 3) : std::string("n/a"); };
+    t.add({r.scene, r.configuration(), sig(r.step), size, gpu_ms(r.gpu_ms.p50),
+           gpu_ms(r.gpu_ms.p95), fixed(r.wall_ms.p50, 3), fixed(r.wall_ms.p95, 3),
+           gpu ? fixed(r.fps_mean, 1) : "n/a", fixed(r.evals_per_pixel, 1),
+           r.diff ? std::to_string(r.diff->hit_mismatches) : "-", figure(r, "wrong_pixels"),
+           figure(r, "dt.p99"), figure(r, "invalid_shaded")});
+  }
+  std::string out = "## " + path + " on " + device + "\n\n";
+  if (!na.empty()) out += "GPU time and fps n/a: " + na + ".\n\n";
+  return out + t.str() + "\n";
+}
+
+}  // namespace
+
+std::string bench_markdown(const BenchResult& result, const std::string& date) {
+  std::vector<std::string> paths;
+  std::vector<DeviceRun> devices;
+  for (const BenchRow& r : result.rows) {
+    bool seen = false;
+    for (const auto& p : paths) seen |= p == r.path;
+    if (!seen) paths.push_back(r.path), devices.push_back({r.path, r.device});
+  }
+  std::ostringstream md;
+  md << "# isotrace bench\n\n"
+     << result.rows.size() << " rows; " << result.request.frames << " frames timed after "
+     << result.request.warmup << " warm-up frames per row; GPU programs specialised on "
+     << codegen::name_of(result.path_options.specialize) << ". " << date << ", isotrace "
+     << isotrace_version() << " (git " << isotrace_git_hash() << ").\n\n"
+     << "Times are medians (p50) and 95th percentiles in ms per frame; fps = 1000 / GPU ms, "
+        "mean over the frames. Evaluations per pixel: calls of f a pixel cost on average, the "
+        "same on every device. Wrong pixels: missed, false, early or wrong roots against the "
+        "certified reference; |dt| in scene units over the correct hits; invalid shaded must "
+        "be 0.\n\n";
+  if (const std::string note = hopper_note(devices); !note.empty())
+    md << "> **Note.** " << note << "\n\n";
+  for (const std::string& p : paths) md << path_section(result, p);
+  if (!result.skipped.empty()) {
+    md << "Not run:\n\n";
+    for (const SkippedPath& s : result.skipped) md << "- " << skipped_line(s) << "\n";
+    md << "\n";
+  }
+  return md.str();
+}
+
+}  // namespace isotrace
