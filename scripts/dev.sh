@@ -41,5 +41,12 @@ if [[ "$what" == test ]]; then
 else
   # Every path this machine can run (CPU only: cpu, glsl and glsl-compute on llvmpipe; a GPU
   # host: cuda too); the others are named with the reason. The summary ends with the report.
-  ./build/default/compare/isotrace compare scenes/default.toml --paths all -o out/compare
+  # The size is chosen for the machine: below 8 cores, 640x360, where a 2-core machine without
+  # a GPU renders the reference (every pixel certified, as at any size) and the three paths
+  # in well under a minute; the scene's own 1280x720 takes over two there (README, "Two
+  # commands"). DEMO_SIZE=WIDTHxHEIGHT chooses another.
+  size="${DEMO_SIZE:-}"
+  if [[ -z "$size" && "$jobs" -lt 8 ]]; then size=640x360; fi
+  ./build/default/compare/isotrace compare scenes/default.toml --paths all \
+    ${size:+--size "$size"} -o out/compare
 fi
