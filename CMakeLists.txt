@@ -72,6 +72,9 @@ target_include_directories(glad PUBLIC "${GLAD_DIR}/include")
 set_target_properties(glad PROPERTIES C_VISIBILITY_PRESET hidden)
 
 enable_testing()
+# Standard install folders (bin, share/isotrace, share/doc/isotrace): the install rules at the
+# end, and the data folder the binary looks in (compare/cli/data_dir.h).
+include(GNUInstallDirs)
 
 add_subdirectory(common)
 add_subdirectory(shader_path)
@@ -84,3 +87,33 @@ else()
   add_subdirectory(compare)
   add_subdirectory(tests)
 endif()
+
+# --- Install and package (issue 15, item 6) ---
+# `cmake --install build/default [--prefix P]` puts isotrace in P/bin, its scenes in
+# P/share/isotrace/scenes (where the binary finds them from any folder) and the README and
+# docs in P/share/doc/isotrace; `cpack` (in the build folder) makes a .deb of the same.
+# tests/install installs into a DESTDIR, packs the .deb, and runs both from elsewhere.
+if(NOT ISOTRACE_FUZZ)
+  install(TARGETS isotrace RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/isotrace/scenes)
+  install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+  set(CPACK_GENERATOR DEB)
+  set(CPACK_PACKAGE_NAME isotrace)
+  set(CPACK_PACKAGE_VENDOR "isotrace")
+  set(CPACK_PACKAGE_CONTACT "isotrace maintainers <isotrace@localhost>")
+  set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+      "Ray traces implicit surfaces on CPU, GLSL and CUDA and compares the paths")
+  set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+  set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+  # Named by hand, not by dpkg-shlibdeps: libnvrtc comes from the CUDA toolkit, which no Debian
+  # package provides (the binary finds it through its RUNPATH where the toolkit is installed,
+  # and starts without it only where it was linked without CUDA). libcuda is opened at run
+  # time, never linked. These are Debian 12's runtime packages of the build's libraries.
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS
+      "libc6, libstdc++6, libgcc-s1, libegl1, libopengl0, libtomlplusplus3, libopenexr-3-1-30, libpng16-16, libglfw3, libstb0, libosmesa6, libgl1-mesa-dri")
+  include(CPack)
+endif()
+

@@ -44,8 +44,13 @@ endif()
 # The subcommands as a library (tests call the same functions users run), and the executable.
 isotrace_compare_part(isotrace_cli cli EXCLUDE ".*/main\\.cpp$"
   LIBS isotrace_report isotrace_paths isotrace_viewer CLI11::CLI11)
+target_compile_definitions(isotrace_cli PRIVATE
+  ISOTRACE_DATADIR="${CMAKE_INSTALL_DATADIR}/isotrace")
 add_executable(isotrace cli/main.cpp)
 target_link_libraries(isotrace PRIVATE isotrace_cli)
+# Installed, the binary keeps the folders of the libraries it was linked with that are not the
+# system's (NVRTC under /usr/local/cuda): without them it would not start outside the build.
+set_target_properties(isotrace PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
 
 # What the tests of the whole command line link: every part.
 add_library(isotrace_compare INTERFACE)

@@ -9,6 +9,7 @@
 #include "compare/report/build_info.h"
 #include "compare/report/html_page.h"
 #include "compare/cli/commands.h"
+#include "compare/cli/data_dir.h"
 #include "compare/report/poster_table.h"
 #include "compare/cli/progress_bar.h"
 #include "compare/report/text_file.h"
@@ -25,12 +26,12 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
 
   BenchSpec spec;
   if (args.poster) {
-    spec = poster_spec(args.poster_scenes);
+    spec = poster_spec(resolve_data_path(args.poster_scenes));
     // The poster's four configurations unless narrowed on the command line.
     if (!args.tests.empty()) spec.tests = args.tests;
     if (!args.refiners.empty()) spec.refiners = args.refiners;
   } else {
-    spec.scenes = args.scenes;
+    for (const std::string& scene : args.scenes) spec.scenes.push_back(resolve_data_path(scene));
     spec.tests = args.tests;
     spec.refiners = args.refiners;
   }

@@ -5,6 +5,7 @@
 #include "common/march/method_names.h"
 #include "common/scene/scene_loader.h"
 #include "compare/cli/commands.h"
+#include "compare/cli/data_dir.h"
 #include "shader_path/glsl_emitter.h"
 #ifdef ISOTRACE_HAVE_CUDA
 #include "cuda_path/kernel_source.h"
@@ -33,7 +34,8 @@ const char* kind_name(Surface::Kind k) {
 
 Scene load_with_overrides(const std::string& scene_path, const std::string& expr,
                           const Overrides& overrides) {
-  Scene scene = expr.empty() ? load_scene(scene_path) : scene_from_expression(expr);
+  // A scene path that does not exist here may name an installed scene (data_dir.h).
+  Scene scene = expr.empty() ? load_scene(resolve_data_path(scene_path)) : scene_from_expression(expr);
   apply_overrides(scene, overrides);
   return scene;
 }

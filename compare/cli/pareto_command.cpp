@@ -5,6 +5,7 @@
 
 #include "compare/harness/bench_matrix.h"
 #include "compare/cli/commands.h"
+#include "compare/cli/data_dir.h"
 #include "compare/report/number_text.h"
 #include "compare/harness/pareto.h"
 #include "compare/report/pareto_output.h"
@@ -17,7 +18,7 @@ int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* 
   if (args.scene.empty()) throw Error("give a scene file", {}, "scene");
 
   ParetoSpec spec;
-  spec.scene = args.scene;
+  spec.scene = resolve_data_path(args.scene);
   spec.registry = path_table_registry();
   spec.paths = split_list(args.paths);
   if (spec.paths.empty()) throw Error("no path named", {}, "--paths");
