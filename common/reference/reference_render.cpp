@@ -56,14 +56,18 @@ ReferenceImage render_reference(const Plan& plan, const ReferenceOptions& option
   std::vector<std::unique_ptr<reference::ReferenceTracer>> tracers;
   for (int t = 0; t < n; ++t)
     tracers.push_back(std::make_unique<reference::ReferenceTracer>(plan, options));
-  std::atomic<int> next_row{0};
-  auto worker = [&](reference::ReferenceTracer& tracer) {
-    for (int j = next_row++; j < height; j = next_row++)
+  std::atomic<int> next_row{0}, rows_done{0};
+  // Only the caller's own worker reports progress, so the callback never runs on two threads.
+  auto worker = [&](reference::ReferenceTracer& tracer, bool reports) {
+    for (int j = next_row++; j < height; j = next_row++) {
       for (int i = 0; i < width; ++i) image.pixels[image.index(i, j)] = tracer.trace_pixel(i, j);
+      const int done = ++rows_done;
+      if (reports && options.progress) options.progress(size_t(done), size_t(height));
+    }
   };
   std::vector<std::thread> threads;
-  for (int t = 1; t < n; ++t) threads.emplace_back(worker, std::ref(*tracers[size_t(t)]));
-  worker(*tracers[0]);
+  for (int t = 1; t < n; ++t) threads.emplace_back(worker, std::ref(*tracers[size_t(t)]), false);
+  worker(*tracers[0], true);
   for (auto& th : threads) th.join();
 
   std::uint64_t total = 0, most = 0;

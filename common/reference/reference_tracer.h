@@ -14,6 +14,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -33,6 +34,9 @@ struct ReferenceOptions {
   std::uint32_t max_evaluations = 100000;
   // Render threads over rows; 0: std::thread::hardware_concurrency().
   int threads = 0;
+  // Called on the caller's thread as rows finish (rows done, rows in all), for a progress
+  // bar: the reference is the longest part of a report. May be empty.
+  std::function<void(size_t rows_done, size_t rows)> progress;
 };
 
 class ReferenceTracer {

@@ -8,6 +8,7 @@
 #include "compare/report/bench_output.h"
 #include "compare/report/build_info.h"
 #include "compare/report/html_page.h"
+#include "compare/report/summary_json.h"
 #include "compare/cli/commands.h"
 #include "compare/cli/data_dir.h"
 #include "compare/report/poster_table.h"
@@ -44,10 +45,15 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
   spec.request.frames = args.frames;
   spec.path_options = args.path_options;
   spec.baseline = args.baseline;
-  if (args.accuracy) spec.accuracy = reference_accuracy_hook();
   spec.log = progress;
 
   const std::unique_ptr<ProgressBar> bar = attach_progress_bar(progress, spec.progress);
+  reference::ReferenceOptions reference;
+  if (bar)
+    reference.progress = [rows = spec.progress](size_t done, size_t total) {
+      rows(done, total, "certifying the reference, rows");
+    };
+  if (args.accuracy) spec.accuracy = reference_accuracy_hook(reference);
   const BenchResult result = run_bench_matrix(spec);
   if (bar) bar->finish();
 
@@ -59,6 +65,11 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
   const std::string dir = prefix.has_parent_path() ? prefix.parent_path().string() : ".";
   write_html_report(args.poster ? "The poster's experiment" : "isotrace bench", md, dir,
                     prefix.filename().string() + ".html");
+  if (args.json) {
+    out << bench_summary_json(result,
+                              {files[0], files[1], args.output + ".md", args.output + ".html"});
+    return 0;
+  }
   out << result.rows.size() << " rows -> " << files[0] << ", " << files[1] << ", "
       << args.output << ".md, " << args.output << ".html\n";
   if (args.poster) out << "\n" << md;
@@ -88,7 +99,12 @@ Subcommand add_bench_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output,
                   "FILE_PREFIX: writes FILE_PREFIX.csv, .json (and .md with --poster)")
       ->required();
-  return {cmd, [args] { return run_bench(*args, std::cout, &std::cerr); }};
+  auto summary = std::make_shared<SummaryFlags>();
+  add_summary_flags(*cmd, *summary);
+  return {cmd, [args, summary] {
+            args->json = summary->json;
+            return run_bench(*args, std::cout, summary->quiet ? nullptr : &std::cerr);
+          }};
 }
 
 }  // namespace isotrace

@@ -43,6 +43,8 @@ struct CompareArgs {
   // Accuracy of every path against the certified reference (compare/accuracy.h): one reference
   // render of the scene, about 1 s per 320x180 on 2 cores, growing with the pixels.
   bool accuracy = true;
+  bool json = false;              // --json: the summary as JSON
+  std::ostream* progress = nullptr;  // the progress bar's stream (stderr from the CLI), or none
 };
 
 struct BenchArgs {
@@ -61,6 +63,7 @@ struct BenchArgs {
   // The reference's error columns (compare/accuracy.h), one reference render per (scene, size)
   // shared by all the rows of that geometry.
   bool accuracy = true;
+  bool json = false;  // --json: the summary as JSON
 };
 
 struct ParetoArgs {
@@ -75,6 +78,7 @@ struct ParetoArgs {
   PathOptions path_options;
   int warmup = 1;
   int frames = 5;
+  bool json = false;  // --json: the summary as JSON
 };
 
 // Loads a scene file (or an --expr scene) and applies command-line overrides.

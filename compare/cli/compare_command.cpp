@@ -4,7 +4,9 @@
 
 #include "compare/harness/accuracy.h"
 #include "compare/cli/commands.h"
+#include "compare/cli/progress_bar.h"
 #include "compare/report/compare_report.h"
+#include "compare/report/summary_json.h"
 
 namespace isotrace {
 
@@ -23,11 +25,26 @@ int run_compare(const CompareArgs& args, std::ostream& out) {
   spec.request.warmup = args.warmup;
   spec.request.frames = args.frames;
   spec.path_options = args.path_options;
-  if (args.accuracy) spec.accuracy = reference_accuracy_hook();
+  ProgressCallback progress;
+  const std::unique_ptr<ProgressBar> bar = attach_progress_bar(args.progress, progress);
+  spec.progress = progress;
+  reference::ReferenceOptions reference;
+  if (bar)
+    reference.progress = [progress](size_t rows_done, size_t rows) {
+      progress(rows_done, rows, "certifying the reference, rows");
+    };
+  if (args.accuracy) spec.accuracy = reference_accuracy_hook(reference);
   const Comparison c = run_comparison(plan, spec);
+  if (bar) bar->finish();
   const ReportFiles files = write_compare_report(c, args.output);
+  if (args.json) {
+    out << compare_summary_json(c, args.output, files);
+    return 0;
+  }
   print_compare_summary(c, out);
-  out << "report: " << (std::filesystem::path(args.output) / files.markdown).string() << "\n";
+  const std::filesystem::path dir(args.output);
+  out << "report: " << (dir / files.html).string() << " (" << (dir / files.markdown).string()
+      << ", " << (dir / files.json).string() << ")\n";
   return 0;
 }
 
@@ -35,6 +52,7 @@ Subcommand add_compare_command(CLI::App& app) {
   struct State {
     CompareArgs args;
     MarchFlags march;
+    SummaryFlags summary;
   };
   auto s = std::make_shared<State>();
   CLI::App* cmd = app.add_subcommand(
@@ -50,8 +68,11 @@ Subcommand add_compare_command(CLI::App& app) {
   cmd->add_flag("--accuracy,!--no-accuracy", s->args.accuracy,
                 "measure every path against the certified reference (default: on)");
   add_march_flags(*cmd, s->march);
+  add_summary_flags(*cmd, s->summary);
   return {cmd, [s] {
             s->args.overrides = s->march.resolved();
+            s->args.json = s->summary.json;
+            s->args.progress = s->summary.quiet ? nullptr : &std::cerr;
             return run_compare(s->args, std::cout);
           }};
 }

@@ -82,4 +82,11 @@ void add_frame_flags(CLI::App& cmd, int& warmup, int& frames) {
       ->capture_default_str();
 }
 
+void add_summary_flags(CLI::App& cmd, SummaryFlags& flags) {
+  cmd.add_flag("-q,--quiet", flags.quiet,
+               "no progress bar (there is none either when stderr is not a terminal)");
+  cmd.add_flag("--json", flags.json,
+               "print the summary as one JSON object (the files written, the headline figures)");
+}
+
 }  // namespace isotrace

@@ -45,4 +45,12 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend = true)
 // --warmup N --frames N: frames dropped, then frames timed.
 void add_frame_flags(CLI::App& cmd, int& warmup, int& frames);
 
+// --quiet (no progress bar, no line per path that cannot run) and --json (the summary as one
+// JSON object on stdout, for scripts): the commands that print a summary.
+struct SummaryFlags {
+  bool quiet = false;
+  bool json = false;
+};
+void add_summary_flags(CLI::App& cmd, SummaryFlags& flags);
+
 }  // namespace isotrace

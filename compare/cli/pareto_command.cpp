@@ -9,6 +9,7 @@
 #include "compare/report/number_text.h"
 #include "compare/harness/pareto.h"
 #include "compare/report/pareto_output.h"
+#include "compare/report/summary_json.h"
 #include "compare/cli/progress_bar.h"
 
 namespace isotrace {
@@ -34,10 +35,18 @@ int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* 
   spec.log = progress;
 
   const std::unique_ptr<ProgressBar> bar = attach_progress_bar(progress, spec.progress);
+  if (bar)
+    spec.reference.progress = [rows = spec.progress](size_t done, size_t total) {
+      rows(done, total, "certifying the reference, rows");
+    };
   const ParetoResult result = run_pareto(spec);
   if (bar) bar->finish();
 
   const std::vector<std::string> files = write_pareto_files(result, args.output);
+  if (args.json) {
+    out << pareto_summary_json(result, files);
+    return 0;
+  }
   out << result.scene << " " << result.width << "x" << result.height << ", " << result.metric.label
       << " against " << cost_label(result.cost) << "; on the front:\n";
   for (const ParetoSeries& s : result.series)
@@ -68,7 +77,12 @@ Subcommand add_pareto_command(CLI::App& app) {
   add_frame_flags(*cmd, args->warmup, args->frames);
   add_path_flags(*cmd, args->path_options);
   cmd->add_option("-o,--output", args->output, "folder for pareto.svg, .csv, .json")->required();
-  return {cmd, [args] { return run_pareto_command(*args, std::cout, &std::cerr); }};
+  auto summary = std::make_shared<SummaryFlags>();
+  add_summary_flags(*cmd, *summary);
+  return {cmd, [args, summary] {
+            args->json = summary->json;
+            return run_pareto_command(*args, std::cout, summary->quiet ? nullptr : &std::cerr);
+          }};
 }
 
 }  // namespace isotrace

@@ -46,7 +46,10 @@ Comparison run_comparison(const Plan& plan, const CompareSpec& spec) {
   if (spec.log)
     for (const SkippedPath& s : c.skipped) *spec.log << skipped_line(s) << "\n";
 
+  const size_t total = selection.runnable.size();
+  size_t done = 0;
   for (const PathChoice& choice : selection.runnable) {
+    if (spec.progress) spec.progress(done++, total, "rendering " + choice.label);
     PathRun run;
     run.label = choice.label;
     run.path = choice.path;
@@ -72,6 +75,7 @@ Comparison run_comparison(const Plan& plan, const CompareSpec& spec) {
     if (spec.accuracy) run.accuracy = spec.accuracy(plan, run.result.frame);
     c.runs.push_back(std::move(run));
   }
+  if (spec.progress) spec.progress(total, total, "diffing the pairs");
   if (c.runs.empty()) {
     std::string why;
     for (const SkippedPath& s : c.skipped) why += (why.empty() ? "" : "; ") + skipped_line(s);

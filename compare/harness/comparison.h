@@ -61,6 +61,8 @@ struct CompareSpec {
   AccuracyHook accuracy;  // empty: no accuracy columns
   PathRegistry registry;
   std::ostream* log = nullptr;  // one line per path that cannot run, as soon as it is known
+  // Called before each path renders and once at the end (paths done, paths in all, which).
+  std::function<void(size_t done, size_t total, const std::string& what)> progress;
 };
 
 struct Comparison {
