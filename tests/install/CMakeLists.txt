@@ -5,3 +5,8 @@ add_test(NAME install.InstalledBinaryRunsCheckRenderAndCompareFromAnUnrelatedFol
           "${CMAKE_CURRENT_BINARY_DIR}/work")
 set_tests_properties(install.InstalledBinaryRunsCheckRenderAndCompareFromAnUnrelatedFolder
   PROPERTIES LABELS cpu TIMEOUT 300)
+if(ISOTRACE_SANITIZE)
+  # The sanitizer build's options for the binary this test runs, as for every gtest.
+  set_tests_properties(install.InstalledBinaryRunsCheckRenderAndCompareFromAnUnrelatedFolder
+    PROPERTIES ENVIRONMENT "${ISOTRACE_SANITIZER_ENVIRONMENT}")
+endif()

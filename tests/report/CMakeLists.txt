@@ -15,3 +15,9 @@ add_test(NAME report.HtmlOpensInHeadlessChromiumWithEveryImageAndNoConsoleError
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(report.HtmlOpensInHeadlessChromiumWithEveryImageAndNoConsoleError
   PROPERTIES LABELS cpu SKIP_RETURN_CODE 77 TIMEOUT 300)
+if(ISOTRACE_SANITIZE)
+  # The sanitizer build's options for the binary this test runs, as for every gtest (LSan's
+  # suppressions name the GL drivers' own leaks).
+  set_tests_properties(report.HtmlOpensInHeadlessChromiumWithEveryImageAndNoConsoleError
+    PROPERTIES ENVIRONMENT "${ISOTRACE_SANITIZER_ENVIRONMENT}")
+endif()
