@@ -1,10 +1,16 @@
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "compare/harness/accuracy.h"
 #include "compare/harness/bench_matrix.h"
+#include "compare/report/bench_markdown.h"
 #include "compare/report/bench_output.h"
+#include "compare/report/build_info.h"
+#include "compare/report/html_page.h"
+#include "compare/report/summary_json.h"
 #include "compare/cli/commands.h"
+#include "compare/cli/data_dir.h"
 #include "compare/report/poster_table.h"
 #include "compare/cli/progress_bar.h"
 #include "compare/report/text_file.h"
@@ -21,12 +27,12 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
 
   BenchSpec spec;
   if (args.poster) {
-    spec = poster_spec(args.poster_scenes);
+    spec = poster_spec(resolve_data_path(args.poster_scenes));
     // The poster's four configurations unless narrowed on the command line.
     if (!args.tests.empty()) spec.tests = args.tests;
     if (!args.refiners.empty()) spec.refiners = args.refiners;
   } else {
-    spec.scenes = args.scenes;
+    for (const std::string& scene : args.scenes) spec.scenes.push_back(resolve_data_path(scene));
     spec.tests = args.tests;
     spec.refiners = args.refiners;
   }
@@ -39,20 +45,34 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
   spec.request.frames = args.frames;
   spec.path_options = args.path_options;
   spec.baseline = args.baseline;
-  if (args.accuracy) spec.accuracy = reference_accuracy_hook();
   spec.log = progress;
 
   const std::unique_ptr<ProgressBar> bar = attach_progress_bar(progress, spec.progress);
+  reference::ReferenceOptions reference;
+  if (bar)
+    reference.progress = [rows = spec.progress](size_t done, size_t total) {
+      rows(done, total, "certifying the reference, rows");
+    };
+  if (args.accuracy) spec.accuracy = reference_accuracy_hook(reference);
   const BenchResult result = run_bench_matrix(spec);
   if (bar) bar->finish();
 
   const std::vector<std::string> files = write_bench_files(result, args.output);
-  out << result.rows.size() << " rows -> " << files[0] << ", " << files[1] << "\n";
-  if (args.poster) {
-    const std::string md = poster_markdown(result);
-    write_text_file(args.output + ".md", md);
-    out << "-> " << args.output << ".md\n\n" << md;
+  // The tables for a reader, as Markdown and as one self-contained page beside it.
+  const std::string md = args.poster ? poster_markdown(result) : bench_markdown(result, utc_timestamp());
+  write_text_file(args.output + ".md", md);
+  const std::filesystem::path prefix(args.output);
+  const std::string dir = prefix.has_parent_path() ? prefix.parent_path().string() : ".";
+  write_html_report(args.poster ? "The poster's experiment" : "isotrace bench", md, dir,
+                    prefix.filename().string() + ".html");
+  if (args.json) {
+    out << bench_summary_json(result,
+                              {files[0], files[1], args.output + ".md", args.output + ".html"});
+    return 0;
   }
+  out << result.rows.size() << " rows -> " << files[0] << ", " << files[1] << ", "
+      << args.output << ".md, " << args.output << ".html\n";
+  if (args.poster) out << "\n" << md;
   return 0;
 }
 
@@ -79,7 +99,12 @@ Subcommand add_bench_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output,
                   "FILE_PREFIX: writes FILE_PREFIX.csv, .json (and .md with --poster)")
       ->required();
-  return {cmd, [args] { return run_bench(*args, std::cout, &std::cerr); }};
+  auto summary = std::make_shared<SummaryFlags>();
+  add_summary_flags(*cmd, *summary);
+  return {cmd, [args, summary] {
+            args->json = summary->json;
+            return run_bench(*args, std::cout, summary->quiet ? nullptr : &std::cerr);
+          }};
 }
 
 }  // namespace isotrace
