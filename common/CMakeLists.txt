@@ -31,10 +31,15 @@ else()
   target_link_libraries(isotrace_toml INTERFACE tomlplusplus::tomlplusplus)
 endif()
 
-isotrace_common_part(isotrace_expr DIRS expr)
-isotrace_common_part(isotrace_scene DIRS scene march LIBS isotrace_toml)
-isotrace_common_part(isotrace_image DIRS image LIBS OpenEXR::OpenEXR PNG::PNG)
-isotrace_common_part(isotrace_stats DIRS stats)
+# Text for messages (numbers, escaped bytes): below everything, since every error uses it.
+isotrace_common_part(isotrace_text DIRS text)
+# The SIGINT/SIGTERM clean-up of temporary files: below the writers that register them.
+isotrace_common_part(isotrace_interrupt DIRS interrupt)
+isotrace_common_part(isotrace_expr DIRS expr LIBS isotrace_text)
+isotrace_common_part(isotrace_scene DIRS scene march LIBS isotrace_toml isotrace_text)
+isotrace_common_part(isotrace_image DIRS image
+  LIBS OpenEXR::OpenEXR PNG::PNG isotrace_text isotrace_interrupt)
+isotrace_common_part(isotrace_stats DIRS stats LIBS isotrace_text)
 isotrace_common_part(isotrace_common DIRS . cpu
   LIBS isotrace_expr isotrace_scene isotrace_image isotrace_stats Threads::Threads)
 isotrace_common_part(isotrace_interval DIRS interval LIBS isotrace_expr)

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/text/printable_text.h"
+
 namespace isotrace {
 
 struct SourceLocation {
@@ -25,11 +27,15 @@ class Error : public std::runtime_error {
   const SourceLocation& where() const { return where_; }
   const std::string& key() const { return key_; }
 
-  // One line: "file:line:column: key: message" (parts that are unknown are left out).
+  // "file:line:column: key: message" (parts that are unknown are left out), with every byte
+  // that is not printable UTF-8 escaped (common/text/printable_text.h): file names, keys and
+  // quoted values come from outside and reach a terminal from here. The message alone keeps
+  // its line breaks: an expression error shows the expression and a caret under the column on
+  // lines of their own (common/expr/ast.h).
   std::string format() const {
     std::string out;
     if (!where_.file.empty()) {
-      out += where_.file;
+      out += printable_text(where_.file);
       // Appended piecewise: GCC 12 warns (-Wrestrict, a false positive) on ":" + to_string.
       if (where_.line > 0) {
         out += ':';
@@ -41,8 +47,11 @@ class Error : public std::runtime_error {
       }
       out += ": ";
     }
-    if (!key_.empty()) out += key_ + ": ";
-    out += message_;
+    if (!key_.empty()) {
+      out += printable_text(key_);
+      out += ": ";
+    }
+    out += printable_text(message_, /*keep_line_breaks=*/true);
     return out;
   }
 

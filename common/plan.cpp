@@ -1,9 +1,11 @@
 #include "common/plan.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "common/image/image_limits.h"
 #include "common/march/method_names.h"
+#include "common/text/number_text.h"
 
 namespace isotrace {
 namespace {
@@ -22,6 +24,14 @@ std::string joined(const std::vector<std::string>& names) {
 
 std::string vec3(const Vec3d& v) {
   return "[" + number(v[0]) + ", " + number(v[1]) + ", " + number(v[2]) + "]";
+}
+
+// 0 means "keep the scene's"; anything else must be usable. NaN in particular compares false
+// with everything, so a test written `> 0` alone would quietly keep the scene's value.
+double positive_override(double v, const char* key) {
+  if (!(std::isfinite(v) && v > 0))
+    throw Error("expected a finite number greater than 0, got " + number_text(v), {}, key);
+  return v;
 }
 
 }  // namespace
@@ -129,8 +139,8 @@ void apply_overrides(Scene& scene, const Overrides& o) {
     scene.image.width = width;
     scene.image.height = height;
   }
-  if (o.step > 0) scene.march.step = o.step;
-  if (o.tolerance > 0) scene.march.tolerance = o.tolerance;
+  if (o.step != 0) scene.march.step = positive_override(o.step, "--step");
+  if (o.tolerance != 0) scene.march.tolerance = positive_override(o.tolerance, "--tolerance");
   if (!o.test.empty()) {
     auto t = parse_interval_test(o.test);
     if (!t) throw Error("unknown interval test '" + o.test + "' (expected one of: " +

@@ -7,18 +7,12 @@
 #include <vector>
 
 #include "common/expr/ast.h"
+#include "common/text/number_text.h"
 
 namespace isotrace::expr {
 
 std::string format_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[40];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
+  return number_text(v);
 }
 
 namespace {

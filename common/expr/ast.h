@@ -47,7 +47,8 @@ bool same_tree(const Ast& a, const Ast& b);
 Error expression_error(std::string_view what, std::string_view text, int offset,
                        const SourceLocation& where);
 
-// Shortest decimal text that reads back as exactly `v` ("2", "1.5", "1e-05"; "inf", "nan").
+// Shortest decimal text that reads back as exactly `v` ("2", "1.5", "10", "1e-5"; "inf",
+// "nan"): common/text/number_text.h, the one number formatter of messages and of `check`.
 std::string format_number(double v);
 
 }  // namespace isotrace::expr

@@ -7,10 +7,23 @@
 #include <system_error>
 
 #include "common/error.h"
+#include "common/interrupt/interrupt_cleanup.h"
 
 namespace isotrace {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// `text` with every mention of the temporary file replaced by the file the user asked for.
+std::string naming_target(std::string text, const std::string& temp, const std::string& path) {
+  for (std::size_t at = text.find(temp); at != std::string::npos;
+       at = text.find(temp, at + path.size()))
+    text.replace(at, temp.size(), path);
+  return text;
+}
+
+}  // namespace
 
 std::string temporary_name_for(const std::string& path) {
   // The pid and a counter keep concurrent writers (threads or processes) of the same target
@@ -33,6 +46,9 @@ void write_atomically(const std::string& path,
   }
 
   const std::string temp = temporary_name_for(path);
+  // Registered before the file exists, so that there is no moment at which an interrupt
+  // would leave it behind (common/interrupt/interrupt_cleanup.h).
+  const RemovedOnInterrupt removed_on_interrupt(temp, RemovedOnInterrupt::Kind::file);
   auto discard = [&] {
     std::error_code ignored;
     fs::remove(temp, ignored);
@@ -42,10 +58,12 @@ void write_atomically(const std::string& path,
   } catch (const Error& e) {
     discard();
     // Errors from the writer may name the temporary file; the user knows only `path`.
-    throw Error(e.message(), {path}, e.key());
+    throw Error(naming_target(e.message(), temp, path), {path}, e.key());
   } catch (const std::exception& e) {
     discard();
-    throw Error(std::string("cannot write: ") + e.what(), {path});
+    // OpenEXR's messages name the file it was given ("Cannot open image file
+    // \"out.exr.tmp.123.0\". Permission denied."): the temporary one.
+    throw Error("cannot write: " + naming_target(e.what(), temp, path), {path});
   } catch (...) {
     discard();
     throw Error("cannot write: unknown failure", {path});

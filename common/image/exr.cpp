@@ -42,22 +42,6 @@ std::vector<ScalarChannel> scalar_channels(Frame& f) {
           {"uncertain", Imf::UINT, up(f.uncertain), 0.0}, {"splits", Imf::UINT, up(f.splits), 0.0}};
 }
 
-// A key as a message can show it: bytes outside printable ASCII written as \xNN.
-std::string printable(const std::string& key) {
-  std::string out;
-  for (unsigned char c : key) {
-    if (c >= 0x20 && c < 0x7F) {
-      out += char(c);
-    } else {
-      static const char* kHex = "0123456789ABCDEF";
-      out += "\\x";
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
-    }
-  }
-  return out;
-}
-
 size_t pixel_size(Imf::PixelType t) {
   return t == Imf::UINT ? sizeof(uint32_t) : sizeof(float);
 }
@@ -90,7 +74,7 @@ void write_exr(const Frame& frame, const std::string& path) {
     // OpenEXR keeps attribute names as C strings: a NUL would cut the name short, and two
     // keys could then land on one attribute, so such a key is refused rather than mangled.
     if (key.empty() || name.size() > kMaxAttributeName || key.find('\0') != std::string::npos) {
-      throw Error("metadata key '" + printable(key) + "' cannot be an EXR attribute name (1 to " +
+      throw Error("metadata key '" + printable_text(key) + "' cannot be an EXR attribute name (1 to " +
                       std::to_string(kMaxAttributeName - prefix_size) + " characters, no NUL)",
                   {path});
     }

@@ -37,12 +37,6 @@ bool before(const toml::source_region& a, const toml::source_region& b) {
 
 }  // namespace
 
-std::string number_text(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 SourceLocation location_of(const toml::source_region& region, const std::string& file) {
   return SourceLocation{file, int(region.begin.line), int(region.begin.column)};
 }

@@ -14,6 +14,7 @@
 
 #include "common/error.h"
 #include "common/scene/scene.h"
+#include "common/text/number_text.h"  // number_text(): how every message here shows a number
 
 namespace isotrace {
 
@@ -64,9 +65,6 @@ class TomlTable {
 
 // SourceLocation of a toml++ source region's start.
 SourceLocation location_of(const toml::source_region& region, const std::string& file);
-
-// A number as a message shows it: 0.3, 1e-05, 180.
-std::string number_text(double value);
 
 // "a string", "an integer", ... for "expected X, got Y" messages.
 std::string describe_type(const toml::node& node);

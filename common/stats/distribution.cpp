@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "common/text/number_text.h"
 #include "common/stats/percentile.h"
 
 namespace isotrace::stats {
@@ -46,7 +47,7 @@ Distribution summarize(const std::vector<double>& samples, const SummaryOptions&
   }
   for (size_t k = 0; k < samples.size(); ++k) {
     if (!std::isfinite(samples[k])) {
-      throw Error("sample " + std::to_string(k) + " is not finite (" + std::to_string(samples[k]) +
+      throw Error("sample " + std::to_string(k) + " is not finite (" + number_text(samples[k]) +
                   ")");
     }
   }

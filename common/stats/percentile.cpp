@@ -5,13 +5,14 @@
 #include <string>
 
 #include "common/error.h"
+#include "common/text/number_text.h"
 
 namespace isotrace::stats {
 
 double percentile_sorted(const std::vector<double>& sorted, double q) {
   if (sorted.empty()) throw Error("percentile of no samples");
   if (!(q >= 0.0 && q <= 1.0)) {
-    throw Error("percentile rank " + std::to_string(q) + " is outside [0, 1]");
+    throw Error("percentile rank " + number_text(q) + " is outside [0, 1]");
   }
   const double h = double(sorted.size() - 1) * q;
   const size_t lo = size_t(std::floor(h));

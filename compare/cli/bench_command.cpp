@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "common/image/output_check.h"
 #include "compare/harness/accuracy.h"
 #include "compare/harness/bench_matrix.h"
 #include "compare/report/bench_output.h"
@@ -18,6 +19,9 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
                 "--poster");
   if (!args.poster && args.scenes.empty())
     throw Error("give scene files, or --poster for the poster's experiment", {}, "scenes");
+  // Before the matrix runs (minutes): each file it will write can be written.
+  for (const char* ext : {".csv", ".json", ".md"})
+    if (args.poster || std::string(ext) != ".md") check_file_output(args.output + ext, "-o");
 
   BenchSpec spec;
   if (args.poster) {

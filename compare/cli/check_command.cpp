@@ -4,6 +4,7 @@
 
 #include "common/march/method_names.h"
 #include "common/scene/scene_loader.h"
+#include "common/text/number_text.h"
 #include "compare/cli/commands.h"
 #include "shader_path/glsl_emitter.h"
 #ifdef ISOTRACE_HAVE_CUDA
@@ -41,19 +42,21 @@ Scene load_with_overrides(const std::string& scene_path, const std::string& expr
 void print_plan(const Plan& plan, std::ostream& out) {
   out << "scene " << plan.scene_name;
   if (!plan.scene_path.empty()) out << " (" << plan.scene_path << ")";
+  // Numbers as every message writes them (common/text/number_text.h): the stream's own
+  // format gives six digits, so a step of 0.1234567 would be shown as another value.
   out << "\n  image " << plan.image.width << "x" << plan.image.height << ", camera eye ["
-      << plan.camera.eye[0] << ", " << plan.camera.eye[1] << ", " << plan.camera.eye[2]
-      << "] fov_y " << plan.camera.fov_y << "\n";
+      << number_text(plan.camera.eye[0]) << ", " << number_text(plan.camera.eye[1]) << ", "
+      << number_text(plan.camera.eye[2]) << "] fov_y " << number_text(plan.camera.fov_y) << "\n";
   const MarchOptions& m = plan.march;
   out << "  march: test " << name_of(m.test) << ", refine " << name_of(m.refine) << ", step "
-      << m.step << ", tolerance " << m.tolerance << ", max_refine " << m.max_refine
+      << number_text(m.step) << ", tolerance " << number_text(m.tolerance) << ", max_refine " << m.max_refine
       << ", max_steps " << m.max_steps << ", max_split " << m.max_split << ", validity_shrink "
-      << m.validity_shrink << "\n";
-  out << "  shading: " << plan.lights.size() << " light(s), ambient " << plan.shading.ambient
+      << number_text(m.validity_shrink) << "\n";
+  out << "  shading: " << plan.lights.size() << " light(s), ambient " << number_text(plan.shading.ambient)
       << ", shadows " << (plan.needs_shadows() ? "on" : "off") << "\n";
   if (!plan.params.empty()) {
     out << "  params:";
-    for (const auto& p : plan.params) out << " " << p.name << " = " << p.value;
+    for (const auto& p : plan.params) out << " " << p.name << " = " << number_text(p.value);
     out << "\n";
   }
   for (size_t i = 0; i < plan.surfaces.size(); ++i) {

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "common/image/output_check.h"
 #include "compare/harness/accuracy.h"
 #include "compare/cli/commands.h"
 #include "compare/report/compare_report.h"
@@ -15,6 +16,8 @@ int run_compare(const CompareArgs& args, std::ostream& out) {
   // The scene and its expressions are checked before anything renders or is written, so a
   // bad scene leaves no folder and no half report behind.
   const Plan plan = make_plan(load_with_overrides(args.scene, "", args.overrides));
+  // And the report folder, before the paths render: it can be made, or replaced.
+  check_folder_output(args.output, "-o");
 
   CompareSpec spec;
   spec.registry = path_table_registry();
@@ -27,7 +30,8 @@ int run_compare(const CompareArgs& args, std::ostream& out) {
   const Comparison c = run_comparison(plan, spec);
   const ReportFiles files = write_compare_report(c, args.output);
   print_compare_summary(c, out);
-  out << "report: " << (std::filesystem::path(args.output) / files.markdown).string() << "\n";
+  out << "report: " << printable_text((std::filesystem::path(args.output) / files.markdown).string())
+      << "\n";
   return 0;
 }
 

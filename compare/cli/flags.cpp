@@ -4,6 +4,7 @@
 
 #include "common/codegen/target.h"
 #include "common/march/method_names.h"
+#include "compare/cli/number_flags.h"
 #include "compare/harness/bench_matrix.h"
 #include "shader_path/glsl_emitter.h"
 
@@ -23,13 +24,13 @@ void add_march_flags(CLI::App& cmd, MarchFlags& flags, bool with_size) {
   if (with_size)
     cmd.add_option("--size", flags.size, "image size, WIDTHxHEIGHT (overrides [image])");
   cmd.add_option("--step", flags.overrides.step, "marching step in t (overrides march.step)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd.add_option("--test", flags.overrides.test, "interval test")
       ->check(CLI::IsMember(interval_test_names()));
   cmd.add_option("--refine", flags.overrides.refine, "root refiner")
       ->check(CLI::IsMember(refiner_names()));
   cmd.add_option("--tolerance", flags.overrides.tolerance, "final bracket width in t")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
 }
 
 void add_method_list_flags(CLI::App& cmd, std::vector<std::string>& tests,
@@ -43,7 +44,7 @@ void add_method_list_flags(CLI::App& cmd, std::vector<std::string>& tests,
       ->check(CLI::IsMember(refiner_names()));
   cmd.add_option("--steps", steps, "marching steps (default: " + default_note + ")")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
 }
 
 void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
@@ -75,10 +76,10 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
 
 void add_frame_flags(CLI::App& cmd, int& warmup, int& frames) {
   cmd.add_option("--warmup", warmup, "frames rendered and dropped")
-      ->check(CLI::NonNegativeNumber)
+      ->check(whole_number_from(0))
       ->capture_default_str();
   cmd.add_option("--frames", frames, "frames timed")
-      ->check(CLI::PositiveNumber)
+      ->check(whole_number_from(1))
       ->capture_default_str();
 }
 

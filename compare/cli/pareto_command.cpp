@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "common/image/output_check.h"
 #include "compare/harness/accuracy_figures.h"
 
 #include "compare/harness/bench_matrix.h"
@@ -15,6 +16,7 @@ namespace isotrace {
 int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* progress) {
   if (args.output.empty()) throw Error("an output folder is required (-o DIR)", {}, "-o");
   if (args.scene.empty()) throw Error("give a scene file", {}, "scene");
+  check_folder_output(args.output, "-o");  // before the sweep renders
 
   ParetoSpec spec;
   spec.scene = args.scene;

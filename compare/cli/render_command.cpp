@@ -2,12 +2,15 @@
 #include <iostream>
 
 #include "common/image/image_file.h"
+#include "common/image/output_check.h"
 #include "compare/cli/commands.h"
 
 namespace isotrace {
 
 int run_render(const RenderArgs& args, std::ostream& out) {
   if (args.output.empty()) throw Error("an output file is required (-o out.exr or out.png)", {}, "-o");
+  // The output is checked before anything renders: a wrong extension or folder costs no render.
+  check_image_output(args.output, "-o");
   Scene scene = load_with_overrides(args.scene, "", args.overrides);
   scene.shading.highlight_invalid = args.highlight_invalid;
   const Plan plan = make_plan(scene);
@@ -29,7 +32,7 @@ int run_render(const RenderArgs& args, std::ostream& out) {
       << plan.image.height << ", " << hits << " hit pixels, " << invalid
       << " pixels with invalid roots";
   if (!result.times.wall_ms.empty()) out << ", last frame " << result.times.wall_ms.back() << " ms";
-  out << " -> " << args.output << "\n";
+  out << " -> " << printable_text(args.output) << "\n";
   return 0;
 }
 

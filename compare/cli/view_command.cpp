@@ -3,8 +3,10 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "common/image/output_check.h"
 #include "common/size_text.h"
 #include "compare/cli/commands.h"
+#include "compare/cli/number_flags.h"
 #include "compare/viewer/viewer.h"
 
 namespace isotrace {
@@ -40,7 +42,7 @@ Subcommand add_view_command(CLI::App& app) {
       ->check(CLI::IsMember({"colour", "depth"}))
       ->capture_default_str();
   cmd->add_option("--scale", args.scale, "render scale of the pictures")
-      ->check(CLI::Range(0.125f, 1.0f))
+      ->check(number_between(0.125, 1.0))
       ->capture_default_str();
   cmd->add_flag("--highlight-invalid", args.highlight_invalid,
                 "paint pixels whose ray met an invalid root magenta");
@@ -49,7 +51,7 @@ Subcommand add_view_command(CLI::App& app) {
   cmd->add_option("--screenshot", args.screenshot,
                   "render --frames frames, save the window as this PNG, exit");
   cmd->add_option("--frames", args.frames, "frames a screenshot run renders")
-      ->check(CLI::PositiveNumber)
+      ->check(whole_number_from(1))
       ->capture_default_str();
   cmd->add_option("--type-expression", args.type_expression,
                   "after the first frame, enter this into the first expression field (as if "
@@ -69,6 +71,9 @@ Subcommand add_view_command(CLI::App& app) {
   });
   return {cmd, [s] {
             s->args.overrides = s->march.resolved();
+            // Before a window opens or a frame renders: the viewer writes PNG only.
+            if (!s->args.screenshot.empty())
+              check_image_output(s->args.screenshot, "--screenshot", /*png_only=*/true);
             return run_view(s->args, std::cout);
           }};
 }

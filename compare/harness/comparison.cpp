@@ -23,6 +23,15 @@ std::optional<stats::RatioEstimate> ratio_or_note(const std::vector<double>& a,
   }
 }
 
+// The one line a failed path is reported in already starts with its name ("cuda: failed
+// (...)"), so the error's own "cuda: " prefixes (its key, the path's message) are dropped.
+std::string failure_reason(const Error& e, const std::string& path) {
+  std::string reason = e.format();
+  const std::string prefix = path + ": ";
+  while (reason.compare(0, prefix.size(), prefix) == 0) reason.erase(0, prefix.size());
+  return reason;
+}
+
 }  // namespace
 
 size_t count_hits(const Frame& frame) {
@@ -57,7 +66,7 @@ Comparison run_comparison(const Plan& plan, const CompareSpec& spec) {
       run.gpu_ms = summarize_times(run.result.times.gpu_ms, "gpu");
       run.wall_ms = summarize_times(run.result.times.wall_ms, "wall");
     } catch (const Error& e) {
-      SkippedPath failed{choice.label, e.format(), true};
+      SkippedPath failed{choice.label, failure_reason(e, choice.path), true};
       c.skipped.push_back(failed);
       if (spec.log) *spec.log << skipped_line(failed) << "\n";
       continue;

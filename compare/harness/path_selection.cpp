@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "common/error.h"
 #include "common/path_ids.h"
 
 namespace isotrace {
@@ -12,6 +13,12 @@ std::string trimmed(const std::string& s) {
   if (b == std::string::npos) return "";
   const size_t e = s.find_last_not_of(" \t");
   return s.substr(b, e - b + 1);
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
 }
 
 bool in_all(const std::string& name) {
@@ -40,6 +47,11 @@ PathSelection select_paths(const std::vector<std::string>& requested, const Path
   std::vector<std::string> names;
   for (const std::string& name : requested) {
     if (name != "all") {
+      // A misspelt name is refused before anything runs: skipped with a line in the log, it
+      // left a report without the path the user asked for and an exit code of 0.
+      if (std::find(known.begin(), known.end(), name) == known.end())
+        throw Error("unknown path '" + name + "' (known: " + joined(known) + ", or all)", {},
+                    "--paths");
       names.push_back(name);
       continue;
     }

@@ -48,9 +48,11 @@ std::vector<std::string> split_list(const std::string& text);
 // `requested` names paths, or holds "all": every known path that can run here and whose row
 // of the path table (common/path_ids.h) is `in_all`. That leaves out `reference`, a certified
 // solver for accuracy figures, seconds a frame, not a path to time frame after frame; name it
-// to run it. Names the table does not know (a test's stand-ins) count as in `all`. Under "all", known paths that
-// cannot run are listed as unavailable so that a report says what this machine lacks. A name
-// given twice runs twice (a run-to-run check); `unique` drops the repeats instead.
+// to run it. Names the table does not know (a test's stand-ins) count as in `all`. Under
+// "all", known paths that cannot run are listed as unavailable so that a report says what this
+// machine lacks. A name the registry does not know is an isotrace::Error (key --paths) that
+// lists the known ones. A name given twice runs twice (a run-to-run check); `unique` drops the
+// repeats instead.
 PathSelection select_paths(const std::vector<std::string>& requested, const PathOptions& options,
                            const PathRegistry& registry, bool unique = false);
 

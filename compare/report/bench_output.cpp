@@ -1,5 +1,7 @@
 #include "compare/report/bench_output.h"
 
+#include <filesystem>
+
 #include <set>
 #include <sstream>
 
@@ -150,7 +152,15 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
 std::vector<std::string> write_bench_files(const BenchResult& result, const std::string& prefix) {
   const std::string csv = prefix + ".csv", json = prefix + ".json";
   write_text_file(csv, bench_csv(result));
-  write_text_file(json, bench_json(result, utc_timestamp()));
+  try {
+    write_text_file(json, bench_json(result, utc_timestamp()));
+  } catch (...) {
+    // The two files are one result: a CSV without its JSON (a full disk between them) would
+    // pass for a complete run.
+    std::error_code ignored;
+    std::filesystem::remove(csv, ignored);
+    throw;
+  }
   return {csv, json};
 }
 

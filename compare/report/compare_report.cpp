@@ -6,6 +6,7 @@
 #include "compare/report/build_info.h"
 #include "compare/harness/device_notes.h"
 #include "compare/report/number_text.h"
+#include "compare/report/staged_folder.h"
 #include "compare/report/stale_report_files.h"
 #include "compare/report/svg_plot.h"
 #include "compare/report/text_file.h"
@@ -80,12 +81,10 @@ std::string frame_time_svg(const Comparison& c, FrameClock clock) {
 }
 
 ReportFiles write_compare_report(const Comparison& c, const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw Error("cannot create the report folder: " + (ec ? ec.message() : "not a folder"),
-                {dir, 0, 0}, "-o");
-  const std::filesystem::path root(dir);
+  // Every file goes into a staging folder that replaces `dir` only once all are written
+  // (staged_folder.h): a run that stops part way leaves the earlier report whole.
+  StagedFolder staged(dir);
+  const std::filesystem::path root(staged.path());
   const ReportFiles files = report_file_names(c);
   // Read before this report replaces it: what an earlier report in this folder wrote.
   const std::vector<std::string> earlier = files_listed_by_report(dir);
@@ -107,11 +106,7 @@ ReportFiles write_compare_report(const Comparison& c, const std::string& dir) {
   const std::string date = utc_timestamp();
   write_text_file((root / files.markdown).string(), report_markdown(c, files, date));
   write_text_file((root / files.json).string(), report_json(c, files, date));
-  std::set<std::string> written = {files.frame_times, files.wall_times, files.markdown,
-                                   files.json};
-  for (const ReportFiles::Images& r : files.runs) written.insert({r.exr, r.png});
-  for (const HeatmapFiles& h : files.pairs) written.insert({h.colour, h.depth, h.hit_mask});
-  remove_stale_report_files(dir, earlier, written);
+  staged.commit(earlier);
   return files;
 }
 

@@ -42,9 +42,10 @@ std::string report_markdown(const Comparison& c, const ReportFiles& files, const
 enum class FrameClock { gpu, wall };
 std::string frame_time_svg(const Comparison& c, FrameClock clock);
 
-// Writes every file into `dir`, creating it (and its parents) when missing; report.json last,
-// so that its presence means the report is complete. Every file is written atomically.
-// Throws isotrace::Error.
+// Writes every file into a staging folder beside `dir` and then puts it in `dir`'s place
+// (staged_folder.h), creating the parents when missing: `dir` holds either the earlier report
+// or this one, whole, never a mix. Files in `dir` that the earlier report did not write are
+// kept. Throws isotrace::Error; the earlier report is then untouched.
 ReportFiles write_compare_report(const Comparison& c, const std::string& dir);
 
 // The short summary `isotrace compare` prints: per path the median GPU time, its std and the

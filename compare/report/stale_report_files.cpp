@@ -37,14 +37,4 @@ std::vector<std::string> files_listed_by_report(const std::string& dir) {
   return out;
 }
 
-void remove_stale_report_files(const std::string& dir, const std::vector<std::string>& listed,
-                               const std::set<std::string>& written) {
-  for (const std::string& name : listed) {
-    if (written.count(name)) continue;
-    const std::filesystem::path p = std::filesystem::path(dir) / name;
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(p, ec)) std::filesystem::remove(p, ec);
-  }
-}
-
 }  // namespace isotrace

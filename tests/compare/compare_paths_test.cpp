@@ -62,17 +62,24 @@ TEST(CompareSelection, RepeatedPathRunsAgainUnderItsOwnLabelUnlessUniqueIsAsked)
   EXPECT_EQ(select_paths({"cpu", "all"}, PathOptions{}, registry, true).runnable.size(), 1u);
 }
 
-TEST(CompareSelection, UnknownNameIsUnavailableWithTheRegistrysReasonNotFatal) {
-  const PathSelection s = select_paths({"cdua", "cpu"}, PathOptions{}, testing::fake_registry({}));
-  ASSERT_EQ(s.unavailable.size(), 1u);
-  EXPECT_EQ(skipped_line(s.unavailable[0]), "cdua: unavailable (unknown path 'cdua')");
-  ASSERT_EQ(s.runnable.size(), 1u);
+TEST(CompareSelection, UnknownNameIsAnErrorListingTheKnownOnesBeforeAnythingRuns) {
+  try {
+    select_paths({"cpu", "cdua"}, PathOptions{}, testing::fake_registry({}));
+    FAIL() << "an unknown path must be refused";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "--paths");
+    EXPECT_EQ(e.message(), "unknown path 'cdua' (known: cpu, reference, broken, or all)");
+  }
 }
 
 TEST(CompareSelection, TheRealRegistryNamesTheKnownPathsForATypo) {
-  const PathSelection s = select_paths({"cdua"}, PathOptions{}, path_table_registry());
-  ASSERT_EQ(s.unavailable.size(), 1u);
-  EXPECT_NE(s.unavailable[0].reason.find("cuda"), std::string::npos) << s.unavailable[0].reason;
+  try {
+    select_paths({"cdua"}, PathOptions{}, path_table_registry());
+    FAIL() << "an unknown path must be refused";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.message(), "unknown path 'cdua' (known: cpu, glsl, glsl-compute, cuda, reference, "
+                           "or all)");
+  }
 }
 
 TEST(Comparison, UnavailablePathIsReportedAndSkippedNotFatal) {
@@ -98,7 +105,7 @@ TEST(Comparison, PathThatThrowsWhileRenderingIsReportedAsFailedAndTheOthersCarry
   EXPECT_EQ(c.runs[0].path, "cpu");
   ASSERT_EQ(c.skipped.size(), 1u);
   EXPECT_TRUE(c.skipped[0].failed);
-  EXPECT_NE(skipped_line(c.skipped[0]).find("cuda: failed (cuda: simulated failure"),
+  EXPECT_NE(skipped_line(c.skipped[0]).find("cuda: failed (simulated failure while rendering)"),
             std::string::npos)
       << skipped_line(c.skipped[0]);
   EXPECT_TRUE(c.pairs.empty());

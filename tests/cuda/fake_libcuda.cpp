@@ -23,13 +23,22 @@ struct State {
   unsigned grid[3] = {}, block[3] = {};
   std::string fail_call;
 };
+// $ISOTRACE_FAKE_CUDA_FAIL names a call that fails from the start, for tests that run the
+// `isotrace` binary and so cannot reach fake_cuda_fail(): "cuMemAlloc" (the device is out of
+// memory) or "cuCtxSynchronize" (a fault in the kernel, after which the context is lost).
 State& state() {
-  static State s;
+  static State s = [] {
+    State fresh;
+    if (const char* call = std::getenv("ISOTRACE_FAKE_CUDA_FAIL")) fresh.fail_call = call;
+    return fresh;
+  }();
   return s;
 }
 
 CUresult fail_if(const char* call) {
-  return state().fail_call == call ? CUDA_ERROR_LAUNCH_FAILED : CUDA_SUCCESS;
+  if (state().fail_call != call) return CUDA_SUCCESS;
+  return std::strcmp(call, "cuMemAlloc") == 0 ? CUDA_ERROR_OUT_OF_MEMORY
+                                                : CUDA_ERROR_LAUNCH_FAILED;
 }
 
 int module_token, function_token, context_token;
@@ -55,6 +64,9 @@ CUresult CUDAAPI cuGetErrorName(CUresult error, const char** str) {
     case CUDA_ERROR_INVALID_VALUE:
       *str = "CUDA_ERROR_INVALID_VALUE";
       return CUDA_SUCCESS;
+    case CUDA_ERROR_OUT_OF_MEMORY:
+      *str = "CUDA_ERROR_OUT_OF_MEMORY";
+      return CUDA_SUCCESS;
     default:
       return CUDA_ERROR_INVALID_VALUE;
   }
@@ -66,6 +78,9 @@ CUresult CUDAAPI cuGetErrorString(CUresult error, const char** str) {
       return CUDA_SUCCESS;
     case CUDA_ERROR_NOT_FOUND:
       *str = "named symbol not found";
+      return CUDA_SUCCESS;
+    case CUDA_ERROR_OUT_OF_MEMORY:
+      *str = "out of memory";
       return CUDA_SUCCESS;
     default:
       *str = "fake driver error";
@@ -145,6 +160,7 @@ CUresult CUDAAPI cuModuleGetGlobal(CUdeviceptr* ptr, size_t* bytes, CUmodule, co
   return CUDA_SUCCESS;
 }
 CUresult CUDAAPI cuMemAlloc(CUdeviceptr* ptr, size_t bytes) {
+  if (CUresult r = fail_if("cuMemAlloc"); r != CUDA_SUCCESS) return r;
   void* p = std::malloc(bytes);
   if (!p) return CUDA_ERROR_OUT_OF_MEMORY;
   state().allocations[uintptr_t(p)] = bytes;

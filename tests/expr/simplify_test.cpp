@@ -141,8 +141,8 @@ TEST(ExprSimplify, CombiningConstantsNeverOverflowsOrUnderflowsWhereTheStepsDoNo
   const double x_big[kInputCount] = {1e308, 0, 0, 0, 0, 1};
   EXPECT_EQ(test::run_double(sum.f, x_big, nullptr), 1e308);
   // Representable combinations still fold.
-  EXPECT_EQ(simplified("2*(1e300*x)"), "2e+300*x");
-  EXPECT_EQ(simplified("1e300 + (1e300 + x)"), "2e+300 + x");
+  EXPECT_EQ(simplified("2*(1e300*x)"), "2e300*x");
+  EXPECT_EQ(simplified("1e300 + (1e300 + x)"), "2e300 + x");
 }
 
 }  // namespace
