@@ -8,6 +8,8 @@
 #include <fstream>
 #include <system_error>
 
+#include "common/interrupt/interrupt_cleanup.h"
+
 namespace isotrace::cuda {
 namespace {
 
@@ -76,6 +78,8 @@ bool ModuleCache::store(const std::string& key, const std::vector<char>& cubin) 
   const std::filesystem::path target = file_for(key);
   std::filesystem::path tmp = target;
   tmp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  // An interrupt while the module is written leaves no temporary file in the cache.
+  const RemovedOnInterrupt removed_on_interrupt(tmp.string(), RemovedOnInterrupt::Kind::file);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) return false;
