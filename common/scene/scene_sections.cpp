@@ -11,6 +11,7 @@
 #include "common/march/scene_data.h"
 #include "common/scene/key_suggestion.h"
 #include "common/scene/scene_limits.h"
+#include "common/text/printable_text.h"
 
 namespace isotrace {
 namespace {
@@ -61,21 +62,25 @@ const std::vector<std::string>& keys_of(std::string_view section) {
 bool read_name(const TomlTable& table, std::string& name) {
   if (!table.read("name", name)) return false;
   if (name.empty()) table.fail("name", "must not be empty");
+  // Decoded with the messages' own UTF-8 reader (common/text/printable_text.h), so that what
+  // is refused here is exactly what a message would have to escape.
   int character = 0;
-  for (std::size_t i = 0; i < name.size(); ++i) {
-    const unsigned char b = static_cast<unsigned char>(name[i]);
-    if ((b & 0xC0) != 0x80) ++character;  // count characters, not UTF-8 continuation bytes
-    // C0 controls and DEL, and the C1 controls U+0080..U+009F (0xC2 0x80..0x9F in UTF-8).
-    const bool c1 = b == 0xC2 && i + 1 < name.size() &&
-                    static_cast<unsigned char>(name[i + 1]) >= 0x80 &&
-                    static_cast<unsigned char>(name[i + 1]) <= 0x9F;
-    if (b < 0x20 || b == 0x7F || c1) {
-      const unsigned code = c1 ? static_cast<unsigned char>(name[i + 1]) : b;
+  for (std::size_t i = 0; i < name.size();) {
+    unsigned code = 0;
+    const std::size_t length = utf8_character_length(name, i, &code);
+    ++character;
+    if (length == 0) {
+      table.fail("name", "must be valid UTF-8; character " + std::to_string(character) +
+                             " is not");
+    }
+    // C0 controls and DEL, and the C1 controls U+0080..U+009F.
+    if (code < 0x20 || (code >= 0x7F && code < 0xA0)) {
       char hex[8];
       std::snprintf(hex, sizeof hex, "U+%04X", code);
       table.fail("name", "must be one line of text without control characters; character " +
                              std::to_string(character) + " is " + hex);
     }
+    i += length;
   }
   return true;
 }
