@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -117,7 +118,8 @@ TEST(Interrupt, ARenderTerminatedWhileRenderingExits143AndWritesNothing) {
   testing::ScratchDir scratch("fault-render-term");
   Child child(isotrace({"render", kScene, "--size", "1920x1080", "--frames", "50", "-o",
                         scratch.file("out.png")}));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_TRUE(child.wait_for_handler(SIGTERM)) << child.wait().err;
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // into the render (tens of s)
   ASSERT_FALSE(child.ended()) << child.wait().err;
   child.send(SIGTERM);
   const ChildResult r = child.wait();
@@ -149,7 +151,8 @@ TEST(Interrupt, ACompareTerminatedWhileRenderingKeepsTheEarlierReportAndExits143
   const EarlierReport earlier = make_earlier_report(dir);
   const std::vector<std::string> before = entries(scratch.path());
   Child child(compare_args(dir, "1920x1080", "cpu,cpu,cpu,cpu"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_TRUE(child.wait_for_handler(SIGTERM)) << child.wait().err;
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // into the first render
   ASSERT_FALSE(child.ended()) << child.wait().err;
   child.send(SIGTERM);
   const ChildResult r = child.wait();
@@ -276,6 +279,10 @@ class EglFailure : public ::testing::Test {
   static ChildOptions shim(const std::string& failure) {
     ChildOptions o;
     o.env = {{"LD_PRELOAD", ISOTRACE_EGL_FAULT_SHIM}, {"ISOTRACE_FAKE_EGL_FAIL", failure}};
+    // Under AddressSanitizer (the asan preset) a preloaded library comes before ASan's runtime,
+    // which ASan refuses unless told that the order is intended.
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    o.env["ASAN_OPTIONS"] = std::string(asan ? asan : "") + ":verify_asan_link_order=0";
     return o;
   }
 };

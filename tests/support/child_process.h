@@ -97,6 +97,18 @@ class Child {
     }
     return result_;
   }
+  // Waits until the child has a handler for `sig` (bit sig-1 of SigCgt in /proc/PID/status),
+  // so that a signal sent next meets the program's handler, not the default action of a
+  // process still loading its libraries.
+  bool wait_for_handler(int sig) {
+    return wait_for([&] {
+      const std::string status = read_text_file("/proc/" + std::to_string(pid_) + "/status");
+      const size_t at = status.find("SigCgt:");
+      if (at == std::string::npos) return false;
+      const unsigned long long mask = std::strtoull(status.c_str() + at + 7, nullptr, 16);
+      return ((mask >> (sig - 1)) & 1ull) != 0;
+    });
+  }
   // Polls `ready` every millisecond until it holds (true) or the child ends or `limit` passes.
   bool wait_for(const std::function<bool()>& ready,
                 std::chrono::milliseconds limit = std::chrono::seconds(120)) {
