@@ -74,7 +74,8 @@ void write_exr(const Frame& frame, const std::string& path) {
     // OpenEXR keeps attribute names as C strings: a NUL would cut the name short, and two
     // keys could then land on one attribute, so such a key is refused rather than mangled.
     if (key.empty() || name.size() > kMaxAttributeName || key.find('\0') != std::string::npos) {
-      throw Error("metadata key '" + printable_text(key) + "' cannot be an EXR attribute name (1 to " +
+      throw Error("metadata key '" + printable_text(key) +
+                      "' cannot be an EXR attribute name (1 to " +
                       std::to_string(kMaxAttributeName - prefix_size) + " characters, no NUL)",
                   {path});
     }

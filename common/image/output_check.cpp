@@ -58,9 +58,11 @@ void check_writable_folder(const fs::path& folder, const std::string& path,
 void check_image_output(const std::string& path, const std::string& key, bool png_only) {
   if (path.empty()) throw Error("no output file name given", {}, key);
   const std::string ext = lower_extension(path);
-  const char* expected = png_only ? "expected .png" : "expected .exr (all channels) or .png (preview)";
+  const char* expected =
+      png_only ? "expected .png" : "expected .exr (all channels) or .png (preview)";
   if (ext != ".png" && (png_only || ext != ".exr")) {
-    const std::string what = ext.empty() ? "no file extension" : "unknown image format '" + ext + "'";
+    const std::string what =
+        ext.empty() ? "no file extension" : "unknown image format '" + ext + "'";
     throw Error(what + ": " + expected, {path}, key);
   }
   check_file_output(path, key);
@@ -84,8 +86,7 @@ void check_folder_output(const std::string& dir, const std::string& key, bool re
          existing != existing.parent_path())
     existing = existing.parent_path();
   if (!fs::is_directory(existing, ec))
-    throw Error("cannot make the folder: '" + existing.string() + "' is not a folder", {dir},
-                key);
+    throw Error("cannot make the folder: '" + existing.string() + "' is not a folder", {dir}, key);
   // An existing folder is replaced by a sibling renamed into place, so its parent must be
   // writable as well as the folder itself (the user's own files in it are moved across).
   if (replaced_whole && existing == asked && asked.has_parent_path()) {

@@ -44,8 +44,7 @@ void remove_folder(const char* path) {
         unsigned short length = 0;
         std::memcpy(&length, buffer + at + 16, sizeof length);
         const char* name = buffer + at + 19;
-        if (std::strcmp(name, ".") != 0 && std::strcmp(name, "..") != 0)
-          ::unlinkat(fd, name, 0);
+        if (std::strcmp(name, ".") != 0 && std::strcmp(name, "..") != 0) ::unlinkat(fd, name, 0);
         at += length;
       }
     }

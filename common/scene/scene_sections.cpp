@@ -70,8 +70,7 @@ bool read_name(const TomlTable& table, std::string& name) {
     const std::size_t length = utf8_character_length(name, i, &code);
     ++character;
     if (length == 0) {
-      table.fail("name", "must be valid UTF-8; character " + std::to_string(character) +
-                             " is not");
+      table.fail("name", "must be valid UTF-8; character " + std::to_string(character) + " is not");
     }
     // C0 controls and DEL, and the C1 controls U+0080..U+009F.
     if (code < 0x20 || (code >= 0x7F && code < 0xA0)) {

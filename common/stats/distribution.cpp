@@ -6,8 +6,8 @@
 #include <string>
 
 #include "common/error.h"
-#include "common/text/number_text.h"
 #include "common/stats/percentile.h"
+#include "common/text/number_text.h"
 
 namespace isotrace::stats {
 

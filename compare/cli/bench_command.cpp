@@ -2,12 +2,12 @@
 #include <iostream>
 
 #include "common/image/output_check.h"
+#include "compare/cli/commands.h"
+#include "compare/cli/progress_bar.h"
 #include "compare/harness/accuracy.h"
 #include "compare/harness/bench_matrix.h"
 #include "compare/report/bench_output.h"
-#include "compare/cli/commands.h"
 #include "compare/report/poster_table.h"
-#include "compare/cli/progress_bar.h"
 #include "compare/report/text_file.h"
 
 namespace isotrace {

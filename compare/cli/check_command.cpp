@@ -49,11 +49,12 @@ void print_plan(const Plan& plan, std::ostream& out) {
       << number_text(plan.camera.eye[2]) << "] fov_y " << number_text(plan.camera.fov_y) << "\n";
   const MarchOptions& m = plan.march;
   out << "  march: test " << name_of(m.test) << ", refine " << name_of(m.refine) << ", step "
-      << number_text(m.step) << ", tolerance " << number_text(m.tolerance) << ", max_refine " << m.max_refine
-      << ", max_steps " << m.max_steps << ", max_split " << m.max_split << ", validity_shrink "
-      << number_text(m.validity_shrink) << "\n";
-  out << "  shading: " << plan.lights.size() << " light(s), ambient " << number_text(plan.shading.ambient)
-      << ", shadows " << (plan.needs_shadows() ? "on" : "off") << "\n";
+      << number_text(m.step) << ", tolerance " << number_text(m.tolerance) << ", max_refine "
+      << m.max_refine << ", max_steps " << m.max_steps << ", max_split " << m.max_split
+      << ", validity_shrink " << number_text(m.validity_shrink) << "\n";
+  out << "  shading: " << plan.lights.size() << " light(s), ambient "
+      << number_text(plan.shading.ambient) << ", shadows " << (plan.needs_shadows() ? "on" : "off")
+      << "\n";
   if (!plan.params.empty()) {
     out << "  params:";
     for (const auto& p : plan.params) out << " " << p.name << " = " << number_text(p.value);

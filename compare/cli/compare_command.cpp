@@ -3,8 +3,8 @@
 #include <iostream>
 
 #include "common/image/output_check.h"
-#include "compare/harness/accuracy.h"
 #include "compare/cli/commands.h"
+#include "compare/harness/accuracy.h"
 #include "compare/report/compare_report.h"
 
 namespace isotrace {
@@ -30,8 +30,8 @@ int run_compare(const CompareArgs& args, std::ostream& out) {
   const Comparison c = run_comparison(plan, spec);
   const ReportFiles files = write_compare_report(c, args.output);
   print_compare_summary(c, out);
-  out << "report: " << printable_text((std::filesystem::path(args.output) / files.markdown).string())
-      << "\n";
+  out << "report: "
+      << printable_text((std::filesystem::path(args.output) / files.markdown).string()) << "\n";
   return 0;
 }
 

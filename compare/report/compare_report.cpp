@@ -3,8 +3,8 @@
 #include <filesystem>
 
 #include "common/image/image_file.h"
-#include "compare/report/build_info.h"
 #include "compare/harness/device_notes.h"
+#include "compare/report/build_info.h"
 #include "compare/report/number_text.h"
 #include "compare/report/staged_folder.h"
 #include "compare/report/stale_report_files.h"

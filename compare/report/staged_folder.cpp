@@ -43,8 +43,8 @@ std::string swap_into_place(const std::string& staging, const std::string& targe
                 {dir}, "-o");
   const std::string aside = staging + ".old";
   if (::rename(target.c_str(), aside.c_str()) != 0)
-    throw Error(std::string("cannot move the earlier report aside: ") + std::strerror(errno),
-                {dir}, "-o");
+    throw Error(std::string("cannot move the earlier report aside: ") + std::strerror(errno), {dir},
+                "-o");
   if (::rename(staging.c_str(), target.c_str()) != 0) {
     const int saved = errno;
     ::rename(aside.c_str(), target.c_str());  // put the earlier report back
@@ -63,8 +63,7 @@ StagedFolder::StagedFolder(const std::string& dir) : dir_(dir) {
   if (fs::exists(target, ec) && !fs::is_directory(target, ec))
     throw Error("cannot write the report: not a folder", {dir}, "-o");
   fs::create_directories(target.parent_path(), ec);
-  if (ec)
-    throw Error("cannot create the report's parent folder: " + ec.message(), {dir}, "-o");
+  if (ec) throw Error("cannot create the report's parent folder: " + ec.message(), {dir}, "-o");
   staging_ = target_ + ".incomplete." + std::to_string(::getpid());
   fs::remove_all(staging_, ec);  // left by an earlier process of this pid, killed
   removed_on_interrupt_ =
@@ -88,14 +87,14 @@ void StagedFolder::commit(const std::vector<std::string>& earlier_report) {
     if (fs::is_directory(target_, ec)) {
       for (const fs::directory_entry& e : fs::directory_iterator(target_)) {
         const std::string name = e.path().filename().string();
-        const bool earlier = std::find(earlier_report.begin(), earlier_report.end(), name) !=
-                             earlier_report.end();
+        const bool earlier =
+            std::find(earlier_report.begin(), earlier_report.end(), name) != earlier_report.end();
         const fs::path moved = fs::path(staging_) / name;
         if (earlier || fs::exists(moved)) continue;  // the new report's file of that name wins
         fs::rename(e.path(), moved, ec);
         if (ec)
-          throw Error("cannot carry '" + name + "' over to the new report: " + ec.message(),
-                      {dir_}, "-o");
+          throw Error("cannot carry '" + name + "' over to the new report: " + ec.message(), {dir_},
+                      "-o");
         carried.push_back(name);
       }
     }

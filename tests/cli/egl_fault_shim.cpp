@@ -67,8 +67,7 @@ EGLContext eglCreateContext(EGLDisplay dpy, EGLConfig config, EGLContext share,
 
 EGLBoolean eglMakeCurrent(EGLDisplay dpy, EGLSurface draw, EGLSurface read, EGLContext ctx) {
   // Releasing a context (EGL_NO_CONTEXT) is clean-up, never the injected failure.
-  if (ctx != EGL_NO_CONTEXT && fails_now("eglMakeCurrent", g_calls_make_current))
-    return EGL_FALSE;
+  if (ctx != EGL_NO_CONTEXT && fails_now("eglMakeCurrent", g_calls_make_current)) return EGL_FALSE;
   static const auto next = real<decltype(&eglMakeCurrent)>("eglMakeCurrent");
   return next(dpy, draw, read, ctx);
 }

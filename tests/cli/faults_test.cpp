@@ -39,8 +39,8 @@ std::vector<std::string> isotrace(std::vector<std::string> args) {
 
 std::vector<std::string> compare_args(const std::string& dir, const std::string& size,
                                       const std::string& paths = "cpu,cpu,cpu") {
-  return isotrace({"compare", kScene, "--paths", paths, "--size", size, "--frames", "1",
-                   "--warmup", "0", "--no-accuracy", "-o", dir});
+  return isotrace({"compare", kScene, "--paths", paths, "--size", size, "--frames", "1", "--warmup",
+                   "0", "--no-accuracy", "-o", dir});
 }
 
 // Every entry of `dir` (names only), recursively: what a run left behind.
@@ -104,8 +104,8 @@ void expect_earlier_report_whole(const std::string& dir, const EarlierReport& ea
 TEST(Interrupt, ARenderInterruptedWhileWritingLeavesNoFileAndExits130) {
   testing::ScratchDir scratch("fault-render-int");
   CreationWatch watch(scratch.path(), "out.exr.tmp.");
-  Child child(isotrace({"render", kScene, "--size", "1920x1080", "--step", "0.5", "-o",
-                        scratch.file("out.exr")}));
+  Child child(isotrace(
+      {"render", kScene, "--size", "1920x1080", "--step", "0.5", "-o", scratch.file("out.exr")}));
   ASSERT_TRUE(watch.wait(child)) << "the render ended before it wrote: " << child.wait().err;
   child.send(SIGINT);
   const ChildResult r = child.wait();
@@ -116,8 +116,8 @@ TEST(Interrupt, ARenderInterruptedWhileWritingLeavesNoFileAndExits130) {
 
 TEST(Interrupt, ARenderTerminatedWhileRenderingExits143AndWritesNothing) {
   testing::ScratchDir scratch("fault-render-term");
-  Child child(isotrace({"render", kScene, "--size", "1920x1080", "--frames", "50", "-o",
-                        scratch.file("out.png")}));
+  Child child(isotrace(
+      {"render", kScene, "--size", "1920x1080", "--frames", "50", "-o", scratch.file("out.png")}));
   ASSERT_TRUE(child.wait_for_handler(SIGTERM)) << child.wait().err;
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // into the render (tens of s)
   ASSERT_FALSE(child.ended()) << child.wait().err;
@@ -142,7 +142,8 @@ TEST(Interrupt, ACompareInterruptedWhileWritingItsReportKeepsTheEarlierReportWho
   expect_earlier_report_whole(dir, earlier);
   for (const std::string& name : entries(scratch.path()))
     EXPECT_EQ(name.find(".incomplete."), std::string::npos) << name;
-  for (const std::string& name : entries(dir)) EXPECT_EQ(name.find(".tmp."), std::string::npos) << name;
+  for (const std::string& name : entries(dir))
+    EXPECT_EQ(name.find(".tmp."), std::string::npos) << name;
 }
 
 TEST(Interrupt, ACompareTerminatedWhileRenderingKeepsTheEarlierReportAndExits143) {
@@ -260,8 +261,8 @@ TEST(GpuFailure, CudaOutOfMemoryFailsThatPathInOneLineAndTheOthersCarryOn) {
 TEST(GpuFailure, ALostCudaContextFailsThatPathAndTheOthersCarryOn) {
   testing::ScratchDir cache("fault-cuda-cache-2");
   const json report =
-      compare_with_a_failing_path("cuda,cpu", fake_cuda("cuCtxSynchronize", cache.path()),
-                                  "cuda", "cuCtxSynchronize", {"--specialize", "constants"});
+      compare_with_a_failing_path("cuda,cpu", fake_cuda("cuCtxSynchronize", cache.path()), "cuda",
+                                  "cuCtxSynchronize", {"--specialize", "constants"});
   EXPECT_EQ(labels_of(report), std::vector<std::string>{"cpu"});
 }
 #endif

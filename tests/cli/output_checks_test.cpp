@@ -88,14 +88,13 @@ TEST(OutputChecks, EveryCommandRefusesAFolderItCannotWrite) {
                  "Permission denied");
   expect_refused(isotrace({"compare", kScene, "--size", kHuge, "-o", dir}, nobody), dir,
                  "Permission denied");
-  expect_refused(isotrace({"pareto", kScene, "--steps", "0.1,0.2", "--size", kHuge, "-o", dir},
-                          nobody),
-                 dir, "Permission denied");
+  expect_refused(
+      isotrace({"pareto", kScene, "--steps", "0.1,0.2", "--size", kHuge, "-o", dir}, nobody), dir,
+      "Permission denied");
   const std::string prefix = (locked / "bench").string();
   expect_refused(isotrace({"bench", kScene, "--sizes", kHuge, "-o", prefix}, nobody),
                  prefix + ".csv", "Permission denied");
-  expect_refused(isotrace({"view", kScene, "--screenshot", png}, nobody), png,
-                 "Permission denied");
+  expect_refused(isotrace({"view", kScene, "--screenshot", png}, nobody), png, "Permission denied");
   EXPECT_TRUE(fs::is_empty(locked));
 }
 

@@ -68,9 +68,9 @@ TEST(CliPaths, AnUnknownPathInBenchAndParetoIsAnErrorToo) {
 
 TEST(CliPaths, AllStaysAndRunsWhatThisMachineHas) {
   testing::ScratchDir scratch("cli-all");
-  const ChildResult r = isotrace({"compare", kScene, "--paths", "all", "--size", "32x18",
-                                  "--frames", "1", "--warmup", "0", "--no-accuracy", "-o",
-                                  scratch.file("report")});
+  const ChildResult r =
+      isotrace({"compare", kScene, "--paths", "all", "--size", "32x18", "--frames", "1", "--warmup",
+                "0", "--no-accuracy", "-o", scratch.file("report")});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(scratch.file("report") + "/report.json"));
 }
@@ -144,7 +144,9 @@ TEST(CliMessages, BytesThatAreNotPrintableUtf8AreEscapedInErrors) {
 
 TEST(CliMessages, BytesInTheCommandLinesOwnRefusalsAreEscapedToo) {
   // CLI11's "not in {...}" message quotes the value given.
-  const ChildResult r = isotrace({"render", kScene, "-o", "x.png", "--path", "cu\x1b" "da\xe6"});
+  const ChildResult r = isotrace({"render", kScene, "-o", "x.png", "--path",
+                                  "cu\x1b"
+                                  "da\xe6"});
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("cu\\x1Bda\\xE6"), std::string::npos) << r.err;
   expect_printable(r.err);

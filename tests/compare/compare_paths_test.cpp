@@ -77,8 +77,9 @@ TEST(CompareSelection, TheRealRegistryNamesTheKnownPathsForATypo) {
     select_paths({"cdua"}, PathOptions{}, path_table_registry());
     FAIL() << "an unknown path must be refused";
   } catch (const Error& e) {
-    EXPECT_EQ(e.message(), "unknown path 'cdua' (known: cpu, glsl, glsl-compute, cuda, reference, "
-                           "or all)");
+    EXPECT_EQ(e.message(),
+              "unknown path 'cdua' (known: cpu, glsl, glsl-compute, cuda, reference, "
+              "or all)");
   }
 }
 

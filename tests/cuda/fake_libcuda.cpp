@@ -37,8 +37,7 @@ State& state() {
 
 CUresult fail_if(const char* call) {
   if (state().fail_call != call) return CUDA_SUCCESS;
-  return std::strcmp(call, "cuMemAlloc") == 0 ? CUDA_ERROR_OUT_OF_MEMORY
-                                                : CUDA_ERROR_LAUNCH_FAILED;
+  return std::strcmp(call, "cuMemAlloc") == 0 ? CUDA_ERROR_OUT_OF_MEMORY : CUDA_ERROR_LAUNCH_FAILED;
 }
 
 int module_token, function_token, context_token;

@@ -40,9 +40,9 @@ class Child {
  public:
   Child(const std::vector<std::string>& argv, const ChildOptions& options = {}) {
     static int counter = 0;
-    const std::filesystem::path base = std::filesystem::temp_directory_path() /
-                                       ("isotrace-child-" + std::to_string(::getpid()) + "-" +
-                                        std::to_string(counter++));
+    const std::filesystem::path base =
+        std::filesystem::temp_directory_path() /
+        ("isotrace-child-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     out_path_ = base.string() + ".out";
     err_path_ = base.string() + ".err";
     pid_ = ::fork();

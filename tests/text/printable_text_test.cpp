@@ -26,10 +26,10 @@ TEST(PrintableText, ControlCharactersAreEscapedByteByByte) {
 
 TEST(PrintableText, BytesThatAreNotUtf8AreEscapedAndWhatFollowsIsReadAfresh) {
   EXPECT_EQ(printable_text("\xff.toml"), "\\xFF.toml");
-  EXPECT_EQ(printable_text("cut \xe6\x9d"), "cut \\xE6\\x9D");    // a character cut short
-  EXPECT_EQ(printable_text("\xe6\x9dx"), "\\xE6\\x9Dx");          // ... and one interrupted
-  EXPECT_EQ(printable_text("\xc0\xaf"), "\\xC0\\xAF");            // an overlong '/'
-  EXPECT_EQ(printable_text("\xed\xa0\x80"), "\\xED\\xA0\\x80");   // a surrogate
+  EXPECT_EQ(printable_text("cut \xe6\x9d"), "cut \\xE6\\x9D");            // a character cut short
+  EXPECT_EQ(printable_text("\xe6\x9dx"), "\\xE6\\x9Dx");                  // ... and one interrupted
+  EXPECT_EQ(printable_text("\xc0\xaf"), "\\xC0\\xAF");                    // an overlong '/'
+  EXPECT_EQ(printable_text("\xed\xa0\x80"), "\\xED\\xA0\\x80");           // a surrogate
   EXPECT_EQ(printable_text("\xf4\x90\x80\x80"), "\\xF4\\x90\\x80\\x80");  // above U+10FFFF
   EXPECT_EQ(printable_text("\x80\xc3\xa9"), "\\x80é");
 }
@@ -39,9 +39,15 @@ TEST(PrintableText, LineBreaksAreKeptOnlyWhenAsked) {
 }
 
 TEST(ErrorFormat, EscapesTheFileTheKeyAndTheMessage) {
-  const Error e("unknown path 'vu\x1b" "lkan'", {"sc\xffne.toml", 3, 4}, "--pa\0ths"s);
+  const Error e(
+      "unknown path 'vu\x1b"
+      "lkan'",
+      {"sc\xffne.toml", 3, 4}, "--pa\0ths"s);
   EXPECT_EQ(e.format(), "sc\\xFFne.toml:3:4: --pa\\x00ths: unknown path 'vu\\x1Blkan'");
-  EXPECT_EQ(e.message(), "unknown path 'vu\x1b" "lkan'") << "the value itself stays as it was";
+  EXPECT_EQ(e.message(),
+            "unknown path 'vu\x1b"
+            "lkan'")
+      << "the value itself stays as it was";
 }
 
 TEST(ErrorFormat, TheMessageKeepsItsLineBreaksForTheCaretUnderAnExpression) {
