@@ -45,26 +45,40 @@ class Child {
         ("isotrace-child-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     out_path_ = base.string() + ".out";
     err_path_ = base.string() + ".err";
+    // Everything the child needs is built here, before fork: in a parent with threads (a GL
+    // driver's, after a probe) only async-signal-safe calls are safe between fork and exec,
+    // and setenv or a vector's allocation are not.
+    std::map<std::string, std::string> merged;
+    for (char** e = environ; *e; ++e) {
+      const std::string entry = *e;
+      const size_t eq = entry.find('=');
+      if (eq != std::string::npos) merged[entry.substr(0, eq)] = entry.substr(eq + 1);
+    }
+    for (const auto& [k, v] : options.env) merged[k] = v;
+    std::vector<std::string> env_text;
+    for (const auto& [k, v] : merged) env_text.push_back(k + "=" + v);
+    std::vector<char*> envp, args;
+    for (std::string& e : env_text) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    std::vector<std::string> argv_copy = argv;
+    for (std::string& a : argv_copy) args.push_back(a.data());
+    args.push_back(nullptr);
+    const rlimit limit{rlim_t(options.max_file_bytes), rlim_t(options.max_file_bytes)};
+
     pid_ = ::fork();
     if (pid_ != 0) return;
-    // The child: only what is safe after fork in a threaded parent, then exec.
     const int out = ::open(out_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int err = ::open(err_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(out, 1);
     ::dup2(err, 2);
-    for (const auto& [k, v] : options.env) ::setenv(k.c_str(), v.c_str(), 1);
     if (options.max_file_bytes >= 0) {
       ::signal(SIGXFSZ, SIG_IGN);  // so that write(2) fails with EFBIG instead of killing
-      const rlimit limit{rlim_t(options.max_file_bytes), rlim_t(options.max_file_bytes)};
       ::setrlimit(RLIMIT_FSIZE, &limit);
     }
     if (options.as_nobody && ::getuid() == 0) {
       if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(126);
     }
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    ::execv(args[0], args.data());
+    ::execve(args[0], args.data(), envp.data());
     ::_exit(127);
   }
   ~Child() {
