@@ -76,7 +76,7 @@ void check_file_output(const std::string& path, const std::string& key) {
   check_writable_folder(folder_of(path), path, key);
 }
 
-void check_folder_output(const std::string& dir, const std::string& key, bool replaced_whole) {
+void check_folder_output(const std::string& dir, const std::string& key) {
   if (dir.empty()) throw Error("no output folder given", {}, key);
   std::error_code ec;
   fs::path existing = fs::absolute(dir, ec).lexically_normal();
@@ -89,7 +89,7 @@ void check_folder_output(const std::string& dir, const std::string& key, bool re
     throw Error("cannot make the folder: '" + existing.string() + "' is not a folder", {dir}, key);
   // An existing folder is replaced by a sibling renamed into place, so its parent must be
   // writable as well as the folder itself (the user's own files in it are moved across).
-  if (replaced_whole && existing == asked && asked.has_parent_path()) {
+  if (existing == asked && asked.has_parent_path()) {
     if (const std::string why = write_probe(asked.parent_path()); !why.empty())
       throw Error("cannot replace the folder: its parent '" + asked.parent_path().string() +
                       "' cannot be written: " + why,

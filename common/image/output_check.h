@@ -19,10 +19,9 @@ void check_image_output(const std::string& path, const std::string& key, bool pn
 // and can be written, and no folder of that name is in the way.
 void check_file_output(const std::string& path, const std::string& key);
 
-// A folder that will be made (with its parents) or written into: whatever part of it exists is
-// a folder, and the deepest existing one can be written. With `replaced_whole` (a report staged
-// beside it and renamed into place, compare/report/staged_folder.h) the parent of an existing
-// `dir` must be writable too.
-void check_folder_output(const std::string& dir, const std::string& key, bool replaced_whole);
+// A folder that will be made (with its parents) or replaced by a folder staged beside it and
+// renamed into place (compare/report/staged_folder.h): whatever part of it exists is a
+// folder, the deepest existing one can be written, and so can the parent of an existing `dir`.
+void check_folder_output(const std::string& dir, const std::string& key);
 
 }  // namespace isotrace

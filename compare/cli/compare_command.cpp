@@ -17,7 +17,7 @@ int run_compare(const CompareArgs& args, std::ostream& out) {
   // bad scene leaves no folder and no half report behind.
   const Plan plan = make_plan(load_with_overrides(args.scene, "", args.overrides));
   // And the report folder, before the paths render: it can be made, or replaced.
-  check_folder_output(args.output, "-o", /*replaced_whole=*/true);
+  check_folder_output(args.output, "-o");
 
   CompareSpec spec;
   spec.registry = path_table_registry();

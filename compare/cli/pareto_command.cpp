@@ -16,7 +16,7 @@ namespace isotrace {
 int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* progress) {
   if (args.output.empty()) throw Error("an output folder is required (-o DIR)", {}, "-o");
   if (args.scene.empty()) throw Error("give a scene file", {}, "scene");
-  check_folder_output(args.output, "-o", /*replaced_whole=*/false);  // before the sweep renders
+  check_folder_output(args.output, "-o");  // before the sweep renders
 
   ParetoSpec spec;
   spec.scene = args.scene;

@@ -8,6 +8,7 @@
 #include "compare/report/build_info.h"
 #include "compare/report/json_figures.h"
 #include "compare/report/number_text.h"
+#include "compare/report/staged_folder.h"
 #include "compare/report/svg_plot.h"
 #include "compare/report/text_file.h"
 
@@ -134,16 +135,16 @@ std::string pareto_json(const ParetoResult& r, const std::string& date) {
 }
 
 std::vector<std::string> write_pareto_files(const ParetoResult& r, const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw Error("cannot create the folder " + dir + ": " + ec.message(), {}, "-o");
-  const std::filesystem::path d(dir);
-  const std::string svg = (d / "pareto.svg").string(), csv = (d / "pareto.csv").string(),
-                    json = (d / "pareto.json").string();
-  write_text_file(svg, pareto_svg(r));
-  write_text_file(csv, pareto_csv(r));
-  write_text_file(json, pareto_json(r, utc_timestamp()));
-  return {svg, csv, json};
+  // The three files are one result: staged beside `dir` and swapped into place together
+  // (staged_folder.h), so a folder never holds the figure of one sweep and the CSV of another.
+  StagedFolder staged(dir);
+  const std::filesystem::path s(staged.path()), d(dir);
+  write_text_file((s / "pareto.svg").string(), pareto_svg(r));
+  write_text_file((s / "pareto.csv").string(), pareto_csv(r));
+  write_text_file((s / "pareto.json").string(), pareto_json(r, utc_timestamp()));
+  staged.commit({"pareto.svg", "pareto.csv", "pareto.json"});
+  return {(d / "pareto.svg").string(), (d / "pareto.csv").string(),
+          (d / "pareto.json").string()};
 }
 
 }  // namespace isotrace

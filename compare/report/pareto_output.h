@@ -14,8 +14,9 @@ std::string pareto_svg(const ParetoResult& result);
 std::string pareto_csv(const ParetoResult& result);
 std::string pareto_json(const ParetoResult& result, const std::string& date);
 
-// Creates `dir` if needed and writes pareto.svg, pareto.csv and pareto.json there atomically;
-// returns their paths.
+// Writes pareto.svg, pareto.csv and pareto.json into a staging folder that then takes `dir`'s
+// place (staged_folder.h; `dir`'s parents are made when missing, other files in it are kept);
+// returns their paths under `dir`.
 std::vector<std::string> write_pareto_files(const ParetoResult& result, const std::string& dir);
 
 }  // namespace isotrace
