@@ -68,6 +68,7 @@ void write_atomically(const std::string& path,
     discard();
     throw Error("cannot write: unknown failure", {path});
   }
+  wait_if_interrupted();  // an interrupt's clean-up may be running on another thread
   fs::rename(temp, target, ec);
   if (ec) {
     discard();

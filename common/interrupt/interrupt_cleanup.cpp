@@ -24,6 +24,7 @@ struct Slot {
 Slot g_slots[kMaxRegistered];
 std::atomic<int> g_deferring{0};
 std::atomic<int> g_pending{0};
+std::atomic<bool> g_interrupted{false};
 
 void say(const char* text) {
   ssize_t ignored = ::write(STDERR_FILENO, text, std::strlen(text));
@@ -53,17 +54,27 @@ void remove_folder(const char* path) {
   ::rmdir(path);
 }
 
+// Files first, then folders: a folder whose files are gone can be removed. Twice, because the
+// handler may run on another thread than the one writing (a GL driver's), which can still
+// finish one rename into a staging folder while the first pass runs; it cannot start another
+// (wait_if_interrupted).
 void remove_registered() {
-  for (Slot& s : g_slots) {
-    if (s.state.load(std::memory_order_acquire) != kLive) continue;
-    if (s.kind == RemovedOnInterrupt::Kind::folder)
-      remove_folder(s.path);
-    else
-      ::unlink(s.path);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (RemovedOnInterrupt::Kind kind :
+         {RemovedOnInterrupt::Kind::file, RemovedOnInterrupt::Kind::folder}) {
+      for (Slot& s : g_slots) {
+        if (s.state.load(std::memory_order_acquire) != kLive || s.kind != kind) continue;
+        if (kind == RemovedOnInterrupt::Kind::folder)
+          remove_folder(s.path);
+        else
+          ::unlink(s.path);
+      }
+    }
   }
 }
 
 [[noreturn]] void clean_up_and_exit(int sig) {
+  g_interrupted.store(true);
   remove_registered();
   say(sig == SIGINT ? "isotrace: interrupted (SIGINT); no partial output left\n"
                     : "isotrace: terminated (SIGTERM); no partial output left\n");
@@ -93,7 +104,13 @@ void install_interrupt_cleanup() {
   ::sigaction(SIGTERM, &action, nullptr);
 }
 
+void wait_if_interrupted() {
+  if (!g_interrupted.load()) return;
+  for (;;) ::pause();  // the handler, on another thread, is cleaning up and will _exit
+}
+
 RemovedOnInterrupt::RemovedOnInterrupt(const std::string& path, Kind kind) {
+  wait_if_interrupted();  // no new file once the clean-up has begun
   if (path.size() >= PATH_MAX) return;
   for (int i = 0; i < kMaxRegistered; ++i) {
     int expected = kFree;

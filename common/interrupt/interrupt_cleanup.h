@@ -18,6 +18,11 @@ namespace isotrace {
 
 inline constexpr int kMaxRegistered = 64;
 
+// On a thread other than the handler's, once an interrupt's clean-up has begun: waits for the
+// process to end instead of going on. Called before a temporary file is created and before it
+// is renamed into place, so that no file appears after the clean-up has looked.
+void wait_if_interrupted();
+
 // Installs the SIGINT and SIGTERM handlers (the CLI does, once, at start; library users and
 // tests that do not call it keep the default behaviour of those signals).
 void install_interrupt_cleanup();

@@ -18,8 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Absolute, without "." or "..", and with symbolic links resolved: a report folder reached
+// through a link is replaced where it lies, and the link stays.
 fs::path normalised(const std::string& dir) {
-  fs::path p = fs::absolute(dir).lexically_normal();
+  fs::path p = fs::weakly_canonical(fs::absolute(dir));
   if (p.filename().empty()) p = p.parent_path();  // "out/" or "out/."
   return p;
 }
@@ -84,19 +86,20 @@ void StagedFolder::commit(const std::vector<std::string>& earlier_report) {
   std::error_code ec;
   std::vector<std::string> carried;  // the user's entries moved into the staging folder
   try {
-    if (fs::is_directory(target_, ec)) {
-      for (const fs::directory_entry& e : fs::directory_iterator(target_)) {
-        const std::string name = e.path().filename().string();
-        const bool earlier =
-            std::find(earlier_report.begin(), earlier_report.end(), name) != earlier_report.end();
-        const fs::path moved = fs::path(staging_) / name;
-        if (earlier || fs::exists(moved)) continue;  // the new report's file of that name wins
-        fs::rename(e.path(), moved, ec);
-        if (ec)
-          throw Error("cannot carry '" + name + "' over to the new report: " + ec.message(), {dir_},
-                      "-o");
-        carried.push_back(name);
-      }
+    std::vector<std::string> names;  // listed first: the loop below moves entries out
+    if (fs::is_directory(target_, ec))
+      for (const fs::directory_entry& e : fs::directory_iterator(target_))
+        names.push_back(e.path().filename().string());
+    for (const std::string& name : names) {
+      const bool earlier =
+          std::find(earlier_report.begin(), earlier_report.end(), name) != earlier_report.end();
+      const fs::path moved = fs::path(staging_) / name;
+      if (earlier || fs::exists(moved)) continue;  // the new report's file of that name wins
+      fs::rename(fs::path(target_) / name, moved, ec);
+      if (ec)
+        throw Error("cannot carry '" + name + "' over to the new report: " + ec.message(), {dir_},
+                    "-o");
+      carried.push_back(name);
     }
     const std::string old = swap_into_place(staging_, target_, dir_);
     committed_ = true;

@@ -68,6 +68,21 @@ TEST(StagedFolder, TheEarlierReportIsReplacedAndTheUsersOwnFilesAreKept) {
       << "no staging or set-aside folder left beside it";
 }
 
+TEST(StagedFolder, AFolderReachedThroughALinkIsReplacedWhereItLiesAndTheLinkStays) {
+  testing::ScratchDir scratch("staged-link");
+  const fs::path real = scratch.path() / "real", link = scratch.path() / "link";
+  fs::create_directory(real);
+  write(real / "report.json", "earlier");
+  write(real / "mine.txt", "the user's");
+  fs::create_directory_symlink(real, link);
+  StagedFolder staged(link.string());
+  write(fs::path(staged.path()) / "report.json", "new");
+  staged.commit({"report.json"});
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(read_text_file(link / "report.json"), "new");
+  EXPECT_EQ(read_text_file(real / "mine.txt"), "the user's");
+}
+
 TEST(StagedFolder, AFileWhereTheFolderGoesIsAnErrorNamingIt) {
   testing::ScratchDir scratch("staged-file");
   write(scratch.path() / "report", "a file");
