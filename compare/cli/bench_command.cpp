@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "common/image/output_check.h"
+#include "common/text/printable_text.h"
 #include "compare/cli/commands.h"
 #include "compare/cli/progress_bar.h"
 #include "compare/harness/accuracy.h"
@@ -51,11 +52,12 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
   if (bar) bar->finish();
 
   const std::vector<std::string> files = write_bench_files(result, args.output);
-  out << result.rows.size() << " rows -> " << files[0] << ", " << files[1] << "\n";
+  out << result.rows.size() << " rows -> " << printable_text(files[0]) << ", "
+      << printable_text(files[1]) << "\n";
   if (args.poster) {
     const std::string md = poster_markdown(result);
     write_text_file(args.output + ".md", md);
-    out << "-> " << args.output << ".md\n\n" << md;
+    out << "-> " << printable_text(args.output) << ".md\n\n" << md;
   }
   return 0;
 }

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "common/image/output_check.h"
+#include "common/text/printable_text.h"
 #include "compare/cli/commands.h"
 #include "compare/harness/accuracy.h"
 #include "compare/report/compare_report.h"

@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "common/interrupt/interrupt_cleanup.h"
+#include "common/text/printable_text.h"
 #include "compare/cli/commands.h"
 
 int main(int argc, char** argv) {

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "common/image/output_check.h"
+#include "common/text/printable_text.h"
 #include "compare/harness/accuracy_figures.h"
 
 #include "compare/harness/bench_matrix.h"
@@ -46,7 +47,8 @@ int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* 
       if (p.optimal)
         out << "  " << s.name() << " step " << sig(p.step) << ": " << sig_cell(p.error) << ", "
             << sig_cell(p.cost) << "\n";
-  out << "-> " << files[0] << ", " << files[1] << ", " << files[2] << "\n";
+  out << "-> " << printable_text(files[0]) << ", " << printable_text(files[1]) << ", "
+      << printable_text(files[2]) << "\n";
   return 0;
 }
 

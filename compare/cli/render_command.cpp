@@ -3,6 +3,7 @@
 
 #include "common/image/image_file.h"
 #include "common/image/output_check.h"
+#include "common/text/printable_text.h"
 #include "compare/cli/commands.h"
 
 namespace isotrace {

@@ -143,8 +143,7 @@ std::vector<std::string> write_pareto_files(const ParetoResult& r, const std::st
   write_text_file((s / "pareto.csv").string(), pareto_csv(r));
   write_text_file((s / "pareto.json").string(), pareto_json(r, utc_timestamp()));
   staged.commit({"pareto.svg", "pareto.csv", "pareto.json"});
-  return {(d / "pareto.svg").string(), (d / "pareto.csv").string(),
-          (d / "pareto.json").string()};
+  return {(d / "pareto.svg").string(), (d / "pareto.csv").string(), (d / "pareto.json").string()};
 }
 
 }  // namespace isotrace

@@ -4,6 +4,7 @@
 
 #include "common/error.h"
 #include "common/image/png.h"
+#include "common/text/printable_text.h"
 #include "compare/cli/commands.h"
 
 namespace isotrace::viewer {
@@ -78,7 +79,7 @@ int Viewer::run(std::ostream& out) {
         out << "screenshot not written: a side failed to render (above)\n";
         return 1;
       }
-      out << "screenshot -> " << args_.screenshot << "\n";
+      out << "screenshot -> " << printable_text(args_.screenshot) << "\n";
       return 0;
     }
   }
