@@ -2,6 +2,7 @@
 
 #include <png.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 
@@ -51,9 +52,13 @@ void write_png_rgb8(const Rgb8Image& image, const std::string& path) {
     png.height = png_uint_32(image.height);
     // 8-bit non-linear RGB: libpng writes it with an sRGB chunk.
     png.format = PNG_FORMAT_RGB;
+    errno = 0;
     const int ok = png_image_write_to_file(&png, temp.c_str(), 0, image.pixels.data(),
                                            png_int_32(3 * image.width), nullptr);
-    const std::string message = png.message;
+    // libpng's own message is "Write Error" for a full disk; the system's reason, left in
+    // errno by the stdio call that failed, says which.
+    std::string message = png.message;
+    if (!ok && errno != 0) message += std::string(" (") + std::strerror(errno) + ")";
     png_image_free(&png);
     if (!ok) throw Error("cannot write PNG: " + message, {path});
   });

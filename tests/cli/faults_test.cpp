@@ -177,7 +177,12 @@ TEST(FullDisk, ARenderThatCannotWriteItsImageSaysWhyNamesTheFileAndLeavesNothing
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_NE(r.err.find("isotrace: " + scratch.file(name) + ": "), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find(".tmp."), std::string::npos) << "names the temporary file: " << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("File too large"), std::string::npos) << "the system's reason: " << r.err;
+    size_t errors = 0;  // one error line (a slow render also prints its progress)
+    for (size_t at = r.err.find("isotrace: "); at != std::string::npos;
+         at = r.err.find("isotrace: ", at + 1))
+      ++errors;
+    EXPECT_EQ(errors, 1u) << r.err;
     EXPECT_EQ(entries(scratch.path()), std::vector<std::string>{}) << name;
   }
 }
