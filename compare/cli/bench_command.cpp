@@ -2,6 +2,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include "common/image/output_check.h"
+#include "common/text/printable_text.h"
+#include "compare/cli/commands.h"
+#include "compare/cli/progress_bar.h"
 #include "compare/harness/accuracy.h"
 #include "compare/harness/bench_matrix.h"
 #include "compare/report/bench_markdown.h"
@@ -9,10 +13,8 @@
 #include "compare/report/build_info.h"
 #include "compare/report/html_page.h"
 #include "compare/report/summary_json.h"
-#include "compare/cli/commands.h"
 #include "compare/cli/data_dir.h"
 #include "compare/report/poster_table.h"
-#include "compare/cli/progress_bar.h"
 #include "compare/report/text_file.h"
 
 namespace isotrace {
@@ -24,6 +26,9 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
                 "--poster");
   if (!args.poster && args.scenes.empty())
     throw Error("give scene files, or --poster for the poster's experiment", {}, "scenes");
+  // Before the matrix runs (minutes): each file it will write can be written.
+  for (const char* ext : {".csv", ".json", ".md"})
+    if (args.poster || std::string(ext) != ".md") check_file_output(args.output + ext, "-o");
 
   BenchSpec spec;
   if (args.poster) {
@@ -70,8 +75,9 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
                               {files[0], files[1], args.output + ".md", args.output + ".html"});
     return 0;
   }
-  out << result.rows.size() << " rows -> " << files[0] << ", " << files[1] << ", "
-      << args.output << ".md, " << args.output << ".html\n";
+  out << result.rows.size() << " rows -> " << printable_text(files[0]) << ", "
+      << printable_text(files[1]) << ", " << printable_text(args.output) << ".md, "
+      << printable_text(args.output) << ".html\n";
   if (args.poster) out << "\n" << md;
   return 0;
 }

@@ -2,9 +2,11 @@
 #include <filesystem>
 #include <iostream>
 
-#include "compare/harness/accuracy.h"
+#include "common/image/output_check.h"
+#include "common/text/printable_text.h"
 #include "compare/cli/commands.h"
 #include "compare/cli/progress_bar.h"
+#include "compare/harness/accuracy.h"
 #include "compare/report/compare_report.h"
 #include "compare/report/summary_json.h"
 
@@ -17,6 +19,8 @@ int run_compare(const CompareArgs& args, std::ostream& out) {
   // The scene and its expressions are checked before anything renders or is written, so a
   // bad scene leaves no folder and no half report behind.
   const Plan plan = make_plan(load_with_overrides(args.scene, "", args.overrides));
+  // And the report folder, before the paths render: it can be made, or replaced.
+  check_folder_output(args.output, "-o");
 
   CompareSpec spec;
   spec.registry = path_table_registry();
@@ -43,8 +47,9 @@ int run_compare(const CompareArgs& args, std::ostream& out) {
   }
   print_compare_summary(c, out);
   const std::filesystem::path dir(args.output);
-  out << "report: " << (dir / files.html).string() << " (" << (dir / files.markdown).string()
-      << ", " << (dir / files.json).string() << ")\n";
+  out << "report: " << printable_text((dir / files.html).string()) << " ("
+      << printable_text((dir / files.markdown).string()) << ", "
+      << printable_text((dir / files.json).string()) << ")\n";
   return 0;
 }
 

@@ -1,6 +1,8 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "common/image/output_check.h"
+#include "common/text/printable_text.h"
 #include "compare/harness/accuracy_figures.h"
 
 #include "compare/harness/bench_matrix.h"
@@ -17,6 +19,7 @@ namespace isotrace {
 int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* progress) {
   if (args.output.empty()) throw Error("an output folder is required (-o DIR)", {}, "-o");
   if (args.scene.empty()) throw Error("give a scene file", {}, "scene");
+  check_folder_output(args.output, "-o");  // before the sweep renders
 
   ParetoSpec spec;
   spec.scene = resolve_data_path(args.scene);
@@ -54,7 +57,8 @@ int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* 
       if (p.optimal)
         out << "  " << s.name() << " step " << sig(p.step) << ": " << sig_cell(p.error) << ", "
             << sig_cell(p.cost) << "\n";
-  out << "-> " << files[0] << ", " << files[1] << ", " << files[2] << ", " << files[4] << "\n";
+  out << "-> " << printable_text(files[0]) << ", " << printable_text(files[1]) << ", "
+      << printable_text(files[2]) << ", " << printable_text(files[4]) << "\n";
   return 0;
 }
 
