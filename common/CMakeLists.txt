@@ -35,7 +35,7 @@ isotrace_common_part(isotrace_expr DIRS expr)
 isotrace_common_part(isotrace_scene DIRS scene march LIBS isotrace_toml)
 isotrace_common_part(isotrace_image DIRS image LIBS OpenEXR::OpenEXR PNG::PNG)
 isotrace_common_part(isotrace_stats DIRS stats)
-isotrace_common_part(isotrace_common DIRS . cpu
+isotrace_common_part(isotrace_common DIRS . cpu diagnose
   LIBS isotrace_expr isotrace_scene isotrace_image isotrace_stats Threads::Threads)
 isotrace_common_part(isotrace_interval DIRS interval LIBS isotrace_expr)
 # Code generation: the program description of a plan and its GLSL and CUDA dialects, with the

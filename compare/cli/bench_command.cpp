@@ -7,11 +7,13 @@
 #include "compare/cli/commands.h"
 #include "compare/report/poster_table.h"
 #include "compare/cli/progress_bar.h"
+#include "compare/cli/warnings.h"
 #include "compare/report/text_file.h"
 
 namespace isotrace {
 
-int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) {
+int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress,
+              std::ostream& err) {
   if (args.output.empty()) throw Error("an output prefix is required (-o FILE_PREFIX)", {}, "-o");
   if (args.poster && !args.scenes.empty())
     throw Error("--poster runs the poster's own three scenes; give no scene files with it", {},
@@ -31,6 +33,10 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
     spec.refiners = args.refiners;
   }
   spec.steps = args.steps;
+  // Static findings only: a bench keeps no frame per row to look at afterwards.
+  WarningReport warnings(err, args.strict);
+  warnings.add(sweep_warnings(spec.scenes, spec.tests, spec.steps));
+  if (warnings.stop("nothing was rendered")) return WarningReport::exit_code();
   for (const std::string& s : args.sizes) spec.sizes.push_back(parse_image_size(s));
   spec.registry = path_table_registry();
   spec.paths = split_list(args.paths);
@@ -79,6 +85,7 @@ Subcommand add_bench_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output,
                   "FILE_PREFIX: writes FILE_PREFIX.csv, .json (and .md with --poster)")
       ->required();
+  add_strict_flag(*cmd, args->strict);
   return {cmd, [args] { return run_bench(*args, std::cout, &std::cerr); }};
 }
 

@@ -2,9 +2,11 @@
 #include <iomanip>
 #include <iostream>
 
+#include "common/diagnose/findings.h"
 #include "common/march/method_names.h"
 #include "common/scene/scene_loader.h"
 #include "compare/cli/commands.h"
+#include "compare/cli/warnings.h"
 #include "shader_path/glsl_emitter.h"
 #ifdef ISOTRACE_HAVE_CUDA
 #include "cuda_path/kernel_source.h"
@@ -111,14 +113,18 @@ std::string emitted_source(const Plan& plan, const std::string& path, const Path
 
 }  // namespace
 
-int run_check(const CheckArgs& args, std::ostream& out) {
+int run_check(const CheckArgs& args, std::ostream& out, std::ostream& err) {
   const Plan plan = make_plan(load_with_overrides(args.scene, args.expr, args.overrides));
   if (!args.emit.empty()) {
     out << emitted_source(plan, args.emit, args.path_options);
-    return 0;
+  } else {
+    print_plan(plan, out);
   }
-  print_plan(plan, out);
-  return 0;
+  // The static findings are part of what `check` is for: a scene that is valid but will render
+  // nothing is told so here, before anyone renders it.
+  WarningReport warnings(err, args.strict);
+  warnings.add(plan_warnings(plan));
+  return warnings.stop("the scene does not pass --strict") ? WarningReport::exit_code() : 0;
 }
 
 Subcommand add_check_command(CLI::App& app) {
@@ -134,6 +140,7 @@ Subcommand add_check_command(CLI::App& app) {
       ->check(CLI::IsMember(emitting_path_names()));
   add_march_flags(*cmd, s->march);
   add_path_flags(*cmd, s->args.path_options);
+  add_strict_flag(*cmd, s->args.strict);
   return {cmd, [s] {
             if (s->args.scene.empty() == s->args.expr.empty())
               throw Error("give either a scene file or --expr", {}, "check");

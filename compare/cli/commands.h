@@ -2,6 +2,7 @@
 // calls these, so tests exercise the same code that users run.
 #pragma once
 
+#include <iostream>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct CheckArgs {
   std::string emit;   // --emit glsl|glsl-compute|cuda: print the generated source instead
   Overrides overrides;
   PathOptions path_options;  // --specialize and --gl-workgroup decide the emitted source
+  bool strict = false;       // --strict: warnings are errors (compare/cli/warnings.h)
 };
 
 struct RenderArgs {
@@ -30,6 +32,7 @@ struct RenderArgs {
   bool highlight_invalid = false;
   int warmup = 0;
   int frames = 1;
+  bool strict = false;
 };
 
 struct CompareArgs {
@@ -43,6 +46,7 @@ struct CompareArgs {
   // Accuracy of every path against the certified reference (compare/accuracy.h): one reference
   // render of the scene, about 1 s per 320x180 on 2 cores, growing with the pixels.
   bool accuracy = true;
+  bool strict = false;
 };
 
 struct BenchArgs {
@@ -61,6 +65,7 @@ struct BenchArgs {
   // The reference's error columns (compare/accuracy.h), one reference render per (scene, size)
   // shared by all the rows of that geometry.
   bool accuracy = true;
+  bool strict = false;
 };
 
 struct ParetoArgs {
@@ -75,6 +80,7 @@ struct ParetoArgs {
   PathOptions path_options;
   int warmup = 1;
   int frames = 5;
+  bool strict = false;
 };
 
 // Loads a scene file (or an --expr scene) and applies command-line overrides.
@@ -84,16 +90,21 @@ Scene load_with_overrides(const std::string& scene_path, const std::string& expr
 // Prints the plan: surfaces, simplified expressions, derivatives, op counts, march options.
 void print_plan(const Plan& plan, std::ostream& out);
 
-int run_check(const CheckArgs& args, std::ostream& out);
-int run_render(const RenderArgs& args, std::ostream& out);
+// Each command prints its warnings (common/diagnose/findings.h) to `err`, one line each, and
+// returns kStrictExitCode (compare/cli/warnings.h) instead of going on when args.strict is set
+// and there is one.
+int run_check(const CheckArgs& args, std::ostream& out, std::ostream& err = std::cerr);
+int run_render(const RenderArgs& args, std::ostream& out, std::ostream& err = std::cerr);
 // Writes the report under args.output and prints its summary. Paths that cannot run are
 // reported in one line each and skipped; a bad scene throws before anything is written.
-int run_compare(const CompareArgs& args, std::ostream& out);
+int run_compare(const CompareArgs& args, std::ostream& out, std::ostream& err = std::cerr);
 // Writes <output>.csv and <output>.json (and <output>.md for --poster, also printed last);
 // `progress` (stderr from the CLI; may be null) gets the progress bar.
-int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress);
+int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress,
+              std::ostream& err = std::cerr);
 // Writes DIR/pareto.svg, .csv and .json (compare/pareto.h) and prints the front.
-int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* progress);
+int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* progress,
+                       std::ostream& err = std::cerr);
 
 // Each subcommand's flags, registered on `app` (compare/cli/flags.h for the shared ones); the
 // returned run() calls the function above with what was parsed.

@@ -2,19 +2,24 @@
 #include <filesystem>
 #include <iostream>
 
+#include "common/diagnose/findings.h"
 #include "compare/harness/accuracy.h"
 #include "compare/cli/commands.h"
+#include "compare/cli/warnings.h"
 #include "compare/report/compare_report.h"
 
 namespace isotrace {
 
-int run_compare(const CompareArgs& args, std::ostream& out) {
+int run_compare(const CompareArgs& args, std::ostream& out, std::ostream& err) {
   if (args.output.empty()) throw Error("a report folder is required (-o DIR)", {}, "-o");
   if (args.frames < 1) throw Error("--frames must be at least 1", {}, "--frames");
   if (args.warmup < 0) throw Error("--warmup must not be negative", {}, "--warmup");
   // The scene and its expressions are checked before anything renders or is written, so a
   // bad scene leaves no folder and no half report behind.
   const Plan plan = make_plan(load_with_overrides(args.scene, "", args.overrides));
+  WarningReport warnings(err, args.strict);
+  warnings.add(plan_warnings(plan));
+  if (warnings.stop("nothing was rendered")) return WarningReport::exit_code();
 
   CompareSpec spec;
   spec.registry = path_table_registry();
@@ -25,6 +30,16 @@ int run_compare(const CompareArgs& args, std::ostream& out) {
   spec.path_options = args.path_options;
   if (args.accuracy) spec.accuracy = reference_accuracy_hook();
   const Comparison c = run_comparison(plan, spec);
+  // One probe for all the paths whose image came back empty: they ran the same plan.
+  std::string empty_paths;
+  const Frame* empty_frame = nullptr;
+  for (const PathRun& run : c.runs)
+    if (run.hit_pixels == 0) {
+      empty_paths += (empty_paths.empty() ? "" : ", ") + run.label;
+      empty_frame = &run.result.frame;
+    }
+  if (empty_frame) warnings.add(frame_warnings(plan, *empty_frame, empty_paths));
+  if (warnings.stop("no report was written")) return WarningReport::exit_code();
   const ReportFiles files = write_compare_report(c, args.output);
   print_compare_summary(c, out);
   out << "report: " << (std::filesystem::path(args.output) / files.markdown).string() << "\n";
@@ -50,6 +65,7 @@ Subcommand add_compare_command(CLI::App& app) {
   cmd->add_flag("--accuracy,!--no-accuracy", s->args.accuracy,
                 "measure every path against the certified reference (default: on)");
   add_march_flags(*cmd, s->march);
+  add_strict_flag(*cmd, s->args.strict);
   return {cmd, [s] {
             s->args.overrides = s->march.resolved();
             return run_compare(s->args, std::cout);

@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "common/march/method_names.h"
 #include "compare/harness/accuracy_figures.h"
 
 #include "compare/harness/bench_matrix.h"
@@ -9,10 +10,12 @@
 #include "compare/harness/pareto.h"
 #include "compare/report/pareto_output.h"
 #include "compare/cli/progress_bar.h"
+#include "compare/cli/warnings.h"
 
 namespace isotrace {
 
-int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* progress) {
+int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* progress,
+                       std::ostream& err) {
   if (args.output.empty()) throw Error("an output folder is required (-o DIR)", {}, "-o");
   if (args.scene.empty()) throw Error("give a scene file", {}, "scene");
 
@@ -31,6 +34,11 @@ int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* 
   spec.request.frames = args.frames;
   spec.path_options = args.path_options;
   spec.log = progress;
+  // Static findings only, as for bench; pareto runs every test and refiner when none is named.
+  WarningReport warnings(err, args.strict);
+  warnings.add(sweep_warnings({args.scene}, args.tests.empty() ? interval_test_names() : args.tests,
+                              args.steps));
+  if (warnings.stop("nothing was rendered")) return WarningReport::exit_code();
 
   const std::unique_ptr<ProgressBar> bar = attach_progress_bar(progress, spec.progress);
   const ParetoResult result = run_pareto(spec);
@@ -67,6 +75,7 @@ Subcommand add_pareto_command(CLI::App& app) {
   add_frame_flags(*cmd, args->warmup, args->frames);
   add_path_flags(*cmd, args->path_options);
   cmd->add_option("-o,--output", args->output, "folder for pareto.svg, .csv, .json")->required();
+  add_strict_flag(*cmd, args->strict);
   return {cmd, [args] { return run_pareto_command(*args, std::cout, &std::cerr); }};
 }
 

@@ -1,16 +1,21 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "common/diagnose/findings.h"
 #include "common/image/image_file.h"
 #include "compare/cli/commands.h"
+#include "compare/cli/warnings.h"
 
 namespace isotrace {
 
-int run_render(const RenderArgs& args, std::ostream& out) {
+int run_render(const RenderArgs& args, std::ostream& out, std::ostream& err) {
   if (args.output.empty()) throw Error("an output file is required (-o out.exr or out.png)", {}, "-o");
   Scene scene = load_with_overrides(args.scene, "", args.overrides);
   scene.shading.highlight_invalid = args.highlight_invalid;
   const Plan plan = make_plan(scene);
+  WarningReport warnings(err, args.strict);
+  warnings.add(plan_warnings(plan));
+  if (warnings.stop("nothing was rendered")) return WarningReport::exit_code();
   std::unique_ptr<Path> path = make_path(args.path, args.path_options);
   RenderRequest request;
   request.warmup = args.warmup;
@@ -18,6 +23,8 @@ int run_render(const RenderArgs& args, std::ostream& out) {
   RenderResult result = path->render(plan, request);
   result.frame.metadata["path"] = path->name();
   result.frame.metadata["device"] = path->device();
+  warnings.add(frame_warnings(plan, result.frame, path->name()));
+  if (warnings.stop("the image was not written")) return WarningReport::exit_code();
   write_image(result.frame, args.output);
 
   size_t hits = 0, invalid = 0;
@@ -50,6 +57,7 @@ Subcommand add_render_command(CLI::App& app) {
   add_frame_flags(*cmd, s->args.warmup, s->args.frames);
   add_path_flags(*cmd, s->args.path_options);
   add_march_flags(*cmd, s->march);
+  add_strict_flag(*cmd, s->args.strict);
   return {cmd, [s] {
             s->args.overrides = s->march.resolved();
             return run_render(s->args, std::cout);
