@@ -26,12 +26,12 @@ std::vector<Warning> plan_warnings(const Plan& plan);
 
 // What a probe of the cpu marcher over a grid of pixels saw, per implicit surface together.
 struct ProbeCounts {
-  int rays = 0;             // probe rays traced
-  int rays_in_bounds = 0;   // rays that met the bounds of an implicit surface
-  int rays_cut_short = 0;   // of those, rays whose march stopped at max_steps inside the bounds
-  long samples = 0;         // point samples of f taken
+  int rays = 0;            // probe rays traced
+  int rays_in_bounds = 0;  // rays that met the bounds of an implicit surface
+  int rays_cut_short = 0;  // of those, rays whose march stopped at max_steps inside the bounds
+  long samples = 0;        // point samples of f taken
   long samples_not_finite = 0;
-  int hits = 0;             // rays that hit a surface
+  int hits = 0;  // rays that hit a surface
 };
 // `grid` x `grid` pixels spread over the image; each ray is marched as the cpu path does.
 ProbeCounts probe_march(const Plan& plan, int grid = 8);

@@ -36,14 +36,17 @@ std::vector<Warning> frame_warnings(const Plan& plan, const Frame& frame, const 
   if (probe.rays_cut_short > 0)
     out.push_back({"probe-max-steps",
                    std::to_string(probe.rays_cut_short) + " of the " +
-                       std::to_string(probe.rays_in_bounds) + " probe rays that met the bounds "
-                       "stopped at max_steps = " + std::to_string(plan.march.max_steps) +
+                       std::to_string(probe.rays_in_bounds) +
+                       " probe rays that met the bounds "
+                       "stopped at max_steps = " +
+                       std::to_string(plan.march.max_steps) +
                        " before leaving them: the step is too short to cross the bounds",
                    file, "march.step"});
   std::string summary = "the " + path + " image (" + pixels + ") has no hit pixel";
   if (out.empty())
-    summary += ": the probe found no march cut short and no sample that was not finite, so f "
-               "has no root the march can see in the part of its bounds in view";
+    summary +=
+        ": the probe found no march cut short and no sample that was not finite, so f "
+        "has no root the march can see in the part of its bounds in view";
   out.insert(out.begin(), Warning{"empty-image", summary, file, "image"});
   return out;
 }

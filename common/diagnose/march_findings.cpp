@@ -19,7 +19,9 @@ std::string number(double v) {
   return s.str();
 }
 
-double length(const Vec3d& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+double length(const Vec3d& v) {
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
 
 // The centre of the bounds and the radius of a sphere around them (half the box's diagonal).
 void enclosing_sphere(const Bounds& b, Vec3d& centre, double& radius) {
@@ -37,7 +39,9 @@ void enclosing_sphere(const Bounds& b, Vec3d& centre, double& radius) {
 }
 
 // Whether float's t + step differs from t at this t: below half an ulp of t it does not.
-bool advances(float t, float step) { return t + step != t; }
+bool advances(float t, float step) {
+  return t + step != t;
+}
 
 // The scene loader's upper bound on max_steps (common/scene/scene_sections.cpp): a larger
 // max_steps is no advice.
@@ -76,8 +80,8 @@ std::vector<Warning> march_warnings(const Plan& plan) {
       out.push_back({"step-below-resolution",
                      "the step " + number(step) + " is below float's resolution at t = " +
                          number(t) + " (half an ulp there is about " + number(t * 6e-8) +
-                         "), a distance from the eye at which a ray meets the bounds of " +
-                         s.name + ": t + step rounds back to t and the march stops advancing",
+                         "), a distance from the eye at which a ray meets the bounds of " + s.name +
+                         ": t + step rounds back to t and the march stops advancing",
                      file, "march.step"});
       continue;
     }
@@ -86,10 +90,11 @@ std::vector<Warning> march_warnings(const Plan& plan) {
       out.push_back({"march-cannot-cross",
                      "a march of max_steps = " + std::to_string(plan.march.max_steps) +
                          " steps of " + number(step) + " spans " +
-                         number(plan.march.max_steps * step) +
-                         ", less than the bounds of " + s.name + " (up to " + number(chord) +
+                         number(plan.march.max_steps * step) + ", less than the bounds of " +
+                         s.name + " (up to " + number(chord) +
                          " across): rays through their middle stop before leaving them; a "
-                         "step of at least " + number(chord / plan.march.max_steps) +
+                         "step of at least " +
+                         number(chord / plan.march.max_steps) +
                          (steps_needed <= kMaxStepsCap
                               ? " or max_steps of at least " + number(std::ceil(steps_needed))
                               : std::string()) +

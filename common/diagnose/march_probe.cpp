@@ -69,8 +69,7 @@ ProbeCounts probe_march(const Plan& plan, int grid) {
     for (int gi = 0; gi < grid; ++gi) {
       const int i = int((gi + 0.5) * plan.image.width / grid);
       const int j = int((gj + 0.5) * plan.image.height / grid);
-      const core::Ray<float> ray =
-          core::primary_ray(scene.camera, scene.width, scene.height, i, j);
+      const core::Ray<float> ray = core::primary_ray(scene.camera, scene.width, scene.height, i, j);
       tracks.assign(plan.surfaces.size(), SurfaceTrack{});
       const WatchedSurfaces watched{&surfaces, ray, &tracks};
       const core::Hit<float> hit =
@@ -83,8 +82,7 @@ ProbeCounts probe_march(const Plan& plan, int grid) {
       bool in_bounds = false, cut_short = false;
       for (size_t k = 0; k < plan.surfaces.size(); ++k) {
         if (plan.surfaces[k].surface.kind != Surface::Kind::implicit) continue;
-        const core::Span<float> span =
-            core::clip_to_bounds(scene.surfaces[k], ray.origin, ray.dir);
+        const core::Span<float> span = core::clip_to_bounds(scene.surfaces[k], ray.origin, ray.dir);
         if (span.empty()) continue;
         in_bounds = true;
         const SurfaceTrack& t = tracks[k];

@@ -60,7 +60,8 @@ std::vector<Warning> value_warnings(const Plan& plan) {
       out.push_back({"param-not-float",
                      "the value " + number(p.value) +
                          " is beyond float's range (about 3.4e38): the paths compute in float, "
-                         "where it is " + (p.value > 0 ? "inf" : "-inf"),
+                         "where it is " +
+                         (p.value > 0 ? "inf" : "-inf"),
                      file, "params." + p.name});
 
   const ExprSurfaces<float> surfaces(plan);

@@ -62,8 +62,7 @@ TEST(FrameWarnings, AMarchThatCrossesTheBoundsIsNotCutShort) {
 }
 
 TEST(FrameWarnings, BoundsOutOfViewAreTheCause) {
-  const Plan plan =
-      implicit_plan("x^2+y^2+z^2-1", "", "center = [0.0, 40.0, 0.0], radius = 1.5");
+  const Plan plan = implicit_plan("x^2+y^2+z^2-1", "", "center = [0.0, 40.0, 0.0], radius = 1.5");
   EXPECT_EQ(causes(frame_warnings(plan, render(plan), "cpu")),
             (Causes{"empty-image", "probe-outside-bounds"}));
 }

@@ -9,8 +9,9 @@
 namespace isotrace::testing_scenes {
 
 // `extra` goes before the surface: [params], [march] tables.
-inline std::string implicit_scene(const std::string& f, const std::string& extra = "",
-                                  const std::string& bounds = "center = [0.0, 0.0, 0.0], radius = 1.5") {
+inline std::string implicit_scene(
+    const std::string& f, const std::string& extra = "",
+    const std::string& bounds = "center = [0.0, 0.0, 0.0], radius = 1.5") {
   return "[image]\nwidth = 16\nheight = 16\n" + extra + "\n[[surface]]\nf = \"" + f +
          "\"\nbounds = { " + bounds + " }\n";
 }

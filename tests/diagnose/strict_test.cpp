@@ -19,7 +19,8 @@ class Strict : public testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("isotrace-strict-" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("isotrace-strict-" +
+            std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -54,8 +55,9 @@ TEST_F(Strict, RenderStopsBeforeRenderingOnAStaticWarning) {
   std::ostringstream out, err;
   EXPECT_EQ(run_render(args, out, err), kStrictExitCode);
   EXPECT_FALSE(fs::exists(args.output));
-  EXPECT_NE(err.str().find("isotrace: --strict: 1 warning counts as an error; nothing was rendered"),
-            std::string::npos)
+  EXPECT_NE(
+      err.str().find("isotrace: --strict: 1 warning counts as an error; nothing was rendered"),
+      std::string::npos)
       << err.str();
   EXPECT_TRUE(out.str().empty());
 }
