@@ -124,7 +124,7 @@ int run_check(const CheckArgs& args, std::ostream& out, std::ostream& err) {
   // nothing is told so here, before anyone renders it.
   WarningReport warnings(err, args.strict);
   warnings.add(plan_warnings(plan));
-  return warnings.stop("the scene does not pass --strict") ? WarningReport::exit_code() : 0;
+  return warnings.stop("the check fails") ? WarningReport::exit_code() : 0;
 }
 
 Subcommand add_check_command(CLI::App& app) {
