@@ -36,6 +36,11 @@ bool product_foldable(double c1, double c2) {
 
 }  // namespace
 
+bool Graph::constant_led(NodeId id) const {
+  const Node& n = node(id);
+  return n.op == Op::mul && is_constant(n.a);
+}
+
 bool Graph::negative_multiple(NodeId id) const {
   const Node& n = node(id);
   return n.op == Op::mul && is_constant(n.a) && node(n.a).value < 0.0;
@@ -132,9 +137,15 @@ NodeId Graph::simplify_mul(NodeId a, NodeId b) {
   if (na.op == Op::neg && nb.op == Op::neg) return mul(na.a, nb.a);
   if (na.op == Op::neg) return neg(mul(na.a, b));
   if (nb.op == Op::neg) return neg(mul(a, nb.a));
-  // Constant factors move outward, where they meet and fold: 2*(u*(2*x)) -> 4*(u*x).
-  if (nb.op == Op::mul && is_constant(nb.a)) return mul(nb.a, mul(a, nb.b));
-  if (na.op == Op::mul && is_constant(na.a)) return mul(na.a, mul(na.b, b));
+  // Constant factors move outward, where they meet and fold: 2*(u*(2*x)) -> 4*(u*x). A chain
+  // of constants that could not fold (c1*(c2*x) with c1*c2 beyond double) moves no further:
+  // moving it would recurse once per constant in it, and squaring such a chain doubles it, so
+  // (8888888889*(8.9e17*z))^21065 grew chains of thousands and overflowed the stack (found by
+  // the expression fuzz target, docs/fuzzing.md).
+  if (nb.op == Op::mul && is_constant(nb.a) && !constant_led(nb.b))
+    return mul(nb.a, mul(a, nb.b));
+  if (na.op == Op::mul && is_constant(na.a) && !constant_led(na.b))
+    return mul(na.a, mul(na.b, b));
   return make(Op::mul, a, b);
 }
 

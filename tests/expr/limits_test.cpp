@@ -100,6 +100,19 @@ TEST(ExpressionLimits, AFlatProductOfDistinctTermsDifferentiatesWithoutRecursion
   });
 }
 
+TEST(ExpressionLimits, AChainOfConstantsThatCannotFoldIsNeitherWalkedNorDoubledBySquaring) {
+  // 1e300 * 1e300 is beyond double, so x*1e300*1e300*... keeps every constant: a chain of 5000
+  // that the product with y must not recurse along.
+  const std::string product = "(x" + chain("", 5001, "*1e300") + ")*y";
+  on_small_stack(kSmallStack, [&] {
+    EXPECT_FALSE(compile_surface(product, kParams).simplified.empty());
+    // The expression fuzz target's input: squaring such a chain 14 times doubled it each time.
+    const SurfaceCode code =
+        compile_surface("(8888888889(888888888800419326z+0)^21065-0+0)^-25610", kParams);
+    EXPECT_LT(code.f.code.size(), 200u);
+  });
+}
+
 TEST(ExpressionLimits, AOneMegabyteFlatSumIsRefusedByTheNodeCapNotAsNestedTooDeeply) {
   const std::string text = chain("x", 500000);  // 999999 bytes, as in the report that crashed
   const auto start = std::chrono::steady_clock::now();
