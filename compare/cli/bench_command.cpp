@@ -15,11 +15,13 @@
 #include "compare/report/summary_json.h"
 #include "compare/cli/data_dir.h"
 #include "compare/report/poster_table.h"
+#include "compare/cli/warnings.h"
 #include "compare/report/text_file.h"
 
 namespace isotrace {
 
-int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) {
+int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress,
+              std::ostream& err) {
   if (args.output.empty()) throw Error("an output prefix is required (-o FILE_PREFIX)", {}, "-o");
   if (args.poster && !args.scenes.empty())
     throw Error("--poster runs the poster's own three scenes; give no scene files with it", {},
@@ -27,13 +29,12 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
   if (!args.poster && args.scenes.empty())
     throw Error("give scene files, or --poster for the poster's experiment", {}, "scenes");
   // Before the matrix runs (minutes): each file it will write can be written.
-  for (const char* ext : {".csv", ".json", ".md"})
-    if (args.poster || std::string(ext) != ".md") check_file_output(args.output + ext, "-o");
+  for (const char* ext : {".csv", ".json", ".md", ".html"}) check_file_output(args.output + ext, "-o");
 
   BenchSpec spec;
   if (args.poster) {
     spec = poster_spec(resolve_data_path(args.poster_scenes));
-    // The poster's four configurations unless narrowed on the command line.
+    // Every test that applies, both refiners, unless narrowed on the command line.
     if (!args.tests.empty()) spec.tests = args.tests;
     if (!args.refiners.empty()) spec.refiners = args.refiners;
   } else {
@@ -42,6 +43,10 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress) 
     spec.refiners = args.refiners;
   }
   spec.steps = args.steps;
+  // Static findings only: a bench keeps no frame per row to look at afterwards.
+  WarningReport warnings(err, args.strict);
+  warnings.add(sweep_warnings(spec.scenes, spec.tests, spec.steps));
+  if (warnings.stop("nothing was rendered")) return WarningReport::exit_code();
   for (const std::string& s : args.sizes) spec.sizes.push_back(parse_image_size(s));
   spec.registry = path_table_registry();
   spec.paths = split_list(args.paths);
@@ -107,6 +112,7 @@ Subcommand add_bench_command(CLI::App& app) {
       ->required();
   auto summary = std::make_shared<SummaryFlags>();
   add_summary_flags(*cmd, *summary);
+  add_strict_flag(*cmd, args->strict);
   return {cmd, [args, summary] {
             args->json = summary->json;
             return run_bench(*args, std::cout, summary->quiet ? nullptr : &std::cerr);

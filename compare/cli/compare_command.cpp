@@ -2,17 +2,19 @@
 #include <filesystem>
 #include <iostream>
 
+#include "common/diagnose/findings.h"
 #include "common/image/output_check.h"
 #include "common/text/printable_text.h"
 #include "compare/cli/commands.h"
 #include "compare/cli/progress_bar.h"
+#include "compare/cli/warnings.h"
 #include "compare/harness/accuracy.h"
 #include "compare/report/compare_report.h"
 #include "compare/report/summary_json.h"
 
 namespace isotrace {
 
-int run_compare(const CompareArgs& args, std::ostream& out) {
+int run_compare(const CompareArgs& args, std::ostream& out, std::ostream& err) {
   if (args.output.empty()) throw Error("a report folder is required (-o DIR)", {}, "-o");
   if (args.frames < 1) throw Error("--frames must be at least 1", {}, "--frames");
   if (args.warmup < 0) throw Error("--warmup must not be negative", {}, "--warmup");
@@ -21,6 +23,9 @@ int run_compare(const CompareArgs& args, std::ostream& out) {
   const Plan plan = make_plan(load_with_overrides(args.scene, "", args.overrides));
   // And the report folder, before the paths render: it can be made, or replaced.
   check_folder_output(args.output, "-o");
+  WarningReport warnings(err, args.strict);
+  warnings.add(plan_warnings(plan));
+  if (warnings.stop("nothing was rendered")) return WarningReport::exit_code();
 
   CompareSpec spec;
   spec.registry = path_table_registry();
@@ -40,6 +45,16 @@ int run_compare(const CompareArgs& args, std::ostream& out) {
   if (args.accuracy) spec.accuracy = reference_accuracy_hook(reference);
   const Comparison c = run_comparison(plan, spec);
   if (bar) bar->finish();
+  // One probe for all the paths whose image came back empty: they ran the same plan.
+  std::string empty_paths;
+  const Frame* empty_frame = nullptr;
+  for (const PathRun& run : c.runs)
+    if (run.hit_pixels == 0) {
+      empty_paths += (empty_paths.empty() ? "" : ", ") + run.label;
+      empty_frame = &run.result.frame;
+    }
+  if (empty_frame) warnings.add(frame_warnings(plan, *empty_frame, empty_paths));
+  if (warnings.stop("no report was written")) return WarningReport::exit_code();
   const ReportFiles files = write_compare_report(c, args.output);
   if (args.json) {
     out << compare_summary_json(c, args.output, files);
@@ -74,6 +89,7 @@ Subcommand add_compare_command(CLI::App& app) {
                 "measure every path against the certified reference (default: on)");
   add_march_flags(*cmd, s->march);
   add_summary_flags(*cmd, s->summary);
+  add_strict_flag(*cmd, s->args.strict);
   return {cmd, [s] {
             s->args.overrides = s->march.resolved();
             s->args.json = s->summary.json;

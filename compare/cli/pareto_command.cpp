@@ -3,6 +3,7 @@
 
 #include "common/image/output_check.h"
 #include "common/text/printable_text.h"
+#include "common/march/method_names.h"
 #include "compare/harness/accuracy_figures.h"
 
 #include "compare/harness/bench_matrix.h"
@@ -13,10 +14,12 @@
 #include "compare/report/pareto_output.h"
 #include "compare/report/summary_json.h"
 #include "compare/cli/progress_bar.h"
+#include "compare/cli/warnings.h"
 
 namespace isotrace {
 
-int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* progress) {
+int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* progress,
+                       std::ostream& err) {
   if (args.output.empty()) throw Error("an output folder is required (-o DIR)", {}, "-o");
   if (args.scene.empty()) throw Error("give a scene file", {}, "scene");
   check_folder_output(args.output, "-o");  // before the sweep renders
@@ -36,6 +39,11 @@ int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* 
   spec.request.frames = args.frames;
   spec.path_options = args.path_options;
   spec.log = progress;
+  // Static findings only, as for bench; pareto runs every test and refiner when none is named.
+  WarningReport warnings(err, args.strict);
+  warnings.add(sweep_warnings({args.scene}, args.tests.empty() ? interval_test_names() : args.tests,
+                              args.steps));
+  if (warnings.stop("nothing was rendered")) return WarningReport::exit_code();
 
   const std::unique_ptr<ProgressBar> bar = attach_progress_bar(progress, spec.progress);
   if (bar)
@@ -83,6 +91,7 @@ Subcommand add_pareto_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "folder for pareto.svg, .csv, .json")->required();
   auto summary = std::make_shared<SummaryFlags>();
   add_summary_flags(*cmd, *summary);
+  add_strict_flag(*cmd, args->strict);
   return {cmd, [args, summary] {
             args->json = summary->json;
             return run_pareto_command(*args, std::cout, summary->quiet ? nullptr : &std::cerr);
