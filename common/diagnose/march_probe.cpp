@@ -56,6 +56,7 @@ struct WatchedSurfaces {
   core::Range<float> f_slope_range(int k, V3 o, V3 d, float t0, float t1) const {
     return inner->f_slope_range(k, o, d, t0, t1);
   }
+  void ray_poly(int k, V3 o, V3 d, core::RayPoly<float>& p) const { inner->ray_poly(k, o, d, p); }
 };
 
 }  // namespace
