@@ -149,13 +149,17 @@ Subcommand add_check_command(CLI::App& app) {
   auto s = std::make_shared<State>();
   CLI::App* cmd = app.add_subcommand("check", "validate a scene and print its plan");
   cmd->add_option("scene", s->args.scene, "scene file (TOML)");
-  cmd->add_option("--expr", s->args.expr, "check one expression without a scene file");
+  CLI::Option* expr = cmd->add_option("--expr", s->args.expr, "check one expression without a scene file");
   cmd->add_option("--emit", s->args.emit, "print the generated source of this path instead")
       ->check(CLI::IsMember(emitting_path_names()));
   add_march_flags(*cmd, s->march);
   add_path_flags(*cmd, s->args.path_options);
   add_strict_flag(*cmd, s->args.strict);
-  return {cmd, [s] {
+  return {cmd, [s, expr] {
+            // `--expr ""` is an expression, an empty one, not a missing option.
+            if (expr->count() > 0 && s->args.expr.find_first_not_of(" \t\r\n") == std::string::npos)
+              throw Error("the expression is empty: give f(x, y, z), e.g. \"x^2 + y^2 + z^2 - 1\"", {},
+                          "expr.f");
             if (s->args.scene.empty() == s->args.expr.empty())
               throw Error("give either a scene file or --expr", {}, "check");
             s->args.overrides = s->march.resolved();
