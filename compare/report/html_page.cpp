@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "compare/report/svg_parts.h"
 #include "compare/report/text_file.h"
 
 namespace isotrace {
@@ -28,19 +29,8 @@ img, svg { max-width: 100%; height: auto; vertical-align: top; margin: 0.2em 0.4
 .figure { overflow-x: auto; }
 )";
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+// XML's escaping serves HTML text and attributes alike.
+using svg::escape;
 
 std::string read_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
