@@ -114,10 +114,26 @@ std::string test_refusal(IntervalTest test, const PlannedSurface& s) {
   }
 }
 
+namespace {
+
+Error refusal_error(IntervalTest test, const PlannedSurface& s, const std::string& why) {
+  return Error("surface '" + s.surface.name + "': the " + std::string(name_of(test)) +
+                   " test does not apply: " + why,
+               s.surface.f_where, "march.test");
+}
+
+}  // namespace
+
+std::optional<Error> test_refusal_error(IntervalTest test, const Plan& plan) {
+  for (const PlannedSurface& s : plan.surfaces) {
+    const std::string why = test_refusal(test, s);
+    if (!why.empty()) return refusal_error(test, s, why);
+  }
+  return std::nullopt;
+}
+
 bool test_applies(IntervalTest test, const Plan& plan) {
-  for (const PlannedSurface& s : plan.surfaces)
-    if (!test_refusal(test, s).empty()) return false;
-  return true;
+  return !test_refusal_error(test, plan);
 }
 
 Plan make_plan(const Scene& scene) {
@@ -156,10 +172,7 @@ Plan make_plan(const Scene& scene) {
       }
     }
     const std::string refusal = test_refusal(plan.march.test, planned);
-    if (!refusal.empty())
-      throw Error("surface '" + s.name + "': the " + std::string(name_of(plan.march.test)) +
-                      " test does not apply: " + refusal,
-                  s.f_where, "march.test");
+    if (!refusal.empty()) throw refusal_error(plan.march.test, planned, refusal);
     plan.surfaces.push_back(std::move(planned));
   }
   return plan;

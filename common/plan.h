@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,10 @@ struct Plan {
 // polynomial in x, y, z of degree at most 12; `lipschitz` without a stated bound needs a slope
 // that the interval extension of df/dt bounds, which a jump (floor, sign) does not have.
 std::string test_refusal(IntervalTest test, const PlannedSurface& s);
-// True when the plan's surfaces all take `test` (the plan itself may use another).
+// The error make_plan gives when `test` does not apply to one of the plan's surfaces (file and
+// line of its f, its name, the test and why), or nothing when all take it. The plan itself
+// may use another test: whether one applies depends only on the compiled surfaces.
+std::optional<Error> test_refusal_error(IntervalTest test, const Plan& plan);
 bool test_applies(IntervalTest test, const Plan& plan);
 
 // Compiles every implicit surface's expression, and refuses a test that does not apply to one

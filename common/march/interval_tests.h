@@ -78,13 +78,13 @@ struct FixedStep {
                                 const Sample<R>&, State<R>& st, Tally&) {
     st.unused = R(0);
   }
-  template <class R, class S>
+  // Any rule's state: a rule with a state of its own may still march at the fixed step, have
+  // nothing to check, and refine a bracket across one step as it is.
+  template <class R, class S, class St>
   ISOTRACE_HD static R step(const SceneData<R>& sc, const S&, int, const Ray<R>&,
-                            const Sample<R>&, R, State<R>&, Tally&) {
+                            const Sample<R>&, R, St&, Tally&) {
     return sc.march.step;
   }
-  // Any rule's state: a rule with steps of its own may still have nothing to check, and a
-  // bracket across one step is refined as it is.
   template <class R, class St>
   ISOTRACE_HD static void check(const SceneData<R>&, int, const Sample<R>&, const Sample<R>&,
                                 St&, Tally&) {}
@@ -338,12 +338,6 @@ struct IntervalTestRule<IntervalTest::descartes> : FixedStep {
     s.ray_poly(k, ray.origin + a.t * ray.dir, ray.dir, st);
     st.t0 = a.t;
     ++tally.evals;
-  }
-
-  template <class R, class S>
-  ISOTRACE_HD static R step(const SceneData<R>& sc, const S&, int, const Ray<R>&,
-                            const Sample<R>&, R, State<R>&, Tally&) {
-    return sc.march.step;
   }
 
   template <class R, class S>

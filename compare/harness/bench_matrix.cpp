@@ -52,16 +52,10 @@ std::vector<Cell> plan_cells(const BenchSpec& spec, std::vector<std::string>& re
             if (size) o.width = size->width, o.height = size->height;
             Scene scene = scenes[s];
             apply_overrides(scene, o);
-            if (!test_applies(scene.march.test, compiled[s])) {
-              std::string why;
-              try {
-                make_plan(scene);
-              } catch (const Error& e) {
-                why = e.message();
-                if (!first_refusal) first_refusal = e;
-              }
+            if (std::optional<Error> refused_by = test_refusal_error(scene.march.test, compiled[s])) {
+              if (!first_refusal) first_refusal = refused_by;
               const std::string line = scene.name + ": " + std::string(name_of(scene.march.test)) +
-                                       " left out: " + why;
+                                       " left out: " + refused_by->message();
               if (std::find(refused.begin(), refused.end(), line) == refused.end())
                 refused.push_back(line);
               continue;
