@@ -28,7 +28,17 @@ core::Vec3<R> vec(const Vec3d& a) {
   return core::Vec3<R>{R(a[0]), R(a[1]), R(a[2])};
 }
 
-// The camera basis of docs/design.md "Camera and pixels", computed in double and rounded once.
+Vec3d rounded_to_float(const Vec3d& a) {
+  return {double(float(a[0])), double(float(a[1])), double(float(a[2]))};
+}
+double dot(const Vec3d& a, const Vec3d& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// The camera basis of docs/design.md "Camera and pixels", computed in double and rounded once
+// to float, for every R: the double instantiation (the reference) shoots the very rays the
+// float paths shoot, which matters once the camera is far (1e5 away, a ulp of the basis
+// moves the ray by 1e-2 at the object).
 template <class R>
 core::CameraData<R> camera_data(const Plan& plan) {
   const Camera& c = plan.camera;
@@ -43,8 +53,31 @@ core::CameraData<R> camera_data(const Plan& plan) {
   const Vec3d right = scaled(side, 1.0 / norm(side));
   const Vec3d up = cross(right, forward);
   const double pi = 3.14159265358979323846;
-  return core::CameraData<R>{vec<R>(c.eye), vec<R>(forward), vec<R>(right), vec<R>(up),
-                             R(std::tan(0.5 * c.fov_y * pi / 180.0))};
+  return core::CameraData<R>{vec<R>(rounded_to_float(c.eye)), vec<R>(rounded_to_float(forward)),
+                             vec<R>(rounded_to_float(right)), vec<R>(rounded_to_float(up)),
+                             R(float(std::tan(0.5 * c.fov_y * pi / 180.0)))};
+}
+
+// The primary rays' origin in the surface's frame (scene_data.h, SurfaceData::view_origin),
+// from the camera as the paths hold it (rounded to float), in double.
+template <class R>
+void set_view(const Plan& plan, const PlannedSurface& planned, core::SurfaceData<R>& d) {
+  const core::CameraData<double> cam = camera_data<double>(plan);
+  const Vec3d eye{cam.eye.x, cam.eye.y, cam.eye.z};
+  const Vec3d forward{cam.forward.x, cam.forward.y, cam.forward.z};
+  d.frame_origin = vec<R>(planned.frame_origin);
+  if (plan.march.frame == SurfaceFrame::global) {
+    d.view_origin = vec<R>(eye);
+    d.view_t = R(0);
+    return;
+  }
+  // Rounded to float first, so that view_origin is computed for the view_t a float kernel
+  // reads: the two then describe the same ray exactly.
+  const double view_t = double(float(dot(sub(planned.frame_origin, eye), forward)));
+  d.view_origin = vec<R>(sub(Vec3d{eye[0] + view_t * forward[0], eye[1] + view_t * forward[1],
+                                   eye[2] + view_t * forward[2]},
+                             planned.frame_origin));
+  d.view_t = R(view_t);
 }
 
 template <class R>
@@ -66,6 +99,7 @@ core::SurfaceData<R> surface_data(const Plan& plan, const PlannedSurface& planne
       d.box_min = vec<R>(s.bounds.min);
       d.box_max = vec<R>(s.bounds.max);
       d.lipschitz = R(s.lipschitz);
+      set_view(plan, planned, d);
       break;
     case Surface::Kind::sphere:
       d.kind = core::kSurfaceSphere;

@@ -73,6 +73,7 @@ std::map<std::string, std::string> Plan::options() const {
   o["march.max_steps"] = std::to_string(march.max_steps);
   o["march.max_split"] = std::to_string(march.max_split);
   o["march.validity_shrink"] = number(march.validity_shrink);
+  o["march.frame"] = std::string(name_of(march.frame));
   o["shading.shadows"] = shading.shadows ? "true" : "false";
   for (const auto& p : params) o["params." + p.name] = number(p.value);
   for (size_t i = 0; i < surfaces.size(); ++i) {
@@ -136,6 +137,14 @@ bool test_applies(IntervalTest test, const Plan& plan) {
   return !test_refusal_error(test, plan);
 }
 
+Vec3d local_frame_origin(const Bounds& b) {
+  const Vec3d centre = b.kind == Bounds::Kind::box
+                           ? Vec3d{0.5 * (b.min[0] + b.max[0]), 0.5 * (b.min[1] + b.max[1]),
+                                   0.5 * (b.min[2] + b.max[2])}
+                           : b.center;
+  return {double(float(centre[0])), double(float(centre[1])), double(float(centre[2]))};
+}
+
 Plan make_plan(const Scene& scene) {
   if (scene.surfaces.empty())
     throw Error("a scene needs at least one [[surface]]", {scene.path, 0, 0}, "surface");
@@ -164,8 +173,9 @@ Plan make_plan(const Scene& scene) {
   for (const Surface& s : scene.surfaces) {
     PlannedSurface planned{s, {}};
     if (s.kind == Surface::Kind::implicit) {
+      if (plan.march.frame == SurfaceFrame::local) planned.frame_origin = local_frame_origin(s.bounds);
       try {
-        planned.code = expr::compile_surface(s.f, names, s.f_where);
+        planned.code = expr::compile_surface(s.f, names, s.f_where, planned.frame_origin);
       } catch (const Error& e) {
         // Keep the expression's own location and message; name the surface as the key.
         throw Error(e.message(), e.where(), s.name + ".f");
@@ -195,6 +205,14 @@ void apply_overrides(Scene& scene, const Overrides& o) {
                             joined(interval_test_names()) + ")",
                         {}, "--test");
     scene.march.test = *t;
+  }
+  if (!o.frame.empty()) {
+    auto f = parse_surface_frame(o.frame);
+    if (!f)
+      throw Error("unknown frame '" + o.frame + "' (expected one of: " +
+                      joined(surface_frame_names()) + ")",
+                  {}, "--frame");
+    scene.march.frame = *f;
   }
   if (!o.refine.empty()) {
     auto r = parse_refiner(o.refine);

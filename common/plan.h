@@ -16,9 +16,18 @@
 namespace isotrace {
 
 struct PlannedSurface {
-  Surface surface;         // as loaded (kind, bounds, sphere/plane data, material, name)
-  expr::SurfaceCode code;  // implicit surfaces only; empty programs otherwise
+  Surface surface;  // as loaded (kind, bounds, sphere/plane data, material, name)
+  // Implicit surfaces only; empty programs otherwise. Compiled in the surface's frame: its
+  // programs read x, y, z relative to frame_origin (docs/design.md "Local frames").
+  expr::SurfaceCode code;
+  // The origin of the frame `code` is written in, in scene coordinates: the centre of the
+  // bounds rounded to float (so that a float kernel subtracts it exactly) in the local frame,
+  // 0 in the global one.
+  Vec3d frame_origin{0.0, 0.0, 0.0};
 };
+
+// The origin of the local frame of an implicit surface: its bounds' centre, rounded to float.
+Vec3d local_frame_origin(const Bounds& bounds);
 
 struct Plan {
   std::string scene_name;
@@ -69,6 +78,7 @@ struct Overrides {
   int width = 0, height = 0;  // 0: keep
   double step = 0, tolerance = 0;
   std::string test, refine;   // empty: keep
+  std::string frame;          // --frame local|global; empty: keep
 };
 void apply_overrides(Scene& scene, const Overrides& o);
 

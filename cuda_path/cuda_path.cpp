@@ -59,7 +59,7 @@ struct FrameBuffersOnDevice {
 CompileOptions compile_options(const CudaOptions& options, const std::string& arch) {
   CompileOptions c;
   c.arch = arch;
-  c.fast_math = options.fast_math;
+  c.math = options.math;
   c.line_info = options.line_info;
   c.no_cache = options.no_cache;
   c.cache_dir = options.cache_dir;
@@ -178,7 +178,8 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   result.frame.metadata["path"] = name();
   result.frame.metadata["device"] = device();
   result.frame.metadata["cuda.arch"] = last_compile_.arch;
-  result.frame.metadata["cuda.fast_math"] = options_.fast_math ? "true" : "false";
+  result.frame.metadata["cuda.math"] = std::string(codegen::name_of(options_.math));
+  result.frame.metadata["precision"] = "float";
   result.frame.metadata["specialize"] = std::string(codegen::name_of(options_.specialize));
   result.frame.metadata["cuda.nvrtc"] = nvrtc_version();
   result.frame.metadata["cuda.driver"] = std::to_string(d.version());

@@ -20,7 +20,7 @@ class Module;
 struct DeviceFrame;
 
 struct CudaOptions {
-  bool fast_math = false;  // --use_fast_math (GLSL's sin/cos on NVIDIA are the fast ones too)
+  codegen::CudaMath math = codegen::CudaMath::fmad;  // --cuda-math (common/codegen/target.h)
   bool no_cache = false;   // compile afresh, and store nothing
   std::string arch;        // e.g. "sm_90"; empty: the device's own compute capability
   bool line_info = true;   // -lineinfo, for compute-sanitizer and profilers

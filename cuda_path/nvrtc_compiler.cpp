@@ -153,7 +153,16 @@ std::string arch_for(int cc_major, int cc_minor) {
 std::vector<std::string> nvrtc_options(const CompileOptions& options) {
   std::vector<std::string> o = {"--gpu-architecture=" + options.arch, "-std=c++17",
                                 "-default-device"};
-  if (options.fast_math) o.push_back("--use_fast_math");
+  switch (options.math) {
+    case codegen::CudaMath::precise:
+      o.insert(o.end(), {"--fmad=false", "--prec-div=true", "--prec-sqrt=true", "--ftz=false"});
+      break;
+    case codegen::CudaMath::fmad:
+      break;
+    case codegen::CudaMath::fast:
+      o.push_back("--use_fast_math");
+      break;
+  }
   if (options.line_info) o.push_back("-lineinfo");
   return o;
 }

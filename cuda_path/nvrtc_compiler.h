@@ -6,13 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "common/codegen/target.h"
 #include "cuda_path/kernel_source.h"
 
 namespace isotrace::cuda {
 
 struct CompileOptions {
   std::string arch = "sm_90";  // a real architecture, so NVRTC emits a CUBIN (compute_XX: PTX only)
-  bool fast_math = false;      // --use_fast_math: ftz, approximate div/sqrt/sin/cos, fmad
+  // precise: --fmad=false --prec-div=true --prec-sqrt=true --ftz=false; fmad: NVRTC's default
+  // (no option, so its modules keep their cache keys); fast: --use_fast_math.
+  codegen::CudaMath math = codegen::CudaMath::fmad;
   bool line_info = true;       // -lineinfo: source lines in profiles and sanitizer reports
   bool no_cache = false;       // neither read nor write the module cache
   std::filesystem::path cache_dir;  // empty: ModuleCache::default_directory()

@@ -152,6 +152,7 @@ std::map<std::string, std::string> GlslRenderer::metadata(const Plan& plan) cons
   m["gl.backend"] = context_.backend();
   m["gl.version"] = context_.version();
   m["specialize"] = std::string(codegen::name_of(options_.emit.specialize));
+  m["precision"] = "float";
   if (options_.variant == Variant::compute) {
     const ComputeGroup g = work_group();
     m["gl.work_group"] = std::to_string(g.x) + "x" + std::to_string(g.y);

@@ -66,6 +66,9 @@ DataTypeRef surface_type() {
        field("normal", vec3_type(), "analytic plane dot(normal, p) = offset, unit normal"),
        field("offset", f32_type()),
        field("lipschitz", f32_type(), "a stated bound on |grad f|; 0: none"),
+       field("frame_origin", vec3_type(), "origin of the frame f is evaluated in"),
+       field("view_origin", vec3_type(), "primary rays: eye + view_t forward - frame_origin"),
+       field("view_t", f32_type(), "primary rays: dot(frame_origin - eye, forward)"),
        field("material", material_type())},
       true);
   return t;
@@ -103,7 +106,8 @@ DataValue scene_data_value(const core::SceneData<float>& sd) {
     surfaces.push_back(parts_value(
         {num(s.kind), num(s.bounds_kind), vec(s.bounds_center), num(s.bounds_radius),
          vec(s.box_min), vec(s.box_max), vec(s.center), num(s.radius), vec(s.normal),
-         num(s.offset), num(s.lipschitz),
+         num(s.offset), num(s.lipschitz), vec(s.frame_origin), vec(s.view_origin),
+         num(s.view_t),
          parts_value({vec(mat.color), num(mat.diffuse), num(mat.specular), num(mat.shininess)})}));
   }
   return parts_value(

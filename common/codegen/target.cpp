@@ -21,6 +21,42 @@ std::optional<Specialization> parse_specialization(std::string_view name) {
   return std::nullopt;
 }
 
+std::string_view name_of(CudaMath m) {
+  switch (m) {
+    case CudaMath::precise: return "precise";
+    case CudaMath::fmad: return "fmad";
+    case CudaMath::fast: return "fast";
+  }
+  return "?";
+}
+
+std::optional<CudaMath> parse_cuda_math(std::string_view name) {
+  if (name == "precise") return CudaMath::precise;
+  if (name == "fmad") return CudaMath::fmad;
+  if (name == "fast") return CudaMath::fast;
+  return std::nullopt;
+}
+
+const std::vector<std::string>& cuda_math_names() {
+  static const std::vector<std::string> names = {"precise", "fmad", "fast"};
+  return names;
+}
+
+std::string_view name_of(Precision p) {
+  return p == Precision::f32 ? "float" : "double";
+}
+
+std::optional<Precision> parse_precision(std::string_view name) {
+  if (name == "float") return Precision::f32;
+  if (name == "double") return Precision::f64;
+  return std::nullopt;
+}
+
+const std::vector<std::string>& precision_names() {
+  static const std::vector<std::string> names = {"float", "double"};
+  return names;
+}
+
 const std::vector<std::string>& specialization_names() {
   static const std::vector<std::string> names = {"runtime", "constants"};
   return names;

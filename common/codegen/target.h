@@ -33,6 +33,29 @@ std::string_view name_of(Specialization s);  // "runtime", "constants"
 std::optional<Specialization> parse_specialization(std::string_view name);
 const std::vector<std::string>& specialization_names();
 
+// How the cuda path compiles floating-point arithmetic (NVRTC options; docs/design.md
+// "Generated programs"):
+//   precise  no FMA contraction (--fmad=false), IEEE division and square root, no flush to
+//            zero: each operation rounds as the cpu path's does
+//   fmad     NVRTC's default: IEEE division and square root, a * b + c contracted to FMA
+//   fast     --use_fast_math: approximate division, square root, sin/cos/exp/log, flush to
+//            zero, and FMA (GLSL's sin/cos on NVIDIA are the fast ones too)
+enum class CudaMath { precise, fmad, fast };
+
+std::string_view name_of(CudaMath m);  // "precise", "fmad", "fast"
+std::optional<CudaMath> parse_cuda_math(std::string_view name);
+const std::vector<std::string>& cuda_math_names();
+
+// The scalar a path marches in (--precision): float, as every GPU path has always done, or
+// double. The cpu path has both (the core is a template over the scalar); the GPU paths'
+// programs are printed for float only, so they refuse double (path_table.cpp) until their
+// dialects print it.
+enum class Precision { f32, f64 };
+
+std::string_view name_of(Precision p);  // "float", "double"
+std::optional<Precision> parse_precision(std::string_view name);
+const std::vector<std::string>& precision_names();
+
 // The policy the commands use when none is asked for (chosen by measurement: README.md).
 inline constexpr Specialization kDefaultSpecialization = Specialization::runtime;
 

@@ -10,8 +10,10 @@ std::string CpuPath::device() const {
 
 RenderResult CpuPath::render(const Plan& plan, const RenderRequest& request) {
   RenderResult result;
-  result.times =
-      time_host_frames(request, [&] { result.frame = render_frame<float>(plan, options_); });
+  result.times = time_host_frames(request, [&] {
+    result.frame = options_.double_precision ? render_frame<double>(plan, options_)
+                                             : render_frame<float>(plan, options_);
+  });
   result.frame.metadata["device"] = device();
   return result;
 }

@@ -90,7 +90,7 @@ Frame render_frame(const Plan& plan, const CpuRenderOptions& options) {
   Frame frame(width, height);
   frame.metadata = plan.options();
   frame.metadata["path"] = path_name(PathId::cpu);
-  frame.metadata["cpu.precision"] = sizeof(R) == sizeof(float) ? "float" : "double";
+  frame.metadata["precision"] = sizeof(R) == sizeof(float) ? "float" : "double";
   frame.metadata["highlight_invalid"] = scene.highlight_invalid ? "true" : "false";
 
   // The evaluators are built here, before any thread starts, so that an error is thrown on the

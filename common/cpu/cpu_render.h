@@ -10,6 +10,7 @@ struct CpuRenderOptions {
   int threads = 0;                 // 0: std::thread::hardware_concurrency()
   bool progress = true;            // a progress line on stderr once a frame takes over a second
   bool highlight_invalid = false;  // paint rays that met an invalid root first magenta
+  bool double_precision = false;   // the cpu path marches in double (--precision double)
 };
 
 // One frame of the plan's image size. R = float is the cpu path (the GPU's arithmetic);

@@ -25,16 +25,19 @@ struct SurfaceTrack {
 };
 
 // The core's S parameter: ExprSurfaces<float>, with its point samples recorded per surface.
+// The points it sees are in each surface's frame, on the ray from its entry into the bounds
+// (march_core.h, entry_ray): `entries` takes them back to the primary ray's t.
 struct WatchedSurfaces {
   const ExprSurfaces<float>* inner;
-  core::Ray<float> ray;
+  const std::vector<core::EntryRay<float>>* entries;
   std::vector<SurfaceTrack>* tracks;
 
   void note(int k, V3 p, float v) const {
     SurfaceTrack& t = (*tracks)[size_t(k)];
     ++t.samples;
     if (!std::isfinite(v)) ++t.not_finite;
-    t.max_t = std::max(t.max_t, core::dot(p - ray.origin, ray.dir));
+    const core::EntryRay<float>& e = (*entries)[size_t(k)];
+    t.max_t = std::max(t.max_t, e.t_frame + (e.t_in + core::dot(p - e.ray.origin, e.ray.dir)));
   }
   float f(int k, V3 p) const {
     const float v = inner->f(k, p);
@@ -66,13 +69,17 @@ ProbeCounts probe_march(const Plan& plan, int grid) {
   const core::SceneData<float> scene = make_scene_data<float>(plan);
   const ExprSurfaces<float> surfaces(plan);
   std::vector<SurfaceTrack> tracks(plan.surfaces.size());
+  std::vector<core::EntryRay<float>> entries;
   for (int gj = 0; gj < grid; ++gj)
     for (int gi = 0; gi < grid; ++gi) {
       const int i = int((gi + 0.5) * plan.image.width / grid);
       const int j = int((gj + 0.5) * plan.image.height / grid);
       const core::Ray<float> ray = core::primary_ray(scene.camera, scene.width, scene.height, i, j);
       tracks.assign(plan.surfaces.size(), SurfaceTrack{});
-      const WatchedSurfaces watched{&surfaces, ray, &tracks};
+      entries.clear();
+      for (int k = 0; k < scene.surface_count; ++k)
+        entries.push_back(core::entry_ray(scene.surfaces[k], ray, core::infinity<float>()));
+      const WatchedSurfaces watched{&surfaces, &entries, &tracks};
       const core::Hit<float> hit =
           with_methods(plan.march.test, plan.march.refine, [&]<IntervalTest T, Refiner F>() {
             core::Tally tally{0u, 0u, 0u};

@@ -10,7 +10,7 @@
 namespace isotrace::expr {
 
 SurfaceCode compile_surface(std::string_view text, const std::vector<std::string>& params,
-                            const SourceLocation& where) {
+                            const SourceLocation& where, const std::array<double, 3>& origin) {
   for (const std::string& name : params)
     if (is_reserved_name(name))
       throw Error(cat({"parameter name '", name,
@@ -19,7 +19,7 @@ SurfaceCode compile_surface(std::string_view text, const std::vector<std::string
                   where);
   const std::unique_ptr<Ast> ast = parse(text, params, where);
   Graph g;
-  const NodeId f = g.from_ast(*ast);
+  const NodeId f = g.from_ast(*ast, origin);
   const NodeId gx = derivative(g, f, Input::x);
   const NodeId gy = derivative(g, f, Input::y);
   const NodeId gz = derivative(g, f, Input::z);

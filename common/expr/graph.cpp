@@ -68,7 +68,7 @@ NodeId Graph::param(int index) {
   return intern(n);
 }
 
-NodeId Graph::from_ast(const Ast& root) {
+NodeId Graph::from_ast(const Ast& root, const std::array<double, 3>& origin) {
   // Post-order with an explicit stack: a node is built once its operands are, and operands
   // are visited first to last, so node ids come out as a recursive walk would number them.
   struct Visit {
@@ -85,9 +85,13 @@ NodeId Graph::from_ast(const Ast& root) {
       case Op::constant:
         built.push_back(constant(ast.value));
         continue;
-      case Op::input:
-        built.push_back(input(static_cast<Input>(ast.index)));
+      case Op::input: {
+        const NodeId in = input(static_cast<Input>(ast.index));
+        const bool shifted = ast.index < 3 && origin[static_cast<std::size_t>(ast.index)] != 0.0;
+        built.push_back(shifted ? add(constant(origin[static_cast<std::size_t>(ast.index)]), in)
+                                : in);
         continue;
+      }
       case Op::param:
         built.push_back(param(ast.index));
         continue;

@@ -4,6 +4,7 @@
 // interns, so whatever is built here — including derivatives — is already simplified.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <unordered_map>
@@ -45,8 +46,10 @@ class Graph {
   NodeId div(NodeId a, NodeId b) { return apply(Op::div, a, b); }
   NodeId neg(NodeId a) { return apply(Op::neg, a); }
 
-  // Adds the tree to the graph (integer exponents become products here).
-  NodeId from_ast(const Ast& ast);
+  // Adds the tree to the graph (integer exponents become products here). Each of x, y, z is
+  // read as origin[i] + x (an origin of 0 leaves it as it is): the tree in a frame whose
+  // origin is `origin`, simplified as it is built.
+  NodeId from_ast(const Ast& ast, const std::array<double, 3>& origin = {0.0, 0.0, 0.0});
 
  private:
   NodeId intern(const Node& n);

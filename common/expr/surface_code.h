@@ -3,6 +3,7 @@
 // coefficients of f along a ray, where f is a polynomial).
 #pragma once
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,7 +35,13 @@ struct SurfaceCode {
 // Throws isotrace::Error if no program of df/dt was compiled.
 Program slope_program(const SurfaceCode& code);
 
+//
+// `origin` is the origin of the frame the programs are written in: they compute f(origin + p)
+// for the p they read, the substitution x -> origin.x + x made symbolically before the graph
+// simplifies, so that f written around a far centre ((x - 10000)^2) folds to small
+// coordinates (x^2) and loses nothing to float (docs/design.md "Local frames").
 SurfaceCode compile_surface(std::string_view text, const std::vector<std::string>& params,
-                            const SourceLocation& where = {});
+                            const SourceLocation& where = {},
+                            const std::array<double, 3>& origin = {0.0, 0.0, 0.0});
 
 }  // namespace isotrace::expr

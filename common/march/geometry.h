@@ -52,13 +52,20 @@ ISOTRACE_HD inline R intersect_plane(Vec3<R> o, Vec3<R> d, Vec3<R> n, R offset, 
   return t >= t_min ? t : infinity<R>();
 }
 
+// The part t >= t_min of the ray inside a bounding sphere.
+template <class R>
+ISOTRACE_HD inline Span<R> clip_sphere_from(Vec3<R> o, Vec3<R> d, Vec3<R> center, R radius,
+                                            R t_min) {
+  Span<R> s = sphere_roots(o, d, center, radius);
+  if (s.empty() || s.t1 < t_min) return Span<R>{R(1), R(0)};
+  s.t0 = core_max(s.t0, t_min);
+  return s;
+}
+
 // The part t >= 0 of the ray inside a bounding sphere.
 template <class R>
 ISOTRACE_HD inline Span<R> clip_sphere(Vec3<R> o, Vec3<R> d, Vec3<R> center, R radius) {
-  Span<R> s = sphere_roots(o, d, center, radius);
-  if (s.empty() || s.t1 < R(0)) return Span<R>{R(1), R(0)};
-  s.t0 = core_max(s.t0, R(0));
-  return s;
+  return clip_sphere_from(o, d, center, radius, R(0));
 }
 
 // Slab test of an axis-aligned box for t >= 0. A direction component of exactly zero is
@@ -74,9 +81,10 @@ ISOTRACE_HD inline bool clip_slab(R o, R d, R lo, R hi, Span<R>& s) {
   return true;
 }
 
+// The part t >= t_min of the ray inside an axis-aligned box.
 template <class R>
-ISOTRACE_HD inline Span<R> clip_box(Vec3<R> o, Vec3<R> d, Vec3<R> lo, Vec3<R> hi) {
-  Span<R> s{R(0), infinity<R>()};
+ISOTRACE_HD inline Span<R> clip_box_from(Vec3<R> o, Vec3<R> d, Vec3<R> lo, Vec3<R> hi, R t_min) {
+  Span<R> s{t_min, infinity<R>()};
   const Span<R> none{R(1), R(0)};
   if (!clip_slab(o.x, d.x, lo.x, hi.x, s)) return none;
   if (!clip_slab(o.y, d.y, lo.y, hi.y, s)) return none;
@@ -85,9 +93,25 @@ ISOTRACE_HD inline Span<R> clip_box(Vec3<R> o, Vec3<R> d, Vec3<R> lo, Vec3<R> hi
 }
 
 template <class R>
+ISOTRACE_HD inline Span<R> clip_box(Vec3<R> o, Vec3<R> d, Vec3<R> lo, Vec3<R> hi) {
+  return clip_box_from(o, d, lo, hi, R(0));
+}
+
+template <class R>
 ISOTRACE_HD inline Span<R> clip_to_bounds(const SurfaceData<R>& s, Vec3<R> o, Vec3<R> d) {
   if (s.bounds_kind == kBoundsBox) return clip_box(o, d, s.box_min, s.box_max);
   return clip_sphere(o, d, s.bounds_center, s.bounds_radius);
+}
+
+// The part t >= t_min of the ray inside the bounds of implicit surface s, for a ray whose
+// origin is given in the surface's frame (SurfaceData::frame_origin). The bounds' offsets from
+// the frame's origin are differences of nearby floats, exact in the usual case.
+template <class R>
+ISOTRACE_HD inline Span<R> clip_to_frame_bounds(const SurfaceData<R>& s, Vec3<R> o, Vec3<R> d,
+                                                R t_min) {
+  if (s.bounds_kind == kBoundsBox)
+    return clip_box_from(o, d, s.box_min - s.frame_origin, s.box_max - s.frame_origin, t_min);
+  return clip_sphere_from(o, d, s.bounds_center - s.frame_origin, s.bounds_radius, t_min);
 }
 
 }  // namespace isotrace::core

@@ -23,7 +23,10 @@
 //  2. Nearest hit (trace_ray). Surfaces are visited in scene order with best = +inf. Spheres and
 //     planes are solved in closed form (geometry.h); an implicit surface is marched over its
 //     bounds clipped to [0, best], so a later surface never searches beyond a nearer hit.
-//  3. March (march_surface). The bounds (sphere or box) give [t0, t1], t0 >= 0. Intervals
+//  3. March (march_surface). The ray is taken into the surface's frame and its origin moved to
+//     its entry into the bounds (entry_ray; docs/design.md "Local frames"): the march's t and
+//     coordinates stay small, and the root's t is the entry's plus the march's. The bounds
+//     (sphere or box) give [t0, t1], t0 >= 0. Intervals
 //     [a, b], b = min(a + h, t1), at most max_steps of them, h the test's step: the plan's
 //     fixed step for most tests, a Lipschitz distance for `lipschitz`, an adapted one for `amp`.
 //     f (or f and df/dt, for the tests that read the slope) is evaluated once per interval
@@ -297,16 +300,46 @@ struct SurfaceRoot {
   R t;                // the first valid root, +inf if none
   unsigned invalid;   // invalid roots met before it
   R first_invalid_t;  // where the first of them was, +inf if none
+  Vec3<R> point;      // the root in the surface's frame (its normal is taken there)
 };
 
-// Step 3: the first valid root of implicit surface k on the ray, within [0, t_max].
+// The ray as the march of one surface sees it (docs/design.md "Local frames"): in the
+// surface's frame, with its origin moved to where it enters the bounds, so that the march's t
+// and coordinates stay as small as the bounds whatever the distances. A primary ray is placed
+// by the host's view of the surface (SurfaceData::view_origin, computed in double), any other
+// (a shadow ray) by its own origin.
+// The given ray's t at the march's t = s is t_frame + (t_in + s): t_frame, large for a far
+// camera, is added once, to a sum that is as small as the bounds.
+template <class R>
+struct EntryRay {
+  Ray<R> ray;  // origin: the entry point, relative to frame_origin
+  R t_frame;   // the given ray's t where the frame places its origin (view_t * aim_length)
+  R t_in;      // from there to the entry
+  R length;    // the march covers [0, length] from the entry; below 0 or NaN: it misses
+};
+
+template <class R>
+ISOTRACE_HD inline EntryRay<R> entry_ray(const SurfaceData<R>& surf, Ray<R> ray, R t_max) {
+  const bool from_eye = ray.aim_length > R(0);
+  const Vec3<R> o =
+      from_eye ? surf.view_origin + surf.view_t * ray.lateral : ray.origin - surf.frame_origin;
+  const R t_base = from_eye ? surf.view_t * ray.aim_length : R(0);
+  const Span<R> span = clip_to_frame_bounds(surf, o, ray.dir, -t_base);
+  const R t1 = core_min(span.t1, t_max - t_base);
+  const Ray<R> local{along(o, ray.dir, span.t0), ray.dir, Vec3<R>{R(0), R(0), R(0)}, R(0)};
+  return EntryRay<R>{local, t_base, span.t0, t1 - span.t0};
+}
+
+// Step 3: the first valid root of implicit surface k on the ray, within [0, t_max]. The march
+// runs on the entry ray (entry_ray): its t below is measured from the entry.
 template <IntervalTest TEST, Refiner REFINE, class R, class S>
 ISOTRACE_HD inline SurfaceRoot<R> march_surface(const SceneData<R>& sc, const S& s, int k,
-                                                Ray<R> ray, R t_max, Tally& tally) {
-  SurfaceRoot<R> out{infinity<R>(), 0u, infinity<R>()};
-  Span<R> span = clip_to_bounds(sc.surfaces[k], ray.origin, ray.dir);
-  span.t1 = core_min(span.t1, t_max);
-  if (span.empty()) return out;
+                                                Ray<R> given, R t_max, Tally& tally) {
+  SurfaceRoot<R> out{infinity<R>(), 0u, infinity<R>(), Vec3<R>{R(0), R(0), R(0)}};
+  const EntryRay<R> entry = entry_ray(sc.surfaces[k], given, t_max);
+  if (!(entry.length >= R(0))) return out;
+  const Ray<R> ray = entry.ray;
+  const Span<R> span{R(0), entry.length};
 
   const MarchData<R>& m = sc.march;
   using Test = IntervalTestRule<TEST>;
@@ -326,10 +359,11 @@ ISOTRACE_HD inline SurfaceRoot<R> march_surface(const SceneData<R>& sc, const S&
               ? RootVerdict<R>{found.t, true}
               : refine_root<REFINE>(fn, Test::widen(st, found.bracket), m);
       if (root.valid) {
-        out.t = root.t;
+        out.t = entry.t_frame + (entry.t_in + root.t);
+        out.point = along(ray.origin, ray.dir, root.t);
         return out;
       }
-      if (out.invalid == 0u) out.first_invalid_t = root.t;
+      if (out.invalid == 0u) out.first_invalid_t = entry.t_frame + (entry.t_in + root.t);
       ++out.invalid;
     }
     a = b;
@@ -344,13 +378,14 @@ struct Hit {
   int surface;        // -1: no hit
   unsigned invalid;   // invalid roots met on the way (see march_surface)
   R first_invalid_t;  // +inf: none
+  Vec3<R> point;      // an implicit surface's hit in its frame (SurfaceRoot::point)
 };
 
 // Step 2.
 template <IntervalTest TEST, Refiner REFINE, class R, class S>
 ISOTRACE_HD inline Hit<R> trace_ray(const SceneData<R>& sc, const S& s, Ray<R> ray, R t_max,
                                     Tally& tally) {
-  Hit<R> hit{t_max, -1, 0u, infinity<R>()};
+  Hit<R> hit{t_max, -1, 0u, infinity<R>(), Vec3<R>{R(0), R(0), R(0)}};
   for (int k = 0; k < sc.surface_count; ++k) {
     const SurfaceData<R>& surf = sc.surfaces[k];
     R t = infinity<R>();
@@ -363,6 +398,7 @@ ISOTRACE_HD inline Hit<R> trace_ray(const SceneData<R>& sc, const S& s, Ray<R> r
       t = root.t;
       hit.invalid += root.invalid;
       hit.first_invalid_t = core_min(hit.first_invalid_t, root.first_invalid_t);
+      if (t < hit.t) hit.point = root.point;
     }
     if (t < hit.t) {
       hit.t = t;
@@ -373,7 +409,8 @@ ISOTRACE_HD inline Hit<R> trace_ray(const SceneData<R>& sc, const S& s, Ray<R> r
   return hit;
 }
 
-// Step 7: the unit normal of surface k at p, as the gradient points (unflipped).
+// Step 7: the unit normal of surface k at p, as the gradient points (unflipped). p is in the
+// surface's frame: Hit::point for an implicit surface, scene coordinates for the closed forms.
 template <class R, class S>
 ISOTRACE_HD inline Vec3<R> surface_normal(const SceneData<R>& sc, const S& s, int k, Vec3<R> p) {
   const SurfaceData<R>& surf = sc.surfaces[k];
@@ -431,7 +468,8 @@ ISOTRACE_HD inline PixelResult<R> render_ray(const SceneData<R>& sc, const S& s,
   out.normal = Vec3<R>{R(0), R(0), R(0)};
   if (hit.surface >= 0) {
     const Vec3<R> p = along(ray.origin, ray.dir, hit.t);
-    out.normal = surface_normal(sc, s, hit.surface, p);
+    const bool implicit = sc.surfaces[hit.surface].kind == kSurfaceImplicit;
+    out.normal = surface_normal(sc, s, hit.surface, implicit ? hit.point : p);
     const Vec3<R> n = face_forward(out.normal, ray.dir);
     color = shade_hit<TEST, REFINE>(sc, s, hit.surface, p, n, ray.dir, tally);
   }

@@ -75,6 +75,16 @@ struct SurfaceData {
   R offset;
   // A stated bound on |grad f| over the bounds (the `lipschitz` test); 0: none stated.
   R lipschitz;
+  // The frame f is evaluated in (docs/design.md "Local frames"); implicit surfaces only.
+  // frame_origin: its origin in scene coordinates (0 in the global frame). A primary ray's
+  // origin in this frame is view_origin + view_t * lateral, with t measured from view_t *
+  // aim_length (camera.h); view_origin = eye + view_t * forward - frame_origin and view_t =
+  // dot(frame_origin - eye, forward) are computed on the host in double, so the ray's
+  // coordinates near the surface are small whatever the distances (0 and eye in the global
+  // frame: the ray as it leaves the eye).
+  Vec3<R> frame_origin;
+  Vec3<R> view_origin;
+  R view_t;
   MaterialData<R> material;
 };
 

@@ -29,6 +29,11 @@ double bounds_diameter(const Bounds& b) {
 
 }  // namespace
 
+// The reference certifies the surfaces as the paths evaluate them: in their frames (the plan's
+// programs read coordinates relative to frame_origin, docs/design.md "Local frames"), in
+// double. The ray keeps its scene coordinates and its t; only its origin is moved into the
+// frame, o - frame_origin, which is exact for the float-rounded eye and frame origin the
+// plan holds (two floats differ by a double exactly) and rounds by an ulp of double otherwise.
 struct ReferenceTracer::Implicit {
   RayFunction fn;
   double tolerance;
@@ -89,7 +94,7 @@ RayRoot ReferenceTracer::trace(const core::Ray<double>& ray) {
       continue;
     }
     Implicit& im = *implicit_[k];
-    im.fn.set_ray(arr(o), arr(d));
+    im.fn.set_ray(arr(o - scene_.surfaces[k].frame_origin), arr(d));
     im.fn.reset_evaluations();
     const RootSearchResult r =
         first_root(im.fn, span.t0, end, {im.tolerance, options_.max_evaluations - out.evaluations});
@@ -130,7 +135,7 @@ RootStatus ReferenceTracer::probe(const core::Ray<double>& ray, double t_lo, dou
       const double a = std::max(span.t0, t_lo), b = std::min(span.t1, t_hi);
       if (span.empty() || a > b) continue;
       Implicit& im = *implicit_[k];
-      im.fn.set_ray(arr(o), arr(d));
+      im.fn.set_ray(arr(o - s.frame_origin), arr(d));
       im.fn.reset_evaluations();
       const RootSearchResult r = first_root(im.fn, a, b, {im.tolerance, options_.max_evaluations});
       if (r.status == RootStatus::root) return RootStatus::root;

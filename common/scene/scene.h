@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "common/march/methods.h"
+#include "common/scene/surface_frame.h"
 
 namespace isotrace {
 
@@ -40,6 +41,10 @@ struct MarchOptions {
   // at the start of refinement. A pole makes |f| grow and a jump keeps it constant, so
   // both fail; a genuine root makes it fall with the bracket width.
   double validity_shrink = 0.25;
+  // Where each implicit surface is evaluated: in coordinates relative to the centre of its
+  // bounds (local), so that an object far from the origin keeps the accuracy it has there, or
+  // as written (global). docs/design.md "Local frames".
+  SurfaceFrame frame = SurfaceFrame::local;
 };
 
 struct Light {

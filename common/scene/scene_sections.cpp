@@ -41,7 +41,7 @@ const std::vector<SectionKeys>& section_keys() {
       {"march",
        "[march]",
        {"step", "test", "refine", "tolerance", "max_refine", "max_steps", "max_split",
-        "validity_shrink"}},
+        "validity_shrink", "frame"}},
       {"shading", "[shading]", {"background", "ambient", "shadows"}},
       {"light", "[[light]]", {"position", "color"}},
       {"surface",
@@ -191,6 +191,14 @@ void read_march(const TomlTable& table, MarchOptions& march) {
       !(march.validity_shrink > 0.0 && march.validity_shrink < 1.0))
     table.fail("validity_shrink",
                "must lie strictly between 0 and 1, got " + number_text(march.validity_shrink));
+  if (table.read("frame", name)) {
+    auto frame = parse_surface_frame(name);
+    if (!frame)
+      table.fail("frame", "unknown frame '" + name + "'; expected one of: " +
+                              join_names(surface_frame_names()) +
+                              did_you_mean(name, surface_frame_names()));
+    march.frame = *frame;
+  }
 }
 
 void read_shading(const TomlTable& table, Shading& shading) {

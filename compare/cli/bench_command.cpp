@@ -54,6 +54,8 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress,
   spec.request.warmup = args.warmup;
   spec.request.frames = args.frames;
   spec.path_options = args.path_options;
+  spec.precisions = args.precisions;
+  spec.frame = args.frame;
   spec.baseline = args.baseline;
   spec.log = progress;
 
@@ -104,6 +106,7 @@ Subcommand add_bench_command(CLI::App& app) {
                   "path every row is diffed against (default: cpu when it can run)");
   add_frame_flags(*cmd, args->warmup, args->frames);
   add_path_flags(*cmd, args->path_options);
+  add_arithmetic_flags(*cmd, args->precisions, args->frame);
   cmd->add_flag("--accuracy,!--no-accuracy", args->accuracy,
                 "error columns against the certified reference, one reference render per scene "
                 "and size (default: on)");

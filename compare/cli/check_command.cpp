@@ -33,6 +33,15 @@ const char* kind_name(Surface::Kind k) {
   return "?";
 }
 
+// Where f is evaluated: "local, origin [10000, 0, 0] (the bounds' centre; x, y, z below are
+// relative to it)" or "global (x, y, z as written)".
+std::string frame_text(SurfaceFrame frame, const Vec3d& origin) {
+  if (frame == SurfaceFrame::global) return "global (x, y, z as written, scene coordinates)";
+  return "local, origin [" + number_text(origin[0]) + ", " + number_text(origin[1]) + ", " +
+         number_text(origin[2]) +
+         "] (the bounds' centre): the programs below read x, y, z relative to it";
+}
+
 }  // namespace
 
 Scene load_with_overrides(const std::string& scene_path, const std::string& expr,
@@ -71,6 +80,7 @@ void print_plan(const Plan& plan, std::ostream& out) {
     if (s.kind != Surface::Kind::implicit) continue;
     const expr::SurfaceCode& c = ps.code;
     out << "    f          = " << c.source << "\n";
+    out << "    frame      = " << frame_text(plan.march.frame, ps.frame_origin) << "\n";
     out << "    simplified = " << c.simplified << "\n";
     out << "    df/dx      = " << c.df_dx << "\n";
     out << "    df/dy      = " << c.df_dy << "\n";

@@ -62,6 +62,8 @@ struct BenchArgs {
   bool poster = false;                       // the poster's experiment (bench_matrix.h)
   std::string poster_scenes = "scenes/poster";
   PathOptions path_options;
+  std::vector<codegen::Precision> precisions;  // --precisions; empty: --precision alone
+  std::string frame;                           // --frame; empty: each scene's
   int warmup = 2;
   int frames = 10;
   // The reference's error columns (compare/accuracy.h), one reference render per (scene, size)
@@ -81,6 +83,8 @@ struct ParetoArgs {
   std::string cost = "time";                 // time | evals
   std::string output;                        // DIR: pareto.svg, pareto.csv, pareto.json
   PathOptions path_options;
+  std::vector<codegen::Precision> precisions;  // --precisions; empty: --precision alone
+  std::string frame;                           // --frame; empty: the scene's
   int warmup = 1;
   int frames = 5;
   bool json = false;  // --json: the summary as JSON

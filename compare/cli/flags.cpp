@@ -31,6 +31,10 @@ void add_march_flags(CLI::App& cmd, MarchFlags& flags, bool with_size) {
       ->check(CLI::IsMember(refiner_names()));
   cmd.add_option("--tolerance", flags.overrides.tolerance, "final bracket width in t")
       ->check(positive_number());
+  cmd.add_option("--frame", flags.overrides.frame,
+                 "where implicit surfaces are evaluated: local (relative to the centre of "
+                 "their bounds, the default) or global (as written; overrides march.frame)")
+      ->check(CLI::IsMember(surface_frame_names()));
 }
 
 void add_method_list_flags(CLI::App& cmd, std::vector<std::string>& tests,
@@ -70,8 +74,41 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
           },
           "WxH"))
       ->capture_default_str();
-  cmd.add_flag("--fast-math", options.fast_math, "cuda: --use_fast_math");
+  CLI::Option* math =
+      cmd.add_option_function<std::string>(
+             "--cuda-math",
+             [&options](const std::string& text) { options.cuda_math = *codegen::parse_cuda_math(text); },
+             "cuda: precise (no FMA contraction, IEEE division and square root), fmad (NVRTC's "
+             "default) or fast (--use_fast_math); default " +
+                 std::string(codegen::name_of(options.cuda_math)))
+          ->check(CLI::IsMember(codegen::cuda_math_names()));
+  cmd.add_flag_callback(
+         "--fast-math", [&options]() { options.cuda_math = codegen::CudaMath::fast; },
+         "cuda: the same as --cuda-math fast")
+      ->excludes(math);
   cmd.add_flag("--no-cache", options.no_cache, "cuda: bypass the module cache");
+  cmd.add_option_function<std::string>(
+         "--precision",
+         [&options](const std::string& text) { options.precision = *codegen::parse_precision(text); },
+         "the scalar of the march: float (every path) or double (cpu; the GPU paths refuse "
+         "it); default float")
+      ->check(CLI::IsMember(codegen::precision_names()));
+}
+
+void add_arithmetic_flags(CLI::App& cmd, std::vector<codegen::Precision>& precisions,
+                          std::string& frame) {
+  cmd.add_option_function<std::vector<std::string>>(
+         "--precisions",
+         [&precisions](const std::vector<std::string>& names) {
+           precisions.clear();
+           for (const std::string& n : names) precisions.push_back(*codegen::parse_precision(n));
+         },
+         "run the matrix once per scalar, e.g. float,double (the GPU paths skip double)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(codegen::precision_names()));
+  cmd.add_option("--frame", frame,
+                 "where implicit surfaces are evaluated: local or global (overrides march.frame)")
+      ->check(CLI::IsMember(surface_frame_names()));
 }
 
 void add_frame_flags(CLI::App& cmd, int& warmup, int& frames) {

@@ -43,6 +43,11 @@ void add_method_list_flags(CLI::App& cmd, std::vector<std::string>& tests,
 void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend = true);
 
 // --warmup N --frames N: frames dropped, then frames timed.
+// --precisions float,double and --frame local|global: what bench and pareto sweep or set
+// beyond the methods (float against double; the surfaces' frames, docs/design.md).
+void add_arithmetic_flags(CLI::App& cmd, std::vector<codegen::Precision>& precisions,
+                          std::string& frame);
+
 void add_frame_flags(CLI::App& cmd, int& warmup, int& frames);
 
 // --quiet (no progress bar, no line per path that cannot run) and --json (the summary as one

@@ -38,6 +38,8 @@ int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* 
   spec.request.warmup = args.warmup;
   spec.request.frames = args.frames;
   spec.path_options = args.path_options;
+  spec.precisions = args.precisions;
+  spec.frame = args.frame;
   spec.log = progress;
   // Static findings only, as for bench; pareto runs every test and refiner when none is named.
   WarningReport warnings(err, args.strict);
@@ -88,6 +90,7 @@ Subcommand add_pareto_command(CLI::App& app) {
       ->capture_default_str();
   add_frame_flags(*cmd, args->warmup, args->frames);
   add_path_flags(*cmd, args->path_options);
+  add_arithmetic_flags(*cmd, args->precisions, args->frame);
   cmd->add_option("-o,--output", args->output, "folder for pareto.svg, .csv, .json")->required();
   auto summary = std::make_shared<SummaryFlags>();
   add_summary_flags(*cmd, *summary);

@@ -68,6 +68,9 @@ Subcommand add_view_command(CLI::App& app) {
                                  "an offscreen viewer shows nothing: give --screenshot FILE.png");
     if (args.offscreen && cmd->count("--gl-api") > 0)
       throw CLI::ValidationError("--gl-api", "applies to a window; --offscreen uses EGL's device");
+    if (args.path_options.precision != codegen::Precision::f32)
+      throw CLI::ValidationError("--precision",
+                                 "the viewer's paths (glsl, cuda, glsl-compute) march in float only");
   });
   return {cmd, [s] {
             s->args.overrides = s->march.resolved();

@@ -48,6 +48,7 @@ std::vector<Cell> plan_cells(const BenchSpec& spec, std::vector<std::string>& re
             Overrides o;
             if (test) o.test = *test;
             if (refine) o.refine = *refine;
+            o.frame = spec.frame;
             if (step) o.step = *step;
             if (size) o.width = size->width, o.height = size->height;
             Scene scene = scenes[s];
@@ -91,6 +92,7 @@ BenchRow row_of(const Cell& cell, const std::string& path, const RenderRequest& 
   row.path = path;
   row.test = opts.at("march.test");
   row.refine = opts.at("march.refine");
+  row.frame = opts.at("march.frame");
   row.step = cell.plan.march.step;
   row.width = cell.plan.image.width;
   row.height = cell.plan.image.height;
@@ -169,7 +171,47 @@ BenchSpec poster_spec(const std::string& scene_dir) {
   return spec;
 }
 
+namespace {
+
+BenchResult run_one_precision(const BenchSpec& spec);
+
+}  // namespace
+
 BenchResult run_bench_matrix(const BenchSpec& spec) {
+  if (spec.precisions.size() <= 1) {
+    BenchSpec one = spec;
+    if (!spec.precisions.empty()) one.path_options.precision = spec.precisions.front();
+    return run_one_precision(one);
+  }
+  // One matrix per precision, rows appended in the order asked. A path that refuses one
+  // precision (the GPU paths refuse double) is listed as skipped for it; only a precision with
+  // no path at all stops the bench.
+  BenchResult all;
+  for (codegen::Precision p : spec.precisions) {
+    BenchSpec one = spec;
+    one.precisions.clear();
+    one.path_options.precision = p;
+    BenchResult r = run_one_precision(one);
+    if (all.rows.empty() && all.skipped.empty()) {
+      all.refused = r.refused;
+      all.baseline = r.baseline;
+      all.request = r.request;
+      all.path_options = r.path_options;
+    }
+    for (BenchRow& row : r.rows) all.rows.push_back(std::move(row));
+    for (SkippedPath& s : r.skipped) {
+      const bool listed = std::any_of(all.skipped.begin(), all.skipped.end(), [&](const auto& o) {
+        return o.path == s.path && o.reason == s.reason;
+      });
+      if (!listed) all.skipped.push_back(std::move(s));
+    }
+  }
+  return all;
+}
+
+namespace {
+
+BenchResult run_one_precision(const BenchSpec& spec) {
   if (spec.scenes.empty()) throw Error("no scene to benchmark", {}, "scenes");
   if (spec.request.frames < 1) throw Error("--frames must be at least 1", {}, "--frames");
   BenchResult result;
@@ -238,6 +280,8 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
         RenderResult r = path->render(cell.plan, spec.request);
         row.cuda_math = cuda_math_mode(r.frame.metadata);
         row.specialize = specialization_of(r.frame.metadata);
+        if (auto p = r.frame.metadata.find("precision"); p != r.frame.metadata.end())
+          row.precision = p->second;
         if (auto g = r.frame.metadata.find("gl.work_group"); g != r.frame.metadata.end())
           row.gl_work_group = g->second;
         row.gpu_ms = stats::summarize(r.times.gpu_ms);
@@ -261,5 +305,7 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
     for (BenchRow& row : rows) result.rows.push_back(std::move(row));
   return result;
 }
+
+}  // namespace
 
 }  // namespace isotrace

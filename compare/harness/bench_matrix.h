@@ -30,6 +30,10 @@ struct BenchSpec {
   std::vector<ImageSize> sizes;
   RenderRequest request{2, 10};
   PathOptions path_options;
+  // The scalars to march in (--precisions float,double): the matrix runs once per entry, its
+  // rows in that order, each row saying which. Empty: path_options.precision alone.
+  std::vector<codegen::Precision> precisions;
+  std::string frame;  // "local" | "global" (--frame); empty: each scene's march.frame
   // The path every row is diffed against, rendered at the same configuration. Empty: cpu when
   // it can run here, else the first path that can. Named but unable to run: isotrace::Error.
   std::string baseline;
@@ -42,9 +46,11 @@ struct BenchSpec {
 
 struct BenchRow {
   std::string scene, scene_path, path, device;
-  std::string cuda_math;  // "fast-math on|off" for cuda rows, else empty
+  std::string cuda_math;  // "math precise|fmad|fast" (--cuda-math) for cuda rows, else empty
   std::string gl_work_group;  // "8x8" (--gl-workgroup) for glsl-compute rows, else empty
   std::string specialize;     // "runtime" or "constants" (--specialize) for GPU rows, else empty
+  std::string precision;      // "float" or "double" (--precision): the scalar the path marched in
+  std::string frame;          // "local" or "global" (--frame, march.frame)
   std::string test, refine;
   double step = 0;
   int width = 0, height = 0;

@@ -86,9 +86,8 @@ std::string specialization_of(const std::map<std::string, std::string>& metadata
 }
 
 std::string cuda_math_mode(const std::map<std::string, std::string>& metadata) {
-  const std::string* fast = find(metadata, "cuda.fast_math");
-  if (!fast) return "";
-  return *fast == "true" ? "fast-math on" : "fast-math off";
+  const std::string* math = find(metadata, "cuda.math");
+  return math ? "math " + *math : "";
 }
 
 bool is_glsl_vs_cuda(const std::string& path_a, const std::string& path_b) {

@@ -31,8 +31,8 @@ std::string hopper_note(const std::vector<DeviceRun>& runs);
 // cpu paths.
 std::string driver_of(const std::map<std::string, std::string>& metadata);
 
-// "fast-math on" / "fast-math off" for a frame made by the cuda path ("cuda.fast_math" in its
-// metadata), else empty.
+// "math precise" / "math fmad" / "math fast" for a frame made by the cuda path ("cuda.math" in
+// its metadata: --cuda-math), else empty.
 std::string cuda_math_mode(const std::map<std::string, std::string>& metadata);
 
 // "runtime" / "constants" for a frame made by a GPU path (its "specialize" metadata: how the

@@ -40,7 +40,7 @@ void mark_pareto_front(std::vector<ParetoSeries>& series) {
     for (ParetoPoint& p : s.points) {
       p.optimal = std::isfinite(p.cost) && std::isfinite(p.error);
       for (const ParetoSeries& o : series) {
-        if (o.path != s.path) continue;
+        if (o.machine() != s.machine()) continue;
         for (const ParetoPoint& q : o.points) {
           if (!p.optimal) break;
           const bool no_worse = q.cost <= p.cost && q.error <= p.error;
@@ -70,6 +70,8 @@ ParetoResult run_pareto(const ParetoSpec& spec) {
   if (spec.size) bench.sizes = {*spec.size};
   bench.request = spec.request;
   bench.path_options = spec.path_options;
+  bench.precisions = spec.precisions;
+  bench.frame = spec.frame;
   // The error of every point comes from the reference, rendered once for the scene (one
   // geometry) and shared by every row.
   bench.accuracy = reference_accuracy_hook(spec.reference);
@@ -87,15 +89,16 @@ ParetoResult run_pareto(const ParetoSpec& spec) {
   result.metric = *metric;
   result.cost = spec.cost;
 
-  std::map<std::tuple<std::string, std::string, std::string>, size_t> index;
+  std::map<std::tuple<std::string, std::string, std::string, std::string>, size_t> index;
   for (size_t i = 0; i < result.bench.rows.size(); ++i) {
     const BenchRow& row = result.bench.rows[i];
     result.scene = row.scene;
     result.width = row.width;
     result.height = row.height;
-    const auto key = std::make_tuple(row.path, row.test, row.refine);
+    const std::string precision = row.precision.empty() ? "float" : row.precision;
+    const auto key = std::make_tuple(row.path, precision, row.test, row.refine);
     auto [it, fresh] = index.try_emplace(key, result.series.size());
-    if (fresh) result.series.push_back({row.path, row.test, row.refine, {}});
+    if (fresh) result.series.push_back({row.path, precision, row.test, row.refine, {}});
     if (!row.ok()) continue;
     ParetoPoint p;
     p.row = i;
@@ -107,10 +110,11 @@ ParetoResult run_pareto(const ParetoSpec& spec) {
   // The bench's order is scene, test, refiner, step, path: group by path first (in the order
   // the paths first appear), so that the legend reads path by path.
   std::map<std::string, size_t> path_rank;
-  for (const ParetoSeries& s : result.series) path_rank.try_emplace(s.path, path_rank.size());
+  for (const ParetoSeries& s : result.series)
+    path_rank.try_emplace(s.machine(), path_rank.size());
   std::stable_sort(result.series.begin(), result.series.end(),
                    [&](const ParetoSeries& a, const ParetoSeries& b) {
-                     return path_rank.at(a.path) < path_rank.at(b.path);
+                     return path_rank.at(a.machine()) < path_rank.at(b.machine());
                    });
   for (ParetoSeries& s : result.series)
     std::stable_sort(s.points.begin(), s.points.end(),

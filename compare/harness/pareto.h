@@ -33,6 +33,8 @@ struct ParetoSpec {
   ParetoCost cost = ParetoCost::time;
   RenderRequest request{1, 5};
   PathOptions path_options;
+  std::vector<codegen::Precision> precisions;  // BenchSpec::precisions: a curve per scalar
+  std::string frame;                           // BenchSpec::frame
   reference::ReferenceOptions reference;
   PathRegistry registry;
   std::ostream* log = nullptr;
@@ -48,10 +50,13 @@ struct ParetoPoint {
 };
 
 struct ParetoSeries {
-  std::string path, test, refine;
+  // The path and the scalar it marched in: a front is drawn per path and precision, which
+  // are two machines as far as cost goes. precision is "float" or "double".
+  std::string path, precision, test, refine;
   std::vector<ParetoPoint> points;  // ascending step; rows that failed are left out
 
-  std::string name() const { return path + " " + test + "+" + refine; }
+  std::string machine() const { return precision == "double" ? path + " double" : path; }
+  std::string name() const { return machine() + " " + test + "+" + refine; }
 };
 
 struct ParetoResult {

@@ -22,11 +22,20 @@ std::optional<std::string> always_available(const PathOptions&) {
   return std::nullopt;
 }
 
+// The GPU paths' programs are printed in float only (common/codegen/target.h, Precision).
+std::optional<std::string> double_refused(const PathOptions& options) {
+  if (options.precision == codegen::Precision::f32) return std::nullopt;
+  return std::string("--precision double: this path's generated program is float only; the cpu "
+                     "path marches in double");
+}
+
 std::optional<std::string> gl_unavailable(const PathOptions& options) {
+  if (auto why = double_refused(options)) return why;
   return glsl_unavailable_reason(backend_of(options));
 }
 
-std::optional<std::string> cuda_unavailable(const PathOptions&) {
+std::optional<std::string> cuda_unavailable(const PathOptions& options) {
+  if (auto why = double_refused(options)) return why;
 #ifdef ISOTRACE_HAVE_CUDA
   return cuda::CudaPath::unavailable_reason();
 #else
@@ -34,8 +43,10 @@ std::optional<std::string> cuda_unavailable(const PathOptions&) {
 #endif
 }
 
-std::unique_ptr<Path> make_cpu(const PathOptions&) {
-  return std::make_unique<CpuPath>();
+std::unique_ptr<Path> make_cpu(const PathOptions& options) {
+  CpuRenderOptions o;
+  o.double_precision = options.precision == codegen::Precision::f64;
+  return std::make_unique<CpuPath>(o);
 }
 
 std::unique_ptr<Path> make_reference(const PathOptions&) {
@@ -67,7 +78,7 @@ std::unique_ptr<Path> make_glsl_compute(const PathOptions& options) {
 std::unique_ptr<Path> make_cuda([[maybe_unused]] const PathOptions& options) {
 #ifdef ISOTRACE_HAVE_CUDA
   cuda::CudaOptions o;
-  o.fast_math = options.fast_math;
+  o.math = options.cuda_math;
   o.no_cache = options.no_cache;
   o.arch = options.arch;
   o.specialize = options.specialize;

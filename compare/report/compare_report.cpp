@@ -58,7 +58,7 @@ std::string pair_math_mode(const Comparison& c, const PairComparison& pair) {
   if (!is_glsl_vs_cuda(a.path, b.path)) return "";
   const PathRun& cuda = is_cuda(a.path) ? a : b;
   std::string mode = cuda_math_mode(cuda.result.frame.metadata);
-  if (mode.empty()) mode = c.path_options.fast_math ? "fast-math on" : "fast-math off";
+  if (mode.empty()) mode = "math " + std::string(codegen::name_of(c.path_options.cuda_math));
   return "cuda " + mode;
 }
 

@@ -28,7 +28,7 @@ std::string option_label(const std::string& key) {
       {"frames", "frames timed (--frames)"},
       {"warmup", "warm-up frames dropped (--warmup)"},
       {"gl", "GL context (--gl)"},
-      {"fast_math", "CUDA fast math (--fast-math)"},
+      {"cuda_math", "CUDA math mode (--cuda-math)"},
       {"specialize", "GPU program specialisation (--specialize)"},
       {"gl_workgroup", "glsl-compute work group (--gl-workgroup)"},
   };

@@ -8,7 +8,7 @@
 namespace isotrace {
 
 // The heading of Plan::options() key `key` ("march.step" -> "marching step (--step)"), or of a
-// run request's key ("frames", "warmup", "gl", "fast_math", "specialize", "gl_workgroup").
+// run request's key ("frames", "warmup", "gl", "cuda_math", "specialize", "gl_workgroup").
 // A key the table does not know is returned with its dots and underscores read as spaces.
 std::string option_label(const std::string& key);
 

@@ -43,7 +43,8 @@ std::string pareto_svg(const ParetoResult& r) {
   std::vector<std::string> paths;
   bool positive_x = false;
   for (const ParetoSeries& s : r.series) {
-    if (std::find(paths.begin(), paths.end(), s.path) == paths.end()) paths.push_back(s.path);
+    if (std::find(paths.begin(), paths.end(), s.machine()) == paths.end())
+      paths.push_back(s.machine());
     Curve c{s.name(), {}, {}, {}};
     for (const ParetoPoint& p : s.points) {
       c.x.push_back(p.error);
@@ -64,14 +65,15 @@ std::string pareto_svg(const ParetoResult& r) {
 
 std::string pareto_csv(const ParetoResult& r) {
   std::ostringstream csv;
-  csv << "scene,path,test,refine,step,width,height,gpu_p50_ms,gpu_p95_ms,wall_p50_ms,"
+  csv << "scene,path,precision,frame,test,refine,step,width,height,gpu_p50_ms,gpu_p95_ms,wall_p50_ms,"
          "evals_per_pixel,metric,error,pareto_optimal";
   for (const AccuracyFigure& f : accuracy_figures()) csv << "," << f.metric;
   csv << ",compared,reference_roots\n";
   for (const ParetoSeries& s : r.series)
     for (const ParetoPoint& p : s.points) {
       const BenchRow& row = r.bench.rows[p.row];
-      csv << row.scene << "," << row.path << "," << row.test << "," << row.refine << ","
+      csv << row.scene << "," << row.path << "," << s.precision << "," << row.frame << ","
+          << row.test << "," << row.refine << ","
           << sig(row.step) << "," << row.width << "," << row.height << "," << sig(row.gpu_ms.p50)
           << "," << sig(row.gpu_ms.p95) << "," << sig(row.wall_ms.p50) << ","
           << sig(row.evals_per_pixel) << "," << r.metric.metric << "," << sig(p.error) << ","
@@ -102,6 +104,7 @@ std::string pareto_json(const ParetoResult& r, const std::string& date) {
     }
     series.push_back({{"name", s.name()},
                       {"path", s.path},
+                      {"precision", s.precision},
                       {"device", device_of(r, s.path)},
                       {"test", s.test},
                       {"refine", s.refine},

@@ -16,7 +16,7 @@ namespace {
 
 cuda::CudaOptions cuda_options(const PathOptions& options) {
   cuda::CudaOptions o;
-  o.fast_math = options.fast_math;
+  o.math = options.cuda_math;
   o.no_cache = options.no_cache;
   o.arch = options.arch;
   o.specialize = options.specialize;

@@ -37,7 +37,7 @@ Viewer::Viewer(Scene scene, const ViewArgs& args) : args_(args), model_(std::mov
       args.difference == "depth" ? DifferenceKind::depth : DifferenceKind::colour;
   controls_.right = args.right;
   controls_.render_scale = args.scale;
-  controls_.fast_math = args.path_options.fast_math;
+  controls_.cuda_math = args.path_options.cuda_math;
   controls_.highlight_invalid = args.highlight_invalid;
   controls_.march = model_.plan().march;
   for (const PlannedSurface& s : model_.plan().surfaces)
@@ -53,7 +53,7 @@ Viewer::~Viewer() = default;
 void Viewer::make_right() {
   right_.reset();
   PathOptions options = args_.path_options;
-  options.fast_math = controls_.fast_math;
+  options.cuda_math = controls_.cuda_math;
   RightSource r = make_right_source(controls_.right, window_->context(), options);
   right_ = std::move(r.source);
   right_note_ = r.note;

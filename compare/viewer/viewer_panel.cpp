@@ -163,7 +163,11 @@ PanelActions draw_panel(const Rect& rect, const ViewModel& model, PanelControls&
   a.picture_changed |= ImGui::SliderFloat("render scale", &c.render_scale, 0.125f, 1.0f, "%.3f");
   a.picture_changed |= ImGui::Checkbox("highlight invalid roots", &c.highlight_invalid);
   ImGui::BeginDisabled(info.right.name != path_name(PathId::cuda));
-  a.right_changed |= ImGui::Checkbox("cuda fast-math", &c.fast_math);
+  int math = int(c.cuda_math);
+  if (ImGui::Combo("cuda math", &math, "precise\0fmad\0fast\0")) {
+    c.cuda_math = codegen::CudaMath(math);
+    a.right_changed = true;
+  }
   ImGui::EndDisabled();
 
   if (ImGui::CollapsingHeader("march", ImGuiTreeNodeFlags_DefaultOpen)) march_controls(c, a);

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/codegen/target.h"
 #include "common/scene/scene.h"
 #include "compare/harness/frame_diff.h"
 #include "compare/viewer/difference_picture.h"
@@ -25,7 +26,7 @@ struct PanelControls {
   std::string right = "auto";  // as asked; the source given may differ (PanelSide::note)
   float render_scale = 1.0f;   // of the window's pixels each picture renders at
   bool measure = false;        // render continuously, for the frame-time graphs
-  bool fast_math = false;      // cuda: -use_fast_math
+  codegen::CudaMath cuda_math = codegen::CudaMath::fmad;  // cuda: --cuda-math
   bool highlight_invalid = false;
   MarchOptions march;                    // being edited; applied when a control is let go
   std::vector<std::string> expressions;  // edit buffers, one per surface (implicit ones used)
@@ -51,7 +52,7 @@ struct PanelInfo {
 // What changed this frame.
 struct PanelActions {
   bool picture_changed = false;  // mode, scale, highlight: re-render, no new code
-  bool right_changed = false;    // another path on the right, or fast-math toggled
+  bool right_changed = false;    // another path on the right, or another cuda math mode
   bool march_changed = false;    // test, refiner, step or tolerance: a new plan
   bool measure_changed = false;
   std::optional<size_t> expression_entered;             // surface whose text was entered

@@ -96,7 +96,7 @@ TEST_F(CompareReport, JsonCarriesSceneOptionsBuildAndDate) {
   EXPECT_EQ(report_.at("options").at("image.width"), "96");
   EXPECT_EQ(report_.at("request").at("frames"), 3);
   EXPECT_EQ(report_.at("request").at("warmup"), 1);
-  EXPECT_EQ(report_.at("request").at("fast_math"), false);
+  EXPECT_EQ(report_.at("request").at("cuda_math"), "fmad");
   EXPECT_FALSE(report_.at("isotrace").at("version").get<std::string>().empty());
   EXPECT_FALSE(report_.at("isotrace").at("git").get<std::string>().empty());
   EXPECT_TRUE(std::regex_match(report_.at("date").get<std::string>(),

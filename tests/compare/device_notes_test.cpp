@@ -47,9 +47,10 @@ TEST(DriverText, ComesFromWhatEachPathWroteIntoItsFrame) {
             "OpenGL 4.5 (Core Profile) Mesa 22.3.6 (egl)");
   EXPECT_EQ(driver_of({{"cuda.driver", "13000"}, {"cuda.nvrtc", "13.0"}}),
             "CUDA driver 13.0, NVRTC 13.0");
-  EXPECT_EQ(driver_of({{"cpu.precision", "float"}}), "none (host code)");
-  EXPECT_EQ(cuda_math_mode({{"cuda.fast_math", "true"}}), "fast-math on");
-  EXPECT_EQ(cuda_math_mode({{"cuda.fast_math", "false"}}), "fast-math off");
+  EXPECT_EQ(driver_of({{"precision", "float"}}), "none (host code)");
+  EXPECT_EQ(cuda_math_mode({{"cuda.math", "fast"}}), "math fast");
+  EXPECT_EQ(cuda_math_mode({{"cuda.math", "fmad"}}), "math fmad");
+  EXPECT_EQ(cuda_math_mode({{"cuda.math", "precise"}}), "math precise");
   EXPECT_EQ(cuda_math_mode({{"gl.version", "4.5"}}), "");
 }
 
@@ -62,7 +63,7 @@ Comparison hopper_comparison() {
                               {"glsl-compute", {gl, gl_meta, false}},
                               {"cuda",
                                {"NVIDIA H100 80GB HBM3",
-                                {{"cuda.fast_math", "false"}, {"cuda.driver", "13000"}},
+                                {{"cuda.math", "precise"}, {"cuda.driver", "13000"}},
                                 false}}});
   Scene scene = load_scene("scenes/default.toml");
   Overrides size;
@@ -91,12 +92,12 @@ TEST(HopperReport, MarkdownAndJsonCarryTheNoteAndTheMathModeBesideEveryGlslVsCud
     const std::string math = pair_math_mode(c, p);
     if (is_glsl_vs_cuda(a, b)) {
       ++glsl_vs_cuda;
-      EXPECT_EQ(math, "cuda fast-math off") << a << " / " << b;
+      EXPECT_EQ(math, "cuda math precise") << a << " / " << b;
       // The table row of this ratio carries the mode in the same line.
       const size_t row = md.find("| `" + a + "` / `" + b + "` |");
       ASSERT_NE(row, std::string::npos) << a << " / " << b;
       const std::string line = md.substr(row, md.find('\n', row) - row);
-      EXPECT_NE(line.find("cuda fast-math off"), std::string::npos) << line;
+      EXPECT_NE(line.find("cuda math precise"), std::string::npos) << line;
     } else {
       EXPECT_EQ(math, "") << a << " / " << b;
     }
@@ -108,14 +109,14 @@ TEST(HopperReport, MarkdownAndJsonCarryTheNoteAndTheMathModeBesideEveryGlslVsCud
   EXPECT_NE(j.at("notes")[0].get<std::string>().find("glsl-compute"), std::string::npos);
   for (const auto& pair : j.at("pairs"))
     if (pair.at("b") == "cuda" && pair.at("a") != "cpu") {
-      EXPECT_EQ(pair.at("cuda_math"), "cuda fast-math off") << pair.at("a");
+      EXPECT_EQ(pair.at("cuda_math"), "cuda math precise") << pair.at("a");
     }
   EXPECT_EQ(j.at("paths")[3].at("driver"), "CUDA driver 13.0");
-  EXPECT_EQ(j.at("paths")[3].at("cuda_math"), "fast-math off");
+  EXPECT_EQ(j.at("paths")[3].at("cuda_math"), "math precise");
 
   std::ostringstream summary;
   print_compare_summary(c, summary);
-  EXPECT_NE(summary.str().find("(cuda fast-math off)"), std::string::npos) << summary.str();
+  EXPECT_NE(summary.str().find("(cuda math precise)"), std::string::npos) << summary.str();
   EXPECT_NE(summary.str().find("note: NVIDIA H100"), std::string::npos) << summary.str();
 }
 

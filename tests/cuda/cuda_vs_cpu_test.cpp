@@ -66,13 +66,13 @@ Agreement compare(const Frame& a, const Frame& b) {
 
 struct Case {
   std::string scene;
-  bool fast_math;
+  codegen::CudaMath math;
   codegen::Specialization policy;
 };
 
 // How CTest and gtest name a case (otherwise they print its bytes).
 void PrintTo(const Case& c, std::ostream* os) {
-  *os << c.scene << (c.fast_math ? " fast-math " : " precise ") << codegen::name_of(c.policy);
+  *os << c.scene << " math " << codegen::name_of(c.math) << " " << codegen::name_of(c.policy);
 }
 
 class CudaVsCpu : public ::testing::TestWithParam<Case> {};
@@ -82,7 +82,7 @@ TEST_P(CudaVsCpu, HitMaskAndDepthAgreeAt320x180) {
   const Plan plan = poster_plan(GetParam().scene, 320, 180);
   const Frame cpu = cpu_frame(plan);
   CudaOptions options;
-  options.fast_math = GetParam().fast_math;
+  options.math = GetParam().math;
   options.specialize = GetParam().policy;
   CudaPath cuda(options);
   const RenderResult gpu = cuda.render(plan, RenderRequest{1, 3});
@@ -93,9 +93,9 @@ TEST_P(CudaVsCpu, HitMaskAndDepthAgreeAt320x180) {
 
   const Agreement agree = compare(cpu, gpu.frame);
   std::printf(
-      "%s fast_math=%d %s on %s: hit mismatches %zu of %zu (%.4f %%), both hit %zu, "
+      "%s math %s %s on %s: hit mismatches %zu of %zu (%.4f %%), both hit %zu, "
       "median |dZ| %.3g, max |dZ| %.3g, median |dN| %.3g, gpu %.3f ms\n",
-      GetParam().scene.c_str(), int(GetParam().fast_math),
+      GetParam().scene.c_str(), std::string(codegen::name_of(GetParam().math)).c_str(),
       std::string(codegen::name_of(GetParam().policy)).c_str(), cuda.device().c_str(),
       agree.mismatched_hits, agree.pixels, 100.0 * agree.mismatch_fraction(), agree.both_hit,
       agree.median_dz, agree.max_dz, agree.median_dn, gpu.times.gpu_ms.back());
@@ -113,10 +113,11 @@ TEST_P(CudaVsCpu, HitMaskAndDepthAgreeAt320x180) {
 std::vector<Case> poster_cases() {
   std::vector<Case> cases;
   for (const char* scene : {"torus.toml", "blobby.toml", "three-spheres.toml"})
-    for (bool fast : {false, true})
+    for (codegen::CudaMath math :
+         {codegen::CudaMath::precise, codegen::CudaMath::fmad, codegen::CudaMath::fast})
       for (codegen::Specialization policy :
            {codegen::Specialization::runtime, codegen::Specialization::constants})
-        cases.push_back({scene, fast, policy});
+        cases.push_back({scene, math, policy});
   return cases;
 }
 
@@ -125,8 +126,8 @@ INSTANTIATE_TEST_SUITE_P(Poster, CudaVsCpu, ::testing::ValuesIn(poster_cases()),
                            std::string name =
                                info.param.scene.substr(0, info.param.scene.find('.'));
                            std::replace(name.begin(), name.end(), '-', '_');
-                           return name + (info.param.fast_math ? "_fast_math_" : "_precise_") +
-                                  std::string(codegen::name_of(info.param.policy));
+                           return name + "_" + std::string(codegen::name_of(info.param.math)) +
+                                  "_" + std::string(codegen::name_of(info.param.policy));
                          });
 
 TEST(CudaPathOnGpu, UnderRuntimeMovingAParameterRecompilesNothingAndMovesTheSurface) {
@@ -170,11 +171,11 @@ TEST(CudaPathOnGpu, UnderConstantsMovingAParameterCompilesANewKernelThatMovesThe
 TEST(CudaPathOnGpu, FrameMetadataNamesTheDeviceAndTheMathMode) {
   ISOTRACE_SKIP_WITHOUT_GPU();
   CudaOptions options;
-  options.fast_math = true;
+  options.math = codegen::CudaMath::fast;
   CudaPath cuda(options);
   const RenderResult r = cuda.render(poster_plan("three-spheres.toml", 64, 36), {});
   EXPECT_EQ(r.frame.metadata.at("device"), cuda.device());
-  EXPECT_EQ(r.frame.metadata.at("cuda.fast_math"), "true");
+  EXPECT_EQ(r.frame.metadata.at("cuda.math"), "fast");
   EXPECT_EQ(r.frame.metadata.at("cuda.arch"), cuda.arch());
 }
 

@@ -77,7 +77,7 @@ std::unique_ptr<Path> make_bench_path(const std::string& name, std::string& why)
       return nullptr;
     }
     cuda::CudaOptions o;
-    o.fast_math = name == "cuda-fast-math";
+    o.math = name == "cuda-fast-math" ? codegen::CudaMath::fast : codegen::CudaMath::fmad;
     return std::make_unique<cuda::CudaPath>(o);
   }
   PathOptions options;

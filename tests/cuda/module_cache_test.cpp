@@ -48,7 +48,7 @@ TEST(ModuleCache, SecondCompileHitsAndAnOptionChangeMisses) {
 
   // Every other option and the architecture are in the key too (checked without compiling).
   CompileOptions fast = options, other_arch = options;
-  fast.fast_math = true;
+  fast.math = codegen::CudaMath::fast;
   other_arch.arch = "sm_80";
   EXPECT_NE(cache_key(source, fast), first.cache_key);
   EXPECT_NE(cache_key(source, other_arch), first.cache_key);

@@ -4,6 +4,7 @@
 // so ctest -j spreads the compiles.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 
 #include "common/error.h"
@@ -24,12 +25,12 @@ bool is_cuda_elf(const std::vector<char>& bytes) {
   return machine == 190;
 }
 
-CompiledKernel compile_scene(const std::filesystem::path& file, bool fast_math,
+CompiledKernel compile_scene(const std::filesystem::path& file, codegen::CudaMath math,
                              codegen::Specialization specialize = codegen::kDefaultSpecialization) {
   const Plan plan = make_plan(load_scene(file.string()));
   CompileOptions options;
   options.arch = "sm_90";
-  options.fast_math = fast_math;
+  options.math = math;
   options.no_cache = true;  // this test is about NVRTC compiling, not about the cache
   return compile_kernel(generate_kernel_source(plan, {specialize, false}), options);
 }
@@ -44,7 +45,7 @@ class EveryScene : public ::testing::TestWithParam<Case> {};
 TEST_P(EveryScene, KernelCompilesToCubinForSm90) {
   try {
     const int before = nvrtc_compile_count();
-    const CompiledKernel k = compile_scene(GetParam().scene, /*fast_math=*/false, GetParam().specialize);
+    const CompiledKernel k = compile_scene(GetParam().scene, codegen::CudaMath::fmad, GetParam().specialize);
     EXPECT_EQ(nvrtc_compile_count(), before + 1) << "NVRTC must really have run";
     EXPECT_TRUE(is_cuda_elf(k.cubin)) << k.cubin.size() << " bytes";
     EXPECT_GT(k.cubin.size(), 1000u);
@@ -78,16 +79,29 @@ TEST(SceneKernels, SceneListIsNotEmpty) {
   EXPECT_GE(scene_files().size(), 4u);
 }
 
-// Fast math changes the machine code (approximate sin/cos/div/sqrt, ftz), so it is a separate
-// CUBIN; the scene with sines is the one where it matters.
-TEST(SceneKernels, BlobbyKernelCompilesWithFastMathToADifferentCubin) {
+// The three math modes (--cuda-math) are three CUBINs: precise contracts no FMA and keeps IEEE
+// division and square root, fmad is NVRTC's default (no option: its modules keep the cache
+// keys they had), fast approximates sin/cos/div/sqrt and flushes to zero. The scene with sines
+// is the one where it matters most.
+TEST(SceneKernels, BlobbyKernelCompilesInEachMathModeToADifferentCubin) {
   try {
     const std::filesystem::path blobby = cuda_test::source_root() / "scenes/poster/blobby.toml";
-    const CompiledKernel precise = compile_scene(blobby, false);
-    const CompiledKernel fast = compile_scene(blobby, true);
-    EXPECT_TRUE(is_cuda_elf(fast.cubin));
+    const CompiledKernel precise = compile_scene(blobby, codegen::CudaMath::precise);
+    const CompiledKernel fmad = compile_scene(blobby, codegen::CudaMath::fmad);
+    const CompiledKernel fast = compile_scene(blobby, codegen::CudaMath::fast);
+    for (const CompiledKernel* k : {&precise, &fmad, &fast}) EXPECT_TRUE(is_cuda_elf(k->cubin));
+    EXPECT_NE(precise.cubin, fmad.cubin);
+    EXPECT_NE(fmad.cubin, fast.cubin);
     EXPECT_NE(precise.cubin, fast.cubin);
-    EXPECT_NE(precise.cache_key, fast.cache_key);
+    auto has = [](const CompiledKernel& k, const std::string& option) {
+      return std::find(k.options.begin(), k.options.end(), option) != k.options.end();
+    };
+    EXPECT_TRUE(has(precise, "--fmad=false"));
+    EXPECT_TRUE(has(precise, "--prec-div=true"));
+    EXPECT_TRUE(has(precise, "--prec-sqrt=true"));
+    EXPECT_FALSE(has(fmad, "--fmad=false"));
+    EXPECT_FALSE(has(fmad, "--use_fast_math"));
+    EXPECT_TRUE(has(fast, "--use_fast_math"));
   } catch (const Error& e) {
     FAIL() << e.format();
   }

@@ -44,7 +44,8 @@ const std::map<std::string, std::string>& twin_table() {
       {"primary_ray", "primary_ray"}, {"empty", "span_empty"}, {"sphere_roots", "sphere_roots"},
       {"intersect_sphere", "intersect_sphere"}, {"intersect_plane", "intersect_plane"},
       {"clip_sphere", "clip_sphere"}, {"clip_slab", "clip_slab"}, {"clip_box", "clip_box"},
-      {"clip_to_bounds", "clip_to_bounds"},
+      {"clip_to_bounds", "clip_to_bounds"}, {"clip_sphere_from", "clip_sphere_from"},
+      {"clip_box_from", "clip_box_from"}, {"clip_to_frame_bounds", "clip_to_frame_bounds"},
       // interval_tests.h, refiners.h: one template per method (see the method test below).
       {"fires", "test_fires"}, {"begin", "test_begin"}, {"step", "test_step"},
       {"check", "test_check"}, {"widen", "test_widen"}, {"distance_step", "distance_step"},
@@ -54,7 +55,8 @@ const std::map<std::string, std::string>& twin_table() {
       {"refine", "refine"},
       // march_core.h
       {"operator()", "ray_f"}, {"sample_at", "sample_at"}, {"find_bracket", "find_bracket"},
-      {"refine_root", "refine_root"}, {"march_surface", "march_surface"},
+      {"refine_root", "refine_root"}, {"entry_ray", "entry_ray"},
+      {"march_surface", "march_surface"},
       {"trace_ray", "trace_ray"}, {"surface_normal", "surface_normal"},
       {"shade_hit", "shade_hit"}, {"render_ray", "render_ray"}, {"render_pixel", "render_pixel"},
       // shade.h

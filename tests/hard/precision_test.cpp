@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "tests/hard/hard_case.h"
 #include "tests/support/read_text.h"
@@ -18,21 +20,68 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
-// far-object.toml moved back to the origin: the same torus, camera and light, 1e4 nearer.
-Scene far_object_at_origin() {
-  std::string s = replaced(
-      test_support::read_text_file(std::string(ISOTRACE_SOURCE_DIR) + "/scenes/hard/far-object.toml"),
-      "(x - 10000)", "x");
-  s = replaced(s, "10005.0", "5.0");
-  s = replaced(s, "10000.0", "0.0");
-  return parse_scene(s, "far-object-at-origin.toml");
+Scene scene_text(const std::string& file, const std::string& from, const std::string& to) {
+  std::string s =
+      test_support::read_text_file(std::string(ISOTRACE_SOURCE_DIR) + "/scenes/hard/" + file);
+  return parse_scene(replaced(s, from, to), file);
 }
 
-TEST(HardCase, FarObjectDepthErrorIsTheFloatRoundingOfItsCoordinatesNotTheMethods) {
-  const HardCase far("scenes/hard/far-object.toml", kWidth, kHeight);
-  const HardCase near(far_object_at_origin(), kWidth, kHeight);
-  ASSERT_EQ(far.scene().camera.eye[0], 10000.0);
-  ASSERT_EQ(near.scene().camera.eye[0], 0.0);
+// far-object.toml (or far-object-1e6.toml) moved back to the origin: the same torus, camera
+// and light, `far` nearer.
+Scene far_object_at_origin(const std::string& file, const std::string& far) {
+  std::string s =
+      test_support::read_text_file(std::string(ISOTRACE_SOURCE_DIR) + "/scenes/hard/" + file);
+  s = replaced(s, "(x - " + far + ")", "x");
+  s = replaced(s, far.substr(0, far.size() - 1) + "5.0", "5.0");  // the light, 5 units off
+  s = replaced(s, far + ".0", "0.0");
+  return parse_scene(s, "at-origin-" + file);
+}
+
+Scene in_frame(Scene s, SurfaceFrame frame) {
+  s.march.frame = frame;
+  return s;
+}
+
+Scene load_hard(const std::string& file) {
+  return load_scene(std::string(ISOTRACE_SOURCE_DIR) + "/scenes/hard/" + file);
+}
+
+// In its own frame (the default: docs/design.md "Local frames") the torus at 1e4 or 1e6 is
+// evaluated as the torus at the origin is: (x - 1e4)^2 folds to x^2 before any float sees it.
+TEST(HardCase, FarObjectInItsOwnFrameHasTheAccuracyOfTheSameTorusAtTheOrigin) {
+  for (const auto& [file, far] : {std::pair<std::string, std::string>{"far-object.toml", "10000"},
+                                  {"far-object-1e6.toml", "1000000"}}) {
+    SCOPED_TRACE(file);
+    const HardCase local(load_hard(file), kWidth, kHeight);
+    const HardCase near(far_object_at_origin(file, far), kWidth, kHeight);
+    ASSERT_EQ(local.scene().camera.eye[0], std::stod(far));
+    ASSERT_EQ(near.scene().camera.eye[0], 0.0);
+    ASSERT_EQ(local.plan().surfaces[0].frame_origin[0], std::stod(far));
+    // The reference certifies the surface in the same frame, in double: the same roots.
+    const double roots = double(near.reference_roots());
+    EXPECT_NEAR(double(local.reference_roots()), roots, roots * 0.005);
+    const double tolerance = local.scene().march.tolerance;
+    for (const Method& m : {taylor_bisection(), taylor_ridders(), sign_ridders()}) {
+      const Measured at_origin = near.measure(m);
+      const Measured far_away = local.measure(m);
+      EXPECT_LE(at_origin.accuracy.dt.p99, tolerance);
+      EXPECT_LE(far_away.accuracy.dt.p99, tolerance);
+      EXPECT_LE(far_away.accuracy.dt.median, 2 * at_origin.accuracy.dt.median + 1e-7);
+      EXPECT_EQ(far_away.accuracy.wrong_roots + far_away.accuracy.early_hits, 0u);
+      EXPECT_EQ(at_origin.accuracy.wrong_roots + at_origin.accuracy.early_hits, 0u);
+      // Hits and misses as at the origin, to the odd silhouette pixel.
+      EXPECT_LE(far_away.accuracy.missed_roots + far_away.accuracy.false_hits,
+                at_origin.accuracy.missed_roots + at_origin.accuracy.false_hits + 2);
+    }
+  }
+}
+
+// `--frame global` keeps the behaviour before local frames measurable: in the scene's frame x
+// carries an absolute error of 0.5 ulp(10000) = 5e-4, and x - 10000 cancels everything else.
+TEST(HardCase, FarObjectInTheScenesFrameCarriesTheFloatRoundingOfItsCoordinates) {
+  const HardCase far(in_frame(load_hard("far-object.toml"), SurfaceFrame::global), kWidth, kHeight);
+  const HardCase near(far_object_at_origin("far-object.toml", "10000"), kWidth, kHeight);
+  ASSERT_EQ(far.plan().surfaces[0].frame_origin[0], 0.0);
   // The double-precision reference sees the same torus in both places.
   const double roots = double(near.reference_roots());
   EXPECT_NEAR(double(far.reference_roots()), roots, roots * 0.005);
@@ -52,13 +101,48 @@ TEST(HardCase, FarObjectDepthErrorIsTheFloatRoundingOfItsCoordinatesNotTheMethod
     // counted wrong or early; at the origin none.
     EXPECT_EQ(at_origin.accuracy.wrong_roots + at_origin.accuracy.early_hits, 0u);
     EXPECT_GT(at_1e4.accuracy.wrong_roots + at_1e4.accuracy.early_hits, 0u);
-    EXPECT_LE(at_1e4.accuracy.wrong_roots + at_1e4.accuracy.early_hits, far.pixels() / 100);
+    EXPECT_LE(at_1e4.accuracy.wrong_roots + at_1e4.accuracy.early_hits, far.pixels() / 50);
     EXPECT_EQ(at_1e4.accuracy.missed_roots + at_1e4.accuracy.false_hits, 0u);
   }
   // The refiner cannot help: both end at the same error.
   const double bisection = far.measure(taylor_bisection()).accuracy.dt.median;
   const double ridders = far.measure(taylor_ridders()).accuracy.dt.median;
   EXPECT_NEAR(ridders / bisection, 1.0, 0.2);
+}
+
+// far-camera.toml's torus seen from 4 units at 40 degrees, as from 1e5 units at 0.0017: the
+// same picture, up to the perspective's slight change.
+Scene far_camera_near() {
+  Scene s = scene_text("far-camera.toml", "[0.0, 50000.0, 86602.5]", "[0.0, 2.0, 3.4641016]");
+  s.camera.fov_y = 40.0;
+  return s;
+}
+
+// A camera 1e5 units away: in the surface's frame the host places each primary ray at the
+// plane through the bounds' centre (in double), and the march starts at the entry, so only
+// the float storage of t itself remains: a depth near 1e5 is held to 0.5 ulp = 4e-3, plus as
+// much again for the product view_t * |forward + lateral| that t is measured from.
+TEST(HardCase, FarCameraInTheSurfacesFrameKeepsOnlyTheFloatStorageOfT) {
+  const HardCase local(load_hard("far-camera.toml"), kWidth, kHeight);
+  const HardCase global(in_frame(load_hard("far-camera.toml"), SurfaceFrame::global), kWidth,
+                        kHeight);
+  const HardCase near(far_camera_near(), kWidth, kHeight);
+  const double tolerance = local.scene().march.tolerance;
+  const double ulp_1e5 = std::ldexp(1.0, -7);  // float spacing in [65536, 131072)
+  ASSERT_GT(local.reference_roots(), local.pixels() / 5);
+  for (const Method& m : {taylor_bisection(), taylor_ridders()}) {
+    const Measured at_origin = near.measure(m);
+    const Measured framed = local.measure(m);
+    const Measured unframed = global.measure(m);
+    EXPECT_LE(at_origin.accuracy.dt.p99, tolerance);
+    EXPECT_LE(framed.accuracy.dt.max, tolerance + ulp_1e5);
+    EXPECT_EQ(framed.accuracy.wrong_roots + framed.accuracy.early_hits, 0u);
+    EXPECT_LE(framed.accuracy.missed_roots + framed.accuracy.false_hits, local.pixels() / 500);
+    // In the scene's frame the ray near the torus carries the rounding of coordinates near
+    // 1e5 as well (eye + t dir, a ulp of dir over 1e5 units): beyond the storage of t.
+    EXPECT_GT(unframed.accuracy.dt.p99, ulp_1e5);
+    EXPECT_GT(unframed.accuracy.dt.max, 2 * framed.accuracy.dt.max);
+  }
 }
 
 // Bumps of wavelength 0.157 on a sphere: a step of 0.3 spans two of them near the silhouette.

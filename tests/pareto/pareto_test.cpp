@@ -85,9 +85,10 @@ TEST(Pareto, FrontOfConstructedPointsKeepsExactlyTheUndominated) {
     return p;
   };
   std::vector<ParetoSeries> series = {
-      {"cpu", "sign", "bisection", {point(1, 10), point(2, 5), point(3, 5)}},
-      {"cpu", "taylor", "ridders", {point(4, 0), point(2, 6), point(1, 10)}},
-      {"gpu", "sign", "ridders", {point(9, 9)}},  // another path: its own front
+      {"cpu", "float", "sign", "bisection", {point(1, 10), point(2, 5), point(3, 5)}},
+      {"cpu", "float", "taylor", "ridders", {point(4, 0), point(2, 6), point(1, 10)}},
+      {"gpu", "float", "sign", "ridders", {point(9, 9)}},  // another path: its own front
+      {"cpu", "double", "sign", "ridders", {point(9, 9)}},  // another scalar: its own front
   };
   mark_pareto_front(series);
   EXPECT_TRUE(series[0].points[0].optimal);  // cheapest (a tie with (1, 10) dominates neither)
@@ -97,6 +98,9 @@ TEST(Pareto, FrontOfConstructedPointsKeepsExactlyTheUndominated) {
   EXPECT_FALSE(series[1].points[1].optimal);  // (2, 5) beats it
   EXPECT_TRUE(series[1].points[2].optimal);
   EXPECT_TRUE(series[2].points[0].optimal) << "not compared with another path's points";
+  EXPECT_TRUE(series[3].points[0].optimal) << "not compared with the float points";
+  EXPECT_EQ(series[3].name(), "cpu double sign+ridders");
+  EXPECT_EQ(series[0].name(), "cpu sign+bisection");
 }
 
 TEST(Pareto, EvaluationsAsTheCostAreTheRowsEvaluationsPerPixel) {

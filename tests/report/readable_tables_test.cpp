@@ -33,7 +33,7 @@ TEST(ReadableTables, ReportMarkdownHoldsNoInternalKeyAndReportJsonKeepsThemAll) 
   for (const char* key : {"dt.n", "dt.median", "reference.ms", "reference.uncertain",
                           "threshold.absolute", "threshold.relative", "correct_hits",
                           "reference_roots", "path_hits", "invalid_roots", "march.step",
-                          "march.test", "image.width", "camera.eye", "gl_workgroup", "fast_math",
+                          "march.test", "image.width", "camera.eye", "gl_workgroup", "cuda_math",
                           "params.R", "surface[0]"})
     EXPECT_EQ(md.find(key), std::string::npos) << key << " in report.md";
   EXPECT_NE(md.find("| correct hits |"), std::string::npos);

@@ -31,6 +31,10 @@ vec3 along(vec3 o, vec3 d, float t) { return vec3(o.x + t * d.x, o.y + t * d.y, 
 struct Ray {
   vec3 origin;
   vec3 dir;  // unit length; t is distance from the origin
+  // A primary ray: dir = normalize(forward + lateral), aim_length = |forward + lateral|; what a
+  // surface's local frame places the ray by (camera.h). 0 for any other ray.
+  vec3 lateral;
+  float aim_length;
 };
 
 // docs/design.md "Camera and pixels": i counts columns from the left, j rows from the top.
@@ -39,7 +43,8 @@ Ray primary_ray(CameraData cam, int width, int height, int i, int j) {
   float h = float(height);
   float sx = (2.0 * (float(i) + 0.5) / w - 1.0) * cam.tan_half_fov_y * w / h;
   float sy = (1.0 - 2.0 * (float(j) + 0.5) / h) * cam.tan_half_fov_y;
-  return Ray(cam.eye, normalize_safe(cam.forward + sx * cam.right + sy * cam.up));
+  vec3 aim = cam.forward + sx * cam.right + sy * cam.up;
+  return Ray(cam.eye, normalize_safe(aim), sx * cam.right + sy * cam.up, sqrt(dot3(aim, aim)));
 }
 
 // A parameter range [t0, t1] of a ray; empty when !(t0 <= t1).
@@ -80,11 +85,15 @@ float intersect_plane(vec3 o, vec3 d, vec3 n, float offset, float t_min) {
   return t >= t_min ? t : infinity();
 }
 
-Span clip_sphere(vec3 o, vec3 d, vec3 center, float radius) {
+Span clip_sphere_from(vec3 o, vec3 d, vec3 center, float radius, float t_min) {
   Span s = sphere_roots(o, d, center, radius);
-  if (span_empty(s) || s.t1 < 0.0) return Span(1.0, 0.0);
-  s.t0 = max(s.t0, 0.0);
+  if (span_empty(s) || s.t1 < t_min) return Span(1.0, 0.0);
+  s.t0 = max(s.t0, t_min);
   return s;
+}
+
+Span clip_sphere(vec3 o, vec3 d, vec3 center, float radius) {
+  return clip_sphere_from(o, d, center, radius, 0.0);
 }
 
 // A direction component of exactly zero is handled apart: 0 * inf would be NaN.
@@ -98,8 +107,8 @@ bool clip_slab(float o, float d, float lo, float hi, inout Span s) {
   return true;
 }
 
-Span clip_box(vec3 o, vec3 d, vec3 lo, vec3 hi) {
-  Span s = Span(0.0, infinity());
+Span clip_box_from(vec3 o, vec3 d, vec3 lo, vec3 hi, float t_min) {
+  Span s = Span(t_min, infinity());
   Span none = Span(1.0, 0.0);
   if (!clip_slab(o.x, d.x, lo.x, hi.x, s)) return none;
   if (!clip_slab(o.y, d.y, lo.y, hi.y, s)) return none;
@@ -107,11 +116,23 @@ Span clip_box(vec3 o, vec3 d, vec3 lo, vec3 hi) {
   return s;
 }
 
+Span clip_box(vec3 o, vec3 d, vec3 lo, vec3 hi) { return clip_box_from(o, d, lo, hi, 0.0); }
+
 Span clip_to_bounds(int k, vec3 o, vec3 d) {
   if (sc.surfaces[k].bounds_kind == kBoundsBox) {
     return clip_box(o, d, sc.surfaces[k].box_min, sc.surfaces[k].box_max);
   }
   return clip_sphere(o, d, sc.surfaces[k].bounds_center, sc.surfaces[k].bounds_radius);
+}
+
+// The bounds of surface k for a ray whose origin is in the surface's frame (geometry.h).
+Span clip_to_frame_bounds(int k, vec3 o, vec3 d, float t_min) {
+  vec3 fo = sc.surfaces[k].frame_origin;
+  if (sc.surfaces[k].bounds_kind == kBoundsBox) {
+    return clip_box_from(o, d, sc.surfaces[k].box_min - fo, sc.surfaces[k].box_max - fo, t_min);
+  }
+  return clip_sphere_from(o, d, sc.surfaces[k].bounds_center - fo, sc.surfaces[k].bounds_radius,
+                          t_min);
 }
 
 // What a ray cost (interval_tests.h): evaluations of f (or its slope, or its interval extension),

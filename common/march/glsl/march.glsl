@@ -165,15 +165,39 @@ struct SurfaceRoot {
   float t;                // the first valid root, +inf if none
   uint invalid;           // invalid roots met before it
   float first_invalid_t;  // where the first of them was, +inf if none
+  vec3 point;             // the root in the surface's frame
 };
 
-// Step 3: the first valid root of implicit surface k on the ray, within [0, t_max]. An invalid
-// root is counted, never shaded, and marching goes on from b.
-SurfaceRoot march_surface(int k, Ray ray, float t_max, inout Tally tally) {
-  SurfaceRoot outr = SurfaceRoot(infinity(), 0u, infinity());
-  Span span = clip_to_bounds(k, ray.origin, ray.dir);
-  span.t1 = min(span.t1, t_max);
-  if (span_empty(span)) return outr;
+// The ray in the surface's frame from its entry into the bounds (march_core.h, entry_ray;
+// docs/design.md "Local frames").
+// The given ray's t at the march's s is t_frame + (t_in + s).
+struct EntryRay {
+  Ray ray;        // origin: the entry point, relative to frame_origin
+  float t_frame;  // the given ray's t where the frame places its origin
+  float t_in;     // from there to the entry
+  float length;   // the march covers [0, length] from the entry; below 0 or NaN: a miss
+};
+
+EntryRay entry_ray(int k, Ray ray, float t_max) {
+  bool from_eye = ray.aim_length > 0.0;
+  vec3 o = from_eye ? sc.surfaces[k].view_origin + sc.surfaces[k].view_t * ray.lateral
+                    : ray.origin - sc.surfaces[k].frame_origin;
+  float t_base = from_eye ? sc.surfaces[k].view_t * ray.aim_length : 0.0;
+  Span span = clip_to_frame_bounds(k, o, ray.dir, -t_base);
+  float t1 = min(span.t1, t_max - t_base);
+  Ray local = Ray(along(o, ray.dir, span.t0), ray.dir, vec3(0.0), 0.0);
+  return EntryRay(local, t_base, span.t0, t1 - span.t0);
+}
+
+// Step 3: the first valid root of implicit surface k on the ray, within [0, t_max], marched on
+// the entry ray (t from the entry). An invalid root is counted, never shaded, and marching
+// goes on from b.
+SurfaceRoot march_surface(int k, Ray given, float t_max, inout Tally tally) {
+  SurfaceRoot outr = SurfaceRoot(infinity(), 0u, infinity(), vec3(0.0));
+  EntryRay entry = entry_ray(k, given, t_max);
+  if (!(entry.length >= 0.0)) return outr;
+  Ray ray = entry.ray;
+  Span span = Span(0.0, entry.length);
 
   Sample a = sample_at(k, ray, span.t0, tally);
   TestState st;
@@ -189,10 +213,11 @@ SurfaceRoot march_surface(int k, Ray ray, float t_max, inout Tally tally) {
                              ? RootVerdict(found.t, true)
                              : refine_root(k, ray, test_widen(st, found.bracket), tally);
       if (root.valid) {
-        outr.t = root.t;
+        outr.t = entry.t_frame + (entry.t_in + root.t);
+        outr.point = along(ray.origin, ray.dir, root.t);
         return outr;
       }
-      if (outr.invalid == 0u) outr.first_invalid_t = root.t;
+      if (outr.invalid == 0u) outr.first_invalid_t = entry.t_frame + (entry.t_in + root.t);
       ++outr.invalid;
     }
     a = b;
@@ -205,12 +230,13 @@ struct Hit {
   int surface;            // -1: no hit
   uint invalid;           // invalid roots met on the way
   float first_invalid_t;  // +inf: none
+  vec3 point;             // an implicit surface's hit in its frame
 };
 
 // Step 2: surfaces in scene order; an implicit surface is marched over [0, best] only, so a
 // later surface never searches beyond a nearer hit.
 Hit trace_ray(Ray ray, float t_max, inout Tally tally) {
-  Hit hit = Hit(t_max, -1, 0u, infinity());
+  Hit hit = Hit(t_max, -1, 0u, infinity(), vec3(0.0));
   for (int k = 0; k < sc.surface_count; ++k) {
     float t = infinity();
     if (sc.surfaces[k].kind == kSurfaceSphere) {
@@ -222,6 +248,7 @@ Hit trace_ray(Ray ray, float t_max, inout Tally tally) {
       t = root.t;
       hit.invalid += root.invalid;
       hit.first_invalid_t = min(hit.first_invalid_t, root.first_invalid_t);
+      if (t < hit.t) hit.point = root.point;
     }
     if (t < hit.t) {
       hit.t = t;
@@ -232,7 +259,8 @@ Hit trace_ray(Ray ray, float t_max, inout Tally tally) {
   return hit;
 }
 
-// Step 7: the unit normal of surface k at p, as the gradient points (unflipped).
+// Step 7: the unit normal of surface k at p, as the gradient points (unflipped); p in the
+// surface's frame (Hit.point for an implicit surface, scene coordinates for the closed forms).
 vec3 surface_normal(int k, vec3 p) {
   if (sc.surfaces[k].kind == kSurfaceSphere) return normalize_safe(p - sc.surfaces[k].center);
   if (sc.surfaces[k].kind == kSurfacePlane) return sc.surfaces[k].normal;

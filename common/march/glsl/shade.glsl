@@ -57,7 +57,8 @@ PixelResult render_ray(Ray ray) {
   outp.normal = vec3(0.0);
   if (hit.surface >= 0) {
     vec3 p = along(ray.origin, ray.dir, hit.t);
-    outp.normal = surface_normal(hit.surface, p);
+    bool implicit_hit = sc.surfaces[hit.surface].kind == kSurfaceImplicit;
+    outp.normal = surface_normal(hit.surface, implicit_hit ? hit.point : p);
     vec3 n = face_forward(outp.normal, ray.dir);
     color = shade_hit(hit.surface, p, n, ray.dir, tally);
   }

@@ -5,6 +5,6 @@
       vec3 o = p + sc.march.shadow_bias * n;
       vec3 to = light.position - o;
       float reach = sqrt(dot3(to, to));
-      Ray shadow = Ray(o, to * (1.0 / reach));
+      Ray shadow = Ray(o, to * (1.0 / reach), vec3(0.0), 0.0);
       if (trace_ray(shadow, reach, tally).surface >= 0) continue;
     }

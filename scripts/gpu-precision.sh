@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# On the GPU host, from the repository root with bundle/ beside it (docs/gpu-host.md), issue 14's
+# arithmetic figures, each row with the reference's error columns:
+#   1. the poster scenes at 1920x1080 (taylor + ridders, their own step), cuda in each math mode
+#      (--cuda-math precise | fmad | fast) and glsl-compute, with --precisions float,double: the
+#      GPU paths print their programs in float only and are listed as skipped for double; the
+#      cpu path gives the double rows (3 frames: the host's cores, not the GPU);
+#   2. the large-coordinate hard cases (far-object at 1e4, far-object-1e6, far-camera at 1e5) at
+#      640x360 on cuda and glsl-compute, in the surfaces' own frames (the default) and with
+#      --frame global (the behaviour before local frames).
+# Prints one table last: scene, path, cuda math, precision, frame, GPU p50 ms, evaluations per
+# pixel, missed and wrong roots, |dt| median and p99 against the reference. Logs, CSVs and JSON
+# go to $OUT/precision.tgz.
+set -uo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+out="${OUT:-$PWD/gpu-precision-out}"
+res="$(mktemp -d)"
+iso="${ISOTRACE:-bundle/isotrace}"
+frames="${GPU_PRECISION_FRAMES:-20}"
+limit="${GPU_PRECISION_TIMEOUT:-150}"
+mkdir -p "$out"
+nvidia-smi --query-gpu=name,driver_version --format=csv,noheader >"$res/device.txt" 2>&1
+poster=(scenes/poster/three-spheres.toml scenes/poster/torus.toml scenes/poster/blobby.toml)
+far=(scenes/hard/far-object.toml scenes/hard/far-object-1e6.toml scenes/hard/far-camera.toml)
+
+run() {  # $1 name, then isotrace bench arguments
+  local name=$1
+  shift
+  timeout "$limit" "$iso" bench "$@" -o "$res/$name" >"$res/$name.log" 2>&1 ||
+    { echo "$name: bench failed or timed out:"; tail -n 3 "$res/$name.log"; }
+}
+
+for math in precise fmad fast; do
+  run "poster-cuda-$math" "${poster[@]}" --paths cuda --baseline cuda --cuda-math "$math" \
+    --tests taylor --refiners ridders --sizes 1920x1080 --warmup 5 --frames "$frames"
+done
+run poster-glsl-compute "${poster[@]}" --paths glsl-compute --baseline glsl-compute \
+  --tests taylor --refiners ridders --sizes 1920x1080 --warmup 5 --frames "$frames"
+run poster-double "${poster[@]}" --paths cpu,cuda,glsl-compute --baseline cpu \
+  --precisions float,double --tests taylor --refiners ridders --sizes 1920x1080 --warmup 0 \
+  --frames 3
+for frame in local global; do
+  run "far-$frame" "${far[@]}" --paths cuda,glsl-compute --baseline cuda --frame "$frame" \
+    --tests taylor --refiners ridders --sizes 640x360 --warmup 5 --frames "$frames"
+done
+tar czf "$out/precision.tgz" -C "$res" .
+
+python3 - "$res" <<'PY' | tee "$res/table.txt"
+import csv, glob, os, sys
+rows = []
+for f in sorted(glob.glob(os.path.join(sys.argv[1], "*.csv"))):
+    rows += list(csv.DictReader(open(f)))
+if not rows:
+    sys.exit("no CSV: every bench failed (see the logs in precision.tgz)")
+def num(r, k):
+    try: return float(r.get(k, "") or "nan")
+    except ValueError: return float("nan")
+print(open(os.path.join(sys.argv[1], "device.txt")).read().strip())
+print(f'{"scene":15} {"path":13} {"cuda math":12} {"prec":6} {"frame":6} {"gpu p50 ms":>10} '
+      f'{"evals/px":>8} {"missed":>6} {"wrong":>6} {"dt p50":>9} {"dt p99":>9}')
+for r in rows:
+    print(f'{r["scene"]:15} {r["path"]:13} {r.get("cuda_math", "") or "-":12} '
+          f'{r.get("precision", "") or "-":6} {r.get("frame", "") or "-":6} '
+          f'{num(r, "gpu_p50_ms"):10.3f} {num(r, "evals_per_pixel"):8.1f} '
+          f'{r.get("acc.missed_roots", "-"):>6} {r.get("acc.wrong_roots", "-"):>6} '
+          f'{num(r, "acc.dt_median"):9.2e} {num(r, "acc.dt_p99"):9.2e}')
+PY
+tar czf "$out/precision.tgz" -C "$res" .
