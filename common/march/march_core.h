@@ -315,7 +315,7 @@ struct EntryRay {
   Ray<R> ray;  // origin: the entry point, relative to frame_origin
   R t_frame;   // the given ray's t where the frame places its origin (view_t * aim_length)
   R t_in;      // from there to the entry
-  R length;    // the march covers [0, length] from the entry; below 0 or NaN: it misses
+  R reach;     // the march covers [0, reach] from the entry; below 0 or NaN: it misses
 };
 
 template <class R>
@@ -337,9 +337,9 @@ ISOTRACE_HD inline SurfaceRoot<R> march_surface(const SceneData<R>& sc, const S&
                                                 Ray<R> given, R t_max, Tally& tally) {
   SurfaceRoot<R> out{infinity<R>(), 0u, infinity<R>(), Vec3<R>{R(0), R(0), R(0)}};
   const EntryRay<R> entry = entry_ray(sc.surfaces[k], given, t_max);
-  if (!(entry.length >= R(0))) return out;
+  if (!(entry.reach >= R(0))) return out;
   const Ray<R> ray = entry.ray;
-  const Span<R> span{R(0), entry.length};
+  const Span<R> span{R(0), entry.reach};
 
   const MarchData<R>& m = sc.march;
   using Test = IntervalTestRule<TEST>;

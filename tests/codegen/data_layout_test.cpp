@@ -44,8 +44,10 @@ TEST(DataLayout, TheCLayoutOfSceneDataIsTheCoresStructFieldForField) {
   EXPECT_EQ(at.at("surfaces[0].kind"), off(&sd.surfaces[0].kind));
   EXPECT_EQ(at.at("surfaces[3].box_max"), off(&sd.surfaces[3].box_max));
   EXPECT_EQ(at.at("surfaces[15].material.shininess"), off(&sd.surfaces[15].material.shininess));
+  EXPECT_EQ(at.at("surfaces[2].frame_origin"), off(&sd.surfaces[2].frame_origin));
+  EXPECT_EQ(at.at("surfaces[2].view_t"), off(&sd.surfaces[2].view_t));
   // Every leaf of the description, one per scalar or vector of the struct: nothing left out.
-  EXPECT_EQ(at.size(), 5 + 2 + 7 + 2 + 3 + 2 * core::kMaxLights + 1 + 15 * core::kMaxSurfaces);
+  EXPECT_EQ(at.size(), 5 + 2 + 7 + 2 + 3 + 2 * core::kMaxLights + 1 + 18 * core::kMaxSurfaces);
 }
 
 TEST(DataLayout, PackedByTheCRulesEveryScenesDataIsTheBytesOfMakeSceneData) {

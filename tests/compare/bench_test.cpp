@@ -2,6 +2,7 @@
 // three scenes x four configurations per path; the diff against the baseline at each cell.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "compare/harness/bench_matrix.h"
 #include "compare/report/bench_output.h"
 #include "compare/cli/commands.h"
+#include "compare/paths/path_table.h"
 #include "compare/report/poster_table.h"
 #include "fake_paths.h"
 #include "tests/image/scratch_dir.h"
@@ -126,6 +128,44 @@ TEST(BenchMatrix, OneRowPerCellInCsvAndJsonWithItsFrameStatisticsAndDiff) {
     EXPECT_TRUE(std::isfinite(row.at("wall_ms").at("p50").get<double>()));
     EXPECT_EQ(row.at("diff").at("psnr_db"), "inf");
   }
+}
+
+// --precisions float,double: the matrix once per scalar, each row saying which. The cpu path
+// marches in both; a GPU path refuses double and is listed as skipped for it, with the reason.
+TEST(BenchMatrix, PrecisionsRunTheMatrixOncePerScalarAndEveryRowSaysWhichAndInWhatFrame) {
+  BenchSpec spec;
+  spec.scenes = {"scenes/hard/far-object.toml"};
+  spec.paths = {"cpu", "glsl-compute"};
+  spec.tests = {"taylor"};
+  spec.refiners = {"ridders"};
+  spec.sizes = {{32, 18}};
+  spec.request = RenderRequest{0, 1};
+  spec.registry = path_table_registry();
+  spec.precisions = {codegen::Precision::f32, codegen::Precision::f64};
+  spec.frame = "global";
+  const bool gl = !spec.registry.unavailable("glsl-compute", PathOptions{});
+  const BenchResult result = run_bench_matrix(spec);
+  ASSERT_EQ(result.rows.size(), gl ? 3u : 2u);
+  EXPECT_EQ(result.rows.front().path, "cpu");
+  EXPECT_EQ(result.rows.front().precision, "float");
+  EXPECT_EQ(result.rows.back().path, "cpu");
+  EXPECT_EQ(result.rows.back().precision, "double");
+  for (const BenchRow& r : result.rows) {
+    EXPECT_TRUE(r.ok()) << r.error;
+    EXPECT_EQ(r.frame, "global");
+    if (r.path == "glsl-compute") EXPECT_EQ(r.precision, "float");
+  }
+  const auto refused = std::find_if(result.skipped.begin(), result.skipped.end(),
+                                    [](const SkippedPath& s) { return s.path == "glsl-compute"; });
+  ASSERT_NE(refused, result.skipped.end());
+  if (gl) EXPECT_NE(refused->reason.find("--precision double"), std::string::npos) << refused->reason;
+  const auto csv = csv_rows(bench_csv(result));
+  const size_t precision = size_t(std::find(csv[0].begin(), csv[0].end(), "precision") - csv[0].begin());
+  const size_t frame = size_t(std::find(csv[0].begin(), csv[0].end(), "frame") - csv[0].begin());
+  ASSERT_LT(precision, csv[0].size());
+  ASSERT_LT(frame, csv[0].size());
+  EXPECT_EQ(csv.back()[precision], "double");
+  EXPECT_EQ(csv.back()[frame], "global");
 }
 
 TEST(BenchMatrix, BaselineOutsideThePathListIsRenderedForTheDiffButIsNoRow) {

@@ -9,6 +9,7 @@
 #include <ostream>
 
 #include "common/cpu/cpu_path.h"
+#include "common/scene/scene_loader.h"
 #include "cuda_path/cuda_path.h"
 #include "cuda_path/nvrtc_compiler.h"
 #include "cuda_test_support.h"
@@ -166,6 +167,30 @@ TEST(CudaPathOnGpu, UnderConstantsMovingAParameterCompilesANewKernelThatMovesThe
   for (size_t k = 0; k < before.pixel_count(); ++k) changed += before.hit(k) != after.hit(k);
   EXPECT_GT(changed, before.pixel_count() / 100);
   EXPECT_LE(compare(cpu_frame(plan), after).mismatch_fraction(), 0.001);
+}
+
+// The large-coordinate hard cases (docs/design.md "Local frames"): the kernel reads each
+// surface's frame from the scene data and marches from the ray's entry as the cpu path does,
+// whose frames reach the reference's accuracy there (tests/hard/precision_test.cpp). In the
+// precise math mode the two round alike; a far camera's depths are held to ulp(1e5) in float.
+TEST(CudaPathOnGpu, FarScenesInTheirFramesAgreeWithTheCpuPath) {
+  ISOTRACE_SKIP_WITHOUT_GPU();
+  CudaOptions options;
+  options.math = codegen::CudaMath::precise;
+  CudaPath cuda(options);
+  for (const char* name : {"far-object", "far-object-1e6", "far-camera"}) {
+    Scene scene =
+        load_scene((cuda_test::source_root() / "scenes/hard" / (std::string(name) + ".toml")).string());
+    scene.image = {320, 180};
+    const Plan plan = make_plan(scene);
+    const RenderResult gpu = cuda.render(plan, RenderRequest{1, 1});
+    const Agreement agree = compare(cpu_frame(plan), gpu.frame);
+    std::printf("%s: hit mismatches %zu of %zu, median |dZ| %.3g, max |dZ| %.3g\n", name,
+                agree.mismatched_hits, agree.pixels, agree.median_dz, agree.max_dz);
+    EXPECT_GT(agree.both_hit, agree.pixels / 10) << name;
+    EXPECT_LE(agree.mismatch_fraction(), 0.001) << name;
+    EXPECT_LE(agree.median_dz, std::string(name) == "far-camera" ? 1e-2 : 1e-6) << name;
+  }
 }
 
 TEST(CudaPathOnGpu, FrameMetadataNamesTheDeviceAndTheMathMode) {

@@ -126,7 +126,12 @@ TEST(GlslOnLlvmpipe, EverySceneUnderScenesAgreesWithTheCpuPathAtThumbnailSize) {
       const Frame gl = path_for(variant, gl::Backend::egl).render(plan, {}).frame;
       glsl_test::Limits limits = glsl_test::llvmpipe_limits();
       limits.hit_mismatch_share = 1e-3;  // small frames: one pixel is 0.01 %
-      limits.evaluations_rel = 0.05;     // grazing rays (hard/grazing-sphere) amplify an ulp
+      // Grazing rays (hard/grazing-sphere) amplify an ulp of llvmpipe's division and square
+      // root into another split or refinement: 2.3 % apart there when the march started from
+      // the eye, 6.1 % since it starts from the ray's entry into the bounds (docs/design.md
+      // "Local frames"); every other scene stays under 1 %. The host-compiled twin
+      // (tests/codegen/glsl_twin_on_host_test.cpp) still demands equal counts on every pixel.
+      limits.evaluations_rel = 0.07;
       glsl_test::expect_agreement(cpu, gl,
                                   std::string(glsl::name_of(variant)) + " vs cpu, " +
                                       file.filename().string() +

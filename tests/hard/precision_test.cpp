@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "common/cpu/cpu_path.h"
 #include "tests/hard/hard_case.h"
 #include "tests/support/read_text.h"
 
@@ -108,6 +109,32 @@ TEST(HardCase, FarObjectInTheScenesFrameCarriesTheFloatRoundingOfItsCoordinates)
   const double bisection = far.measure(taylor_bisection()).accuracy.dt.median;
   const double ridders = far.measure(taylor_ridders()).accuracy.dt.median;
   EXPECT_NEAR(ridders / bisection, 1.0, 0.2);
+}
+
+// `--precision double` on the cpu path: the same march in double. In the scene's frame it
+// carries x near 1e4 to 1e-12, so it needs no local frame to reach the tolerance; it costs
+// the double arithmetic instead (bench --precisions float,double measures what).
+TEST(HardCase, DoublePrecisionOnTheCpuPathReachesTheToleranceEvenInTheScenesFrame) {
+  const HardCase far(in_frame(load_hard("far-object.toml"), SurfaceFrame::global), kWidth, kHeight);
+  CpuRenderOptions options;
+  options.threads = 2;
+  options.progress = false;
+  options.double_precision = true;
+  const RenderResult r = CpuPath(options).render(far.plan(), {});
+  EXPECT_EQ(r.frame.metadata.at("precision"), "double");
+  EXPECT_EQ(r.frame.metadata.at("march.frame"), "global");
+  reference::ReferenceOptions ro;
+  ro.threads = 2;
+  const AccuracyReport a = measure_accuracy(r.frame, far.reference(),
+                                            accuracy_options_for(far.plan()),
+                                            reference_probe(far.plan(), ro));
+  std::printf("  far-object in double, global frame: |dt| median %.3g p99 %.3g, %zu wrong+early, "
+              "%zu missed+false\n",
+              a.dt.median, a.dt.p99, a.wrong_roots + a.early_hits, a.missed_roots + a.false_hits);
+  EXPECT_LE(a.dt.p99, far.scene().march.tolerance);
+  EXPECT_EQ(a.wrong_roots + a.early_hits + a.missed_roots + a.false_hits, 0u);
+  // And in float, the same frame is a hundred tolerances off (the test above).
+  EXPECT_GT(far.measure(taylor_ridders()).accuracy.dt.median, 5 * far.scene().march.tolerance);
 }
 
 // far-camera.toml's torus seen from 4 units at 40 degrees, as from 1e5 units at 0.0017: the

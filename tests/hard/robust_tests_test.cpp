@@ -35,9 +35,8 @@ TEST_P(NeverMissing, IntervalAffineAndDescartesMissNoRootTheReferenceCertifies) 
     for (Refiner r : {Refiner::bisection, Refiner::ridders}) {
       const Measured m = c.measure({t, r, 0, 0});
       // A root the test found but the validity check then judged invalid is the check's
-      // verdict, not a miss of the test: at t = 1e4 (far-object) float's f is noise near the
-      // root (issue 14 moves such surfaces to a local frame). Pixels the reference could not
-      // certify are left out of the count and reported.
+      // verdict, not a miss of the test. Pixels the reference could not certify are left out
+      // of the count and reported.
       size_t missed = 0, rejected = 0;
       for (size_t k = 0; k < c.pixels(); ++k)
         if (c.reference_at(k).status == RootStatus::root && !m.frame.hit(k))
@@ -51,6 +50,10 @@ TEST_P(NeverMissing, IntervalAffineAndDescartesMissNoRootTheReferenceCertifies) 
                             << uncertain_leaves(m.frame) << " uncertain leaves searched, "
                             << rejected << " roots found and judged invalid";
       EXPECT_EQ(m.accuracy.invalid_shaded, 0u) << file << " " << name_of(t);
+      // In the scene's frame float's f was noise near the roots at x = 1e4 and the check
+      // rejected them; in the surface's own frame (docs/design.md "Local frames") none is.
+      if (GetParam().stem().string().rfind("far-", 0) == 0)
+        EXPECT_EQ(rejected, 0u) << file << " " << name_of(t) << "+" << name_of(r);
     }
   }
 }

@@ -16,10 +16,16 @@ TEST(Camera, CentrePixelLooksAlongForwardAndCornersFollowTheDesignFormula) {
   scene.image = {5, 3};  // odd sizes: pixel (2, 1) sits on the optical axis
   const SceneData<double> sd = isotrace::make_scene_data<double>(make_plan(scene));
   const CameraData<double>& c = sd.camera;
-  const Vec3d forward = normalize(Vec3d{-1.0, -1.5, -3.0});
+  // The basis is the float one every path shoots with, in double too (device_scene.cpp): the
+  // reference traces the rays the float paths trace.
+  const Vec3d exact = normalize(Vec3d{-1.0, -1.5, -3.0});
+  const Vec3d forward{double(float(exact.x)), double(float(exact.y)), double(float(exact.z))};
+  EXPECT_EQ(c.forward.x, forward.x);
+  EXPECT_EQ(c.forward.z, forward.z);
   const Ray<double> centre = primary_ray(c, 5, 3, 2, 1);
-  EXPECT_NEAR(dot(centre.dir, forward), 1.0, 1e-15);
-  EXPECT_NEAR(dot(c.right, c.up), 0.0, 1e-15);
+  EXPECT_NEAR(dot(centre.dir, normalize(forward)), 1.0, 1e-15);
+  EXPECT_NEAR(dot(centre.dir, exact), 1.0, 1e-13);
+  EXPECT_NEAR(dot(c.right, c.up), 0.0, 1e-7);
   EXPECT_NEAR(c.right.y, 0.0, 1e-15) << "right = forward x up is horizontal";
   EXPECT_GT(c.up.y, 0.0);
   // Top-left pixel: sx < 0 (left), sy > 0 (up), with docs/design.md's half-pixel offsets.
@@ -31,6 +37,9 @@ TEST(Camera, CentrePixelLooksAlongForwardAndCornersFollowTheDesignFormula) {
   EXPECT_NEAR(corner.dir.y, expect.y, 1e-15);
   EXPECT_NEAR(corner.dir.z, expect.z, 1e-15);
   EXPECT_NEAR(length(corner.dir), 1.0, 1e-15);
+  // What a surface's local frame places the ray by (docs/design.md "Local frames").
+  EXPECT_NEAR(length(corner.lateral - (sx * c.right + sy * c.up)), 0.0, 1e-15);
+  EXPECT_NEAR(corner.aim_length, length(forward + sx * c.right + sy * c.up), 1e-15);
 }
 
 TEST(Geometry, SphereFromOutsideInsideAndBehind) {
