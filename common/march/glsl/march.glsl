@@ -175,7 +175,7 @@ struct EntryRay {
   Ray ray;        // origin: the entry point, relative to frame_origin
   float t_frame;  // the given ray's t where the frame places its origin
   float t_in;     // from there to the entry
-  float length;   // the march covers [0, length] from the entry; below 0 or NaN: a miss
+  float reach;    // the march covers [0, reach] from the entry; below 0 or NaN: a miss
 };
 
 EntryRay entry_ray(int k, Ray ray, float t_max) {
@@ -195,9 +195,9 @@ EntryRay entry_ray(int k, Ray ray, float t_max) {
 SurfaceRoot march_surface(int k, Ray given, float t_max, inout Tally tally) {
   SurfaceRoot outr = SurfaceRoot(infinity(), 0u, infinity(), vec3(0.0));
   EntryRay entry = entry_ray(k, given, t_max);
-  if (!(entry.length >= 0.0)) return outr;
+  if (!(entry.reach >= 0.0)) return outr;
   Ray ray = entry.ray;
-  Span span = Span(0.0, entry.length);
+  Span span = Span(0.0, entry.reach);
 
   Sample a = sample_at(k, ray, span.t0, tally);
   TestState st;
