@@ -199,7 +199,7 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
   glsl_test::Limits limits = glsl_test::llvmpipe_limits();
   limits.hit_mismatch_share = 1e-3;  // 2 of 2304 pixels
   limits.evaluations_rel = 0.05;     // grazing rays (hard/grazing-sphere) amplify an ulp
-  limits.median_dz = 1e-4;           // the far object's t is 1e4, where float's ulp is 1e-3
+
   int compared = 0;
   for (const auto& file : glsl_test::scene_files()) {
     Scene scene = load_scene(file.string());
@@ -217,26 +217,21 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
         if (hits_nothing(cpu)) continue;  // a hard case that hides at this size: nothing to compare
         for (const Run& run : runs) {
           glsl_test::Limits these = limits;
-          // The far object (t near 1e4, where float's ulp is 1e-3) under `constants`: llvmpipe
-          // folds the known camera and bounds into its arithmetic and rounds differently there
-          // (seen: median |dZ| 8e-5, PSNR 81 dB, Ridders' evaluations 8 % apart); under
-          // `runtime` the same scene agrees to the bit. Large coordinates are float's weak spot
-          // either way (scenes/hard/far-object.toml).
-          // A test whose step reads f's value (lipschitz, amp) marches through that noise
-          // itself: the two roundings take different steps, meet different noise crossings
-          // and judge different ones invalid (seen, lipschitz: PSNR 35 dB, 16 of 2304 pixels'
-          // invalid counts apart, the hit masks equal; amp: evaluations 11 % apart).
-          if (file.stem() == "far-object" && run.policy == codegen::Specialization::constants) {
-            these.psnr_db = 75.0;
-            these.evaluations_rel = 0.1;
-            // A test that never misses splits every bracket down to its first leaf, so it meets
-            // the same noise at each of those ends (interval, affine, descartes).
-            if (!traits_of(test).fixed_step || traits_of(test).never_misses) {
-              these.psnr_db = 30.0;
-              these.evaluations_rel = 0.15;
-              these.invalid_mismatch_share = 0.01;
-            }
-          }
+          // The far objects (far-object at 1e4, far-object-1e6) need no exception: in their
+          // own frames (docs/design.md "Local frames") their arithmetic is the torus's at the
+          // origin, under either policy (seen: PSNR over 130 dB, evaluations 0.2 % apart). In
+          // the scene's frame they needed PSNR 30 dB and 15 % here.
+          // The Roman surface's double lines, where grad f vanishes: a test that never misses
+          // accepts tangent roots on them (search_leaf), and the normal there is the rounding's.
+          // Since the march starts at the ray's entry (docs/design.md "Local frames") one of
+          // its 308 pixels is such a root, the same t on both, shaded from another normal
+          // (seen: PSNR 53 dB, RGB max 0.12, the hit masks and evaluations equal).
+          if (file.stem() == "roman" && traits_of(test).never_misses) these.psnr_db = 45.0;
+          // Grazing rays (hard/grazing-sphere) with Ridders' method, whose quotients llvmpipe
+          // divides as a * (1 / b): an ulp there costs or saves an iteration near the double
+          // root; since the march starts at the entry, 5 to 8 % of evaluations apart (seen:
+          // amp + ridders 7.7 %), every root and depth the same.
+          if (file.stem() == "grazing-sphere") these.evaluations_rel = 0.09;
           // The tiny object (a sphere of radius 0.002 three units away, through a 0.2 degree
           // lens) under `constants`: the same folding moves its silhouette rays by an ulp of
           // t, and the interval test, which hits every one of its 180 pixels (taylor: 52),
