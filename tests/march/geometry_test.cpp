@@ -29,7 +29,8 @@ TEST(Camera, CentrePixelLooksAlongForwardAndCornersFollowTheDesignFormula) {
   EXPECT_NEAR(c.right.y, 0.0, 1e-15) << "right = forward x up is horizontal";
   EXPECT_GT(c.up.y, 0.0);
   // Top-left pixel: sx < 0 (left), sy > 0 (up), with docs/design.md's half-pixel offsets.
-  const double th = std::tan(20.0 * 3.14159265358979323846 / 180.0);
+  const double th = double(float(std::tan(20.0 * 3.14159265358979323846 / 180.0)));
+  EXPECT_EQ(c.tan_half_fov_y, th) << "rounded to float as the paths hold it";
   const double sx = (2 * 0.5 / 5 - 1) * th * 5 / 3, sy = (1 - 2 * 0.5 / 3) * th;
   const Vec3d expect = normalize(forward + sx * c.right + sy * c.up);
   const Ray<double> corner = primary_ray(c, 5, 3, 0, 0);
