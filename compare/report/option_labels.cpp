@@ -24,6 +24,8 @@ std::string option_label(const std::string& key) {
       {"march.max_steps", "marching intervals at most"},
       {"march.max_split", "split depth at most"},
       {"march.validity_shrink", "validity check: |f| must fall to this fraction"},
+      {"march.frame", "frame surfaces are evaluated in (--frame)"},
+      {"precision", "scalar of the march (--precision)"},
       {"shading.shadows", "shadow rays"},
       {"frames", "frames timed (--frames)"},
       {"warmup", "warm-up frames dropped (--warmup)"},

@@ -34,10 +34,13 @@ TEST(ReadableTables, ReportMarkdownHoldsNoInternalKeyAndReportJsonKeepsThemAll) 
                           "threshold.absolute", "threshold.relative", "correct_hits",
                           "reference_roots", "path_hits", "invalid_roots", "march.step",
                           "march.test", "image.width", "camera.eye", "gl_workgroup", "cuda_math",
-                          "params.R", "surface[0]"})
+                          "params.R", "surface[0]", "march.frame"})
     EXPECT_EQ(md.find(key), std::string::npos) << key << " in report.md";
   EXPECT_NE(md.find("| correct hits |"), std::string::npos);
   EXPECT_NE(md.find("| marching step (--step) |"), std::string::npos);
+  EXPECT_NE(md.find("| frame surfaces are evaluated in (--frame) | local |"), std::string::npos);
+  EXPECT_NE(md.find("| scalar of the march (--precision) | float |"), std::string::npos);
+  EXPECT_NE(md.find("| CUDA math mode (--cuda-math) | fmad |"), std::string::npos);
   EXPECT_NE(md.find("A hit is correct within max(0.001, 0.0001 t)"), std::string::npos);
 
   const nlohmann::json j =
