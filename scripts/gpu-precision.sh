@@ -2,15 +2,15 @@
 # On the GPU host, from the repository root with bundle/ beside it (docs/gpu-host.md), issue 14's
 # arithmetic figures, each row with the reference's error columns:
 #   1. the poster scenes at 1920x1080 (taylor + ridders, their own step), cuda in each math mode
-#      (--cuda-math precise | fmad | fast) and glsl-compute, with --precisions float,double: the
-#      GPU paths print their programs in float only and are listed as skipped for double; the
-#      cpu path gives the double rows (3 frames: the host's cores, not the GPU);
+#      (--cuda-math precise | fmad | fast) and glsl-compute; then with --precisions float,double:
+#      the GPU paths print their programs in float only and are listed as skipped for double,
+#      the cpu path gives the double rows (3 frames: the host's cores, not the GPU);
 #   2. the large-coordinate hard cases (far-object at 1e4, far-object-1e6, far-camera at 1e5) at
 #      640x360 on cuda and glsl-compute, in the surfaces' own frames (the default) and with
 #      --frame global (the behaviour before local frames).
 # Prints one table last: scene, path, cuda math, precision, frame, GPU p50 ms, evaluations per
 # pixel, missed and wrong roots, |dt| median and p99 against the reference. Logs, CSVs and JSON
-# go to $OUT/precision.tgz.
+# go to $OUT/precision.tgz. About 6 minutes, most of it the host's reference renders.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out="${OUT:-$PWD/gpu-precision-out}"
@@ -28,14 +28,17 @@ run() {  # $1 name, then isotrace bench arguments
   shift
   timeout "$limit" "$iso" bench "$@" -o "$res/$name" >"$res/$name.log" 2>&1 ||
     { echo "$name: bench failed or timed out:"; tail -n 3 "$res/$name.log"; }
+  tar czf "$out/precision.tgz" -C "$res" .  # what was measured survives a lease that runs out
 }
 
+# Each run certifies its reference at 1920x1080 on the host (about 20 s a scene on 16 cores):
+# glsl-compute rides along with the fmad run, so four runs pay for it.
 for math in precise fmad fast; do
-  run "poster-cuda-$math" "${poster[@]}" --paths cuda --baseline cuda --cuda-math "$math" \
+  paths=cuda
+  [[ $math == fmad ]] && paths=cuda,glsl-compute
+  run "poster-cuda-$math" "${poster[@]}" --paths "$paths" --baseline cuda --cuda-math "$math" \
     --tests taylor --refiners ridders --sizes 1920x1080 --warmup 5 --frames "$frames"
 done
-run poster-glsl-compute "${poster[@]}" --paths glsl-compute --baseline glsl-compute \
-  --tests taylor --refiners ridders --sizes 1920x1080 --warmup 5 --frames "$frames"
 run poster-double "${poster[@]}" --paths cpu,cuda,glsl-compute --baseline cpu \
   --precisions float,double --tests taylor --refiners ridders --sizes 1920x1080 --warmup 0 \
   --frames 3
@@ -63,6 +66,6 @@ for r in rows:
           f'{r.get("precision", "") or "-":6} {r.get("frame", "") or "-":6} '
           f'{num(r, "gpu_p50_ms"):10.3f} {num(r, "evals_per_pixel"):8.1f} '
           f'{r.get("acc.missed_roots", "-"):>6} {r.get("acc.wrong_roots", "-"):>6} '
-          f'{num(r, "acc.dt_median"):9.2e} {num(r, "acc.dt_p99"):9.2e}')
+          f'{num(r, "acc.dt.median"):9.2e} {num(r, "acc.dt.p99"):9.2e}')
 PY
 tar czf "$out/precision.tgz" -C "$res" .
