@@ -40,7 +40,7 @@ isotrace_common_part(isotrace_scene DIRS scene march LIBS isotrace_toml isotrace
 isotrace_common_part(isotrace_image DIRS image
   LIBS OpenEXR::OpenEXR PNG::PNG isotrace_text isotrace_interrupt)
 isotrace_common_part(isotrace_stats DIRS stats LIBS isotrace_text)
-isotrace_common_part(isotrace_common DIRS . cpu diagnose
+isotrace_common_part(isotrace_common DIRS . cpu device diagnose
   LIBS isotrace_expr isotrace_scene isotrace_image isotrace_stats Threads::Threads)
 isotrace_common_part(isotrace_interval DIRS interval LIBS isotrace_expr)
 # Code generation: the program description of a plan and its GLSL and CUDA dialects, with the

@@ -160,6 +160,23 @@ double splits_per_pixel(const Frame& frame) {
   return sum / double(frame.splits.size());
 }
 
+std::string floor_not_applicable(const BenchRow& row, const DevicePeaksOrWhy& peaks) {
+  if (!peaks.peaks) return peaks.why_not;
+  const std::string& card = peaks.peaks->name;
+  if (row.device.rfind(card, 0) == 0) return "";
+  return row.path + " ran on " + row.device + ", not on " + card + " (whose peaks are known)";
+}
+
+void add_floor(BenchRow& row, const Plan& plan, const Frame& frame, const DevicePeaksOrWhy& peaks) {
+  row.work = count_frame_work(plan, frame);
+  row.floor_na = floor_not_applicable(row, peaks);
+  if (!row.floor_na.empty()) return;
+  row.peaks = peaks.peaks;
+  row.floor = floor_of(*row.work, *peaks.peaks);
+  row.percent_of_floor = row.gpu_time_na.empty() ? percent_of_floor(*row.floor, row.gpu_ms.p50)
+                                                 : std::numeric_limits<double>::quiet_NaN();
+}
+
 BenchSpec poster_spec(const std::string& scene_dir) {
   BenchSpec spec;
   for (const char* name : {"three-spheres", "torus", "blobby"})
@@ -179,6 +196,9 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
 
   result.request = spec.request;
   result.path_options = spec.path_options;
+  result.peaks = spec.registry.device_peaks
+                     ? spec.registry.device_peaks(spec.path_options)
+                     : DevicePeaksOrWhy{std::nullopt, "no card's peaks are known to this run"};
   const PathSelection selection =
       select_paths(spec.paths, spec.path_options, spec.registry, /*unique=*/true);
   result.skipped = selection.unavailable;
@@ -245,6 +265,7 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
         if (row.gpu_time_na.empty()) fps_of(r.times.gpu_ms, row.fps_mean, row.fps_std);
         row.evals_per_pixel = evaluations_per_pixel(r.frame);
         row.splits_per_pixel = splits_per_pixel(r.frame);
+        add_floor(row, cell.plan, r.frame, result.peaks);
         if (name == result.baseline) baseline_frame = r.frame;
         if (baseline_frame) row.diff = diff_frames(r.frame, *baseline_frame);
         if (spec.accuracy) row.accuracy = spec.accuracy(cell.plan, r.frame);

@@ -16,6 +16,7 @@
 #include "common/scene/scene.h"
 #include "common/stats/distribution.h"
 #include "compare/harness/comparison.h"
+#include "compare/harness/counted_work.h"
 #include "compare/harness/frame_diff.h"
 #include "compare/harness/path_selection.h"
 
@@ -63,6 +64,15 @@ struct BenchRow {
   std::string baseline;                    // the path diffed against
   std::optional<FrameDiff> diff;           // missing when the baseline could not render this cell
   std::map<std::string, double> accuracy;  // the accuracy hook's columns
+  // The work the row's frame counted (counted_work.h); missing when the row failed.
+  std::optional<FrameWork> work;
+  // The floor on the card of BenchResult::peaks, and the share of it the GPU p50 reaches (NaN
+  // where the GPU time means nothing); missing, with floor_na saying why, for a row that did not
+  // run on that card (cpu, llvmpipe) or when no card's peaks are known.
+  std::optional<WorkFloor> floor;
+  std::optional<DevicePeaks> peaks;  // the card the floor is of
+  double percent_of_floor = 0;
+  std::string floor_na;
   std::string error;  // non-empty: this cell failed (its figures are empty); the others ran
 
   bool ok() const { return error.empty(); }
@@ -79,7 +89,16 @@ struct BenchResult {
   std::string baseline;
   RenderRequest request;
   PathOptions path_options;
+  DevicePeaksOrWhy peaks;  // the card of --device, for the rows' floors
 };
+
+// Whether a row ran on the card `peaks` describes: a cuda row names it, a GL row on it gives
+// its renderer as the name and the bus ("NVIDIA H100 80GB HBM3/PCIe/SSE2"). Empty when it did,
+// else why the row has no floor.
+std::string floor_not_applicable(const BenchRow& row, const DevicePeaksOrWhy& peaks);
+
+// Fills the row's work, floor and percentage from its frame, which `plan` rendered.
+void add_floor(BenchRow& row, const Plan& plan, const Frame& frame, const DevicePeaksOrWhy& peaks);
 
 // Every scene is loaded and every configuration planned before anything renders, so a bad
 // scene or option is an isotrace::Error before the first frame. Paths are made once and

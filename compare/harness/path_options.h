@@ -16,6 +16,9 @@ struct PathOptions {
   std::string gl_workgroup = "8x8";  // glsl-compute: the work-group size, WIDTHxHEIGHT
   // Every GPU path: how the plan's values reach the program (common/codegen/target.h).
   codegen::Specialization specialize = codegen::kDefaultSpecialization;
+  // Every GPU path: the card, by CUDA ordinal (--device). cuda opens that device; EGL takes the
+  // device that EGL_NV_device_cuda names so, or where no EGL device is NVIDIA's, the N-th one.
+  int device = 0;
 };
 
 }  // namespace isotrace

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/device/device_peaks.h"
 #include "common/path.h"
 #include "compare/harness/path_options.h"
 
@@ -22,6 +23,9 @@ struct PathRegistry {
   std::function<std::vector<std::string>()> known;
   std::function<std::optional<std::string>(const std::string&, const PathOptions&)> unavailable;
   std::function<std::unique_ptr<Path>(const std::string&, const PathOptions&)> make;
+  // The peaks of the card the GPU paths run on (--device), for the floor of every bench row;
+  // empty: none known ("n/a" with that reason).
+  std::function<DevicePeaksOrWhy(const PathOptions&)> device_peaks;
 };
 
 // A path that did not run: unavailable here (found before anything rendered), or failed while

@@ -6,6 +6,7 @@
 #include "shader_path/glsl_path.h"
 #ifdef ISOTRACE_HAVE_CUDA
 #include "cuda_path/cuda_path.h"
+#include "cuda_path/device_peaks_query.h"
 #endif
 
 namespace isotrace {
@@ -71,6 +72,7 @@ std::unique_ptr<Path> make_cuda([[maybe_unused]] const PathOptions& options) {
   o.no_cache = options.no_cache;
   o.arch = options.arch;
   o.specialize = options.specialize;
+  o.device = options.device;
   return std::make_unique<cuda::CudaPath>(o);
 #else
   throw Error("cuda: unavailable (this build has no CUDA path)", {}, "--path");
@@ -127,11 +129,20 @@ std::unique_ptr<Path> make_path(const std::string& name, const PathOptions& opti
   return entry_named(name)->make(options);
 }
 
+DevicePeaksOrWhy device_peaks([[maybe_unused]] const PathOptions& options) {
+#ifdef ISOTRACE_HAVE_CUDA
+  return cuda::read_device_peaks(options.device);
+#else
+  return {std::nullopt, "this build has no CUDA path, which reads the card's peaks"};
+#endif
+}
+
 PathRegistry path_table_registry() {
   PathRegistry r;
   r.known = known_paths;
   r.unavailable = unavailable_reason;
   r.make = make_path;
+  r.device_peaks = device_peaks;
   return r;
 }
 

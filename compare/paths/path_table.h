@@ -37,6 +37,9 @@ std::optional<std::string> unavailable_reason(const std::string& name, const Pat
 // Makes the named path; throws isotrace::Error for an unknown or unavailable one.
 std::unique_ptr<Path> make_path(const std::string& name, const PathOptions& options);
 
+// The peaks of the card --device names (cuda_path/device_peaks_query.h), or why there are none.
+DevicePeaksOrWhy device_peaks(const PathOptions& options);
+
 // The registry the harness runs paths through: this table's probes and factories.
 PathRegistry path_table_registry();
 

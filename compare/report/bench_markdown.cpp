@@ -4,6 +4,7 @@
 
 #include "compare/harness/device_notes.h"
 #include "compare/report/build_info.h"
+#include "compare/report/floor_markdown.h"
 #include "compare/report/markdown_table.h"
 #include "compare/report/number_text.h"
 
@@ -69,6 +70,7 @@ std::string bench_markdown(const BenchResult& result, const std::string& date) {
   if (const std::string note = hopper_note(devices); !note.empty())
     md << "> **Note.** " << note << "\n\n";
   for (const std::string& p : paths) md << path_section(result, p);
+  md << floor_markdown(result);
   if (!result.skipped.empty()) {
     md << "Not run:\n\n";
     for (const SkippedPath& s : result.skipped) md << "- " << skipped_line(s) << "\n";

@@ -20,11 +20,39 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
+const std::vector<std::string> kFloorColumns = {
+    "fp32_ops",        "sfu_ops",     "bytes_written",  "peak_fp32_tops", "peak_sfu_tops",
+    "peak_gb_s",       "floor_fp32_ms", "floor_sfu_ms", "floor_bytes_ms", "floor_ms",
+    "floor_binds",     "percent_of_floor", "floor_na"};
+
 std::set<std::string> accuracy_keys(const BenchResult& result) {
   std::set<std::string> keys;
   for (const BenchRow& r : result.rows)
     for (const auto& kv : r.accuracy) keys.insert(kv.first);
   return keys;
+}
+
+// The counted work, the card's peaks and the floor (counted_work.h), in the order of
+// kFloorColumns; empty where the row has no work (it failed) or no floor (floor_na says why).
+std::vector<std::string> floor_cells(const BenchRow& r) {
+  std::vector<std::string> cells(kFloorColumns.size());
+  if (!r.ok() || !r.work) return cells;
+  cells[0] = sig(r.work->total.fp32);
+  cells[1] = sig(r.work->total.sfu);
+  cells[2] = sig(r.work->bytes_written);
+  if (r.floor && r.peaks) {
+    cells[3] = sig(r.peaks->fp32_ops_per_s() / 1e12);
+    cells[4] = sig(r.peaks->sfu_ops_per_s() / 1e12);
+    cells[5] = sig(r.peaks->bytes_per_s() / 1e9);
+    cells[6] = sig(r.floor->fp32_ms);
+    cells[7] = sig(r.floor->sfu_ms);
+    cells[8] = sig(r.floor->bytes_ms);
+    cells[9] = sig(r.floor->floor_ms);
+    cells[10] = r.floor->binds;
+    cells[11] = sig(r.percent_of_floor);
+  }
+  cells[12] = r.floor_na;
+  return cells;
 }
 
 std::vector<std::string> csv_cells(const BenchRow& r) {
@@ -65,16 +93,56 @@ std::vector<std::string> csv_cells(const BenchRow& r) {
       diffed ? std::to_string(r.diff->hit_mismatches) : "",
       diffed ? sig(r.diff->abs_dz.p50) : "",
       diffed ? psnr_text(r.diff->psnr_db, r.diff->colour_identical()) : "",
-      diffed ? sig(r.diff->rgb_rmse) : "",
-      r.gpu_time_na,
-      r.error};
+      diffed ? sig(r.diff->rgb_rmse) : ""};
+  const std::vector<std::string> floor = floor_cells(r);
+  cells.insert(cells.end(), floor.begin(), floor.end());
+  cells.push_back(r.gpu_time_na);
+  cells.push_back(r.error);
   return cells;
+}
+
+nlohmann::json json_tally(const OpTally& t) {
+  return {{"fp32", json_number(t.fp32)}, {"sfu", json_number(t.sfu)}};
+}
+
+nlohmann::json json_work(const FrameWork& w) {
+  return {{"pixels", w.pixels},
+          {"evaluations", w.evaluations},
+          {"hits", w.hits},
+          {"per_pixel", json_tally(w.per_pixel)},
+          {"per_evaluation", json_tally(w.per_evaluation)},
+          {"per_hit", json_tally(w.per_hit)},
+          {"fp32_ops", json_number(w.total.fp32)},
+          {"sfu_ops", json_number(w.total.sfu)},
+          {"bytes_written", json_number(w.bytes_written)}};
+}
+
+nlohmann::json json_floor(const WorkFloor& f, double percent) {
+  return {{"fp32_ms", json_number(f.fp32_ms)},   {"sfu_ms", json_number(f.sfu_ms)},
+          {"bytes_ms", json_number(f.bytes_ms)}, {"floor_ms", json_number(f.floor_ms)},
+          {"binds", f.binds},                    {"percent_of_floor", json_number(percent)}};
+}
+
+nlohmann::json json_peaks(const DevicePeaks& p) {
+  return {{"name", p.name},
+          {"ordinal", p.ordinal},
+          {"compute_capability", std::to_string(p.cc_major) + "." + std::to_string(p.cc_minor)},
+          {"sm_count", p.sm_count},
+          {"sm_clock_khz", p.sm_clock_khz},
+          {"memory_clock_khz", p.memory_clock_khz},
+          {"memory_bus_bits", p.memory_bus_bits},
+          {"fp32_lanes_per_sm", p.per_sm.fp32_lanes},
+          {"sfu_per_sm", p.per_sm.sfu},
+          {"fp32_ops_per_s", p.fp32_ops_per_s()},
+          {"sfu_ops_per_s", p.sfu_ops_per_s()},
+          {"bytes_per_s", p.bytes_per_s()},
+          {"source", kPeaksSource}};
 }
 
 }  // namespace
 
 const std::vector<std::string>& bench_csv_columns() {
-  static const std::vector<std::string> columns = {
+  const std::vector<std::string> columns = {
       "scene",       "path",           "device",        "test",
       "refine",      "step",           "width",         "height",
       "warmup",      "frames",         "cuda_math",     "gl_work_group",
@@ -82,8 +150,15 @@ const std::vector<std::string>& bench_csv_columns() {
       "gpu_p95_ms",  "wall_n",         "wall_mean_ms",  "wall_std_ms",
       "wall_p50_ms", "wall_p95_ms",    "fps_mean",      "fps_std",
       "evals_per_pixel", "splits_per_pixel", "baseline",   "hit_mismatches", "median_abs_dz",
-      "psnr_db",     "rgb_rmse",       "gpu_time_na",   "error"};
-  return columns;
+      "psnr_db",     "rgb_rmse"};
+  static const std::vector<std::string> all = [&columns] {
+    std::vector<std::string> c = columns;
+    c.insert(c.end(), kFloorColumns.begin(), kFloorColumns.end());
+    c.push_back("gpu_time_na");
+    c.push_back("error");
+    return c;
+  }();
+  return all;
 }
 
 std::string bench_csv(const BenchResult& result) {
@@ -131,6 +206,10 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
       j["evals_per_pixel"] = json_number(r.evals_per_pixel);
       j["splits_per_pixel"] = json_number(r.splits_per_pixel);
       j["diff"] = r.diff ? json_diff(*r.diff) : nlohmann::json(nullptr);
+      if (r.work) j["work"] = json_work(*r.work);
+      j["floor"] = r.floor ? json_floor(*r.floor, r.percent_of_floor) : nlohmann::json(nullptr);
+      if (r.peaks) j["peaks"] = json_peaks(*r.peaks);
+      if (!r.floor_na.empty()) j["floor_na"] = r.floor_na;
     } else {
       j["error"] = r.error;
     }
@@ -151,6 +230,8 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
         {"specialize", codegen::name_of(result.path_options.specialize)}}},
       {"unavailable", skipped},
       {"refused", result.refused},
+      {"peaks", result.peaks.peaks ? json_peaks(*result.peaks.peaks)
+                                   : nlohmann::json{{"n/a", result.peaks.why_not}}},
       {"rows", rows},
   };
   return doc.dump(2) + "\n";

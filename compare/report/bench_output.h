@@ -20,6 +20,12 @@ std::string bench_csv(const BenchResult& result);
 // CSV's figures plus the full gpu_ms / wall_ms distributions and the diff.
 std::string bench_json(const BenchResult& result, const std::string& date);
 
+// Where the per-SM rates of the peaks come from, as every report cites it.
+inline constexpr const char* kPeaksSource =
+    "SM count, clocks and memory bus from cuDeviceGetAttribute; FP32 lanes and SFU results per "
+    "SM and clock from the CUDA C++ Programming Guide, Arithmetic Instructions, for the compute "
+    "capability";
+
 // Writes <prefix>.csv and <prefix>.json atomically; returns their names.
 std::vector<std::string> write_bench_files(const BenchResult& result, const std::string& prefix);
 

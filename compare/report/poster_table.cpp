@@ -5,6 +5,7 @@
 
 #include "compare/harness/accuracy_figures.h"
 #include "compare/harness/device_notes.h"
+#include "compare/report/floor_markdown.h"
 #include "compare/report/markdown_table.h"
 #include "compare/report/number_text.h"
 
@@ -123,6 +124,7 @@ std::string poster_markdown(const BenchResult& result) {
     if (!na.empty()) md << "GPU time and fps n/a: " << na << ".\n\n";
     md << path_table(result, paths[i]).str() << "\n";
   }
+  md << floor_markdown(result);
   for (const SkippedPath& s : result.skipped) md << "- " << skipped_line(s) << "\n";
   for (const std::string& line : result.refused) md << "- " << line << "\n";
   return md.str();

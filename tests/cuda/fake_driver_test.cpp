@@ -10,6 +10,7 @@
 #include "common/error.h"
 #include "common/march/scene_data.h"
 #include "cuda_path/cuda_path.h"
+#include "cuda_path/device_peaks_query.h"
 #include "cuda_path/kernel_source.h"
 #include "cuda_path/nvrtc_compiler.h"
 #include "cuda_test_support.h"
@@ -196,6 +197,29 @@ TEST_F(FakeDriver, HostAndKernelLayoutMismatchIsCaught) {
     EXPECT_NE(e.message().find("disagree on the layout"), std::string::npos) << e.message();
   }
   EXPECT_EQ(fake.count("fake_cuda_live_allocations"), 0);
+}
+
+// The floor of every bench row reads these: the attributes from the device, the rates from the
+// compute capability, and peaks in the units the floor divides by.
+TEST_F(FakeDriver, DevicePeaksComeFromTheDeviceAttributesAndTheComputeCapability) {
+  const DevicePeaksOrWhy read = read_device_peaks(0);
+  ASSERT_TRUE(read.peaks) << read.why_not;
+  const DevicePeaks& p = *read.peaks;
+  EXPECT_EQ(p.name, "Fake CUDA Device");
+  EXPECT_EQ(p.sm_count, 132);
+  EXPECT_EQ(p.per_sm.fp32_lanes, 128);  // compute capability 9.0
+  EXPECT_EQ(p.per_sm.sfu, 16);
+  // 2 x 128 x 132 x 1.98 GHz = 66.9 TFLOP/s; 16 x 132 x 1.98 GHz = 4.18 T SFU results/s;
+  // 2 x 2.619 GHz x 5120 bits / 8 = 3.352 TB/s: NVIDIA's figures for the H100 SXM.
+  EXPECT_NEAR(p.fp32_ops_per_s(), 66.908e12, 0.001e12);
+  EXPECT_NEAR(p.sfu_ops_per_s(), 4.1818e12, 0.0001e12);
+  EXPECT_NEAR(p.bytes_per_s(), 3.35232e12, 0.00001e12);
+}
+
+TEST_F(FakeDriver, PeaksOfADeviceThatDoesNotExistSayHowManyThereAre) {
+  const DevicePeaksOrWhy read = read_device_peaks(3);
+  EXPECT_FALSE(read.peaks);
+  EXPECT_EQ(read.why_not, "no CUDA device 3 (this host has 1)");
 }
 
 }  // namespace

@@ -111,6 +111,15 @@ CUresult CUDAAPI cuDeviceGetAttribute(int* v, CUdevice_attribute a, CUdevice) {
     *v = 9;
   else if (a == CU_DEVICE_ATTRIBUTE_COMPUTE_CAPABILITY_MINOR)
     *v = 0;
+  // An H100 SXM's figures, as its driver reports them: the peaks' arithmetic is checked on them.
+  else if (a == CU_DEVICE_ATTRIBUTE_MULTIPROCESSOR_COUNT)
+    *v = 132;
+  else if (a == CU_DEVICE_ATTRIBUTE_CLOCK_RATE)
+    *v = 1980000;
+  else if (a == CU_DEVICE_ATTRIBUTE_MEMORY_CLOCK_RATE)
+    *v = 2619000;
+  else if (a == CU_DEVICE_ATTRIBUTE_GLOBAL_MEMORY_BUS_WIDTH)
+    *v = 5120;
   else
     return CUDA_ERROR_INVALID_VALUE;
   return CUDA_SUCCESS;

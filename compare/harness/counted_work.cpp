@@ -1,0 +1,154 @@
+#include "compare/harness/counted_work.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace isotrace {
+namespace {
+
+// The counting rules. An operation is what the fast hardware form of it costs, so that the
+// floor stays a floor whatever the math mode: a multiply-add may fuse into one FMA, which the
+// FP32 peak already counts as two operations; a division is a reciprocal on the SFU and a
+// multiply; a square root is the SFU's reciprocal square root (precise mode adds Newton steps
+// on the FP32 lanes, not counted); every transcendental is one SFU result and one multiply
+// (__sinf, __expf: a scale, then MUFU; pow is two SFU results in fact, counted as one). What
+// runs on neither pipe (comparisons, selects, integer work, loads) is not counted.
+constexpr OpTally kAddMul{1, 0};
+constexpr OpTally kDivide{1, 1};
+constexpr OpTally kSqrt{0, 1};
+constexpr OpTally kTranscendental{1, 1};
+constexpr OpTally kOther{1, 0};
+
+// The marching core's own arithmetic (common/march/), counted by hand from the code as written
+// along the way a ray takes: a vector dot is 3 multiplies and 2 adds; normalize is a dot, a
+// square root, a reciprocal (division) and 3 multiplies: 9 FP32 and 2 SFU.
+//
+// primary_ray (camera.h): sx = (2 (i + 0.5) / w - 1) tan w / h, 7 FP32 and 2 divisions' SFU;
+// sy = (1 - 2 (j + 0.5) / h) tan, 5 and 1; forward + sx right + sy up, 12; normalize, 9 and 2.
+constexpr OpTally kPrimaryRay{33, 5};
+// The point on the ray at t (along: o + t d), before every evaluation of f.
+constexpr OpTally kPointOnRay{6, 0};
+// sphere_roots (geometry.h) as far as every ray runs it, to the discriminant test that a miss
+// leaves at: oc = o - c (3), b = dot(oc, d) (5), perp = oc - b d (6), r^2 - dot(perp, perp)
+// (7). Both a bounding sphere (clip_sphere) and a closed-form sphere surface start so.
+constexpr OpTally kSphereTest{21, 0};
+// clip_box: per slab a reciprocal (1 FP32, 1 SFU), two differences times it (4), and the
+// min/max of the span (4); three slabs.
+constexpr OpTally kBoxClip{27, 3};
+// intersect_plane: dot(n, d), and a parallel ray leaves there.
+constexpr OpTally kPlaneTest{5, 0};
+// The normal of a hit (surface_normal): an implicit surface's gradient program and normalize;
+// a sphere's p - c (3) and normalize; a plane's is stored. The hit point first (along, 6).
+constexpr OpTally kNormalizeVector{9, 2};
+constexpr OpTally kSphereNormal{12, 2};
+// face_forward's dot (5); shade_hit's ambient x colour (3) and v = -dir (3).
+constexpr OpTally kShadeStart{11, 0};
+// One lit light (shade_hit and blinn_phong, shade.h): to_light (3); its length (5, 1 SFU);
+// l = to_light (1 / dist) (4, 1); dot(n, l) (5); then blinn_phong: dot(n, l) again (5),
+// h = normalize(l + v) (12, 2), dot(n, h) and the max (6), pow (1, 1), specular (1), diffuse
+// (1 + 3), diffuse + specular (3), times the light's colour (3), added to the colour (3).
+constexpr OpTally kLitLight{55, 5};
+
+OpTally scale(const OpTally& t, double n) {
+  return {t.fp32 * n, t.sfu * n};
+}
+
+// The cheapest of a set of costs, or nothing when the set is empty.
+struct Cheapest {
+  bool any = false;
+  OpTally best;
+  void offer(const OpTally& t) {
+    // FP32 and SFU run side by side; "cheapest" compares their sum, which is what a scene of
+    // several surfaces differs in (their f), and exact for a scene of one.
+    if (!any || t.fp32 + t.sfu < best.fp32 + best.sfu) best = t;
+    any = true;
+  }
+};
+
+}  // namespace
+
+OpTally operator*(double n, const OpTally& t) {
+  return scale(t, n);
+}
+
+OpTally ops_of(const expr::OpCounts& c) {
+  OpTally t;
+  t += scale(kAddMul, c.add_mul);
+  t += scale(kDivide, c.div);
+  t += scale(kSqrt, c.sqrt);
+  t += scale(kTranscendental, c.transcendental);
+  t += scale(kOther, c.other);
+  return t;
+}
+
+double frame_bytes_written(const Frame& frame) {
+  const double n = double(frame.pixel_count());
+  // rgba, z and the normal in float, the four counters in 32 bits: what every path writes.
+  const double per_pixel = (4 + 1 + 3) * sizeof(float) +
+                           4 * sizeof(std::uint32_t);  // steps, invalid, uncertain, splits
+  return n * per_pixel;
+}
+
+FrameWork count_frame_work(const Plan& plan, const Frame& frame) {
+  FrameWork w;
+  w.pixels = double(frame.pixel_count());
+  for (std::uint32_t s : frame.steps) w.evaluations += double(s);
+  for (size_t k = 0; k < frame.pixel_count(); ++k) w.hits += frame.hit(k) ? 1 : 0;
+
+  // Evaluations are not told apart by surface: each is counted at the cheapest implicit
+  // surface's f (an f_dfdt or interval evaluation costs more, so this stays a floor).
+  Cheapest evaluation, normal;
+  w.per_pixel = kPrimaryRay;
+  for (const PlannedSurface& s : plan.surfaces) {
+    switch (s.surface.kind) {
+      case Surface::Kind::implicit: {
+        const OpTally f = ops_of(s.code.f.op_counts());
+        evaluation.offer(OpTally{kPointOnRay.fp32 + f.fp32, kPointOnRay.sfu + f.sfu});
+        OpTally n = ops_of(s.code.grad.op_counts());
+        n += kNormalizeVector;
+        normal.offer(n);
+        w.per_pixel += s.surface.bounds.kind == Bounds::Kind::box ? kBoxClip : kSphereTest;
+        break;
+      }
+      case Surface::Kind::sphere:
+        normal.offer(kSphereNormal);
+        w.per_pixel += kSphereTest;
+        break;
+      case Surface::Kind::plane:
+        normal.offer(OpTally{});
+        w.per_pixel += kPlaneTest;
+        break;
+    }
+  }
+  w.per_evaluation = evaluation.best;
+  w.per_hit = kPointOnRay;
+  w.per_hit += normal.best;
+  w.per_hit += kShadeStart;
+  w.per_hit += scale(kLitLight, double(plan.lights.size()));
+
+  w.total = scale(w.per_pixel, w.pixels);
+  w.total += scale(w.per_evaluation, w.evaluations);
+  w.total += scale(w.per_hit, w.hits);
+  w.bytes_written = frame_bytes_written(frame);
+  return w;
+}
+
+WorkFloor floor_of(const FrameWork& work, const DevicePeaks& peaks) {
+  WorkFloor f;
+  f.fp32_ms = 1e3 * work.total.fp32 / peaks.fp32_ops_per_s();
+  f.sfu_ms = 1e3 * work.total.sfu / peaks.sfu_ops_per_s();
+  f.bytes_ms = 1e3 * work.bytes_written / peaks.bytes_per_s();
+  f.floor_ms = f.bytes_ms;
+  f.binds = "bytes";
+  if (f.fp32_ms > f.floor_ms) f.floor_ms = f.fp32_ms, f.binds = "fp32";
+  if (f.sfu_ms > f.floor_ms) f.floor_ms = f.sfu_ms, f.binds = "sfu";
+  return f;
+}
+
+double percent_of_floor(const WorkFloor& floor, double measured_ms) {
+  if (!(std::isfinite(measured_ms) && measured_ms > 0)) return std::numeric_limits<double>::quiet_NaN();
+  return 100.0 * floor.floor_ms / measured_ms;
+}
+
+}  // namespace isotrace

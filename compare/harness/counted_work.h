@@ -1,0 +1,61 @@
+// The work one frame did, counted, and the floor it implies on a card (docs/design.md "Floors"):
+// FP32 operations and special-function (SFU) operations from the op counts of the generated
+// code times the evaluations the path reports it spent (Frame::steps), shading included, and
+// the bytes the frame's channels occupy. A floor is the least time that work can take at the
+// card's peak rates (device_peaks.h); the largest of the three binds, and a path's measured time
+// is stated as the share of that floor it reaches.
+#pragma once
+
+#include <string>
+
+#include "common/device/device_peaks.h"
+#include "common/expr/program.h"
+#include "common/image/frame.h"
+#include "common/plan.h"
+
+namespace isotrace {
+
+struct OpTally {
+  double fp32 = 0;  // add, subtract, multiply, negate, min, max, abs, floor, sign
+  double sfu = 0;   // reciprocal (of a division), square root, sin, cos, exp, log, pow, ...
+  OpTally& operator+=(const OpTally& o) {
+    fp32 += o.fp32;
+    sfu += o.sfu;
+    return *this;
+  }
+};
+OpTally operator*(double n, const OpTally& t);
+
+// What one evaluation of a program costs under the counting rules of counted_work.cpp.
+OpTally ops_of(const expr::OpCounts& counts);
+
+struct FrameWork {
+  double pixels = 0;
+  double evaluations = 0;  // the sum of Frame::steps
+  double hits = 0;         // pixels with a finite Z
+  OpTally per_pixel;       // primary ray and every surface's bounds or closed form
+  OpTally per_evaluation;  // the point on the ray and f, at the cheapest implicit surface
+  OpTally per_hit;         // the normal and the shading, every light lit
+  OpTally total;           // pixels x per_pixel + evaluations x per_evaluation + hits x per_hit
+  double bytes_written = 0;  // every channel of the frame, once
+};
+
+// The counted work of `frame`, which `plan` rendered.
+FrameWork count_frame_work(const Plan& plan, const Frame& frame);
+
+// The bytes a frame of `frame`'s size writes: every channel the paths fill, once each.
+double frame_bytes_written(const Frame& frame);
+
+struct WorkFloor {
+  double fp32_ms = 0, sfu_ms = 0, bytes_ms = 0;
+  double floor_ms = 0;  // the largest of the three
+  std::string binds;    // "fp32", "sfu" or "bytes": which one floor_ms is
+};
+
+WorkFloor floor_of(const FrameWork& work, const DevicePeaks& peaks);
+
+// 100 x floor / measured: the share of the floor a frame of `measured_ms` reaches (100 % runs
+// at the floor). NaN when the measure is not a positive finite time.
+double percent_of_floor(const WorkFloor& floor, double measured_ms);
+
+}  // namespace isotrace

@@ -1,0 +1,59 @@
+#include "compare/report/floor_markdown.h"
+
+#include <sstream>
+
+#include "compare/report/bench_output.h"
+#include "compare/report/markdown_table.h"
+#include "compare/report/number_text.h"
+
+namespace isotrace {
+
+std::string floor_markdown(const BenchResult& result) {
+  std::ostringstream md;
+  md << "## Floors\n\n";
+  if (const auto& p = result.peaks.peaks) {
+    md << p->name << " (CUDA device " << p->ordinal << ", compute capability " << p->cc_major
+       << "." << p->cc_minor << "): " << p->sm_count << " SMs at " << fixed(p->sm_clock_khz / 1e6, 3)
+       << " GHz, " << p->per_sm.fp32_lanes << " FP32 lanes and " << p->per_sm.sfu
+       << " SFU results per SM and clock: " << fixed(p->fp32_ops_per_s() / 1e12, 1)
+       << " T FP32 operations/s, " << fixed(p->sfu_ops_per_s() / 1e12, 2)
+       << " T SFU results/s; memory " << fixed(2 * p->memory_clock_khz / 1e6, 3) << " GT/s x "
+       << p->memory_bus_bits << " bits = " << fixed(p->bytes_per_s() / 1e9, 0) << " GB/s. "
+       << kPeaksSource << ". The GL paths on this card are held to the same figures.\n\n";
+  } else {
+    md << "No card's peaks: " << result.peaks.why_not << ". The floors read n/a.\n\n";
+  }
+  md << "Work is counted from the generated code's operations times the evaluations each path "
+        "reports (Frame steps), shading included, each evaluation at the cost of f alone; bytes "
+        "are every channel the frame writes. A floor is that work at the card's peak rate; the "
+        "largest binds. % of floor = 100 x floor / GPU p50 (100 % runs at the floor).\n\n";
+  MarkdownTable t({"scene", "configuration", "size", "path", "G FP32 ops", "G SFU ops",
+                   "MB written", "FP32 ms", "SFU ms", "bytes ms", "floor ms", "binds",
+                   "GPU p50 ms", "% of floor"},
+                  "llllrrrrrrrlrr");
+  for (const BenchRow& r : result.rows) {
+    if (!r.ok() || !r.work) continue;
+    const std::string size = std::to_string(r.width) + "x" + std::to_string(r.height);
+    std::vector<std::string> cells = {r.scene,
+                                      r.configuration(),
+                                      size,
+                                      r.path,
+                                      sig_cell(r.work->total.fp32 / 1e9),
+                                      sig_cell(r.work->total.sfu / 1e9),
+                                      sig_cell(r.work->bytes_written / 1e6)};
+    if (r.floor) {
+      cells.insert(cells.end(),
+                   {sig_cell(r.floor->fp32_ms), sig_cell(r.floor->sfu_ms),
+                    sig_cell(r.floor->bytes_ms), sig_cell(r.floor->floor_ms), r.floor->binds,
+                    r.gpu_time_na.empty() ? fixed(r.gpu_ms.p50, 3) : "n/a",
+                    fixed(r.percent_of_floor, 1)});
+    } else {
+      cells.insert(cells.end(), {"n/a", "n/a", "n/a", "n/a", "-", "-", "n/a: " + r.floor_na});
+    }
+    t.add(cells);
+  }
+  md << t.str() << "\n";
+  return md.str();
+}
+
+}  // namespace isotrace
