@@ -7,21 +7,30 @@
 
 namespace isotrace::cuda {
 
+std::optional<std::string> device_missing(int ordinal) {
+  if (auto why = Driver::unavailable_reason()) return why;
+  const Driver& d = Driver::get();
+  int count = 0;
+  if (CUresult r = d.cuDeviceGetCount(&count); r != CUDA_SUCCESS)
+    return "cuDeviceGetCount: " + d.describe(r);
+  if (ordinal < 0 || ordinal >= count)
+    return "no CUDA device " + std::to_string(ordinal) + " (this host has " +
+           std::to_string(count) + ")";
+  return std::nullopt;
+}
+
 DevicePeaksOrWhy read_device_peaks(int ordinal) {
   DevicePeaksOrWhy out;
-  if (auto why = Driver::unavailable_reason()) {
-    out.why_not = "no CUDA device to read peaks from: " + *why;
+  if (Driver::unavailable_reason()) {
+    out.why_not = "no CUDA device to read peaks from: " + *Driver::unavailable_reason();
+    return out;
+  }
+  if (auto why = device_missing(ordinal)) {
+    out.why_not = *why;
     return out;
   }
   try {
     const Driver& d = Driver::get();
-    int count = 0;
-    ISOTRACE_CU(d, cuDeviceGetCount(&count));
-    if (ordinal < 0 || ordinal >= count) {
-      out.why_not = "no CUDA device " + std::to_string(ordinal) + " (this host has " +
-                    std::to_string(count) + ")";
-      return out;
-    }
     CUdevice device = 0;
     ISOTRACE_CU(d, cuDeviceGet(&device, ordinal));
     char name[256] = {};

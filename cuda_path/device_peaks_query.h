@@ -11,4 +11,8 @@ namespace isotrace::cuda {
 // count is named), a compute capability the rate table lacks. Makes no context.
 DevicePeaksOrWhy read_device_peaks(int ordinal);
 
+// Why CUDA device `ordinal` cannot be opened ("no CUDA device 3 (this host has 1)", or the
+// driver's own reason), or nullopt when it exists.
+std::optional<std::string> device_missing(int ordinal);
+
 }  // namespace isotrace::cuda

@@ -259,9 +259,37 @@ std::vector<Candidate> list_devices(PFNEGLQUERYDEVICESEXTPROC query_devices,
   return out;
 }
 
+// The candidates --device N allows. NVIDIA devices are matched by CUDA ordinal, so that GL and
+// CUDA land on the same card (interop and the floors' peaks need that); where no EGL device is
+// NVIDIA's (Mesa alone), N is the place in EGL's own order. -1 keeps every candidate.
+std::vector<Candidate> chosen_device(const std::vector<Candidate>& all, int device) {
+  if (device < 0) return all;
+  std::vector<Candidate> out;
+  std::string cuda_ordinals;
+  for (const Candidate& c : all)
+    if (c.cuda >= 0) {
+      cuda_ordinals += (cuda_ordinals.empty() ? "" : ", ") + std::to_string(c.cuda);
+      if (c.cuda == device) out.push_back(c);
+    }
+  if (!cuda_ordinals.empty()) {
+    if (out.empty())
+      throw Error("egl: no EGL device is CUDA device " + std::to_string(device) +
+                      " (EGL's NVIDIA devices are CUDA devices " + cuda_ordinals + ")",
+                  {}, "--device");
+    return out;
+  }
+  for (const Candidate& c : all)
+    if (c.index == device) out.push_back(c);
+  if (out.empty())
+    throw Error("egl: no EGL device " + std::to_string(device) + " (there are " +
+                    std::to_string(all.size()) + ", none of them NVIDIA's)",
+                {}, "--device");
+  return out;
+}
+
 }  // namespace
 
-std::unique_ptr<Context> create_egl_context(int pbuffer_width, int pbuffer_height) {
+std::unique_ptr<Context> create_egl_context(int pbuffer_width, int pbuffer_height, int device) {
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!has_extension(client, "EGL_EXT_device_enumeration") &&
       !has_extension(client, "EGL_EXT_device_base")) {
@@ -273,7 +301,8 @@ std::unique_ptr<Context> create_egl_context(int pbuffer_width, int pbuffer_heigh
   auto get_display = egl_proc<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
   if (!query_devices || !get_display) throw Error("egl: eglQueryDevicesEXT is missing");
 
-  const std::vector<Candidate> candidates = list_devices(query_devices, query_string, query_attrib);
+  const std::vector<Candidate> candidates =
+      chosen_device(list_devices(query_devices, query_string, query_attrib), device);
   if (candidates.empty()) throw Error("egl: no EGL device");
   std::string why;
   for (const Candidate& c : candidates) {

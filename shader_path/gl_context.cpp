@@ -61,15 +61,17 @@ void Context::finish_setup(ProcLoader loader, std::string device) {
   }
 }
 
-std::unique_ptr<Context> create_headless_context(Backend backend) {
+std::unique_ptr<Context> create_headless_context(Backend backend, int device) {
   switch (backend) {
     case Backend::egl:
-      return create_egl_context();
+      return create_egl_context(0, 0, device);
     case Backend::osmesa:
       return create_osmesa_context();
     case Backend::automatic:
       break;
   }
+  // A GPU asked for by number is EGL's to give: OSMesa in its place would run on the CPU.
+  if (device >= 0) return create_egl_context(0, 0, device);
   std::string why;
   try {
     return create_egl_context();

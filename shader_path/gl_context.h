@@ -53,12 +53,15 @@ class Context {
 // A headless context. `automatic` tries EGL, then OSMesa. A back end that cannot give a
 // GL 4.5 core context throws isotrace::Error with one line saying why
 // ("egl: no EGL device gives GL 4.5 core (...); osmesa: libOSMesa.so.8 not found").
-std::unique_ptr<Context> create_headless_context(Backend backend);
+// `device` >= 0 (--device) asks EGL for that GPU and no other (egl_context.cpp says how it is
+// found); OSMesa, which has no devices, is then not tried in its place. -1: the first that works.
+std::unique_ptr<Context> create_headless_context(Backend backend, int device = -1);
 
 // The back ends, for callers that want one in particular.
 // With a size, the EGL context renders into a pbuffer of that size, which is then its default
 // framebuffer (framebuffer 0): what `isotrace view --offscreen` draws its window into.
-std::unique_ptr<Context> create_egl_context(int pbuffer_width = 0, int pbuffer_height = 0);
+std::unique_ptr<Context> create_egl_context(int pbuffer_width = 0, int pbuffer_height = 0,
+                                            int device = -1);
 std::unique_ptr<Context> create_osmesa_context();
 
 }  // namespace isotrace::gl

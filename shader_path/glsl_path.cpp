@@ -6,7 +6,7 @@
 namespace isotrace {
 
 GlslPath::GlslPath(GlslPathOptions options)
-    : options_(options), context_(gl::create_headless_context(options.backend)) {}
+    : options_(options), context_(gl::create_headless_context(options.backend, options.device)) {}
 
 GlslPath::~GlslPath() {
   // The GL objects belong to this path's context: make it current before deleting them.
@@ -50,19 +50,19 @@ RenderResult GlslPath::render(const Plan& plan, const RenderRequest& request) {
   return renderer_->render(plan, request);
 }
 
-std::optional<std::string> glsl_unavailable_reason(gl::Backend backend) {
+std::optional<std::string> glsl_unavailable_reason(gl::Backend backend, int device) {
   static std::mutex mutex;
-  static std::map<gl::Backend, std::optional<std::string>> known;
+  static std::map<std::pair<gl::Backend, int>, std::optional<std::string>> known;
   std::lock_guard<std::mutex> lock(mutex);
-  const auto found = known.find(backend);
+  const auto found = known.find({backend, device});
   if (found != known.end()) return found->second;
   std::optional<std::string> why;
   try {
-    gl::create_headless_context(backend);
+    gl::create_headless_context(backend, device);
   } catch (const Error& e) {
     why = e.message();
   }
-  known[backend] = why;
+  known[{backend, device}] = why;
   return why;
 }
 

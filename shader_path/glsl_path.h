@@ -24,6 +24,7 @@ struct GlslPathOptions {
   int timer_depth = 8;                           // frames between a query and its read
   glsl::ComputeGroup group;                      // glsl-compute: --gl-workgroup WxH
   codegen::Specialization specialize = codegen::kDefaultSpecialization;  // --specialize
+  int device = -1;  // --device: the GPU by CUDA ordinal (gl_context.h); -1 the first that works
 };
 
 class GlslPath : public Path {
@@ -55,6 +56,6 @@ class GlslPath : public Path {
 
 // Why a GLSL path cannot run with this back end here, or nullopt when it can. Opens (and closes)
 // a context once per back end and remembers the answer, so later calls are free.
-std::optional<std::string> glsl_unavailable_reason(gl::Backend backend);
+std::optional<std::string> glsl_unavailable_reason(gl::Backend backend, int device = -1);
 
 }  // namespace isotrace

@@ -70,6 +70,10 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
           },
           "WxH"))
       ->capture_default_str();
+  cmd.add_option("--device", options.device,
+                 "GPU paths: the GPU by CUDA ordinal; cuda opens it, EGL takes the device on it "
+                 "(default: CUDA device 0, EGL's first that works)")
+      ->check(whole_number_from(0));
   cmd.add_flag("--fast-math", options.fast_math, "cuda: --use_fast_math");
   cmd.add_flag("--no-cache", options.no_cache, "cuda: bypass the module cache");
 }

@@ -18,7 +18,8 @@ struct PathOptions {
   codegen::Specialization specialize = codegen::kDefaultSpecialization;
   // Every GPU path: the card, by CUDA ordinal (--device). cuda opens that device; EGL takes the
   // device that EGL_NV_device_cuda names so, or where no EGL device is NVIDIA's, the N-th one.
-  int device = 0;
+  // -1: not chosen (cuda device 0; EGL's first device that gives GL 4.5, else OSMesa).
+  int device = -1;
 };
 
 }  // namespace isotrace

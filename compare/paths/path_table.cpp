@@ -1,5 +1,7 @@
 #include "compare/paths/path_table.h"
 
+#include <algorithm>
+
 #include "common/cpu/cpu_path.h"
 #include "common/error.h"
 #include "common/reference/reference_path.h"
@@ -24,12 +26,13 @@ std::optional<std::string> always_available(const PathOptions&) {
 }
 
 std::optional<std::string> gl_unavailable(const PathOptions& options) {
-  return glsl_unavailable_reason(backend_of(options));
+  return glsl_unavailable_reason(backend_of(options), options.device);
 }
 
-std::optional<std::string> cuda_unavailable(const PathOptions&) {
+std::optional<std::string> cuda_unavailable([[maybe_unused]] const PathOptions& options) {
 #ifdef ISOTRACE_HAVE_CUDA
-  return cuda::CudaPath::unavailable_reason();
+  if (auto why = cuda::CudaPath::unavailable_reason()) return why;
+  return cuda::device_missing(std::max(options.device, 0));
 #else
   return std::string("this build has no CUDA path (NVRTC or cuda.h not found at configure time)");
 #endif
@@ -48,6 +51,7 @@ GlslPathOptions glsl_options(glsl::Variant variant, const PathOptions& options) 
   o.variant = variant;
   o.backend = backend_of(options);
   o.specialize = options.specialize;
+  o.device = options.device;
   const auto group = glsl::parse_compute_group(options.gl_workgroup);
   if (!group)
     throw Error("--gl-workgroup: expected WIDTHxHEIGHT with at most 1024 invocations, got '" +
@@ -72,7 +76,7 @@ std::unique_ptr<Path> make_cuda([[maybe_unused]] const PathOptions& options) {
   o.no_cache = options.no_cache;
   o.arch = options.arch;
   o.specialize = options.specialize;
-  o.device = options.device;
+  o.device = std::max(options.device, 0);
   return std::make_unique<cuda::CudaPath>(o);
 #else
   throw Error("cuda: unavailable (this build has no CUDA path)", {}, "--path");
@@ -131,7 +135,7 @@ std::unique_ptr<Path> make_path(const std::string& name, const PathOptions& opti
 
 DevicePeaksOrWhy device_peaks([[maybe_unused]] const PathOptions& options) {
 #ifdef ISOTRACE_HAVE_CUDA
-  return cuda::read_device_peaks(options.device);
+  return cuda::read_device_peaks(std::max(options.device, 0));
 #else
   return {std::nullopt, "this build has no CUDA path, which reads the card's peaks"};
 #endif

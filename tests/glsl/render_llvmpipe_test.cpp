@@ -266,5 +266,15 @@ TEST(GlslAvailability, EglAndOsmesaBothOfferGl45CoreHere) {
   }
 }
 
+// --device on a machine whose only EGL device is Mesa's: device 0 is that one, and a device
+// that does not exist is refused by number, with the count, rather than replaced by OSMesa.
+TEST(GlslDevice, DeviceZeroIsMesasAndAMissingDeviceIsRefusedByNumber) {
+  EXPECT_FALSE(glsl_unavailable_reason(gl::Backend::automatic, 0).has_value());
+  const auto why = glsl_unavailable_reason(gl::Backend::automatic, 7);
+  ASSERT_TRUE(why.has_value());
+  EXPECT_NE(why->find("no EGL device 7 (there are "), std::string::npos) << *why;
+  EXPECT_EQ(why->find("osmesa"), std::string::npos) << "OSMesa is no stand-in for a GPU: " << *why;
+}
+
 }  // namespace
 }  // namespace isotrace
