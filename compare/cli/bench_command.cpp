@@ -8,6 +8,8 @@
 #include "compare/cli/progress_bar.h"
 #include "compare/harness/accuracy.h"
 #include "compare/harness/bench_matrix.h"
+#include "compare/harness/bench_merge.h"
+#include "compare/report/bench_input.h"
 #include "compare/report/bench_markdown.h"
 #include "compare/report/bench_output.h"
 #include "compare/report/build_info.h"
@@ -20,6 +22,37 @@
 
 namespace isotrace {
 
+namespace {
+
+// The files of one bench result: PREFIX.csv, .json, .md and .html, and the summary on `out`.
+// `bench` and `bench-merge` write the same files from a result.
+void write_bench_result(const BenchResult& result, const std::string& prefix, bool json,
+                        std::ostream& out) {
+  const std::vector<std::string> files = write_bench_files(result, prefix);
+  // The tables for a reader, as Markdown and as one self-contained page beside it.
+  const std::string md =
+      result.poster ? poster_markdown(result) : bench_markdown(result, utc_timestamp());
+  write_text_file(prefix + ".md", md);
+  const std::filesystem::path path(prefix);
+  const std::string dir = path.has_parent_path() ? path.parent_path().string() : ".";
+  write_html_report(result.poster ? "The poster's experiment" : "isotrace bench", md, dir,
+                    path.filename().string() + ".html");
+  if (json) {
+    out << bench_summary_json(result, {files[0], files[1], prefix + ".md", prefix + ".html"});
+    return;
+  }
+  out << result.rows.size() << " rows -> " << printable_text(files[0]) << ", "
+      << printable_text(files[1]) << ", " << printable_text(prefix) << ".md, "
+      << printable_text(prefix) << ".html\n";
+  if (result.poster) out << "\n" << md;
+}
+
+void check_bench_outputs(const std::string& prefix) {
+  for (const char* ext : {".csv", ".json", ".md", ".html"}) check_file_output(prefix + ext, "-o");
+}
+
+}  // namespace
+
 int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress,
               std::ostream& err) {
   if (args.output.empty()) throw Error("an output prefix is required (-o FILE_PREFIX)", {}, "-o");
@@ -28,8 +61,15 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress,
                 "--poster");
   if (!args.poster && args.scenes.empty())
     throw Error("give scene files, or --poster for the poster's experiment", {}, "scenes");
+  std::optional<Shard> shard;
+  if (!args.shard.empty()) shard = parse_shard(args.shard);
+  // A slice writes files of its own, so that every slice of a job array can share one -o.
+  const std::string prefix =
+      shard ? args.output + "-shard" + std::to_string(shard->index) + "of" +
+                  std::to_string(shard->count)
+            : args.output;
   // Before the matrix runs (minutes): each file it will write can be written.
-  for (const char* ext : {".csv", ".json", ".md", ".html"}) check_file_output(args.output + ext, "-o");
+  check_bench_outputs(prefix);
 
   BenchSpec spec;
   if (args.poster) {
@@ -43,6 +83,7 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress,
     spec.refiners = args.refiners;
   }
   spec.steps = args.steps;
+  spec.shard = shard;
   // Static findings only: a bench keeps no frame per row to look at afterwards.
   WarningReport warnings(err, args.strict);
   warnings.add(sweep_warnings(spec.scenes, spec.tests, spec.steps));
@@ -64,26 +105,20 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress,
       rows(done, total, "certifying the reference, rows");
     };
   if (args.accuracy) spec.accuracy = reference_accuracy_hook(reference);
-  const BenchResult result = run_bench_matrix(spec);
+  BenchResult result = run_bench_matrix(spec);
+  result.poster = args.poster;
   if (bar) bar->finish();
+  write_bench_result(result, prefix, args.json, out);
+  return 0;
+}
 
-  const std::vector<std::string> files = write_bench_files(result, args.output);
-  // The tables for a reader, as Markdown and as one self-contained page beside it.
-  const std::string md = args.poster ? poster_markdown(result) : bench_markdown(result, utc_timestamp());
-  write_text_file(args.output + ".md", md);
-  const std::filesystem::path prefix(args.output);
-  const std::string dir = prefix.has_parent_path() ? prefix.parent_path().string() : ".";
-  write_html_report(args.poster ? "The poster's experiment" : "isotrace bench", md, dir,
-                    prefix.filename().string() + ".html");
-  if (args.json) {
-    out << bench_summary_json(result,
-                              {files[0], files[1], args.output + ".md", args.output + ".html"});
-    return 0;
-  }
-  out << result.rows.size() << " rows -> " << printable_text(files[0]) << ", "
-      << printable_text(files[1]) << ", " << printable_text(args.output) << ".md, "
-      << printable_text(args.output) << ".html\n";
-  if (args.poster) out << "\n" << md;
+int run_bench_merge(const BenchMergeArgs& args, std::ostream& out) {
+  if (args.output.empty()) throw Error("an output prefix is required (-o FILE_PREFIX)", {}, "-o");
+  if (args.slices.empty()) throw Error("give the slices' .json files", {}, "slices");
+  check_bench_outputs(args.output);
+  std::vector<BenchSlice> slices;
+  for (const std::string& file : args.slices) slices.push_back({file, read_bench_json(file)});
+  write_bench_result(merge_bench_slices(slices), args.output, args.json, out);
   return 0;
 }
 
@@ -113,10 +148,26 @@ Subcommand add_bench_command(CLI::App& app) {
   auto summary = std::make_shared<SummaryFlags>();
   add_summary_flags(*cmd, *summary);
   add_strict_flag(*cmd, args->strict);
+  cmd->add_option("--shard", args->shard,
+                  "i/n: run the i-th of n slices of the matrix only (cell c is slice c mod n + 1), "
+                  "written to FILE_PREFIX-shard<i>of<n>.*; join them with bench-merge");
   return {cmd, [args, summary] {
             args->json = summary->json;
             return run_bench(*args, std::cout, summary->quiet ? nullptr : &std::cerr);
           }};
+}
+
+Subcommand add_bench_merge_command(CLI::App& app) {
+  auto args = std::make_shared<BenchMergeArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench-merge",
+      "join the slices of a sharded bench (bench --shard i/n) into one CSV, JSON and report");
+  cmd->add_option("slices", args->slices, "every slice's FILE_PREFIX-shard<i>of<n>.json")
+      ->required();
+  cmd->add_option("-o,--output", args->output, "FILE_PREFIX: writes .csv, .json, .md, .html")
+      ->required();
+  cmd->add_flag("--json", args->json, "print the summary as one JSON object");
+  return {cmd, [args] { return run_bench_merge(*args, std::cout); }};
 }
 
 }  // namespace isotrace

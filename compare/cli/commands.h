@@ -69,6 +69,13 @@ struct BenchArgs {
   bool accuracy = true;
   bool json = false;  // --json: the summary as JSON
   bool strict = false;
+  std::string shard;  // --shard i/n: this slice only, written to FILE_PREFIX-shard<i>of<n>.*
+};
+
+struct BenchMergeArgs {
+  std::vector<std::string> slices;  // the slices' .json files
+  std::string output;               // FILE_PREFIX, as bench's
+  bool json = false;
 };
 
 struct ParetoArgs {
@@ -106,6 +113,8 @@ int run_compare(const CompareArgs& args, std::ostream& out, std::ostream& err = 
 // `progress` (stderr from the CLI; may be null) gets the progress bar.
 int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress,
               std::ostream& err = std::cerr);
+// bench-merge: reads every slice, merges them (bench_merge.h), writes the files as bench does.
+int run_bench_merge(const BenchMergeArgs& args, std::ostream& out);
 // Writes DIR/pareto.svg, .csv and .json (compare/pareto.h) and prints the front.
 int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* progress,
                        std::ostream& err = std::cerr);
@@ -116,6 +125,7 @@ Subcommand add_check_command(CLI::App& app);
 Subcommand add_render_command(CLI::App& app);
 Subcommand add_compare_command(CLI::App& app);
 Subcommand add_bench_command(CLI::App& app);
+Subcommand add_bench_merge_command(CLI::App& app);
 Subcommand add_pareto_command(CLI::App& app);
 Subcommand add_view_command(CLI::App& app);
 

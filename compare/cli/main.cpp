@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const Subcommand commands[] = {
       add_check_command(app), add_render_command(app), add_compare_command(app),
-      add_bench_command(app), add_pareto_command(app), add_view_command(app),
+      add_bench_command(app), add_bench_merge_command(app), add_pareto_command(app), add_view_command(app),
   };
   try {
     app.parse(argc, argv);

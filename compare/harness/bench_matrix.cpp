@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -101,6 +102,26 @@ BenchRow row_of(const Cell& cell, const std::string& path, const RenderRequest& 
   return row;
 }
 
+// FNV-1a of everything that decides which rows a matrix has and how they were made: slices of
+// one matrix have the same key, and a slice run with another option does not.
+std::string matrix_key_of(const BenchSpec& spec, const std::vector<Cell>& cells,
+                          const std::vector<std::string>& refused) {
+  std::string text;
+  for (const Cell& c : cells) text += c.label + "|" + c.plan.scene_path + "\n";
+  for (const std::string& r : refused) text += "refused " + r + "\n";
+  for (const std::string& p : spec.paths) text += "path " + p + "\n";
+  const PathOptions& o = spec.path_options;
+  text += "baseline " + spec.baseline + "\nframes " + std::to_string(spec.request.warmup) + " " +
+          std::to_string(spec.request.frames) + "\ngl " + o.gl + " " + o.gl_workgroup +
+          "\ncuda " + (o.fast_math ? "fast " : "precise ") + o.arch + "\nspecialize " +
+          std::string(codegen::name_of(o.specialize)) + "\n";
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
 // Paths made on first use and kept for the whole matrix.
 class LivePaths {
  public:
@@ -127,6 +148,23 @@ class LivePaths {
 };
 
 }  // namespace
+
+Shard parse_shard(const std::string& text, const std::string& key) {
+  const size_t slash = text.find('/');
+  auto whole = [](const std::string& s, int& out) {
+    if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos)
+      return false;
+    out = std::stoi(s);
+    return true;
+  };
+  Shard shard;
+  if (slash == std::string::npos || !whole(text.substr(0, slash), shard.index) ||
+      !whole(text.substr(slash + 1), shard.count) || shard.count < 1 || shard.index < 1 ||
+      shard.index > shard.count)
+    throw Error("expected i/n, the i-th of n slices with 1 <= i <= n (2/4), got '" + text + "'",
+                {}, key);
+  return shard;
+}
 
 ImageSize parse_image_size(const std::string& text, const std::string& key) {
   const auto size = parse_width_x_height(text);
@@ -191,6 +229,21 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
   if (spec.request.frames < 1) throw Error("--frames must be at least 1", {}, "--frames");
   BenchResult result;
   const std::vector<Cell> cells = plan_cells(spec, result.refused);
+  result.matrix_cells = cells.size();
+  result.matrix_key = matrix_key_of(spec, cells, result.refused);
+  result.shard = spec.shard;
+  if (spec.shard && size_t(spec.shard->count) > cells.size())
+    throw Error("--shard " + std::to_string(spec.shard->index) + "/" +
+                    std::to_string(spec.shard->count) + ": the matrix has " +
+                    std::to_string(cells.size()) + " cells, so at most " +
+                    std::to_string(cells.size()) + " slices",
+                {}, "--shard");
+  // The cells of this slice: every cell of the matrix keeps its index, so that slices merge
+  // back into the unsliced order.
+  std::vector<size_t> slice;
+  for (size_t c = 0; c < cells.size(); ++c)
+    if (!spec.shard || int(c % size_t(spec.shard->count)) == spec.shard->index - 1)
+      slice.push_back(c);
   if (spec.log)
     for (const std::string& line : result.refused) *spec.log << line << "\n";
 
@@ -220,8 +273,7 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
   // on the geometry -- the accuracy hook's reference above all, seconds per frame -- is
   // computed once per (scene, size) and serves every test, refiner and step row while it is
   // the newest. The rows still come out in the documented order.
-  std::vector<size_t> render_order(cells.size());
-  for (size_t i = 0; i < cells.size(); ++i) render_order[i] = i;
+  std::vector<size_t> render_order = slice;
   std::stable_sort(render_order.begin(), render_order.end(), [&](size_t a, size_t b) {
     const Plan &pa = cells[a].plan, &pb = cells[b].plan;
     return std::tuple(cells[a].scene, pa.image.width, pa.image.height) <
@@ -230,7 +282,7 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
 
   LivePaths live(spec, result);
   std::vector<std::vector<BenchRow>> rows_of_cell(cells.size());
-  const size_t total = cells.size() * order.size();
+  const size_t total = slice.size() * order.size();
   size_t done = 0;
   for (size_t c : render_order) {
     const Cell& cell = cells[c];
@@ -251,6 +303,7 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
         continue;
       }
       BenchRow row = row_of(cell, name, spec.request);
+      row.cell = c;
       row.device = path->device();
       row.gpu_time_na = gpu_time_not_meaningful(name, row.device);
       row.baseline = result.baseline;

@@ -22,6 +22,16 @@
 
 namespace isotrace {
 
+// One slice of a bench matrix (`bench --shard i/n`): cell c of the matrix, in the order of the
+// rows, belongs to slice (c mod n) + 1, so that every slice gets a share of each scene and size.
+struct Shard {
+  int index = 1;  // 1 .. count
+  int count = 1;
+};
+
+// "2/4" -> {2, 4}; isotrace::Error naming `key` for anything but whole numbers 1 <= i <= n.
+Shard parse_shard(const std::string& text, const std::string& key = "--shard");
+
 struct BenchSpec {
   std::vector<std::string> scenes;  // scene files
   std::vector<std::string> paths{"all"};
@@ -37,11 +47,13 @@ struct BenchSpec {
   AccuracyHook accuracy;  // extra columns per row; empty: none
   PathRegistry registry;
   std::ostream* log = nullptr;  // paths that cannot run, failures, the baseline chosen
+  std::optional<Shard> shard;   // run this slice of the matrix only
   // Called after each row with (rows done, rows in all, what the row was).
   std::function<void(size_t done, size_t total, const std::string& row)> progress;
 };
 
 struct BenchRow {
+  size_t cell = 0;  // the cell's place in the whole matrix (of every slice), for bench-merge
   std::string scene, scene_path, path, device;
   std::string cuda_math;  // "fast-math on|off" for cuda rows, else empty
   std::string gl_work_group;  // "8x8" (--gl-workgroup) for glsl-compute rows, else empty
@@ -90,6 +102,13 @@ struct BenchResult {
   RenderRequest request;
   PathOptions path_options;
   DevicePeaksOrWhy peaks;  // the card of --device, for the rows' floors
+  bool poster = false;     // the poster's experiment (its Markdown is the poster's table)
+  // A slice's place (bench --shard), the matrix's cell count and a key of everything that
+  // defines the matrix (cells, paths asked for, frames, path options, baseline): slices of one
+  // matrix share the key, and bench-merge refuses slices that do not.
+  std::optional<Shard> shard;
+  size_t matrix_cells = 0;
+  std::string matrix_key;
 };
 
 // Whether a row ran on the card `peaks` describes: a cuda row names it, a GL row on it gives

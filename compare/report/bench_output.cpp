@@ -188,6 +188,7 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
     nlohmann::json accuracy = nlohmann::json::object();
     for (const auto& [k, v] : r.accuracy) accuracy[k] = json_number(v);
     nlohmann::json j = {
+        {"cell", r.cell},
         {"scene", r.scene},         {"scene_path", r.scene_path},
         {"path", r.path},           {"device", r.device},
         {"cuda_math", r.cuda_math}, {"gl_work_group", r.gl_work_group},
@@ -227,9 +228,17 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
         {"frames", result.request.frames},
         {"gl", result.path_options.gl},
         {"fast_math", result.path_options.fast_math},
+        {"arch", result.path_options.arch},
+        {"gl_workgroup", result.path_options.gl_workgroup},
+        {"device", result.path_options.device},
         {"specialize", codegen::name_of(result.path_options.specialize)}}},
       {"unavailable", skipped},
       {"refused", result.refused},
+      {"poster", result.poster},
+      {"matrix", {{"cells", result.matrix_cells}, {"key", result.matrix_key}}},
+      {"shard", result.shard ? nlohmann::json{{"index", result.shard->index},
+                                              {"count", result.shard->count}}
+                             : nlohmann::json(nullptr)},
       {"peaks", result.peaks.peaks ? json_peaks(*result.peaks.peaks)
                                    : nlohmann::json{{"n/a", result.peaks.why_not}}},
       {"rows", rows},
