@@ -28,3 +28,7 @@ isotrace_add_gtest(reference_test LABEL cpu
 isotrace_add_gtest(accuracy_test LABEL cpu
   SOURCES accuracy_test.cpp
   LIBS isotrace_harness)
+
+isotrace_add_gtest(heavy_scenes_test LABEL cpu
+  SOURCES heavy_scenes_test.cpp
+  LIBS isotrace_harness)
