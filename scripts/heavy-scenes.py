@@ -150,21 +150,22 @@ material = {{ color = [0.35, 0.6, 0.9], specular = 0.5, shininess = 48 }}
 ''')
 
 
-def ripples_16():
-    # Sixteen plane waves of growing frequency on the unit sphere: directions on a Fibonacci
-    # sphere, frequencies 3 to 10.5, phases spread over the circle.
+def ripples_8():
+    # Eight plane waves of growing frequency on the unit sphere: directions on a Fibonacci
+    # sphere, frequencies 3 to 10, phases spread over the circle.
     waves = []
-    for k, (dx, dy, dz) in enumerate(fibonacci_sphere(16, 1.0, 0.5)):
-        w = 3.0 + 0.5 * k
-        phase = 2 * math.pi * k / 16
+    for k, (dx, dy, dz) in enumerate(fibonacci_sphere(8, 1.0, 0.5)):
+        w = 3.0 + 1.0 * k
+        phase = 2 * math.pi * k / 8
         waves.append(f"sin({w * dx:.5f}*x + {w * dy:.5f}*y + {w * dz:.5f}*z + {phase:.5f})")
-    f = "x^2 + y^2 + z^2 - 1 + 0.04*(" + " + ".join(waves) + ")"
-    write("ripples-16.toml", f'''# The unit sphere rippled by sixteen plane waves: f = |p|^2 - 1 + 0.04 sum_k sin(w_k . p + phi_k),
-# directions on a Fibonacci sphere, frequencies 3 to 10.5 (scripts/heavy-scenes.py). A cheap
-# shape with expensive arithmetic: sixteen sines an evaluation, so the special-function units
-# bind. |0.04 sum| <= 0.64 keeps |p|^2 within 1 -+ 0.64: the surface lies between radius 0.6
-# and 1.28, inside the bounds.
-name = "ripples-16"
+    f = "x^2 + y^2 + z^2 - 1 + 0.08*(" + " + ".join(waves) + ")"
+    write("ripples-8.toml", f'''# The unit sphere rippled by eight plane waves: f = |p|^2 - 1 + 0.08 sum_k sin(w_k . p + phi_k),
+# directions on a Fibonacci sphere, frequencies 3 to 10 (scripts/heavy-scenes.py). A cheap
+# shape with expensive arithmetic: eight sines an evaluation, so the special-function units
+# bind. |0.08 sum| <= 0.64 keeps |p|^2 within 1 -+ 0.64: the surface lies between radius 0.6
+# and 1.28, inside the bounds. (Eight, not more: NVRTC spends about 0.15 s on each precise
+# sine, and every scene's kernel is compiled in CI.)
+name = "ripples-8"
 
 [camera]
 eye = [0.0, 0.8, 3.6]
@@ -198,4 +199,4 @@ if __name__ == "__main__":
     os.makedirs(OUT, exist_ok=True)
     chmutov_50()
     blobby_75()
-    ripples_16()
+    ripples_8()

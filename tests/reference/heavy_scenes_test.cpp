@@ -1,5 +1,5 @@
 // The heavy scenes of Singh and Narayanan's claims (scenes/heavy/: an algebraic surface of
-// order 50, Blinn's blobby with 75 spheres, sixteen sine ripples): each loads, `check` finds
+// order 50, Blinn's blobby with 75 spheres, eight sine ripples): each loads, `check` finds
 // nothing to warn about, Descartes' test is refused cleanly (every f is beyond its degree 12),
 // and the cpu path at a small size meets the certified reference within the poster's limits:
 // at most one pixel in a thousand wrong, the median |dt| within the march tolerance, no invalid
@@ -55,7 +55,7 @@ TEST_P(HeavyScene, CpuPathMeetsTheReferenceWithinThePostersLimits) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, HeavyScene,
-                         ::testing::Values("chmutov-50", "blobby-75", "ripples-16"),
+                         ::testing::Values("chmutov-50", "blobby-75", "ripples-8"),
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& c : name)
