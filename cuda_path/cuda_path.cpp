@@ -1,6 +1,8 @@
 #include "cuda_path/cuda_path.h"
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
 
 #include "common/error.h"
 #include "cuda_path/device_context.h"
@@ -100,13 +102,16 @@ const Module& CudaPath::module_for(const codegen::GpuProgram& program) {
   const std::string key = cache_key(source, copts);
   if (auto it = modules_.find(key); it != modules_.end()) {
     last_compile_ = {copts.arch, nvrtc_options(copts),        key, false,
-                     true,       ms_between(t0, Clock::now())};
+                     true,       ms_between(t0, Clock::now()), resources_[key]};
     return *it->second;
   }
   const CompiledKernel compiled = compile_kernel(source, copts);
   auto it = modules_.emplace(key, std::make_unique<Module>(*context_, compiled.cubin)).first;
-  last_compile_ = {
-      copts.arch, compiled.options, key, compiled.from_cache, false, ms_between(t0, Clock::now())};
+  std::optional<KernelResources> resources = compiled.resources;
+  if (resources) add_occupancy(*resources, copts.arch, kBlockWidth * kBlockHeight);
+  resources_[key] = resources;
+  last_compile_ = {copts.arch, compiled.options, key, compiled.from_cache, false,
+                   ms_between(t0, Clock::now()), resources};
   return *it->second;
 }
 
@@ -174,6 +179,18 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
     result.times.gpu_ms.push_back(double(gpu_ms));
   }
 
+  // Back to back: the same launches between one pair of events, so that the figure holds no
+  // event read per frame; the work is the frames' own (the buffers are written again).
+  if (request.overheads) {
+    start.record();
+    for (int f = 0; f < frames; ++f) launch();
+    stop.record();
+    result.times.back_to_back_ms = double(stop.elapsed_since(start)) / frames;
+    result.times.back_to_back_frames = frames;
+    ISOTRACE_CU(d, cuCtxSynchronize());
+    result.times.empty_kernel_ms = time_empty_kernel(grid_x, grid_y, frames);
+  }
+
   result.frame.metadata = plan.options();
   result.frame.metadata["path"] = name();
   result.frame.metadata["device"] = device();
@@ -182,7 +199,43 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   result.frame.metadata["specialize"] = std::string(codegen::name_of(options_.specialize));
   result.frame.metadata["cuda.nvrtc"] = nvrtc_version();
   result.frame.metadata["cuda.driver"] = std::to_string(d.version());
+  if (const auto& r = last_compile_.resources) {
+    result.frame.metadata["cuda.registers"] = std::to_string(r->registers);
+    result.frame.metadata["cuda.stack_bytes"] = std::to_string(r->stack_bytes);
+    result.frame.metadata["cuda.spill_bytes"] =
+        std::to_string(r->spill_store_bytes) + " stored, " + std::to_string(r->spill_load_bytes) +
+        " loaded";
+    if (r->max_warps > 0)
+      result.frame.metadata["cuda.occupancy"] = std::to_string(r->active_warps) + "/" +
+                                                std::to_string(r->max_warps) + " warps (" +
+                                                r->limited_by + ")";
+  }
   return result;
+}
+
+double CudaPath::time_empty_kernel(unsigned grid_x, unsigned grid_y, int frames) {
+  const Driver& d = context_->driver();
+  if (!empty_module_) {
+    KernelSource empty;
+    empty.text = std::string("extern \"C\" __global__ void ") + kEmptyKernelName + "() {}\n";
+    empty.file_name = "empty.cu";
+    empty.scene_name = "(empty kernel)";
+    empty_module_ = std::make_unique<Module>(
+        *context_, compile_kernel(empty, compile_options(options_, arch())).cubin);
+  }
+  const CUfunction kernel = empty_module_->function(kEmptyKernelName);
+  const Event start(*context_), stop(*context_);
+  std::vector<double> ms;
+  for (int f = 0; f < frames; ++f) {
+    start.record();
+    ISOTRACE_CU(d, cuLaunchKernel(kernel, grid_x, grid_y, 1, kBlockWidth, kBlockHeight, 1, 0,
+                                  nullptr, nullptr, nullptr));
+    stop.record();
+    ms.push_back(double(stop.elapsed_since(start)));
+  }
+  ISOTRACE_CU(d, cuCtxSynchronize());
+  std::nth_element(ms.begin(), ms.begin() + ptrdiff_t(ms.size() / 2), ms.end());
+  return ms[ms.size() / 2];
 }
 
 }  // namespace isotrace::cuda

@@ -37,6 +37,9 @@ struct CompileInfo {
   bool from_cache = false;  // the CUBIN came from the disk cache
   bool reused = false;      // the module was already loaded by this path: nothing compiled
   double compile_ms = 0.0;  // generation + NVRTC (or cache read) + module load
+  // ptxas's registers, stack and spills, with the occupancy of the 8 x 8 block on `arch`;
+  // nullopt when ptxas said nothing (kernel_resources.h).
+  std::optional<KernelResources> resources;
 };
 
 class CudaPath : public Path {
@@ -69,9 +72,14 @@ class CudaPath : public Path {
   // module, and the scene and parameters in its __constant__ memory.
   const Module& prepare_launch(const Plan& plan);
 
+  // An empty kernel over the plan's grid, timed as a frame is: median ms of `frames` launches.
+  double time_empty_kernel(unsigned grid_x, unsigned grid_y, int frames);
+
   CudaOptions options_;
   std::unique_ptr<DeviceContext> context_;
   std::map<std::string, std::unique_ptr<Module>> modules_;  // by cache key: loaded once
+  std::map<std::string, std::optional<KernelResources>> resources_;  // the same keys
+  std::unique_ptr<Module> empty_module_;  // the empty kernel, compiled on first use
   CompileInfo last_compile_;
 };
 

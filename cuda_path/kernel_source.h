@@ -16,6 +16,8 @@ namespace isotrace::cuda {
 inline constexpr const char* kKernelName = codegen::kKernelName;
 inline constexpr const char* kSceneSymbol = codegen::kSceneSymbol;    // SceneData<float>
 inline constexpr const char* kParamsSymbol = codegen::kParamsSymbol;  // ParamData (floats)
+// The empty kernel whose launch, between the frame's events, is the overhead in every frame time.
+inline constexpr const char* kEmptyKernelName = "isotrace_empty";
 // The thread block: 8 x 8 threads, so that each warp covers an 8 x 4 tile of pixels, whose
 // rays march alike (fewer lanes idle at divergent loop exits than with a 32 x 1 row).
 inline constexpr int kBlockWidth = 8;

@@ -70,12 +70,26 @@ std::optional<std::vector<char>> ModuleCache::load(const std::string& key) const
 }
 
 bool ModuleCache::store(const std::string& key, const std::vector<char>& cubin) const {
+  return write_atomically(file_for(key), cubin.data(), cubin.size());
+}
+
+bool ModuleCache::store_ptxas_log(const std::string& key, const std::string& log) const {
+  return write_atomically(directory_ / (key + ".ptxas.txt"), log.data(), log.size());
+}
+
+std::optional<std::string> ModuleCache::load_ptxas_log(const std::string& key) const {
+  std::ifstream in(directory_ / (key + ".ptxas.txt"), std::ios::binary);
+  if (!in) return std::nullopt;
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+bool ModuleCache::write_atomically(const std::filesystem::path& target, const char* data,
+                                   size_t size) const {
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
   if (ec) return false;
   // Unique per process and per call, so two writers never share a temporary file.
   static std::atomic<unsigned> counter{0};
-  const std::filesystem::path target = file_for(key);
   std::filesystem::path tmp = target;
   tmp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   // An interrupt while the module is written leaves no temporary file in the cache.
@@ -83,7 +97,7 @@ bool ModuleCache::store(const std::string& key, const std::vector<char>& cubin) 
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) return false;
-    out.write(cubin.data(), std::streamsize(cubin.size()));
+    out.write(data, std::streamsize(size));
     out.close();
     if (!out) {
       std::filesystem::remove(tmp, ec);

@@ -36,7 +36,14 @@ class ModuleCache {
   // cache that cannot store only costs time.
   bool store(const std::string& key, const std::vector<char>& cubin) const;
 
+  // ptxas's report of the module (registers, stack, spills: kernel_resources.h), kept beside
+  // it because a cache hit compiles nothing and so has no log. Written and read like the CUBIN;
+  // nullopt when absent.
+  bool store_ptxas_log(const std::string& key, const std::string& log) const;
+  std::optional<std::string> load_ptxas_log(const std::string& key) const;
+
  private:
+  bool write_atomically(const std::filesystem::path& target, const char* data, size_t size) const;
   std::filesystem::path directory_;
 };
 

@@ -155,6 +155,9 @@ std::vector<std::string> nvrtc_options(const CompileOptions& options) {
                                 "-default-device"};
   if (options.fast_math) o.push_back("--use_fast_math");
   if (options.line_info) o.push_back("-lineinfo");
+  // ptxas reports registers, stack frame and spills into the program log: what the bench keeps
+  // of every kernel, and what CI checks for sm_90 (kernel_resources.h).
+  o.push_back("-Xptxas=-v");
   return o;
 }
 
@@ -197,6 +200,8 @@ CompiledKernel compile_kernel(const KernelSource& source, const CompileOptions& 
     if (auto cubin = cache.load(result.cache_key)) {
       result.cubin = std::move(*cubin);
       result.from_cache = true;
+      if (auto log = cache.load_ptxas_log(result.cache_key))
+        result.resources = parse_ptxas_log(*log, kKernelName);
       return result;
     }
   }
@@ -229,7 +234,11 @@ CompiledKernel compile_kernel(const KernelSource& source, const CompileOptions& 
                 "--arch");
   result.cubin.resize(size);
   ISOTRACE_NVRTC(nvrtcGetCUBIN(prog.handle, result.cubin.data()));
-  if (!options.no_cache) cache.store(result.cache_key, result.cubin);
+  result.resources = parse_ptxas_log(result.log, kKernelName);
+  if (!options.no_cache) {
+    cache.store_ptxas_log(result.cache_key, result.log);
+    cache.store(result.cache_key, result.cubin);
+  }
   return result;
 }
 

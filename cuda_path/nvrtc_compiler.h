@@ -3,9 +3,11 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cuda_path/kernel_resources.h"
 #include "cuda_path/kernel_source.h"
 
 namespace isotrace::cuda {
@@ -24,6 +26,9 @@ struct CompiledKernel {
   std::string log;                   // NVRTC's log (warnings); empty on a cache hit
   std::string cache_key;
   bool from_cache = false;
+  // Registers, stack and spills of the kernel entry kKernelName, from ptxas (-Xptxas=-v; kept
+  // in the cache beside the CUBIN); nullopt when ptxas said nothing of it.
+  std::optional<KernelResources> resources;
 };
 
 // "13.0": the NVRTC this binary runs with (part of every cache key).

@@ -33,16 +33,47 @@ def chebyshev(n, v, memo=None):
     return text
 
 
-def write(name, text):
-    path = os.path.join(OUT, name)
-    with open(path, "w", encoding="utf-8") as f:
-        f.write(text)
+def write_scene(name, comment, eye, fov, march, light, surface, f, radius, material):
+    """scenes/heavy/NAME.toml: the comment, then one camera looking at the origin, a 1280x720
+    image, the [march] lines, one white light and one implicit surface in a bounding sphere."""
+    text = comment.strip("\n") + f'''
+name = "{name}"
+
+[camera]
+eye = {eye}
+target = [0.0, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+fov_y = {fov}
+
+[image]
+width = 1280
+height = 720
+
+[march]
+{march.strip()}
+test = "taylor"
+refine = "ridders"
+tolerance = 1e-5
+
+[[light]]
+position = {light}
+color = [1.0, 1.0, 1.0]
+
+[[surface]]
+name = "{surface}"
+f = "{f}"
+bounds = {{ center = [0.0, 0.0, 0.0], radius = {radius} }}
+material = {{ {material} }}
+'''
+    path = os.path.join(OUT, name + ".toml")
+    with open(path, "w", encoding="utf-8") as out:
+        out.write(text)
     print(path, len(text), "bytes")
 
 
 def chmutov_50():
     f = " + ".join(chebyshev(50, v) for v in ("x", "y", "z")) + " + 1"
-    write("chmutov-50.toml", f'''# An algebraic surface of order 50: the Chmutov surface T_50(x) + T_50(y) + T_50(z) + 1 = 0,
+    write_scene("chmutov-50", f'''# An algebraic surface of order 50: the Chmutov surface T_50(x) + T_50(y) + T_50(z) + 1 = 0,
 # T_50 the Chebyshev polynomial of degree 50, inside a ball of radius 0.6. Singh and Narayanan
 # (IEEE TVCG 2010) claim algebraic surfaces "of order up to 50" at interactive rates; this is a
 # fair stand-in because it is a genuine degree-50 polynomial in each coordinate (not a sum of
@@ -52,35 +83,9 @@ def chmutov_50():
 # T_50 is written by the doubling rules (scripts/heavy-scenes.py), which keep it within
 # float's reach for |v| <= 1 (the expanded polynomial has coefficients up to 2^49 and cancels
 # catastrophically). Descartes' test is refused: f along a ray is of degree 50, above its 12.
-name = "chmutov-50"
-
-[camera]
-eye = [1.6, 1.2, 2.2]
-target = [0.0, 0.0, 0.0]
-up = [0.0, 1.0, 0.0]
-fov_y = 30.0
-
-[image]
-width = 1280
-height = 720
-
-[march]
-step = 0.004
-max_steps = 512
-test = "taylor"
-refine = "ridders"
-tolerance = 1e-5
-
-[[light]]
-position = [4.0, 5.0, 6.0]
-color = [1.0, 1.0, 1.0]
-
-[[surface]]
-name = "chmutov"
-f = "{f}"
-bounds = {{ center = [0.0, 0.0, 0.0], radius = 0.6 }}
-material = {{ color = [0.85, 0.65, 0.3] }}
-''')
+''',
+                [1.6, 1.2, 2.2], 30.0, "step = 0.004\nmax_steps = 512", [4.0, 5.0, 6.0], "chmutov", f,
+                0.6, "color = [0.85, 0.65, 0.3]")
 
 
 def fibonacci_sphere(n, radius, turn):
@@ -110,7 +115,7 @@ def blobby_75():
     # threshold for d > sqrt(ln(75 b / T) / a).
     reach = math.sqrt(math.log(75 * b / threshold) / a)
     radius = max(math.sqrt(cx * cx + cy * cy + cz * cz) for cx, cy, cz in centres) + reach
-    write("blobby-75.toml", f'''# Blinn's blobby molecule with 75 spheres (Blinn 1982): the field is a sum of 75 Gaussians
+    write_scene("blobby-75", f'''# Blinn's blobby molecule with 75 spheres (Blinn 1982): the field is a sum of 75 Gaussians
 # b exp(-a r_k^2), r_k the distance to centre k, and the surface is where it equals the
 # threshold T: f = T - sum_k b exp(-a r_k^2) (negative inside). Singh and Narayanan (IEEE TVCG
 # 2010) claim 75-sphere blobbies at interactive rates. The centres are spaced along a trefoil
@@ -120,34 +125,9 @@ def blobby_75():
 # sphere is the farthest centre's distance plus that, {radius:.4f}. Every evaluation is 75
 # exponentials: the special-function units bind, not the bytes. 225 transcendental operations
 # in f, df/dt and the gradient together, within the cap of 256 (docs/input-limits.md).
-name = "blobby-75"
-
-[camera]
-eye = [0.0, 2.5, 2.7]
-target = [0.0, 0.0, 0.0]
-up = [0.0, 1.0, 0.0]
-fov_y = 40.0
-
-[image]
-width = 1280
-height = 720
-
-[march]
-step = 0.04
-test = "taylor"
-refine = "ridders"
-tolerance = 1e-5
-
-[[light]]
-position = [4.0, 6.0, 5.0]
-color = [1.0, 1.0, 1.0]
-
-[[surface]]
-name = "blobby-75"
-f = "{f}"
-bounds = {{ center = [0.0, 0.0, 0.0], radius = {radius:.4f} }}
-material = {{ color = [0.35, 0.6, 0.9], specular = 0.5, shininess = 48 }}
-''')
+''',
+                [0.0, 2.5, 2.7], 40.0, "step = 0.04", [4.0, 6.0, 5.0], "blobby-75", f,
+                f"{radius:.4f}", "color = [0.35, 0.6, 0.9], specular = 0.5, shininess = 48")
 
 
 def ripples_8():
@@ -159,40 +139,15 @@ def ripples_8():
         phase = 2 * math.pi * k / 8
         waves.append(f"sin({w * dx:.5f}*x + {w * dy:.5f}*y + {w * dz:.5f}*z + {phase:.5f})")
     f = "x^2 + y^2 + z^2 - 1 + 0.08*(" + " + ".join(waves) + ")"
-    write("ripples-8.toml", f'''# The unit sphere rippled by eight plane waves: f = |p|^2 - 1 + 0.08 sum_k sin(w_k . p + phi_k),
+    write_scene("ripples-8", '''# The unit sphere rippled by eight plane waves: f = |p|^2 - 1 + 0.08 sum_k sin(w_k . p + phi_k),
 # directions on a Fibonacci sphere, frequencies 3 to 10 (scripts/heavy-scenes.py). A cheap
 # shape with expensive arithmetic: eight sines an evaluation, so the special-function units
 # bind. |0.08 sum| <= 0.64 keeps |p|^2 within 1 -+ 0.64: the surface lies between radius 0.6
 # and 1.28, inside the bounds. (Eight, not more: NVRTC spends about 0.15 s on each precise
 # sine, and every scene's kernel is compiled in CI.)
-name = "ripples-8"
-
-[camera]
-eye = [0.0, 0.8, 3.6]
-target = [0.0, 0.0, 0.0]
-up = [0.0, 1.0, 0.0]
-fov_y = 40.0
-
-[image]
-width = 1280
-height = 720
-
-[march]
-step = 0.05
-test = "taylor"
-refine = "ridders"
-tolerance = 1e-5
-
-[[light]]
-position = [4.0, 5.0, 6.0]
-color = [1.0, 1.0, 1.0]
-
-[[surface]]
-name = "ripples"
-f = "{f}"
-bounds = {{ center = [0.0, 0.0, 0.0], radius = 1.35 }}
-material = {{ color = [0.6, 0.8, 0.5] }}
-''')
+''',
+                [0.0, 0.8, 3.6], 40.0, "step = 0.05", [4.0, 5.0, 6.0], "ripples", f, 1.35,
+                "color = [0.6, 0.8, 0.5]")
 
 
 if __name__ == "__main__":

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "shader_path/empty_dispatch.h"
 #include "shader_path/gl_check.h"
 #include "shader_path/gl_program.h"
 #include "shader_path/gpu_timer.h"
@@ -16,6 +17,7 @@ GlslRenderer::GlslRenderer(RendererOptions options, const gl::Context& context)
 }
 
 GlslRenderer::~GlslRenderer() {
+  empty_.reset();
   timer_.reset();
   program_.reset();
   targets_.reset();
@@ -118,6 +120,7 @@ RenderResult GlslRenderer::render(const Plan& plan, const RenderRequest& request
     timer.end();
   }
   result.times.gpu_ms = timer.finish();
+  if (request.overheads) time_overheads(frames, result.times);
   // Wall time, measured apart: one frame delivered to the host, from issue to the end of the
   // readback of every channel. The last one is the frame returned.
   for (int n = 0; n < frames; ++n) {
@@ -133,6 +136,29 @@ RenderResult GlslRenderer::render(const Plan& plan, const RenderRequest& request
   result.frame.metadata = metadata(plan);
   result.frame.metadata["highlight_invalid"] = description.scene.highlight_invalid ? "true" : "false";
   return result;
+}
+
+void GlslRenderer::time_overheads(int frames, FrameTimes& times) {
+  // Back to back: the frames between one pair of timestamps, as one slot of a ring.
+  GpuTimerRing one(1);
+  one.begin(true);
+  for (int n = 0; n < frames; ++n) issue_frame();
+  one.end();
+  const std::vector<double> all = one.finish();
+  if (!all.empty()) {
+    times.back_to_back_ms = all.front() / frames;
+    times.back_to_back_frames = frames;
+  }
+  // The fragment path's overhead is the raster pipeline's, which an empty compute shader does
+  // not measure; it has none here.
+  if (options_.variant != Variant::compute) return;
+  if (!empty_) empty_ = std::make_unique<EmptyDispatch>(program_->work_group());
+  const ComputeGroup g = program_->work_group();
+  times.empty_kernel_ms =
+      empty_->median_ms(GLuint((targets_->width() + g.x - 1) / g.x),
+                        GLuint((targets_->height() + g.y - 1) / g.y), frames, options_.timer_depth);
+  // The frame's program again, for the wall-time frames that follow.
+  ISOTRACE_GL(glUseProgram(program_->id()));
 }
 
 GLuint GlslRenderer::colour_texture() const {

@@ -21,6 +21,7 @@ namespace isotrace::glsl {
 class GlProgram;
 class RenderTargets;
 class GpuTimerRing;
+class EmptyDispatch;
 
 struct RendererOptions {
   Variant variant = Variant::compute;
@@ -73,6 +74,8 @@ class GlslRenderer {
   void bind(const codegen::GpuProgram& program);
   void issue_frame();  // one draw or dispatch, with what bind() bound
   void ensure_targets(int width, int height);
+  // FrameTimes::back_to_back_ms and empty_kernel_ms (RenderRequest::overheads).
+  void time_overheads(int frames, FrameTimes& times);
 
   RendererOptions options_;
   const gl::Context& context_;
@@ -80,6 +83,7 @@ class GlslRenderer {
   std::unique_ptr<GlProgram> program_;
   std::unique_ptr<RenderTargets> targets_;
   std::unique_ptr<GpuTimerRing> timer_;  // draw()'s frames
+  std::unique_ptr<EmptyDispatch> empty_;  // the overhead's empty shader, made on first use
   GLuint vertex_array_ = 0;  // empty: the full-screen triangle comes from gl_VertexID
   int programs_built_ = 0;
 };

@@ -98,7 +98,7 @@ BenchRow row_of(const Cell& cell, const std::string& path, const RenderRequest& 
   row.warmup = request.warmup;
   row.frames = request.frames;
   row.fps_mean = row.fps_std = row.evals_per_pixel = row.splits_per_pixel =
-      std::numeric_limits<double>::quiet_NaN();
+      row.back_to_back_ms = row.empty_kernel_ms = std::numeric_limits<double>::quiet_NaN();
   return row;
 }
 
@@ -308,7 +308,16 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
       row.gpu_time_na = gpu_time_not_meaningful(name, row.device);
       row.baseline = result.baseline;
       try {
-        RenderResult r = path->render(cell.plan, spec.request);
+        RenderRequest request = spec.request;
+        request.overheads = true;
+        RenderResult r = path->render(cell.plan, request);
+        if (row.gpu_time_na.empty()) {
+          row.back_to_back_ms = r.times.back_to_back_ms;
+          row.empty_kernel_ms = r.times.empty_kernel_ms;
+        }
+        for (const char* key : kKernelResourceKeys)
+          if (auto k = r.frame.metadata.find(key); k != r.frame.metadata.end())
+            row.kernel[key] = k->second;
         row.cuda_math = cuda_math_mode(r.frame.metadata);
         row.specialize = specialization_of(r.frame.metadata);
         if (auto g = r.frame.metadata.find("gl.work_group"); g != r.frame.metadata.end())

@@ -52,6 +52,10 @@ struct BenchSpec {
   std::function<void(size_t done, size_t total, const std::string& row)> progress;
 };
 
+// The frame metadata of a cuda kernel's ptxas resources that a bench row keeps.
+inline constexpr const char* kKernelResourceKeys[] = {"cuda.registers", "cuda.stack_bytes",
+                                                      "cuda.spill_bytes", "cuda.occupancy"};
+
 struct BenchRow {
   size_t cell = 0;  // the cell's place in the whole matrix (of every slice), for bench-merge
   std::string scene, scene_path, path, device;
@@ -73,6 +77,14 @@ struct BenchRow {
   // configuration that does not depend on the device or on the machine's load.
   double evals_per_pixel = 0;
   double splits_per_pixel = 0;  // the mean of Frame::splits: bracket-search bisections
+  // Beside the per-frame GPU time: the frames back to back between one pair of events or
+  // timestamps, per frame, and an empty kernel over the same grid timed as a frame is (the
+  // launch and event overhead inside gpu_ms). NaN where the path has neither (cpu, glsl's
+  // empty kernel).
+  double back_to_back_ms = 0, empty_kernel_ms = 0;
+  // What ptxas gave the cuda row's kernel, as its frame's metadata says: "cuda.registers",
+  // "cuda.stack_bytes", "cuda.spill_bytes", "cuda.occupancy". Empty for other paths.
+  std::map<std::string, std::string> kernel;
   std::string baseline;                    // the path diffed against
   std::optional<FrameDiff> diff;           // missing when the baseline could not render this cell
   std::map<std::string, double> accuracy;  // the accuracy hook's columns

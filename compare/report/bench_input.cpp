@@ -180,6 +180,7 @@ BenchRow row(const Reader& r) {
   row.baseline = r.text("baseline");
   for (const auto& [k, v] : r.at("accuracy").items()) row.accuracy[k] = v.is_null() ? kNaN : v.get<double>();
   row.fps_mean = row.fps_std = row.evals_per_pixel = row.splits_per_pixel = kNaN;
+  row.back_to_back_ms = row.empty_kernel_ms = kNaN;
   if (r.has("error")) {
     row.error = r.text("error");
     return row;
@@ -201,6 +202,9 @@ BenchRow row(const Reader& r) {
   }
   if (r.has("peaks")) row.peaks = peaks(r.child("peaks"));
   row.floor_na = r.text_or("floor_na", "");
+  row.back_to_back_ms = r.number("back_to_back_ms");
+  row.empty_kernel_ms = r.number("empty_kernel_ms");
+  for (const auto& [k, v] : r.at("kernel").items()) row.kernel[k] = v.get<std::string>();
   return row;
 }
 

@@ -23,7 +23,13 @@ std::string csv_field(const std::string& s) {
 const std::vector<std::string> kFloorColumns = {
     "fp32_ops",        "sfu_ops",     "bytes_written",  "peak_fp32_tops", "peak_sfu_tops",
     "peak_gb_s",       "floor_fp32_ms", "floor_sfu_ms", "floor_bytes_ms", "floor_ms",
-    "floor_binds",     "percent_of_floor", "floor_na"};
+    "floor_binds",     "percent_of_floor", "floor_na", "back_to_back_ms", "empty_kernel_ms",
+    "registers",       "stack_bytes", "spill_bytes",    "occupancy"};
+
+std::string kernel_field(const BenchRow& r, const char* key) {
+  auto it = r.kernel.find(key);
+  return it == r.kernel.end() ? "" : it->second;
+}
 
 std::set<std::string> accuracy_keys(const BenchResult& result) {
   std::set<std::string> keys;
@@ -52,6 +58,10 @@ std::vector<std::string> floor_cells(const BenchRow& r) {
     cells[11] = sig(r.percent_of_floor);
   }
   cells[12] = r.floor_na;
+  cells[13] = sig(r.back_to_back_ms);
+  cells[14] = sig(r.empty_kernel_ms);
+  for (size_t k = 0; k < std::size(kKernelResourceKeys); ++k)
+    cells[15 + k] = kernel_field(r, kKernelResourceKeys[k]);
   return cells;
 }
 
@@ -211,6 +221,9 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
       j["floor"] = r.floor ? json_floor(*r.floor, r.percent_of_floor) : nlohmann::json(nullptr);
       if (r.peaks) j["peaks"] = json_peaks(*r.peaks);
       if (!r.floor_na.empty()) j["floor_na"] = r.floor_na;
+      j["back_to_back_ms"] = json_number(r.back_to_back_ms);
+      j["empty_kernel_ms"] = json_number(r.empty_kernel_ms);
+      j["kernel"] = r.kernel;
     } else {
       j["error"] = r.error;
     }

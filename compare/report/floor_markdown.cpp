@@ -26,11 +26,16 @@ std::string floor_markdown(const BenchResult& result) {
   md << "Work is counted from the generated code's operations times the evaluations each path "
         "reports (Frame steps), shading included, each evaluation at the cost of f alone; bytes "
         "are every channel the frame writes. A floor is that work at the card's peak rate; the "
-        "largest binds. % of floor = 100 x floor / GPU p50 (100 % runs at the floor).\n\n";
+        "largest binds. % of floor = 100 x floor / GPU p50 (100 % runs at the floor). Back to back: "
+        "the frames issued between one pair of events or timestamps, per frame; empty kernel: "
+        "an empty kernel (compute shader) over the same grid timed as a frame is, the launch "
+        "and event overhead inside every GPU time. Registers and occupancy: ptxas's, for the "
+        "cuda kernel's 8 x 8 block.\n\n";
   MarkdownTable t({"scene", "configuration", "size", "path", "G FP32 ops", "G SFU ops",
                    "MB written", "FP32 ms", "SFU ms", "bytes ms", "floor ms", "binds",
-                   "GPU p50 ms", "% of floor"},
-                  "llllrrrrrrrlrr");
+                   "GPU p50 ms", "% of floor", "back to back ms", "empty kernel ms", "registers",
+                   "occupancy"},
+                  "llllrrrrrrrlrrrrrl");
   for (const BenchRow& r : result.rows) {
     if (!r.ok() || !r.work) continue;
     const std::string size = std::to_string(r.width) + "x" + std::to_string(r.height);
@@ -50,6 +55,12 @@ std::string floor_markdown(const BenchResult& result) {
     } else {
       cells.insert(cells.end(), {"n/a", "n/a", "n/a", "n/a", "-", "-", "n/a: " + r.floor_na});
     }
+    auto kernel = [&](const char* key) {
+      auto it = r.kernel.find(key);
+      return it == r.kernel.end() ? std::string("-") : it->second;
+    };
+    cells.insert(cells.end(), {fixed(r.back_to_back_ms, 4), fixed(r.empty_kernel_ms, 4),
+                               kernel("cuda.registers"), kernel("cuda.occupancy")});
     t.add(cells);
   }
   md << t.str() << "\n";

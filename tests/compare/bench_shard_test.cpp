@@ -35,7 +35,8 @@ std::string csv_without_times(const BenchResult& result) {
   const std::vector<std::string>& columns = bench_csv_columns();
   auto is_time = [](const std::string& c) {
     return (c.rfind("gpu_", 0) == 0 && c != "gpu_time_na") || c.rfind("wall_", 0) == 0 ||
-           c.rfind("fps_", 0) == 0 || c == "percent_of_floor";
+           c.rfind("fps_", 0) == 0 || c == "percent_of_floor" || c == "back_to_back_ms" ||
+           c == "empty_kernel_ms";
   };
   out += line + "\n";
   while (std::getline(in, line)) {

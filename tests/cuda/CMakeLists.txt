@@ -9,6 +9,7 @@ isotrace_add_gtest(isotrace_cuda_compile_tests LABEL cpu
   LIBS isotrace_cuda isotrace_common)
 isotrace_add_gtest(isotrace_cuda_source_tests LABEL cpu
   SOURCES core_source_test.cpp kernel_source_test.cpp module_cache_test.cpp driver_probe_test.cpp
+          kernel_resources_test.cpp
   LIBS isotrace_cuda isotrace_common)
 # Compiles the generated kernel with the host compiler at test time and runs it per pixel.
 isotrace_add_gtest(isotrace_cuda_emulated_kernel_tests LABEL cpu

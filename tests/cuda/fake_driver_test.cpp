@@ -5,6 +5,7 @@
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 
 #include "common/error.h"
@@ -197,6 +198,34 @@ TEST_F(FakeDriver, HostAndKernelLayoutMismatchIsCaught) {
     EXPECT_NE(e.message().find("disagree on the layout"), std::string::npos) << e.message();
   }
   EXPECT_EQ(fake.count("fake_cuda_live_allocations"), 0);
+}
+
+// What the bench asks of a render besides its frames: the frames again back to back between
+// one pair of events, an empty kernel of the same grid timed as a frame is, and ptxas's
+// registers, spills and occupancy in the frame's metadata.
+TEST_F(FakeDriver, OverheadsAreTimedOnRequestAndPtxasResourcesReachTheMetadata) {
+  Plan plan = cuda_test::plan_of("scenes/poster/torus.toml");
+  plan.image = {16, 8};
+  options.no_cache = true;
+  CudaPath path(options);
+  const RenderResult plain = path.render(plan, RenderRequest{0, 2});
+  EXPECT_TRUE(std::isnan(plain.times.back_to_back_ms)) << "not asked for";
+  const int launches = fake.count("fake_cuda_launches");
+  RenderRequest request{1, 4};
+  request.overheads = true;
+  const RenderResult r = path.render(plan, request);
+  EXPECT_EQ(fake.count("fake_cuda_launches"), launches + 1 + 4 + 4 + 4)
+      << "warm-up, timed frames, back-to-back frames, empty kernels";
+  EXPECT_EQ(r.times.back_to_back_frames, 4);
+  EXPECT_FLOAT_EQ(r.times.back_to_back_ms, 0.75f / 4);  // the fake's events are 0.75 ms apart
+  EXPECT_FLOAT_EQ(r.times.empty_kernel_ms, 0.75f);
+  ASSERT_TRUE(path.last_compile().resources);
+  const KernelResources& k = *path.last_compile().resources;
+  EXPECT_GT(k.registers, 0);
+  EXPECT_LE(k.registers, 255);
+  EXPECT_EQ(k.max_warps, 64);
+  EXPECT_EQ(r.frame.metadata.at("cuda.registers"), std::to_string(k.registers));
+  EXPECT_NE(r.frame.metadata.at("cuda.occupancy").find("/64 warps"), std::string::npos);
 }
 
 // The floor of every bench row reads these: the attributes from the device, the rates from the

@@ -40,7 +40,7 @@ CUresult fail_if(const char* call) {
   return std::strcmp(call, "cuMemAlloc") == 0 ? CUDA_ERROR_OUT_OF_MEMORY : CUDA_ERROR_LAUNCH_FAILED;
 }
 
-int module_token, function_token, context_token;
+int module_token, function_token, empty_function_token, context_token;
 
 }  // namespace
 
@@ -156,6 +156,11 @@ CUresult CUDAAPI cuModuleUnload(CUmodule) {
   return CUDA_SUCCESS;
 }
 CUresult CUDAAPI cuModuleGetFunction(CUfunction* f, CUmodule, const char* name) {
+  // The scene's kernel, and the empty one whose launch is the overhead in a frame's time.
+  if (std::strcmp(name, "isotrace_empty") == 0) {
+    *f = reinterpret_cast<CUfunction>(&empty_function_token);
+    return CUDA_SUCCESS;
+  }
   if (std::strcmp(name, "isotrace_render") != 0) return CUDA_ERROR_NOT_FOUND;
   *f = reinterpret_cast<CUfunction>(&function_token);
   return CUDA_SUCCESS;
@@ -202,6 +207,7 @@ CUresult CUDAAPI cuLaunchKernel(CUfunction, unsigned gx, unsigned gy, unsigned g
   ++s.launches;
   const unsigned dims[6] = {gx, gy, gz, bx, by, bz};
   for (int i = 0; i < 3; ++i) s.grid[i] = dims[i], s.block[i] = dims[3 + i];
+  if (!params) return CUDA_SUCCESS;  // the empty kernel writes nothing
   const uint64_t* buffers = static_cast<const uint64_t*>(params[0]);
   for (int b = 0; b < 9; ++b) {
     auto it = s.allocations.find(uintptr_t(buffers[b]));

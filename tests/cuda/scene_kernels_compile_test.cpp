@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <cstdio>
 
 #include "common/error.h"
 #include "cuda_path/kernel_source.h"
@@ -48,6 +49,19 @@ TEST_P(EveryScene, KernelCompilesToCubinForSm90) {
     EXPECT_EQ(nvrtc_compile_count(), before + 1) << "NVRTC must really have run";
     EXPECT_TRUE(is_cuda_elf(k.cubin)) << k.cubin.size() << " bytes";
     EXPECT_GT(k.cubin.size(), 1000u);
+    // ptxas's report of the kernel, which the bench keeps with every cuda row: registers
+    // within the architecture's 255, and an occupancy for the 8 x 8 block on sm_90.
+    ASSERT_TRUE(k.resources) << "no ptxas report in NVRTC's log:\n" << k.log;
+    KernelResources r = *k.resources;
+    EXPECT_GT(r.registers, 0);
+    EXPECT_LE(r.registers, 255);
+    EXPECT_GE(r.spill_store_bytes, 0);
+    ASSERT_TRUE(add_occupancy(r, "sm_90", kBlockWidth * kBlockHeight));
+    EXPECT_GT(r.active_warps, 0);
+    EXPECT_LE(r.active_warps, 64);
+    std::printf("%s: %d registers, %d bytes stack, %d/%d bytes spilled, %d/64 warps (%s)\n",
+                GetParam().scene.filename().c_str(), r.registers, r.stack_bytes,
+                r.spill_store_bytes, r.spill_load_bytes, r.active_warps, r.limited_by.c_str());
   } catch (const Error& e) {
     FAIL() << e.format();
   }

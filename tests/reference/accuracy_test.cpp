@@ -8,6 +8,7 @@
 #include "common/reference/reference_render.h"
 #include "common/scene/scene_loader.h"
 #include "compare/harness/accuracy.h"
+#include "cpu_against_reference.h"
 
 namespace isotrace {
 namespace {
@@ -145,13 +146,7 @@ TEST(Accuracy, ReferenceAgainstItselfHasOnlyTheRoundingOfFloatDepth) {
 // the error figures the reports will carry, asserted where they must hold.
 TEST(Accuracy, CpuPathOnThePosterTorusMissesAlmostNothingAndShadesNoInvalidRoot) {
   const Plan plan = small_plan("scenes/poster/torus.toml", 160, 90);
-  const ReferenceImage ref = render_reference(plan, {1e-10, 100000, 2});
-  CpuRenderOptions cpu;
-  cpu.threads = 2;
-  cpu.progress = false;
-  const Frame frame = render_frame<float>(plan, cpu);
-  const AccuracyReport r =
-      measure_accuracy(frame, ref, accuracy_options_for(plan), reference_probe(plan));
+  const AccuracyReport r = test_support::cpu_against_reference(plan);
   std::printf(
       "cpu vs reference, torus 160x90: %zu correct, %zu missed, %zu false, %zu early, "
       "%zu wrong, %zu uncertain; |dt| median %.3g p99 %.3g max %.3g; invalid %zu "

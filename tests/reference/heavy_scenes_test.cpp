@@ -10,11 +10,9 @@
 #include <cstdio>
 #include <string>
 
-#include "common/cpu/cpu_render.h"
 #include "common/diagnose/findings.h"
-#include "common/reference/reference_render.h"
 #include "common/scene/scene_loader.h"
-#include "compare/harness/accuracy.h"
+#include "cpu_against_reference.h"
 
 namespace isotrace {
 namespace {
@@ -37,13 +35,7 @@ TEST_P(HeavyScene, ChecksCleanAndRefusesDescartesByItsDegree) {
 
 TEST_P(HeavyScene, CpuPathMeetsTheReferenceWithinThePostersLimits) {
   const Plan plan = heavy_plan(GetParam(), 64, 36);
-  const ReferenceImage ref = render_reference(plan, {1e-10, 100000, 2});
-  CpuRenderOptions cpu;
-  cpu.threads = 2;
-  cpu.progress = false;
-  const Frame frame = render_frame<float>(plan, cpu);
-  const AccuracyReport r =
-      measure_accuracy(frame, ref, accuracy_options_for(plan), reference_probe(plan));
+  const AccuracyReport r = test_support::cpu_against_reference(plan);
   std::printf("%s 64x36: %zu correct, %zu missed, %zu false, %zu early, %zu wrong, %zu uncertain; "
               "|dt| median %.3g p99 %.3g\n",
               GetParam(), r.correct_hits, r.missed_roots, r.false_hits, r.early_hits,

@@ -1,0 +1,33 @@
+// What ptxas gave a kernel: registers per thread, stack frame and spills, read from NVRTC's
+// log (the path compiles with -Xptxas=-v), and the occupancy those registers allow for the
+// kernel's block on its architecture. The issue behind it: a generated kernel of 80 registers
+// runs 24 of 64 warps per SM, where 56 registers would allow 32.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace isotrace::cuda {
+
+struct KernelResources {
+  int registers = 0;          // per thread
+  int stack_bytes = 0;        // the stack frame (the split stack, spills, local arrays)
+  int spill_store_bytes = 0;
+  int spill_load_bytes = 0;
+  // Warps a multiprocessor keeps resident for a block of `block_threads`, limited by
+  // registers, threads and blocks per SM; max_warps is the architecture's limit.
+  int active_warps = 0;
+  int max_warps = 0;
+  std::string limited_by;  // "registers", "threads" or "blocks"
+};
+
+// The ptxas lines of `log` for entry function `kernel`: "Used N registers", "N bytes stack
+// frame, N bytes spill stores, N bytes spill loads"; nullopt when the log has none (a cached
+// module compiled before this was kept, or NVRTC without ptxas output).
+std::optional<KernelResources> parse_ptxas_log(const std::string& log, const std::string& kernel);
+
+// Fills active_warps, max_warps and limited_by for `arch` ("sm_90") and a block of
+// `block_threads`; false when the architecture is not in the table (kernel_resources.cpp).
+bool add_occupancy(KernelResources& r, const std::string& arch, int block_threads);
+
+}  // namespace isotrace::cuda
