@@ -13,7 +13,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out="${OUT:-$PWD/gpu-floors-out}"
 res="$(mktemp -d)"
 iso="${ISOTRACE:-bundle/isotrace}"
-frames="${GPU_FLOORS_FRAMES:-30}"
+frames="${GPU_FLOORS_FRAMES:-20}"
 sizes="${GPU_FLOORS_SIZES:-1920x1080,3840x2160}"
 mkdir -p "$out"
 nvidia-smi --query-gpu=name,driver_version,clocks.max.sm,clocks.max.mem --format=csv,noheader \

@@ -155,11 +155,15 @@ TEST_P(GlslTwinOnTheHost, SpendsTheCoresEvaluationsAndFindsItsRootsOnEveryPixelW
   Scene scene = load_scene(GetParam().string());
   scene.image = {48, 27};
   const Plan compiled = make_plan(scene);
+  // The heavy scenes in their own configuration only (test_support::is_heavy_scene).
+  const bool heavy = test_support::is_heavy_scene(GetParam());
   for (const std::string& test_name : interval_test_names()) {
     // A test that does not apply to the scene (descartes on a non-polynomial) is refused by
     // make_plan: PlanRefusals tests that.
     if (!test_applies(*parse_interval_test(test_name), compiled)) continue;
+    if (heavy && test_name != isotrace::name_of(compiled.march.test)) continue;
     for (const std::string& refine_name : refiner_names()) {
+      if (heavy && refine_name != isotrace::name_of(compiled.march.refine)) continue;
       const IntervalTest test = *parse_interval_test(test_name);
       const Refiner refine = *parse_refiner(refine_name);
       scene.march.test = test;

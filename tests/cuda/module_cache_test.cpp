@@ -31,12 +31,17 @@ TEST(ModuleCache, SecondCompileHitsAndAnOptionChangeMisses) {
   EXPECT_FALSE(first.from_cache);
   EXPECT_EQ(nvrtc_compile_count(), n0 + 1);
   EXPECT_TRUE(std::filesystem::exists(ModuleCache(dir.path()).file_for(first.cache_key)));
-  EXPECT_EQ(files_in(dir.path()), 1u) << "no temporary file may be left behind";
+  // The module and ptxas's report of it, and no temporary file left behind.
+  EXPECT_EQ(files_in(dir.path()), 2u);
 
   const CompiledKernel second = compile_kernel(source, options);
   EXPECT_TRUE(second.from_cache);
   EXPECT_EQ(nvrtc_compile_count(), n0 + 1) << "a hit must not run NVRTC";
   EXPECT_EQ(second.cubin, first.cubin);
+  // A hit compiles nothing, so its registers and spills come from the report kept beside it.
+  ASSERT_TRUE(first.resources && second.resources);
+  EXPECT_EQ(second.resources->registers, first.resources->registers);
+  EXPECT_EQ(second.resources->stack_bytes, first.resources->stack_bytes);
 
   CompileOptions no_lines = options;
   no_lines.line_info = false;
@@ -44,7 +49,7 @@ TEST(ModuleCache, SecondCompileHitsAndAnOptionChangeMisses) {
   EXPECT_FALSE(third.from_cache);
   EXPECT_EQ(nvrtc_compile_count(), n0 + 2);
   EXPECT_NE(third.cache_key, first.cache_key);
-  EXPECT_EQ(files_in(dir.path()), 2u);
+  EXPECT_EQ(files_in(dir.path()), 4u);
 
   // Every other option and the architecture are in the key too (checked without compiling).
   CompileOptions fast = options, other_arch = options;

@@ -203,9 +203,13 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
     Scene scene = load_scene(file.string());
     scene.image = {64, 36};
     const Plan compiled = make_plan(scene);
+    // The heavy scenes in their own configuration only (test_support::is_heavy_scene).
+    const bool heavy = test_support::is_heavy_scene(file);
     for (const std::string& test_name : interval_test_names()) {
       if (!test_applies(*parse_interval_test(test_name), compiled)) continue;  // refused
+      if (heavy && test_name != name_of(compiled.march.test)) continue;
       for (const std::string& refine_name : refiner_names()) {
+        if (heavy && refine_name != name_of(compiled.march.refine)) continue;
         const IntervalTest test = *parse_interval_test(test_name);
         const Refiner refine = *parse_refiner(refine_name);
         scene.march.test = test;

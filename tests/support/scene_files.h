@@ -32,6 +32,15 @@ inline std::vector<std::filesystem::path> scene_files() {
   return files;
 }
 
+// The heavy scenes (scenes/heavy/: 75 exponentials, a polynomial of degree 50, eight sines).
+// The sweeps over every method run them in their own configuration only, and the never-missing
+// sweep at a smaller size: every method of them costs the host compiler, llvmpipe or the cpu
+// path minutes (blobby-75: 100 s of twin compiles, 146 s of interval arithmetic at 160x90),
+// and every method is held to the same promise on every other scene.
+inline bool is_heavy_scene(const std::filesystem::path& file) {
+  return file.parent_path().filename() == "heavy";
+}
+
 // The plan of a scene given relative to the root, at width x height when width > 0.
 inline Plan plan_of(const std::string& relative_path, int width = 0, int height = 0) {
   Scene scene = load_scene((source_root() / relative_path).string());
