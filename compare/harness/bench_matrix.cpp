@@ -114,7 +114,8 @@ std::string matrix_key_of(const BenchSpec& spec, const std::vector<Cell>& cells,
   text += "baseline " + spec.baseline + "\nframes " + std::to_string(spec.request.warmup) + " " +
           std::to_string(spec.request.frames) + "\ngl " + o.gl + " " + o.gl_workgroup +
           "\ncuda " + (o.fast_math ? "fast " : "precise ") + o.arch + "\nspecialize " +
-          std::string(codegen::name_of(o.specialize)) + "\n";
+          std::string(codegen::name_of(o.specialize)) + "\naccuracy " +
+          (spec.accuracy ? "on" : "off") + "\n";
   std::uint64_t h = 14695981039346656037ull;
   for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
   char hex[17];

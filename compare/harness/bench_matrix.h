@@ -116,7 +116,8 @@ struct BenchResult {
   DevicePeaksOrWhy peaks;  // the card of --device, for the rows' floors
   bool poster = false;     // the poster's experiment (its Markdown is the poster's table)
   // A slice's place (bench --shard), the matrix's cell count and a key of everything that
-  // defines the matrix (cells, paths asked for, frames, path options, baseline): slices of one
+  // defines the matrix (cells, paths asked for, frames, path options, baseline, whether the
+  // accuracy columns are on): slices of one
   // matrix share the key, and bench-merge refuses slices that do not.
   std::optional<Shard> shard;
   size_t matrix_cells = 0;
