@@ -86,6 +86,10 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
          "--fast-math", [&options]() { options.cuda_math = codegen::CudaMath::fast; },
          "cuda: the same as --cuda-math fast")
       ->excludes(math);
+  cmd.add_option("--device", options.device,
+                 "GPU paths: the GPU by CUDA ordinal; cuda opens it, EGL takes the device on it "
+                 "(default: CUDA device 0, EGL's first that works)")
+      ->check(whole_number_from(0));
   cmd.add_flag("--no-cache", options.no_cache, "cuda: bypass the module cache");
   cmd.add_option_function<std::string>(
          "--precision",

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -99,8 +100,30 @@ BenchRow row_of(const Cell& cell, const std::string& path, const RenderRequest& 
   row.warmup = request.warmup;
   row.frames = request.frames;
   row.fps_mean = row.fps_std = row.evals_per_pixel = row.splits_per_pixel =
-      std::numeric_limits<double>::quiet_NaN();
+      row.back_to_back_ms = row.empty_kernel_ms = std::numeric_limits<double>::quiet_NaN();
   return row;
+}
+
+// FNV-1a of everything that decides which rows a matrix has and how they were made: slices of
+// one matrix have the same key, and a slice run with another option does not.
+std::string matrix_key_of(const BenchSpec& spec, const std::vector<Cell>& cells,
+                          const std::vector<std::string>& refused) {
+  std::string text;
+  for (const Cell& c : cells) text += c.label + "|" + c.plan.scene_path + "\n";
+  for (const std::string& r : refused) text += "refused " + r + "\n";
+  for (const std::string& p : spec.paths) text += "path " + p + "\n";
+  const PathOptions& o = spec.path_options;
+  text += "baseline " + spec.baseline + "\nframes " + std::to_string(spec.request.warmup) + " " +
+          std::to_string(spec.request.frames) + "\ngl " + o.gl + " " + o.gl_workgroup +
+          "\ncuda " + std::string(codegen::name_of(o.cuda_math)) + " " + o.arch + "\nprecision " +
+          std::string(codegen::name_of(o.precision)) + "\nframe " + spec.frame + "\nspecialize " +
+          std::string(codegen::name_of(o.specialize)) + "\naccuracy " +
+          (spec.accuracy ? "on" : "off") + "\n";
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
 }
 
 // Paths made on first use and kept for the whole matrix.
@@ -129,6 +152,23 @@ class LivePaths {
 };
 
 }  // namespace
+
+Shard parse_shard(const std::string& text, const std::string& key) {
+  const size_t slash = text.find('/');
+  auto whole = [](const std::string& s, int& out) {
+    if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos)
+      return false;
+    out = std::stoi(s);
+    return true;
+  };
+  Shard shard;
+  if (slash == std::string::npos || !whole(text.substr(0, slash), shard.index) ||
+      !whole(text.substr(slash + 1), shard.count) || shard.count < 1 || shard.index < 1 ||
+      shard.index > shard.count)
+    throw Error("expected i/n, the i-th of n slices with 1 <= i <= n (2/4), got '" + text + "'",
+                {}, key);
+  return shard;
+}
 
 ImageSize parse_image_size(const std::string& text, const std::string& key) {
   const auto size = parse_width_x_height(text);
@@ -162,6 +202,23 @@ double splits_per_pixel(const Frame& frame) {
   return sum / double(frame.splits.size());
 }
 
+std::string floor_not_applicable(const BenchRow& row, const DevicePeaksOrWhy& peaks) {
+  if (!peaks.peaks) return peaks.why_not;
+  const std::string& card = peaks.peaks->name;
+  if (row.device.rfind(card, 0) == 0) return "";
+  return row.path + " ran on " + row.device + ", not on " + card + " (whose peaks are known)";
+}
+
+void add_floor(BenchRow& row, const Plan& plan, const Frame& frame, const DevicePeaksOrWhy& peaks) {
+  row.work = count_frame_work(plan, frame);
+  row.floor_na = floor_not_applicable(row, peaks);
+  if (!row.floor_na.empty()) return;
+  row.peaks = peaks.peaks;
+  row.floor = floor_of(*row.work, *peaks.peaks);
+  row.percent_of_floor = row.gpu_time_na.empty() ? percent_of_floor(*row.floor, row.gpu_ms.p50)
+                                                 : std::numeric_limits<double>::quiet_NaN();
+}
+
 BenchSpec poster_spec(const std::string& scene_dir) {
   BenchSpec spec;
   for (const char* name : {"three-spheres", "torus", "blobby"})
@@ -183,6 +240,11 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
     if (!spec.precisions.empty()) one.path_options.precision = spec.precisions.front();
     return run_one_precision(one);
   }
+  // A slice names cells of one matrix; the matrices of several precisions would share their
+  // cell numbers, so a sharded sweep runs one precision per job (--precision).
+  if (spec.shard)
+    throw Error("--shard takes one precision: run each of --precisions as its own sharded sweep",
+                {}, "--shard");
   // One matrix per precision, rows appended in the order asked. A path that refuses one
   // precision (the GPU paths refuse double) is listed as skipped for it; only a precision with
   // no path at all stops the bench.
@@ -216,11 +278,29 @@ BenchResult run_one_precision(const BenchSpec& spec) {
   if (spec.request.frames < 1) throw Error("--frames must be at least 1", {}, "--frames");
   BenchResult result;
   const std::vector<Cell> cells = plan_cells(spec, result.refused);
+  result.matrix_cells = cells.size();
+  result.matrix_key = matrix_key_of(spec, cells, result.refused);
+  result.shard = spec.shard;
+  if (spec.shard && size_t(spec.shard->count) > cells.size())
+    throw Error("--shard " + std::to_string(spec.shard->index) + "/" +
+                    std::to_string(spec.shard->count) + ": the matrix has " +
+                    std::to_string(cells.size()) + " cells, so at most " +
+                    std::to_string(cells.size()) + " slices",
+                {}, "--shard");
+  // The cells of this slice: every cell of the matrix keeps its index, so that slices merge
+  // back into the unsliced order.
+  std::vector<size_t> slice;
+  for (size_t c = 0; c < cells.size(); ++c)
+    if (!spec.shard || int(c % size_t(spec.shard->count)) == spec.shard->index - 1)
+      slice.push_back(c);
   if (spec.log)
     for (const std::string& line : result.refused) *spec.log << line << "\n";
 
   result.request = spec.request;
   result.path_options = spec.path_options;
+  result.peaks = spec.registry.device_peaks
+                     ? spec.registry.device_peaks(spec.path_options)
+                     : DevicePeaksOrWhy{std::nullopt, "no card's peaks are known to this run"};
   const PathSelection selection =
       select_paths(spec.paths, spec.path_options, spec.registry, /*unique=*/true);
   result.skipped = selection.unavailable;
@@ -242,8 +322,7 @@ BenchResult run_one_precision(const BenchSpec& spec) {
   // on the geometry -- the accuracy hook's reference above all, seconds per frame -- is
   // computed once per (scene, size) and serves every test, refiner and step row while it is
   // the newest. The rows still come out in the documented order.
-  std::vector<size_t> render_order(cells.size());
-  for (size_t i = 0; i < cells.size(); ++i) render_order[i] = i;
+  std::vector<size_t> render_order = slice;
   std::stable_sort(render_order.begin(), render_order.end(), [&](size_t a, size_t b) {
     const Plan &pa = cells[a].plan, &pb = cells[b].plan;
     return std::tuple(cells[a].scene, pa.image.width, pa.image.height) <
@@ -252,7 +331,7 @@ BenchResult run_one_precision(const BenchSpec& spec) {
 
   LivePaths live(spec, result);
   std::vector<std::vector<BenchRow>> rows_of_cell(cells.size());
-  const size_t total = cells.size() * order.size();
+  const size_t total = slice.size() * order.size();
   size_t done = 0;
   for (size_t c : render_order) {
     const Cell& cell = cells[c];
@@ -273,11 +352,21 @@ BenchResult run_one_precision(const BenchSpec& spec) {
         continue;
       }
       BenchRow row = row_of(cell, name, spec.request);
+      row.cell = c;
       row.device = path->device();
       row.gpu_time_na = gpu_time_not_meaningful(name, row.device);
       row.baseline = result.baseline;
       try {
-        RenderResult r = path->render(cell.plan, spec.request);
+        RenderRequest request = spec.request;
+        request.overheads = true;
+        RenderResult r = path->render(cell.plan, request);
+        if (row.gpu_time_na.empty()) {
+          row.back_to_back_ms = r.times.back_to_back_ms;
+          row.empty_kernel_ms = r.times.empty_kernel_ms;
+        }
+        for (const char* key : kKernelResourceKeys)
+          if (auto k = r.frame.metadata.find(key); k != r.frame.metadata.end())
+            row.kernel[key] = k->second;
         row.cuda_math = cuda_math_mode(r.frame.metadata);
         row.specialize = specialization_of(r.frame.metadata);
         if (auto p = r.frame.metadata.find("precision"); p != r.frame.metadata.end())
@@ -289,6 +378,7 @@ BenchResult run_one_precision(const BenchSpec& spec) {
         if (row.gpu_time_na.empty()) fps_of(r.times.gpu_ms, row.fps_mean, row.fps_std);
         row.evals_per_pixel = evaluations_per_pixel(r.frame);
         row.splits_per_pixel = splits_per_pixel(r.frame);
+        add_floor(row, cell.plan, r.frame, result.peaks);
         if (name == result.baseline) baseline_frame = r.frame;
         if (baseline_frame) row.diff = diff_frames(r.frame, *baseline_frame);
         if (spec.accuracy) row.accuracy = spec.accuracy(cell.plan, r.frame);

@@ -16,10 +16,21 @@
 #include "common/scene/scene.h"
 #include "common/stats/distribution.h"
 #include "compare/harness/comparison.h"
+#include "compare/harness/counted_work.h"
 #include "compare/harness/frame_diff.h"
 #include "compare/harness/path_selection.h"
 
 namespace isotrace {
+
+// One slice of a bench matrix (`bench --shard i/n`): cell c of the matrix, in the order of the
+// rows, belongs to slice (c mod n) + 1, so that every slice gets a share of each scene and size.
+struct Shard {
+  int index = 1;  // 1 .. count
+  int count = 1;
+};
+
+// "2/4" -> {2, 4}; isotrace::Error naming `key` for anything but whole numbers 1 <= i <= n.
+Shard parse_shard(const std::string& text, const std::string& key = "--shard");
 
 struct BenchSpec {
   std::vector<std::string> scenes;  // scene files
@@ -40,11 +51,17 @@ struct BenchSpec {
   AccuracyHook accuracy;  // extra columns per row; empty: none
   PathRegistry registry;
   std::ostream* log = nullptr;  // paths that cannot run, failures, the baseline chosen
+  std::optional<Shard> shard;   // run this slice of the matrix only
   // Called after each row with (rows done, rows in all, what the row was).
   std::function<void(size_t done, size_t total, const std::string& row)> progress;
 };
 
+// The frame metadata of a cuda kernel's ptxas resources that a bench row keeps.
+inline constexpr const char* kKernelResourceKeys[] = {"cuda.registers", "cuda.stack_bytes",
+                                                      "cuda.spill_bytes", "cuda.occupancy"};
+
 struct BenchRow {
+  size_t cell = 0;  // the cell's place in the whole matrix (of every slice), for bench-merge
   std::string scene, scene_path, path, device;
   std::string cuda_math;  // "math precise|fmad|fast" (--cuda-math) for cuda rows, else empty
   std::string gl_work_group;  // "8x8" (--gl-workgroup) for glsl-compute rows, else empty
@@ -66,9 +83,26 @@ struct BenchRow {
   // configuration that does not depend on the device or on the machine's load.
   double evals_per_pixel = 0;
   double splits_per_pixel = 0;  // the mean of Frame::splits: bracket-search bisections
+  // Beside the per-frame GPU time: the frames back to back between one pair of events or
+  // timestamps, per frame, and an empty kernel over the same grid timed as a frame is (the
+  // launch and event overhead inside gpu_ms). NaN where the path has neither (cpu, glsl's
+  // empty kernel).
+  double back_to_back_ms = 0, empty_kernel_ms = 0;
+  // What ptxas gave the cuda row's kernel, as its frame's metadata says: "cuda.registers",
+  // "cuda.stack_bytes", "cuda.spill_bytes", "cuda.occupancy". Empty for other paths.
+  std::map<std::string, std::string> kernel;
   std::string baseline;                    // the path diffed against
   std::optional<FrameDiff> diff;           // missing when the baseline could not render this cell
   std::map<std::string, double> accuracy;  // the accuracy hook's columns
+  // The work the row's frame counted (counted_work.h); missing when the row failed.
+  std::optional<FrameWork> work;
+  // The floor on the card of BenchResult::peaks, and the share of it the GPU p50 reaches (NaN
+  // where the GPU time means nothing); missing, with floor_na saying why, for a row that did not
+  // run on that card (cpu, llvmpipe) or when no card's peaks are known.
+  std::optional<WorkFloor> floor;
+  std::optional<DevicePeaks> peaks;  // the card the floor is of
+  double percent_of_floor = 0;
+  std::string floor_na;
   std::string error;  // non-empty: this cell failed (its figures are empty); the others ran
 
   bool ok() const { return error.empty(); }
@@ -85,7 +119,24 @@ struct BenchResult {
   std::string baseline;
   RenderRequest request;
   PathOptions path_options;
+  DevicePeaksOrWhy peaks;  // the card of --device, for the rows' floors
+  bool poster = false;     // the poster's experiment (its Markdown is the poster's table)
+  // A slice's place (bench --shard), the matrix's cell count and a key of everything that
+  // defines the matrix (cells, paths asked for, frames, path options, baseline, whether the
+  // accuracy columns are on): slices of one
+  // matrix share the key, and bench-merge refuses slices that do not.
+  std::optional<Shard> shard;
+  size_t matrix_cells = 0;
+  std::string matrix_key;
 };
+
+// Whether a row ran on the card `peaks` describes: a cuda row names it, a GL row on it gives
+// its renderer as the name and the bus ("NVIDIA H100 80GB HBM3/PCIe/SSE2"). Empty when it did,
+// else why the row has no floor.
+std::string floor_not_applicable(const BenchRow& row, const DevicePeaksOrWhy& peaks);
+
+// Fills the row's work, floor and percentage from its frame, which `plan` rendered.
+void add_floor(BenchRow& row, const Plan& plan, const Frame& frame, const DevicePeaksOrWhy& peaks);
 
 // Every scene is loaded and every configuration planned before anything renders, so a bad
 // scene or option is an isotrace::Error before the first frame. Paths are made once and

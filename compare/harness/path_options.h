@@ -19,6 +19,10 @@ struct PathOptions {
   codegen::Precision precision = codegen::Precision::f32;
   // Every GPU path: how the plan's values reach the program (common/codegen/target.h).
   codegen::Specialization specialize = codegen::kDefaultSpecialization;
+  // Every GPU path: the card, by CUDA ordinal (--device). cuda opens that device; EGL takes the
+  // device that EGL_NV_device_cuda names so, or where no EGL device is NVIDIA's, the N-th one.
+  // -1: not chosen (cuda device 0; EGL's first device that gives GL 4.5, else OSMesa).
+  int device = -1;
 };
 
 }  // namespace isotrace

@@ -1,11 +1,14 @@
 #include "compare/paths/path_table.h"
 
+#include <algorithm>
+
 #include "common/cpu/cpu_path.h"
 #include "common/error.h"
 #include "common/reference/reference_path.h"
 #include "shader_path/glsl_path.h"
 #ifdef ISOTRACE_HAVE_CUDA
 #include "cuda_path/cuda_path.h"
+#include "cuda_path/device_peaks_query.h"
 #endif
 
 namespace isotrace {
@@ -31,13 +34,14 @@ std::optional<std::string> double_refused(const PathOptions& options) {
 
 std::optional<std::string> gl_unavailable(const PathOptions& options) {
   if (auto why = double_refused(options)) return why;
-  return glsl_unavailable_reason(backend_of(options));
+  return glsl_unavailable_reason(backend_of(options), options.device);
 }
 
 std::optional<std::string> cuda_unavailable(const PathOptions& options) {
   if (auto why = double_refused(options)) return why;
 #ifdef ISOTRACE_HAVE_CUDA
-  return cuda::CudaPath::unavailable_reason();
+  if (auto why = cuda::CudaPath::unavailable_reason()) return why;
+  return cuda::device_missing(std::max(options.device, 0));
 #else
   return std::string("this build has no CUDA path (NVRTC or cuda.h not found at configure time)");
 #endif
@@ -58,6 +62,7 @@ GlslPathOptions glsl_options(glsl::Variant variant, const PathOptions& options) 
   o.variant = variant;
   o.backend = backend_of(options);
   o.specialize = options.specialize;
+  o.device = options.device;
   const auto group = glsl::parse_compute_group(options.gl_workgroup);
   if (!group)
     throw Error("--gl-workgroup: expected WIDTHxHEIGHT with at most 1024 invocations, got '" +
@@ -82,6 +87,7 @@ std::unique_ptr<Path> make_cuda([[maybe_unused]] const PathOptions& options) {
   o.no_cache = options.no_cache;
   o.arch = options.arch;
   o.specialize = options.specialize;
+  o.device = std::max(options.device, 0);
   return std::make_unique<cuda::CudaPath>(o);
 #else
   throw Error("cuda: unavailable (this build has no CUDA path)", {}, "--path");
@@ -138,11 +144,20 @@ std::unique_ptr<Path> make_path(const std::string& name, const PathOptions& opti
   return entry_named(name)->make(options);
 }
 
+DevicePeaksOrWhy device_peaks([[maybe_unused]] const PathOptions& options) {
+#ifdef ISOTRACE_HAVE_CUDA
+  return cuda::read_device_peaks(std::max(options.device, 0));
+#else
+  return {std::nullopt, "this build has no CUDA path, which reads the card's peaks"};
+#endif
+}
+
 PathRegistry path_table_registry() {
   PathRegistry r;
   r.known = known_paths;
   r.unavailable = unavailable_reason;
   r.make = make_path;
+  r.device_peaks = device_peaks;
   return r;
 }
 

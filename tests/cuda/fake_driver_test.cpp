@@ -5,11 +5,13 @@
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 
 #include "common/error.h"
 #include "common/march/scene_data.h"
 #include "cuda_path/cuda_path.h"
+#include "cuda_path/device_peaks_query.h"
 #include "cuda_path/kernel_source.h"
 #include "cuda_path/nvrtc_compiler.h"
 #include "cuda_test_support.h"
@@ -196,6 +198,57 @@ TEST_F(FakeDriver, HostAndKernelLayoutMismatchIsCaught) {
     EXPECT_NE(e.message().find("disagree on the layout"), std::string::npos) << e.message();
   }
   EXPECT_EQ(fake.count("fake_cuda_live_allocations"), 0);
+}
+
+// What the bench asks of a render besides its frames: the frames again back to back between
+// one pair of events, an empty kernel of the same grid timed as a frame is, and ptxas's
+// registers, spills and occupancy in the frame's metadata.
+TEST_F(FakeDriver, OverheadsAreTimedOnRequestAndPtxasResourcesReachTheMetadata) {
+  Plan plan = cuda_test::plan_of("scenes/poster/torus.toml");
+  plan.image = {16, 8};
+  options.no_cache = true;
+  CudaPath path(options);
+  const RenderResult plain = path.render(plan, RenderRequest{0, 2});
+  EXPECT_TRUE(std::isnan(plain.times.back_to_back_ms)) << "not asked for";
+  const int launches = fake.count("fake_cuda_launches");
+  RenderRequest request{1, 4};
+  request.overheads = true;
+  const RenderResult r = path.render(plan, request);
+  EXPECT_EQ(fake.count("fake_cuda_launches"), launches + 1 + 4 + 4 + 4)
+      << "warm-up, timed frames, back-to-back frames, empty kernels";
+  EXPECT_EQ(r.times.back_to_back_frames, 4);
+  EXPECT_FLOAT_EQ(r.times.back_to_back_ms, 0.75f / 4);  // the fake's events are 0.75 ms apart
+  EXPECT_FLOAT_EQ(r.times.empty_kernel_ms, 0.75f);
+  ASSERT_TRUE(path.last_compile().resources);
+  const KernelResources& k = *path.last_compile().resources;
+  EXPECT_GT(k.registers, 0);
+  EXPECT_LE(k.registers, 255);
+  EXPECT_EQ(k.max_warps, 64);
+  EXPECT_EQ(r.frame.metadata.at("cuda.registers"), std::to_string(k.registers));
+  EXPECT_NE(r.frame.metadata.at("cuda.occupancy").find("/64 warps"), std::string::npos);
+}
+
+// The floor of every bench row reads these: the attributes from the device, the rates from the
+// compute capability, and peaks in the units the floor divides by.
+TEST_F(FakeDriver, DevicePeaksComeFromTheDeviceAttributesAndTheComputeCapability) {
+  const DevicePeaksOrWhy read = read_device_peaks(0);
+  ASSERT_TRUE(read.peaks) << read.why_not;
+  const DevicePeaks& p = *read.peaks;
+  EXPECT_EQ(p.name, "Fake CUDA Device");
+  EXPECT_EQ(p.sm_count, 132);
+  EXPECT_EQ(p.per_sm.fp32_lanes, 128);  // compute capability 9.0
+  EXPECT_EQ(p.per_sm.sfu, 16);
+  // 2 x 128 x 132 x 1.98 GHz = 66.9 TFLOP/s; 16 x 132 x 1.98 GHz = 4.18 T SFU results/s;
+  // 2 x 2.619 GHz x 5120 bits / 8 = 3.352 TB/s: NVIDIA's figures for the H100 SXM.
+  EXPECT_NEAR(p.fp32_ops_per_s(), 66.908e12, 0.001e12);
+  EXPECT_NEAR(p.sfu_ops_per_s(), 4.1818e12, 0.0001e12);
+  EXPECT_NEAR(p.bytes_per_s(), 3.35232e12, 0.00001e12);
+}
+
+TEST_F(FakeDriver, PeaksOfADeviceThatDoesNotExistSayHowManyThereAre) {
+  const DevicePeaksOrWhy read = read_device_peaks(3);
+  EXPECT_FALSE(read.peaks);
+  EXPECT_EQ(read.why_not, "no CUDA device 3 (this host has 1)");
 }
 
 }  // namespace
