@@ -133,4 +133,32 @@ core::SceneData<R> make_scene_data(const Plan& plan, const SceneDataOptions& opt
 template core::SceneData<float> make_scene_data<float>(const Plan&, const SceneDataOptions&);
 template core::SceneData<double> make_scene_data<double>(const Plan&, const SceneDataOptions&);
 
+template <class R>
+core::ExtraRaysData<R> make_extra_rays_data(const Plan& plan) {
+  const SourceLocation file{plan.scene_path, 0, 0};
+  int n = 1;
+  while (n * n < plan.image.samples) ++n;
+  if (n * n != plan.image.samples || n > core::kMaxSamplesPerSide)
+    throw Error("image.samples must be n^2 with n in [1, " +
+                    std::to_string(core::kMaxSamplesPerSide) + "], got " +
+                    std::to_string(plan.image.samples),
+                file, "image.samples");
+  if (plan.shading.max_bounces < 0 || plan.shading.max_bounces > core::kMaxBounces)
+    throw Error("max_bounces must lie in [0, " + std::to_string(core::kMaxBounces) + "], got " +
+                    std::to_string(plan.shading.max_bounces),
+                file, "shading.max_bounces");
+  core::ExtraRaysData<R> d{};
+  d.samples_per_side = n;
+  d.max_bounces = plan.needs_secondary() ? plan.shading.max_bounces : 0;
+  d.bias = R(plan.shading.secondary_bias);
+  for (size_t k = 0; k < plan.surfaces.size() && k < size_t(core::kMaxSurfaces); ++k) {
+    const Material& m = plan.surfaces[k].surface.material;
+    d.optics[k] = core::OpticsData<R>{R(m.reflect), R(m.refract), R(m.ior)};
+  }
+  return d;
+}
+
+template core::ExtraRaysData<float> make_extra_rays_data<float>(const Plan&);
+template core::ExtraRaysData<double> make_extra_rays_data<double>(const Plan&);
+
 }  // namespace isotrace

@@ -6,6 +6,7 @@
 #include "common/expr/ray_polynomial.h"
 #include "common/image/image_limits.h"
 #include "common/march/method_names.h"
+#include "common/scene/scene_sections.h"
 #include "common/text/number_text.h"
 
 namespace isotrace {
@@ -36,6 +37,13 @@ double positive_override(double v, const char* key) {
 }
 
 }  // namespace
+
+bool Plan::needs_secondary() const {
+  if (shading.max_bounces <= 0) return false;
+  for (const auto& s : surfaces)
+    if (s.surface.material.passes_light_on()) return true;
+  return false;
+}
 
 bool Plan::has_implicit() const {
   for (const auto& s : surfaces)
@@ -74,6 +82,13 @@ std::map<std::string, std::string> Plan::options() const {
   o["march.max_split"] = std::to_string(march.max_split);
   o["march.validity_shrink"] = number(march.validity_shrink);
   o["shading.shadows"] = shading.shadows ? "true" : "false";
+  // Named only where the plan uses them, so a plain scene's options (and with them its
+  // generated programs and image headers) are what they were before these existed.
+  if (needs_extra_rays()) o["image.samples"] = std::to_string(image.samples);
+  if (needs_secondary()) {
+    o["shading.max_bounces"] = std::to_string(shading.max_bounces);
+    o["shading.secondary_bias"] = number(shading.secondary_bias);
+  }
   for (const auto& p : params) o["params." + p.name] = number(p.value);
   for (size_t i = 0; i < surfaces.size(); ++i) {
     const Surface& s = surfaces[i].surface;
@@ -87,6 +102,9 @@ std::map<std::string, std::string> Plan::options() const {
         o[key] = "plane normal " + vec3(s.normal) + " offset " + number(s.offset);
         break;
     }
+    if (needs_secondary() && s.material.passes_light_on())
+      o[key + ".optics"] = "reflect " + number(s.material.reflect) + " refract " +
+                           number(s.material.refract) + " ior " + number(s.material.ior);
   }
   return o;
 }
@@ -186,6 +204,11 @@ void apply_overrides(Scene& scene, const Overrides& o) {
     check_image_size(width, height, {}, "--size");
     scene.image.width = width;
     scene.image.height = height;
+  }
+  if (o.samples != 0) {
+    const std::string why = samples_problem(o.samples);
+    if (!why.empty()) throw Error(why, {}, "--samples");
+    scene.image.samples = o.samples;
   }
   if (o.step != 0) scene.march.step = positive_override(o.step, "--step");
   if (o.tolerance != 0) scene.march.tolerance = positive_override(o.tolerance, "--tolerance");

@@ -39,6 +39,11 @@ struct Plan {
   bool needs_slope_range() const { return traits_of(march.test).uses_slope_range; }
   bool needs_ray_poly() const { return traits_of(march.test).uses_ray_poly; }
   bool needs_shadows() const { return shading.shadows && !lights.empty(); }
+  // Reflected or refracted rays: a material passes light on and max_bounces allows a bounce.
+  bool needs_secondary() const;
+  // More than the one primary ray per pixel: secondary rays or supersampling. A plan without
+  // either generates exactly the program it did before these existed (common/codegen/program.h).
+  bool needs_extra_rays() const { return needs_secondary() || image.samples > 1; }
   bool has_implicit() const;
 
   std::vector<std::string> param_names() const;
@@ -67,6 +72,7 @@ Plan make_plan(const Scene& scene);
 // Flags from the command line that override [march] and [image].
 struct Overrides {
   int width = 0, height = 0;  // 0: keep
+  int samples = 0;            // 0: keep
   double step = 0, tolerance = 0;
   std::string test, refine;   // empty: keep
 };

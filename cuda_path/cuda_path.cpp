@@ -130,6 +130,8 @@ const Module& CudaPath::prepare_launch(const Plan& plan) {
     module.upload_global(kSceneSymbol, scene.data(), scene.size());
     const std::vector<std::byte> params = codegen::cuda_param_bytes(program);
     if (!params.empty()) module.upload_global(kParamsSymbol, params.data(), params.size());
+    const std::vector<std::byte> rays = codegen::cuda_extra_rays_bytes(program);
+    if (!rays.empty()) module.upload_global(codegen::kExtraRaysSymbol, rays.data(), rays.size());
   }
   return module;
 }

@@ -73,6 +73,15 @@ const Dialect& cuda_dialect() {
           .compute_entry = "",
           .kernel_entry = "cuda/main_kernel.cu",
           .work_group = "constexpr int kBlockWidth = {x}, kBlockHeight = {y};",
+          .extra_rays_preamble =
+              "\n// Samples and secondary rays, with the bounce stack sized for this plan\n"
+              "// (common/march/supersample.h, secondary.h).\n"
+              "#define ISOTRACE_BOUNCE_STACK_DEPTH {bounce_depth}\n"
+              "#include \"common/march/supersample.h\"\n",
+          .extra_rays_templates = {},
+          .pixel_rays_call =
+              "  const isotrace::core::PixelResult<float> px =\n"
+              "      isotrace::core::render_pixel_rays<kTest, kRefine>(sc, rays, surfaces, i, j);\n",
       },
       {
           {expr::Op::add, "{0} + {1}"},

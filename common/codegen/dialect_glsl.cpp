@@ -55,6 +55,9 @@ const Dialect& glsl_dialect() {
           .kernel_entry = "",
           .work_group =
               "layout(local_size_x = {x}, local_size_y = {y}, local_size_z = 1) in;",
+          .extra_rays_preamble = "",
+          .extra_rays_templates = {"glsl/secondary.glsl", "glsl/supersample.glsl"},
+          .pixel_rays_call = "  return render_pixel_rays(i, j);\n",
       },
       {
           {expr::Op::add, "{0} + {1}"},

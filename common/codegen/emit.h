@@ -75,6 +75,14 @@ struct Dialect {
   // The entry point's template per target, and its work-group line: {x}, {y}, {threads}.
   std::string fragment_entry, compute_entry, kernel_entry;
   std::string work_group;
+  // --- Extra rays (common/march/supersample.h, secondary.h), printed only for a plan that
+  // needs them (Plan::needs_extra_rays): the lines after core_preamble that bring the core's
+  // part in ({bounce_depth}: the bounce stack's depth; CUDA), the twin's templates spliced in
+  // before render_pixel (GLSL), and the call of the extra rays' pixel entry point that takes
+  // the place of render_pixel's (the "pixel_rays" block of shade.glsl or main_kernel.cu).
+  std::string extra_rays_preamble;
+  std::vector<std::string> extra_rays_templates;
+  std::string pixel_rays_call;
 };
 
 const Dialect& glsl_dialect();

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <functional>
 #include <set>
+#include <stdexcept>
 
 #include "common/codegen/dialect_table.h"
 #include "common/codegen/emit.h"
@@ -37,7 +38,10 @@ std::string what_target_is(Target target) {
 }
 
 // A template appended with each line "// @splice NAME" replaced by the named text (which may
-// be empty: the program then has no trace of what the plan does not need).
+// be empty: the program then has no trace of what the plan does not need), and each block
+// from a line "// @splice-begin NAME" to a line "// @splice-end NAME" replaced by the named
+// text where there is one, else by the lines between the two markers: the marker lines
+// themselves never reach the program, so a template that gains one prints what it printed.
 struct Splice {
   std::string_view name;
   std::string text;
@@ -47,19 +51,39 @@ struct Splice {
 void append_template(ProgramText& out, const std::string& name,
                      const std::vector<Splice>& splices = {}) {
   const std::string_view text = template_text(name);
-  constexpr std::string_view kMarker = "// @splice ";
+  constexpr std::string_view kMarker = "// @splice";
   size_t done = 0;
+  std::string_view open_block;  // the block being replaced, while inside one
   for (size_t at = text.find(kMarker); at != std::string_view::npos;
        at = text.find(kMarker, at + 1)) {
     const size_t newline = text.rfind('\n', at);
     const size_t line_start = newline == std::string_view::npos ? 0 : newline + 1;
     size_t line_end = text.find('\n', at);
     if (line_end == std::string_view::npos) line_end = text.size();
-    const std::string_view splice_name =
-        text.substr(at + kMarker.size(), line_end - at - kMarker.size());
-    out.append(text.substr(done, line_start - done), name);
-    for (const Splice& s : splices)
-      if (s.name == splice_name) out.append(s.text, s.origin);
+    std::string_view marker = text.substr(at + kMarker.size(), line_end - at - kMarker.size());
+    const bool begin = marker.starts_with("-begin "), end = marker.starts_with("-end ");
+    if (!begin && !end && !marker.starts_with(" ")) continue;  // not a marker
+    marker.remove_prefix(begin ? 7 : end ? 5 : 1);
+    const auto spliced = [&] {
+      bool any = false;
+      for (const Splice& s : splices)
+        if (s.name == marker) {
+          out.append(s.text, s.origin);
+          any = true;
+        }
+      return any;
+    };
+    if (open_block.empty()) out.append(text.substr(done, line_start - done), name);
+    if (end) {
+      if (marker != open_block && !open_block.empty())
+        throw std::logic_error(name + ": splice block " + std::string(open_block) +
+                               " ends with " + std::string(marker));
+      open_block = {};
+    } else if (begin) {
+      if (spliced()) open_block = marker;
+    } else {
+      spliced();
+    }
     done = line_end + 1;
   }
   if (done < text.size()) out.append(text.substr(done), name);
@@ -72,6 +96,10 @@ class Printer {
   ProgramText print() {
     header();
     if (!d_.core_preamble.empty()) out_.append(std::string("\n").append(core_preamble()), "core");
+    if (p_.core.extra_rays && !d_.extra_rays_preamble.empty())
+      out_.append(substitute(d_.extra_rays_preamble, "bounce_depth",
+                             std::to_string(p_.core.bounce_depth)),
+                  "extra rays");
     data();
     core_before_surfaces();
     surfaces();
@@ -123,6 +151,9 @@ class Printer {
     h += p_.core.df_dt ? "yes" : "no (the interval test does not read it)";
     h += "; shadow rays ";
     h += p_.core.shadows ? "yes\n" : "no\n";
+    if (p_.core.extra_rays)
+      h += "// Generated for this plan: samples and secondary rays, the bounce stack " +
+           std::to_string(p_.core.bounce_depth) + " deep\n";
     out_.append(h, "header");
   }
 
@@ -142,6 +173,11 @@ class Printer {
     // need room for the plan's own surfaces and lights only. CUDA always has the core's type.
     if (runtime() || !d_.declares_core_records) return scene_data_type_of_core();
     return scene_data_type(std::max(p_.scene.surface_count, 1), std::max(p_.scene.light_count, 1));
+  }
+
+  DataTypeRef extra_rays_type() const {
+    if (runtime() || !d_.declares_core_records) return extra_rays_data_type_of_core();
+    return extra_rays_data_type(std::max(p_.scene.surface_count, 1));
   }
 
   std::string type_name(const DataType& t) const {
@@ -238,6 +274,10 @@ class Printer {
     if (!d_.int_constant.empty()) {
       std::vector<std::pair<std::string, int>> constants = core_int_constants();
       constants.emplace_back("kSplitStackDepth", p_.core.split_depth);
+      if (p_.core.extra_rays) {
+        constants.emplace_back("kBounceStackDepth", p_.core.bounce_depth);
+        constants.emplace_back("kMaxSamplesPerSide", core::kMaxSamplesPerSide);
+      }
       for (const auto& [name, value] : constants)
         s += substitute(substitute(d_.int_constant, "name", name), "value",
                         std::to_string(value)) +
@@ -247,12 +287,18 @@ class Printer {
     std::set<std::string> declared;
     declare_records(*scene, declared, s);
     if (p_.params_type) declare_records(*p_.params_type, declared, s);
+    const DataTypeRef rays = p_.core.extra_rays ? extra_rays_type() : nullptr;
+    if (rays) declare_records(*rays, declared, s);
     if (!d_.declares_core_records) {
       // The host copies its own bytes into these; a layout the two compilers disagree on would
       // scramble the scene silently, so it is a compile error instead (size from the host).
       s += "static_assert(sizeof(" + type_name(*scene) + ") == " +
            std::to_string(size_of(*scene, LayoutRule::c)) +
            ",\n              \"host and device disagree on SceneData's layout\");\n";
+      if (rays)
+        s += "static_assert(sizeof(" + type_name(*rays) + ") == " +
+             std::to_string(size_of(*rays, LayoutRule::c)) +
+             ",\n              \"host and device disagree on ExtraRaysData's layout\");\n";
     }
 
     struct Global {
@@ -262,6 +308,7 @@ class Printer {
     };
     std::vector<Global> globals = {{kSceneSymbol, scene, &p_.scene_value}};
     if (p_.params_type) globals.push_back({kParamsSymbol, p_.params_type, &p_.params_value});
+    if (rays) globals.push_back({kExtraRaysSymbol, rays, &p_.extra_rays_value});
     if (runtime()) {
       if (!d_.runtime_block_begin.empty()) s += d_.runtime_block_begin + "\n";
       for (const Global& g : globals)
@@ -380,7 +427,7 @@ class Printer {
   // the adaptor to its interface (the core itself came with the preamble).
 
   void append_templates(const std::vector<std::string>& names) {
-    std::vector<Splice> splices;
+    std::vector<Splice> splices = extra_rays_splices();
     if (p_.core.shadows)
       splices.push_back({"shadow_test", std::string(template_text("glsl/shadow_test.glsl")),
                          "glsl/shadow_test.glsl"});
@@ -418,6 +465,17 @@ class Printer {
     }
   }
 
+  // The extra rays' twins before render_pixel, and their entry point in its place (GLSL's
+  // shade.glsl, CUDA's main_kernel.cu); nothing for a plan without them.
+  std::vector<Splice> extra_rays_splices() const {
+    std::vector<Splice> splices;
+    if (!p_.core.extra_rays) return splices;
+    for (const std::string& name : d_.extra_rays_templates)
+      splices.push_back({"extra_rays", "\n" + std::string(template_text(name)), name});
+    splices.push_back({"pixel_rays", d_.pixel_rays_call, "extra rays"});
+    return splices;
+  }
+
   void core_before_surfaces() {
     std::vector<std::string> names = d_.core_before_surfaces;
     // Affine arithmetic falls back on intervals for what it does not keep linear.
@@ -450,8 +508,10 @@ class Printer {
     std::string group = substitute(d_.work_group, "x", std::to_string(o.group_x));
     group = substitute(group, "y", std::to_string(o.group_y));
     group = substitute(group, "threads", std::to_string(o.group_x * o.group_y));
+    std::vector<Splice> splices = extra_rays_splices();
+    splices.push_back({"work_group", group, "work group"});
     out_.append("\n", name);
-    append_template(out_, name, {{"work_group", group, "work group"}});
+    append_template(out_, name, splices);
   }
 
   const GpuProgram& p_;

@@ -19,7 +19,7 @@ bool starts_with(const std::string& text, std::string_view prefix) {
 // either policy.
 bool is_data_option(const std::string& key, const std::string& value) {
   if (key == "march.test" || key == "march.refine" || key == "march.max_split" ||
-      key == "shading.shadows")
+      key == "shading.shadows" || key == "shading.max_bounces")
     return false;
   if (starts_with(key, "surface[") && starts_with(value, "f = ")) return false;
   return true;
@@ -64,6 +64,12 @@ GpuProgram describe_program(const Plan& plan, const ProgramOptions& options) {
   p.core.fixed_step = traits_of(plan.march.test).fixed_step;
   p.core.shadows = plan.needs_shadows();
   p.core.split_depth = plan.march.max_split;
+  if (plan.needs_extra_rays()) {
+    p.core.extra_rays = true;
+    p.extra_rays = make_extra_rays_data<float>(plan);  // checks the core's caps
+    p.core.bounce_depth = p.extra_rays.max_bounces;
+    p.extra_rays_value = extra_rays_data_value(p.extra_rays, int(plan.surfaces.size()));
+  }
   return p;
 }
 
@@ -73,6 +79,10 @@ std::vector<std::byte> glsl_uniform_block(const GpuProgram& program) {
   if (program.params_type) {
     fields.push_back({kParamsSymbol, program.params_type, ""});
     parts.push_back(program.params_value);
+  }
+  if (program.core.extra_rays) {
+    fields.push_back({kExtraRaysSymbol, extra_rays_data_type_of_core(), ""});
+    parts.push_back(program.extra_rays_value);
   }
   const DataTypeRef block = record_type(kUniformBlock, std::move(fields), false);
   std::vector<std::byte> out;
@@ -89,6 +99,13 @@ std::vector<std::byte> cuda_scene_bytes(const GpuProgram& program) {
 std::vector<std::byte> cuda_param_bytes(const GpuProgram& program) {
   std::vector<std::byte> out;
   if (program.params_type) pack(*program.params_type, program.params_value, LayoutRule::c, out);
+  return out;
+}
+
+std::vector<std::byte> cuda_extra_rays_bytes(const GpuProgram& program) {
+  std::vector<std::byte> out;
+  if (program.core.extra_rays)
+    pack(*extra_rays_data_type_of_core(), program.extra_rays_value, LayoutRule::c, out);
   return out;
 }
 

@@ -19,6 +19,7 @@
 #include "common/codegen/data_layout.h"
 #include "common/codegen/program_text.h"
 #include "common/codegen/target.h"
+#include "common/march/extra_rays.h"
 #include "common/march/methods.h"
 #include "common/march/scene_data.h"
 #include "common/plan.h"
@@ -47,6 +48,11 @@ struct CoreSelection {
   bool fixed_step = true;    // every step of the march is the plan's fixed step
   bool shadows = false;  // shadow rays are traced: the scene asks for them and has lights
   int split_depth = 0;   // the split stack's capacity: the plan's max_split
+  // Samples or secondary rays (Plan::needs_extra_rays). Without them the program is what it
+  // was before they existed, byte for byte (tests/codegen/emitted_source_test.cpp): no extra
+  // data, no extra code.
+  bool extra_rays = false;
+  int bounce_depth = 0;  // the bounce stack's capacity less one: max_bounces, or 0
 };
 
 struct SurfaceFunctions {
@@ -67,6 +73,9 @@ struct GpuProgram {
   std::vector<std::string> param_names;
   std::vector<SurfaceFunctions> surfaces;  // implicit surfaces, in scene order
   CoreSelection core;
+  // core.extra_rays only: the samples and secondary rays (core::ExtraRaysData).
+  core::ExtraRaysData<float> extra_rays{};
+  DataValue extra_rays_value;
 };
 
 // Throws isotrace::Error against the scene when the plan exceeds the core's fixed limits.
@@ -78,15 +87,19 @@ GpuProgram describe_program(const Plan& plan, const ProgramOptions& options);
 ProgramText print_program(const GpuProgram& program);
 
 // The bytes of the run-time data for a program specialised on `runtime`:
-//   GLSL: the std140 uniform block IsoData { SceneData sc; ParamData params; } (binding 0);
-//   CUDA: core::SceneData<float> for the __constant__ symbol `sc`, and ParamData for `params`.
+//   GLSL: the std140 uniform block IsoData { SceneData sc; ParamData params; ExtraRaysData
+//         rays; } (binding 0), params without parameters and rays without extra rays;
+//   CUDA: core::SceneData<float> for the __constant__ symbol `sc`, ParamData for `params` and
+//         core::ExtraRaysData<float> for `rays`.
 std::vector<std::byte> glsl_uniform_block(const GpuProgram& program);
 std::vector<std::byte> cuda_scene_bytes(const GpuProgram& program);
 std::vector<std::byte> cuda_param_bytes(const GpuProgram& program);  // empty: no parameters
+std::vector<std::byte> cuda_extra_rays_bytes(const GpuProgram& program);  // empty: none
 
 // Names shared by the printed program and the host code that feeds and launches it.
 inline constexpr const char* kSceneSymbol = "sc";       // SceneData, in either language
 inline constexpr const char* kParamsSymbol = "params";  // ParamData, in either language
+inline constexpr const char* kExtraRaysSymbol = "rays";  // ExtraRaysData, in either language
 inline constexpr const char* kUniformBlock = "IsoData";  // GLSL: the run-time block
 inline constexpr int kUniformBlockBinding = 0;
 inline constexpr const char* kKernelName = "isotrace_render";  // CUDA: the extern "C" kernel

@@ -116,6 +116,44 @@ DataValue scene_data_value(const core::SceneData<float>& sd) {
        parts_value(std::move(surfaces))});
 }
 
+namespace {
+
+DataTypeRef optics_type() {
+  static const DataTypeRef t = record_type(
+      "OpticsData",
+      {field("reflect", f32_type(), "mirror weight"),
+       field("refract", f32_type(), "transmission weight"),
+       field("ior", f32_type(), "index of refraction inside (f < 0)")},
+      true);
+  return t;
+}
+
+}  // namespace
+
+DataTypeRef extra_rays_data_type(int surfaces) {
+  return record_type(
+      "ExtraRaysData",
+      {field("samples_per_side", i32_type(), "n: n x n samples per pixel"),
+       field("max_bounces", i32_type(), "secondary rays along any path"),
+       field("bias", f32_type(), "secondary rays start bias * max(1, t) off the surface"),
+       field("optics", array_type(optics_type(), surfaces))},
+      true);
+}
+
+DataTypeRef extra_rays_data_type_of_core() {
+  static const DataTypeRef t = extra_rays_data_type(core::kMaxSurfaces);
+  return t;
+}
+
+DataValue extra_rays_data_value(const core::ExtraRaysData<float>& xr, int surfaces) {
+  std::vector<DataValue> optics;
+  for (int k = 0; k < surfaces && k < core::kMaxSurfaces; ++k)
+    optics.push_back(
+        parts_value({num(xr.optics[k].reflect), num(xr.optics[k].refract), num(xr.optics[k].ior)}));
+  return parts_value({num(xr.samples_per_side), num(xr.max_bounces), num(xr.bias),
+                      parts_value(std::move(optics))});
+}
+
 std::string param_field(const std::string& name) {
   return "p_" + name;
 }

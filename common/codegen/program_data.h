@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/codegen/data_layout.h"
+#include "common/march/extra_rays.h"
 #include "common/march/scene_data.h"
 #include "common/scene/scene.h"
 
@@ -22,6 +23,13 @@ DataTypeRef scene_data_type_of_core();
 
 // The values of `sd` (its surface_count surfaces and light_count lights).
 DataValue scene_data_value(const core::SceneData<float>& sd);
+
+// core::ExtraRaysData with room for `surfaces` surfaces' optics (the core's own capacity:
+// the layout of core::ExtraRaysData<float> byte for byte), and the values of `xr`'s first
+// `surfaces` of them.
+DataTypeRef extra_rays_data_type(int surfaces);
+DataTypeRef extra_rays_data_type_of_core();
+DataValue extra_rays_data_value(const core::ExtraRaysData<float>& xr, int surfaces);
 
 // The parameters as a record of their own, "p_<name>" each, in the plan's order (the index an
 // expression's Op::param carries); null when the plan has none (GLSL has no empty records).

@@ -13,6 +13,7 @@
 #include "common/device_scene.h"
 #include "common/march/march_core.h"
 #include "common/march/method_dispatch.h"
+#include "common/march/supersample.h"
 #include "common/path_ids.h"
 
 namespace isotrace {
@@ -86,6 +87,11 @@ template <class R>
 Frame render_frame(const Plan& plan, const CpuRenderOptions& options) {
   const core::SceneData<R> scene =
       make_scene_data<R>(plan, SceneDataOptions{options.highlight_invalid});
+  // A plain plan renders through render_pixel, as every GPU program of it does; the extra rays'
+  // entry point serves the plans that ask for samples or secondary rays.
+  const bool extra_rays = plan.needs_extra_rays();
+  const core::ExtraRaysData<R> rays =
+      extra_rays ? make_extra_rays_data<R>(plan) : core::ExtraRaysData<R>{};
   const int width = scene.width, height = scene.height;
   Frame frame(width, height);
   frame.metadata = plan.options();
@@ -106,7 +112,9 @@ Frame render_frame(const Plan& plan, const CpuRenderOptions& options) {
     auto worker = [&](const ExprSurfaces<R>& s) {
       for (int j = next_row++; j < height; j = next_row++) {
         for (int i = 0; i < width; ++i)
-          store(frame, frame.index(i, j), core::render_pixel<T, F>(scene, s, i, j));
+          store(frame, frame.index(i, j),
+                extra_rays ? core::render_pixel_rays<T, F>(scene, rays, s, i, j)
+                           : core::render_pixel<T, F>(scene, s, i, j));
         rows_done.row_finished();
       }
     };

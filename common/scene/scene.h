@@ -23,6 +23,9 @@ struct Camera {
 struct ImageSize {
   int width = 1280;
   int height = 720;
+  // Rays per pixel, n x n in the fixed pattern of common/march/supersample.h; the colour is
+  // their mean, depth and normal stay the pixel centre's. 1: the centre alone.
+  int samples = 1;
 };
 
 // The marching options of docs/design.md "Marching". Command-line flags override them.
@@ -52,12 +55,25 @@ struct Material {
   double diffuse = 0.8;
   double specular = 0.3;
   double shininess = 32.0;
+  // Secondary rays (docs/design.md "Secondary rays and supersampling"): the weight of the
+  // mirror image and of the light passed through, each in [0, 1], shared by Fresnel (Schlick)
+  // where both are set; ior is the index of refraction inside (where f < 0), outside is 1.
+  double reflect = 0.0;
+  double refract = 0.0;
+  double ior = 1.5;
+  bool passes_light_on() const { return reflect > 0.0 || refract > 0.0; }
 };
 
 struct Shading {
   Vec3d background{0.08, 0.08, 0.1};
   double ambient = 0.1;
   bool shadows = false;  // shadow rays are traced only when a scene asks for them
+  // Reflected and refracted rays along any path from the eye, for materials that ask for them.
+  int max_bounces = 3;
+  // A secondary ray starts secondary_bias * max(1, t) off the surface it leaves, t the hit's
+  // distance along the ray that found it: clear of that root, which float arithmetic knows
+  // less exactly the farther it is.
+  double secondary_bias = 1e-3;
   // Not a scene key: set by `--highlight-invalid`. Paints pixels whose ray met an invalid
   // root (a pole or a jump) before any valid hit magenta, as in the poster's figure c.
   bool highlight_invalid = false;

@@ -8,6 +8,7 @@
 
 #include "common/image/image_limits.h"
 #include "common/march/method_names.h"
+#include "common/march/extra_rays.h"
 #include "common/march/scene_data.h"
 #include "common/scene/key_suggestion.h"
 #include "common/scene/scene_limits.h"
@@ -37,18 +38,22 @@ bool is_identifier(const std::string& name) {
 const std::vector<SectionKeys>& section_keys() {
   static const std::vector<SectionKeys> sections = {
       {"camera", "[camera]", {"eye", "target", "up", "fov_y"}},
-      {"image", "[image]", {"width", "height"}},
+      {"image", "[image]", {"width", "height", "samples"}},
       {"march",
        "[march]",
        {"step", "test", "refine", "tolerance", "max_refine", "max_steps", "max_split",
         "validity_shrink"}},
-      {"shading", "[shading]", {"background", "ambient", "shadows"}},
+      {"shading",
+       "[shading]",
+       {"background", "ambient", "shadows", "max_bounces", "secondary_bias"}},
       {"light", "[[light]]", {"position", "color"}},
       {"surface",
        "[[surface]]",
        {"kind", "name", "material", "f", "bounds", "center", "radius", "normal", "offset"}},
       {"bounds", "a surface's bounds", {"center", "radius", "min", "max"}},
-      {"material", "a surface's material", {"color", "diffuse", "specular", "shininess"}},
+      {"material",
+       "a surface's material",
+       {"color", "diffuse", "specular", "shininess", "reflect", "refract", "ior"}},
   };
   return sections;
 }
@@ -130,6 +135,10 @@ void read_image(const TomlTable& table, ImageSize& image) {
     require_in_range(table, "height", image.height, 1, kMaxImageSide);
   const std::string problem = image_size_problem(image.width, image.height);
   if (!problem.empty()) table.fail(table.has("height") ? "height" : "width", problem);
+  if (table.read("samples", image.samples)) {
+    const std::string why = samples_problem(image.samples);
+    if (!why.empty()) table.fail("samples", why);
+  }
 }
 
 void read_params(const TomlTable& table, std::vector<Param>& params) {
@@ -200,6 +209,20 @@ void read_shading(const TomlTable& table, Shading& shading) {
   if (table.read("ambient", shading.ambient))
     require_non_negative(table, "ambient", shading.ambient);
   table.read("shadows", shading.shadows);
+  if (table.read("max_bounces", shading.max_bounces))
+    require_in_range(table, "max_bounces", shading.max_bounces, 0, core::kMaxBounces);
+  if (table.read("secondary_bias", shading.secondary_bias))
+    require_positive(table, "secondary_bias", shading.secondary_bias);
+}
+
+std::string samples_problem(int samples) {
+  for (int n = 1; n <= core::kMaxSamplesPerSide; ++n)
+    if (n * n == samples) return "";
+  std::string squares;
+  for (int n = 1; n <= core::kMaxSamplesPerSide; ++n)
+    squares += (n > 1 ? ", " : "") + std::to_string(n * n);
+  return "must be a square number of samples per pixel (one of " + squares + "), got " +
+         std::to_string(samples);
 }
 
 void read_light(const TomlTable& table, Light& light) {

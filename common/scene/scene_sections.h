@@ -45,4 +45,8 @@ void require_non_negative(const TomlTable& table, std::string_view key, double v
 void require_non_negative(const TomlTable& table, std::string_view key, const Vec3d& value);
 void require_in_range(const TomlTable& table, std::string_view key, int value, int lo, int hi);
 
+// Why `samples` cannot be image.samples (or --samples): it must be n^2 for n in
+// [1, core::kMaxSamplesPerSide]; "" when it can.
+std::string samples_problem(int samples);
+
 }  // namespace isotrace

@@ -97,6 +97,15 @@ void read_material(const TomlTable& table, Material& material) {
     require_non_negative(table, "specular", material.specular);
   if (table.read("shininess", material.shininess))
     require_non_negative(table, "shininess", material.shininess);
+  const auto read_weight = [&table](std::string_view key, double& weight) {
+    if (table.read(key, weight) && !(weight >= 0.0 && weight <= 1.0))
+      table.fail(key, "must lie in [0, 1] (a weight of the light), got " + number_text(weight));
+  };
+  read_weight("reflect", material.reflect);
+  read_weight("refract", material.refract);
+  if (table.read("ior", material.ior) && !(material.ior >= 1.0 && material.ior <= 4.0))
+    table.fail("ior", "must lie in [1, 4] (an index of refraction, outside is 1), got " +
+                          number_text(material.ior));
 }
 
 void read_implicit(const TomlTable& table, Surface& surface, std::string_view text) {

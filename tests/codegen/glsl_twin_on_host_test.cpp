@@ -79,11 +79,12 @@ inline float intBitsToFloat(int i) { float f; std::memcpy(&f, &i, 4); return f; 
 constexpr const char* kEntry = R"(
 }  // namespace glsl_twin
 
-extern "C" void twin_render(const void* scene, const void* params, int width, int height,
-                            float* t, unsigned* counts) {
+extern "C" void twin_render(const void* scene, const void* params, const void* rays, int width,
+                            int height, float* t, unsigned* counts) {
   static_assert(sizeof(glsl_twin::sc) == SCENE_BYTES, "the twin's SceneData layout");
   std::memcpy(&glsl_twin::sc, scene, sizeof glsl_twin::sc);
   PARAMS_COPY
+  RAYS_COPY
   for (int j = 0; j < height; ++j)
     for (int i = 0; i < width; ++i) {
       const glsl_twin::PixelResult r = glsl_twin::render_pixel(i, j);
@@ -99,7 +100,7 @@ extern "C" void twin_render(const void* scene, const void* params, int width, in
 
 // The GLSL program as C++: the entry point cut off, the uniform block made plain globals,
 // `out`/`inout` parameters references, float literals float.
-std::string as_cpp(const ProgramText& program, bool has_params) {
+std::string as_cpp(const ProgramText& program, bool has_params, bool has_rays) {
   std::string text;
   for (const SourceSection& s : program.sections()) {
     if (s.origin.rfind("glsl/main_", 0) == 0) break;
@@ -107,8 +108,8 @@ std::string as_cpp(const ProgramText& program, bool has_params) {
   }
   text = std::regex_replace(text, std::regex("#version[^\n]*\n"), "");
   text = std::regex_replace(text, std::regex(R"(layout\(std140[^\n]*\{\n)"), "");
-  text = std::regex_replace(text, std::regex(R"(\n  (SceneData sc;|ParamData params;))"), "\n$1");
-  text = std::regex_replace(text, std::regex(R"((ParamData params;|SceneData sc;)\n\};\n)"), "$1\n");
+  text = std::regex_replace(text, std::regex(R"(\n  (SceneData sc;|ParamData params;|ExtraRaysData rays;))"), "\n$1");
+  text = std::regex_replace(text, std::regex(R"((ExtraRaysData rays;|ParamData params;|SceneData sc;)\n\};\n)"), "$1\n");
   text = std::regex_replace(text, std::regex(R"(([(,]\s*)(?:inout|out) (\w+) )"), "$1$2& ");
   text = std::regex_replace(text, std::regex(R"(\b([0-9]+\.[0-9]*(?:e[-+]?[0-9]+)?|[0-9]+e[-+]?[0-9]+)\b)"), "$1f");
   std::string entry = kEntry;
@@ -116,10 +117,12 @@ std::string as_cpp(const ProgramText& program, bool has_params) {
                 std::to_string(size_of(*scene_data_type_of_core(), LayoutRule::c)));
   entry.replace(entry.find("PARAMS_COPY"), 11,
                 has_params ? "std::memcpy(&glsl_twin::params, params, sizeof glsl_twin::params);" : "(void)params;");
+  entry.replace(entry.find("RAYS_COPY"), 9,
+                has_rays ? "std::memcpy(&glsl_twin::rays, rays, sizeof glsl_twin::rays);" : "(void)rays;");
   return std::string(kShim) + text + entry;
 }
 
-using RenderFn = void (*)(const void*, const void*, int, int, float*, unsigned*);
+using RenderFn = void (*)(const void*, const void*, const void*, int, int, float*, unsigned*);
 
 struct HostTwin {
   void* lib = nullptr;
@@ -179,16 +182,19 @@ TEST_P(GlslTwinOnTheHost, SpendsTheCoresEvaluationsAndFindsItsRootsOnEveryPixelW
       std::filesystem::create_directories(dir);
       HostTwin twin;
       const std::string failure =
-          build(as_cpp(print_program(program), program.params_type != nullptr), dir, twin);
+          build(as_cpp(print_program(program), program.params_type != nullptr,
+                       program.core.extra_rays),
+                dir, twin);
       ASSERT_TRUE(failure.empty()) << what << ":\n" << failure;
 
       const std::vector<std::byte> sc = cuda_scene_bytes(program);
       const std::vector<std::byte> params = cuda_param_bytes(program);
+      const std::vector<std::byte> rays = cuda_extra_rays_bytes(program);
       const size_t n = size_t(plan.image.width) * size_t(plan.image.height);
       std::vector<float> t(n);
       std::vector<unsigned> counts(4 * n);
-      twin.render(sc.data(), params.data(), plan.image.width, plan.image.height, t.data(),
-                  counts.data());
+      twin.render(sc.data(), params.data(), rays.data(), plan.image.width, plan.image.height,
+                  t.data(), counts.data());
       CpuRenderOptions cpu_options;
       cpu_options.progress = false;
       const Frame cpu = CpuPath(cpu_options).render(plan, {}).frame;

@@ -45,6 +45,7 @@ struct HostKernel {
   // without parameters).
   core::SceneData<float>* scene = nullptr;
   float* params = nullptr;
+  void* rays = nullptr;  // a plan with samples or secondary rays only
   struct Uint3 {
     unsigned x, y, z;
   };
@@ -71,6 +72,7 @@ std::string build(const KernelSource& source, const std::filesystem::path& dir, 
   k.render = reinterpret_cast<void (*)(DeviceFrame)>(dlsym(k.lib, kKernelName));
   k.scene = static_cast<core::SceneData<float>*>(dlsym(k.lib, kSceneSymbol));
   k.params = static_cast<float*>(dlsym(k.lib, kParamsSymbol));
+  k.rays = dlsym(k.lib, codegen::kExtraRaysSymbol);
   k.block_idx = static_cast<HostKernel::Uint3*>(dlsym(k.lib, "blockIdx"));
   k.thread_idx = static_cast<HostKernel::Uint3*>(dlsym(k.lib, "threadIdx"));
   k.block_dim = static_cast<HostKernel::Uint3*>(dlsym(k.lib, "blockDim"));
@@ -91,7 +93,12 @@ Frame run(const Plan& plan, const codegen::GpuProgram& program, HostKernel& k) {
       if (!k.params) throw std::runtime_error("the kernel has no params symbol");
       std::memcpy(k.params, params.data(), params.size());
     }
-  } else if (k.scene || k.params) {
+    const std::vector<std::byte> rays = codegen::cuda_extra_rays_bytes(program);
+    if (!rays.empty()) {
+      if (!k.rays) throw std::runtime_error("the kernel has no rays symbol");
+      std::memcpy(k.rays, rays.data(), rays.size());
+    }
+  } else if (k.scene || k.params || k.rays) {
     throw std::runtime_error("a kernel of constants exports run-time data symbols");
   }
   Frame f(plan.image.width, plan.image.height);

@@ -26,8 +26,10 @@ extern "C" __global__ void __launch_bounds__(kBlockWidth * kBlockHeight)
   const int j = int(blockIdx.y * blockDim.y + threadIdx.y);
   if (i >= sc.width || j >= sc.height) return;
   const SceneSurfaces surfaces{};
+  // @splice-begin pixel_rays
   const isotrace::core::PixelResult<float> px =
       isotrace::core::render_pixel<kTest, kRefine>(sc, surfaces, i, j);
+  // @splice-end pixel_rays
   const unsigned idx = unsigned(j) * unsigned(sc.width) + unsigned(i);
   out.rgba[idx] = make_float4(px.rgba[0], px.rgba[1], px.rgba[2], px.rgba[3]);
   out.z[idx] = px.t;

@@ -69,6 +69,9 @@ PixelResult render_ray(Ray ray) {
   return outp;
 }
 
+// @splice extra_rays
 PixelResult render_pixel(int i, int j) {
+  // @splice-begin pixel_rays
   return render_ray(primary_ray(sc.camera, sc.width, sc.height, i, j));
+  // @splice-end pixel_rays
 }

@@ -1,0 +1,59 @@
+// ---- supersample.glsl: common/march/supersample.h, the pixel's n x n samples in the pattern
+// documented there (sample s = a n + b at x = (a n + b + 1/2) / n^2, y = ((n - 1 - b) n + a +
+// 1/2) / n^2 within the pixel), each with its tree of secondary rays. The colour is their mean;
+// t, the normal and the invalid roots are the pixel centre's (the middle sample for odd n,
+// traced once more for even n).
+
+Ray sample_ray(CameraData cam, int width, int height, int i, int j, int s, int n) {
+  int a = s / n;
+  int b = s - a * n;
+  float count = float(n * n);
+  float x = (float(a * n + b) + 0.5) / count;
+  float y = (float((n - 1 - b) * n + a) + 0.5) / count;
+  float w = float(width);
+  float h = float(height);
+  float sx = (2.0 * (float(i) + x) / w - 1.0) * cam.tan_half_fov_y * w / h;
+  float sy = (1.0 - 2.0 * (float(j) + y) / h) * cam.tan_half_fov_y;
+  return Ray(cam.eye, normalize_safe(cam.forward + sx * cam.right + sy * cam.up));
+}
+
+PixelResult render_pixel_rays(int i, int j) {
+  int n = clamp(rays.samples_per_side, 1, kMaxSamplesPerSide);
+  int count = n * n;
+  int centre = n % 2 == 1 ? count / 2 : -1;
+  PixelResult outp;
+  outp.t = infinity();
+  outp.normal = vec3(0.0);
+  outp.invalid = 0u;
+  outp.evals = 0u;
+  outp.uncertain = 0u;
+  outp.splits = 0u;
+  vec3 sum = vec3(0.0);
+  for (int k = 0; k < count; ++k) {
+    PixelResult px = render_ray_bounced(sample_ray(sc.camera, sc.width, sc.height, i, j, k, n));
+    sum += vec3(px.rgba.x, px.rgba.y, px.rgba.z);
+    outp.evals += px.evals;
+    outp.uncertain += px.uncertain;
+    outp.splits += px.splits;
+    if (k == centre) {
+      outp.t = px.t;
+      outp.normal = px.normal;
+      outp.invalid = px.invalid;
+    }
+  }
+  if (centre < 0) {
+    Tally tally = Tally(0u, 0u, 0u);
+    Ray ray = primary_ray(sc.camera, sc.width, sc.height, i, j);
+    Hit hit = trace_ray(ray, infinity(), tally);
+    outp.t = hit.t;
+    outp.invalid = hit.invalid;
+    if (hit.surface >= 0)
+      outp.normal = surface_normal(hit.surface, along(ray.origin, ray.dir, hit.t));
+    outp.evals += tally.evals;
+    outp.uncertain += tally.uncertain;
+    outp.splits += tally.splits;
+  }
+  float scale = 1.0 / float(count);
+  outp.rgba = vec4(vec3(sum.x * scale, sum.y * scale, sum.z * scale), 1.0);
+  return outp;
+}

@@ -1,0 +1,88 @@
+// Supersampling: the pixel entry point of a program for a scene that asks for more than one
+// ray per pixel (image.samples > 1, or secondary rays). The one place where the C++ core makes
+// the rays of a pixel's samples; the GLSL twin is common/march/glsl/supersample.glsl.
+//
+// The pattern (docs/design.md "Secondary rays and supersampling"): samples = n^2, and sample
+// s = a n + b (a = s / n, b = s mod n) lies at
+//     x = (a n + b + 1/2) / n^2,   y = ((n - 1 - b) n + a + 1/2) / n^2
+// within the pixel, x from its left edge and y from its top edge. Every row and every column of
+// the n^2 x n^2 sub-grid holds one sample (a rotated grid); n = 2 is the classic rotated-grid
+// pattern (offsets +-1/8, +-3/8 from the centre), n = 1 the centre. The offsets are multiples
+// of 1/(2 n^2), exact in float, so every path shoots the same rays.
+//
+// The colour is the mean of the samples. t, the normal and the invalid roots are the pixel
+// centre's, the ray primary_ray gives and the reference certifies: for odd n the centre is the
+// pattern's middle sample, for even n it is traced once more (no shading). Evaluations,
+// splits and uncertain leaves add up over every ray the pixel traced.
+#pragma once
+
+#include "common/march/secondary.h"
+
+namespace isotrace::core {
+
+// The ray of sample s (of n x n) of pixel (i, j): primary_ray's formula at (i + x, j + y).
+template <class R>
+ISOTRACE_HD inline Ray<R> sample_ray(const CameraData<R>& cam, int width, int height, int i,
+                                     int j, int s, int n) {
+  const int a = s / n;
+  const int b = s - a * n;
+  const R count = R(n * n);
+  const R x = (R(a * n + b) + R(0.5)) / count;
+  const R y = (R((n - 1 - b) * n + a) + R(0.5)) / count;
+  const R w = R(width);
+  const R h = R(height);
+  const R sx = (R(2) * (R(i) + x) / w - R(1)) * cam.tan_half_fov_y * w / h;
+  const R sy = (R(1) - R(2) * (R(j) + y) / h) * cam.tan_half_fov_y;
+  return Ray<R>{cam.eye, normalize(cam.forward + sx * cam.right + sy * cam.up)};
+}
+
+// Every sample of pixel (i, j), each with its tree of secondary rays.
+template <IntervalTest TEST, Refiner REFINE, class R, class S>
+ISOTRACE_HD inline PixelResult<R> render_pixel_rays(const SceneData<R>& sc,
+                                                    const ExtraRaysData<R>& xr, const S& s,
+                                                    int i, int j) {
+  const int n = core_clamp(xr.samples_per_side, 1, kMaxSamplesPerSide);
+  const int count = n * n;
+  const int centre = n % 2 == 1 ? count / 2 : -1;
+  PixelResult<R> out;
+  out.t = infinity<R>();
+  out.normal = Vec3<R>{R(0), R(0), R(0)};
+  out.invalid = 0u;
+  out.evals = 0u;
+  out.uncertain = 0u;
+  out.splits = 0u;
+  Vec3<R> sum{R(0), R(0), R(0)};
+  for (int k = 0; k < count; ++k) {
+    const PixelResult<R> px = render_ray_bounced<TEST, REFINE>(
+        sc, xr, s, sample_ray(sc.camera, sc.width, sc.height, i, j, k, n));
+    sum += Vec3<R>{px.rgba[0], px.rgba[1], px.rgba[2]};
+    out.evals += px.evals;
+    out.uncertain += px.uncertain;
+    out.splits += px.splits;
+    if (k == centre) {
+      out.t = px.t;
+      out.normal = px.normal;
+      out.invalid = px.invalid;
+    }
+  }
+  if (centre < 0) {
+    Tally tally{0u, 0u, 0u};
+    const Ray<R> ray = primary_ray(sc.camera, sc.width, sc.height, i, j);
+    const Hit<R> hit = trace_ray<TEST, REFINE>(sc, s, ray, infinity<R>(), tally);
+    out.t = hit.t;
+    out.invalid = hit.invalid;
+    if (hit.surface >= 0)
+      out.normal = surface_normal(sc, s, hit.surface, along(ray.origin, ray.dir, hit.t));
+    out.evals += tally.evals;
+    out.uncertain += tally.uncertain;
+    out.splits += tally.splits;
+  }
+  const R scale = R(1) / R(count);
+  out.rgba[0] = sum.x * scale;
+  out.rgba[1] = sum.y * scale;
+  out.rgba[2] = sum.z * scale;
+  out.rgba[3] = R(1);
+  return out;
+}
+
+}  // namespace isotrace::core
