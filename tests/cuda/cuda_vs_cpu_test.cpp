@@ -120,6 +120,62 @@ std::vector<Case> poster_cases() {
   return cases;
 }
 
+// Issue 18's example scenes (secondary rays; the mirror torus with 4 samples per pixel): the hit
+// mask and depth as above, and the colour within 40 dB PSNR, the limit the poster scenes'
+// colour is held to on the NVIDIA GLSL paths (tests/glsl/glsl_agreement.h).
+class CudaExtraRaysVsCpu : public ::testing::TestWithParam<Case> {};
+
+TEST_P(CudaExtraRaysVsCpu, HitMaskDepthAndColourAgreeAt320x180) {
+  ISOTRACE_SKIP_WITHOUT_GPU();
+  Scene scene = load_scene((cuda_test::source_root() / "scenes/examples" / GetParam().scene).string());
+  scene.image.width = 320;
+  scene.image.height = 180;
+  const Plan plan = make_plan(scene);
+  const Frame cpu = cpu_frame(plan);
+  CudaOptions options;
+  options.fast_math = GetParam().fast_math;
+  options.specialize = GetParam().policy;
+  CudaPath cuda(options);
+  const Frame gpu = cuda.render(plan, RenderRequest{1, 1}).frame;
+  const Agreement agree = compare(cpu, gpu);
+  double squared = 0;
+  for (size_t k = 0; k < cpu.pixel_count(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      const double d = std::clamp(double(cpu.rgba[4 * k + c]), 0.0, 1.0) -
+                       std::clamp(double(gpu.rgba[4 * k + c]), 0.0, 1.0);
+      squared += d * d;
+    }
+  const double mse = squared / double(3 * cpu.pixel_count());
+  const double psnr = mse > 0 ? 10.0 * std::log10(1.0 / mse) : INFINITY;
+  std::printf("%s fast_math=%d %s on %s: hit mismatches %zu of %zu, median |dZ| %.3g, PSNR %.2f dB\n",
+              GetParam().scene.c_str(), int(GetParam().fast_math),
+              std::string(codegen::name_of(GetParam().policy)).c_str(), cuda.device().c_str(),
+              agree.mismatched_hits, agree.pixels, agree.median_dz, psnr);
+  EXPECT_LE(agree.mismatch_fraction(), 0.001);
+  EXPECT_LE(agree.median_dz, 1e-4);
+  EXPECT_GE(psnr, 40.0);
+}
+
+std::vector<Case> extra_rays_cases() {
+  std::vector<Case> cases;
+  for (const char* scene : {"mirror-torus.toml", "glass-blobby.toml"})
+    for (bool fast : {false, true})
+      for (codegen::Specialization policy :
+           {codegen::Specialization::runtime, codegen::Specialization::constants})
+        cases.push_back({scene, fast, policy});
+  return cases;
+}
+
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  std::string name = info.param.scene.substr(0, info.param.scene.find('.'));
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name + (info.param.fast_math ? "_fast_math_" : "_precise_") +
+         std::string(codegen::name_of(info.param.policy));
+}
+
+INSTANTIATE_TEST_SUITE_P(ExampleScenes, CudaExtraRaysVsCpu, ::testing::ValuesIn(extra_rays_cases()),
+                         case_name);
+
 INSTANTIATE_TEST_SUITE_P(Poster, CudaVsCpu, ::testing::ValuesIn(poster_cases()),
                          [](const ::testing::TestParamInfo<Case>& info) {
                            std::string name =

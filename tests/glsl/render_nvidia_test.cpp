@@ -113,6 +113,34 @@ std::vector<Case> agreement_cases() {
 INSTANTIATE_TEST_SUITE_P(PosterScenes, GlslOnNvidia, ::testing::ValuesIn(agreement_cases()),
                          case_name);
 
+// Issue 18's example scenes (secondary rays; the mirror torus with 4 samples per pixel) at
+// 320x180, held to the same limits.
+class ExtraRaysOnNvidia : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ExtraRaysOnNvidia, AgreesWithTheCpuPath) {
+  std::string why;
+  GlslPath* path = nvidia_path(GetParam().variant, why, GetParam().policy);
+  if (!path) GTEST_SKIP() << "no NVIDIA GL (needs the GPU host): " << why;
+  const Case& c = GetParam();
+  const Plan plan = glsl_test::plan_of("scenes/examples/" + c.scene + ".toml", c.width, c.height);
+  const RenderResult r = path->render(plan, RenderRequest{1, 1});
+  glsl_test::expect_agreement(glsl_test::cpu_frame(plan), r.frame,
+                              path->name() + " (" + path->device() + ") vs cpu, " + c.scene + " " +
+                                  std::to_string(c.width) + "x" + std::to_string(c.height));
+}
+
+std::vector<Case> extra_rays_cases() {
+  std::vector<Case> cases;
+  for (const char* scene : {"mirror-torus", "glass-blobby"})
+    for (Variant v : {Variant::fragment, Variant::compute})
+      for (Specialization policy : {Specialization::runtime, Specialization::constants})
+        cases.push_back({scene, v, 320, 180, policy});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(ExampleScenes, ExtraRaysOnNvidia, ::testing::ValuesIn(extra_rays_cases()),
+                         case_name);
+
 TEST(UniformBlockOnNvidia, TheDriversStd140OffsetsAreTheHostsForEveryMember) {
   ISOTRACE_NVIDIA_PATH_OR_SKIP(path, Variant::compute);
   // A frame makes the path's context current on this thread.

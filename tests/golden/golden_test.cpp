@@ -1,4 +1,4 @@
-// Golden-image regression: each poster scene, rendered now, against the render stored in
+// Golden-image regression: each poster scene and issue 18's two example scenes, rendered now, against the render stored in
 // tests/golden/ when it was last looked at and approved. The tolerances live beside the
 // goldens (tolerances.toml). On failure the heatmaps of the difference are written to
 // <build>/golden-failures/<scene>-<path>-{colour,depth,hitmask}.png with the render itself,
@@ -84,9 +84,9 @@ void PrintTo(const GoldenRun& run, std::ostream* os) {
 
 class GoldenImage : public ::testing::TestWithParam<GoldenRun> {};
 
-TEST(GoldenImageFile, ToleranceFileListsTheThreePosterScenes) {
+TEST(GoldenImageFile, ToleranceFileListsThePosterScenesAndTheSecondaryRayExamples) {
   const std::vector<GoldenCase> cases = load_golden_cases(kTolerances);
-  EXPECT_EQ(cases.size(), 3u);
+  EXPECT_EQ(cases.size(), 5u);
   for (const GoldenCase& c : cases) {
     EXPECT_TRUE(std::filesystem::exists(c.scene)) << c.scene;
     EXPECT_TRUE(std::filesystem::exists("tests/golden/" + c.name + ".exr")) << c.name;

@@ -61,6 +61,13 @@ const BadScene kBadScenes[] = {
     {"zero-plane-normal.toml", 7, 10, "surface[1].normal", "must not be the zero vector"},
     {"param-named-x.toml", 3, 5, "params.x", "is a coordinate variable"},
     {"param-not-number.toml", 2, 5, "params.R", "expected a number, got a string"},
+    {"samples-not-square.toml", 2, 11, "image.samples",
+     "must be a square number of samples per pixel (one of 1, 4, 9, 16, 25, 36, 49, 64), got 5"},
+    {"reflect-above-one.toml", 3, 24, "surface[0].material.reflect",
+     "must lie in [0, 1] (a weight of the light), got 1.5"},
+    {"ior-below-one.toml", 3, 39, "surface[0].material.ior",
+     "must lie in [1, 4] (an index of refraction, outside is 1), got 0.5"},
+    {"max-bounces-too-many.toml", 2, 15, "shading.max_bounces", "must be between 0 and 8, got 9"},
     {"syntax-error.toml", 2, 8, "", "TOML syntax error"},
     {"duplicate-key.toml", 3, 8, "", "TOML syntax error"},
 };

@@ -32,10 +32,11 @@ inline std::vector<std::filesystem::path> scene_files() {
   return files;
 }
 
-// The plan of a scene given relative to the root, at width x height when width > 0.
+// The plan of a scene given relative to the root, at width x height when width > 0 (with the
+// scene's own samples per pixel).
 inline Plan plan_of(const std::string& relative_path, int width = 0, int height = 0) {
   Scene scene = load_scene((source_root() / relative_path).string());
-  if (width > 0) scene.image = {width, height};
+  if (width > 0) scene.image = {width, height, scene.image.samples};
   return make_plan(scene);
 }
 
