@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "common/scene/scene_sections.h"
+
 namespace isotrace {
 
 static_assert(core::kMaxSurfaces == kMaxSurfaces, "march core and plan disagree on surfaces");
@@ -136,13 +138,11 @@ template core::SceneData<double> make_scene_data<double>(const Plan&, const Scen
 template <class R>
 core::ExtraRaysData<R> make_extra_rays_data(const Plan& plan) {
   const SourceLocation file{plan.scene_path, 0, 0};
+  // The loader and --samples refuse the same; a plan built by hand meets it here.
+  if (const std::string why = samples_problem(plan.image.samples); !why.empty())
+    throw Error(why, file, "image.samples");
   int n = 1;
   while (n * n < plan.image.samples) ++n;
-  if (n * n != plan.image.samples || n > core::kMaxSamplesPerSide)
-    throw Error("image.samples must be n^2 with n in [1, " +
-                    std::to_string(core::kMaxSamplesPerSide) + "], got " +
-                    std::to_string(plan.image.samples),
-                file, "image.samples");
   if (plan.shading.max_bounces < 0 || plan.shading.max_bounces > core::kMaxBounces)
     throw Error("max_bounces must lie in [0, " + std::to_string(core::kMaxBounces) + "], got " +
                     std::to_string(plan.shading.max_bounces),

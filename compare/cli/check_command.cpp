@@ -59,6 +59,14 @@ void print_plan(const Plan& plan, std::ostream& out) {
   out << "  shading: " << plan.lights.size() << " light(s), ambient "
       << number_text(plan.shading.ambient) << ", shadows " << (plan.needs_shadows() ? "on" : "off")
       << "\n";
+  // Only for plans that ask, so a plain scene's plan reads as it did.
+  if (plan.needs_extra_rays())
+    out << "  extra rays: " << plan.image.samples << " sample(s) per pixel, secondary rays "
+        << (plan.needs_secondary() ? "on, max_bounces " + std::to_string(plan.shading.max_bounces) +
+                                         ", secondary_bias " +
+                                         number_text(plan.shading.secondary_bias)
+                                   : std::string("off"))
+        << "\n";
   if (!plan.params.empty()) {
     out << "  params:";
     for (const auto& p : plan.params) out << " " << p.name << " = " << number_text(p.value);
@@ -68,6 +76,9 @@ void print_plan(const Plan& plan, std::ostream& out) {
     const PlannedSurface& ps = plan.surfaces[i];
     const Surface& s = ps.surface;
     out << "  surface " << i << " '" << s.name << "' (" << kind_name(s.kind) << ")\n";
+    if (plan.needs_secondary() && s.material.passes_light_on())
+      out << "    optics: reflect " << number_text(s.material.reflect) << ", refract "
+          << number_text(s.material.refract) << ", ior " << number_text(s.material.ior) << "\n";
     if (s.kind != Surface::Kind::implicit) continue;
     const expr::SurfaceCode& c = ps.code;
     out << "    f          = " << c.source << "\n";

@@ -86,19 +86,21 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   return name;
 }
 
-class GlslOnNvidia : public ::testing::TestWithParam<Case> {};
-
-TEST_P(GlslOnNvidia, AgreesWithTheCpuPath) {
+// The scene `c.scene` of scenes/<folder>/ on the NVIDIA driver against the cpu path.
+void expect_agreement_on_nvidia(const std::string& folder, const Case& c) {
   std::string why;
-  GlslPath* path = nvidia_path(GetParam().variant, why, GetParam().policy);
+  GlslPath* path = nvidia_path(c.variant, why, c.policy);
   if (!path) GTEST_SKIP() << "no NVIDIA GL (needs the GPU host): " << why;
-  const Case& c = GetParam();
-  const Plan plan = glsl_test::plan_of("scenes/poster/" + c.scene + ".toml", c.width, c.height);
+  const Plan plan = glsl_test::plan_of("scenes/" + folder + "/" + c.scene + ".toml", c.width, c.height);
   const RenderResult r = path->render(plan, RenderRequest{1, 1});
   glsl_test::expect_agreement(glsl_test::cpu_frame(plan), r.frame,
                               path->name() + " (" + path->device() + ") vs cpu, " + c.scene + " " +
                                   std::to_string(c.width) + "x" + std::to_string(c.height));
 }
+
+class GlslOnNvidia : public ::testing::TestWithParam<Case> {};
+
+TEST_P(GlslOnNvidia, AgreesWithTheCpuPath) { expect_agreement_on_nvidia("poster", GetParam()); }
 
 std::vector<Case> agreement_cases() {
   std::vector<Case> cases;
@@ -117,17 +119,7 @@ INSTANTIATE_TEST_SUITE_P(PosterScenes, GlslOnNvidia, ::testing::ValuesIn(agreeme
 // 320x180, held to the same limits.
 class ExtraRaysOnNvidia : public ::testing::TestWithParam<Case> {};
 
-TEST_P(ExtraRaysOnNvidia, AgreesWithTheCpuPath) {
-  std::string why;
-  GlslPath* path = nvidia_path(GetParam().variant, why, GetParam().policy);
-  if (!path) GTEST_SKIP() << "no NVIDIA GL (needs the GPU host): " << why;
-  const Case& c = GetParam();
-  const Plan plan = glsl_test::plan_of("scenes/examples/" + c.scene + ".toml", c.width, c.height);
-  const RenderResult r = path->render(plan, RenderRequest{1, 1});
-  glsl_test::expect_agreement(glsl_test::cpu_frame(plan), r.frame,
-                              path->name() + " (" + path->device() + ") vs cpu, " + c.scene + " " +
-                                  std::to_string(c.width) + "x" + std::to_string(c.height));
-}
+TEST_P(ExtraRaysOnNvidia, AgreesWithTheCpuPath) { expect_agreement_on_nvidia("examples", GetParam()); }
 
 std::vector<Case> extra_rays_cases() {
   std::vector<Case> cases;

@@ -57,6 +57,10 @@ const std::map<std::string, std::string>& twin_table() {
       {"refine_root", "refine_root"}, {"march_surface", "march_surface"},
       {"trace_ray", "trace_ray"}, {"surface_normal", "surface_normal"},
       {"shade_hit", "shade_hit"}, {"render_ray", "render_ray"}, {"render_pixel", "render_pixel"},
+      // secondary.h, supersample.h: twinned by glsl/secondary.glsl and glsl/supersample.glsl
+      {"schlick", "schlick"}, {"reflect_dir", "reflect_dir"}, {"refract_dir", "refract_dir"},
+      {"render_ray_bounced", "render_ray_bounced"}, {"sample_ray", "sample_ray"},
+      {"render_pixel_rays", "render_pixel_rays"},
       // shade.h
       {"face_forward", "face_forward"}, {"blinn_phong", "blinn_phong"},
       {"invalid_highlight", "invalid_highlight"},
