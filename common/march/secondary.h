@@ -64,11 +64,16 @@ struct PendingRay {
 };
 
 // The primary ray's result, as render_ray gives it, with the colour of the whole tree: the
-// primary hit's t, normal and invalid roots, the evaluations of every ray of the tree.
+// primary hit's t, normal and invalid roots, the evaluations of every ray of the tree. With
+// `shade` false only the primary hit is found (t, normal, invalid roots; the colour is black):
+// the pixel centre's ray under an even sample grid. One function for both keeps the GPU
+// programs to one inlined copy of the march here: a second call of trace_ray for the centre
+// made llvmpipe take 21 s instead of 8.5 s to compile glass-blobby with the affine test (the
+// plain blobby: 7.7 s).
 template <IntervalTest TEST, Refiner REFINE, class R, class S>
 ISOTRACE_HD inline PixelResult<R> render_ray_bounced(const SceneData<R>& sc,
                                                      const ExtraRaysData<R>& xr, const S& s,
-                                                     Ray<R> primary) {
+                                                     Ray<R> primary, bool shade) {
   PixelResult<R> out;
   Tally tally{0u, 0u, 0u};
   out.t = infinity<R>();
@@ -91,12 +96,13 @@ ISOTRACE_HD inline PixelResult<R> render_ray_bounced(const SceneData<R>& sc,
       highlight = sc.highlight_invalid && hit.first_invalid_t < hit.t;
     }
     if (hit.surface < 0) {
-      color += pr.weight * sc.background;
+      if (shade) color += pr.weight * sc.background;
       continue;
     }
     const Vec3<R> p = along(pr.ray.origin, pr.ray.dir, hit.t);
     const Vec3<R> normal = surface_normal(sc, s, hit.surface, p);
     if (n == 0) out.normal = normal;
+    if (!shade) break;
     const Vec3<R> nf = face_forward(normal, pr.ray.dir);
     const Vec3<R> local = shade_hit<TEST, REFINE>(sc, s, hit.surface, p, nf, pr.ray.dir, tally);
     const OpticsData<R> op = xr.optics[hit.surface];

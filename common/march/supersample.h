@@ -52,30 +52,22 @@ ISOTRACE_HD inline PixelResult<R> render_pixel_rays(const SceneData<R>& sc,
   out.uncertain = 0u;
   out.splits = 0u;
   Vec3<R> sum{R(0), R(0), R(0)};
-  for (int k = 0; k < count; ++k) {
-    const PixelResult<R> px = render_ray_bounced<TEST, REFINE>(
-        sc, xr, s, sample_ray(sc.camera, sc.width, sc.height, i, j, k, n));
-    sum += Vec3<R>{px.rgba[0], px.rgba[1], px.rgba[2]};
+  // The samples, and for even n the centre after them (k == count), unshaded.
+  const int rays = centre < 0 ? count + 1 : count;
+  for (int k = 0; k < rays; ++k) {
+    const bool shaded = k < count;
+    const Ray<R> ray = shaded ? sample_ray(sc.camera, sc.width, sc.height, i, j, k, n)
+                              : primary_ray(sc.camera, sc.width, sc.height, i, j);
+    const PixelResult<R> px = render_ray_bounced<TEST, REFINE>(sc, xr, s, ray, shaded);
+    if (shaded) sum += Vec3<R>{px.rgba[0], px.rgba[1], px.rgba[2]};
     out.evals += px.evals;
     out.uncertain += px.uncertain;
     out.splits += px.splits;
-    if (k == centre) {
+    if (k == centre || !shaded) {
       out.t = px.t;
       out.normal = px.normal;
       out.invalid = px.invalid;
     }
-  }
-  if (centre < 0) {
-    Tally tally{0u, 0u, 0u};
-    const Ray<R> ray = primary_ray(sc.camera, sc.width, sc.height, i, j);
-    const Hit<R> hit = trace_ray<TEST, REFINE>(sc, s, ray, infinity<R>(), tally);
-    out.t = hit.t;
-    out.invalid = hit.invalid;
-    if (hit.surface >= 0)
-      out.normal = surface_normal(sc, s, hit.surface, along(ray.origin, ray.dir, hit.t));
-    out.evals += tally.evals;
-    out.uncertain += tally.uncertain;
-    out.splits += tally.splits;
   }
   const R scale = R(1) / R(count);
   out.rgba[0] = sum.x * scale;

@@ -24,7 +24,8 @@ struct PendingRay {
   int depth;
 };
 
-PixelResult render_ray_bounced(Ray primary) {
+// With `shade` false only the primary hit (the pixel centre's ray under an even sample grid).
+PixelResult render_ray_bounced(Ray primary, bool shade) {
   PixelResult outp;
   Tally tally = Tally(0u, 0u, 0u);
   outp.t = infinity();
@@ -47,12 +48,13 @@ PixelResult render_ray_bounced(Ray primary) {
       highlight = sc.highlight_invalid != 0 && hit.first_invalid_t < hit.t;
     }
     if (hit.surface < 0) {
-      color += pr.weight * sc.background;
+      if (shade) color += pr.weight * sc.background;
       continue;
     }
     vec3 p = along(pr.ray.origin, pr.ray.dir, hit.t);
     vec3 normal = surface_normal(hit.surface, p);
     if (n == 0) outp.normal = normal;
+    if (!shade) break;
     vec3 nf = face_forward(normal, pr.ray.dir);
     vec3 local = shade_hit(hit.surface, p, nf, pr.ray.dir, tally);
     OpticsData op = rays.optics[hit.surface];

@@ -29,29 +29,22 @@ PixelResult render_pixel_rays(int i, int j) {
   outp.uncertain = 0u;
   outp.splits = 0u;
   vec3 sum = vec3(0.0);
-  for (int k = 0; k < count; ++k) {
-    PixelResult px = render_ray_bounced(sample_ray(sc.camera, sc.width, sc.height, i, j, k, n));
-    sum += vec3(px.rgba.x, px.rgba.y, px.rgba.z);
+  // The samples, and for even n the centre after them (k == count), unshaded.
+  int ray_count = centre < 0 ? count + 1 : count;
+  for (int k = 0; k < ray_count; ++k) {
+    bool shaded = k < count;
+    Ray ray = shaded ? sample_ray(sc.camera, sc.width, sc.height, i, j, k, n)
+                     : primary_ray(sc.camera, sc.width, sc.height, i, j);
+    PixelResult px = render_ray_bounced(ray, shaded);
+    if (shaded) sum += vec3(px.rgba.x, px.rgba.y, px.rgba.z);
     outp.evals += px.evals;
     outp.uncertain += px.uncertain;
     outp.splits += px.splits;
-    if (k == centre) {
+    if (k == centre || !shaded) {
       outp.t = px.t;
       outp.normal = px.normal;
       outp.invalid = px.invalid;
     }
-  }
-  if (centre < 0) {
-    Tally tally = Tally(0u, 0u, 0u);
-    Ray ray = primary_ray(sc.camera, sc.width, sc.height, i, j);
-    Hit hit = trace_ray(ray, infinity(), tally);
-    outp.t = hit.t;
-    outp.invalid = hit.invalid;
-    if (hit.surface >= 0)
-      outp.normal = surface_normal(hit.surface, along(ray.origin, ray.dir, hit.t));
-    outp.evals += tally.evals;
-    outp.uncertain += tally.uncertain;
-    outp.splits += tally.splits;
   }
   float scale = 1.0 / float(count);
   outp.rgba = vec4(vec3(sum.x * scale, sum.y * scale, sum.z * scale), 1.0);
