@@ -207,11 +207,18 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
     Scene scene = load_scene(file.string());
     scene.image = {64, 36};
     const Plan compiled = make_plan(scene);
+    // A scene with secondary rays runs its own test and refiner only: with Mesa's shader cache
+    // cold, its programs under every method took this test from 12 s to 625 s on CI's kind of
+    // machine (issue 18's three scenes), and the twin compiled for the host holds them to
+    // every method, to the bit (tests/codegen/glsl_twin_on_host_test.cpp).
+    const bool own_methods_only = compiled.needs_secondary();
     for (const std::string& test_name : interval_test_names()) {
       if (!test_applies(*parse_interval_test(test_name), compiled)) continue;  // refused
       for (const std::string& refine_name : refiner_names()) {
         const IntervalTest test = *parse_interval_test(test_name);
         const Refiner refine = *parse_refiner(refine_name);
+        if (own_methods_only && (test != compiled.march.test || refine != compiled.march.refine))
+          continue;
         scene.march.test = test;
         scene.march.refine = refine;
         const Plan plan = make_plan(scene);
