@@ -59,6 +59,10 @@ const std::map<std::string, std::string>& twin_table() {
       {"march_surface", "march_surface"},
       {"trace_ray", "trace_ray"}, {"surface_normal", "surface_normal"},
       {"shade_hit", "shade_hit"}, {"render_ray", "render_ray"}, {"render_pixel", "render_pixel"},
+      // secondary.h, supersample.h: twinned by glsl/secondary.glsl and glsl/supersample.glsl
+      {"schlick", "schlick"}, {"reflect_dir", "reflect_dir"}, {"refract_dir", "refract_dir"},
+      {"render_ray_bounced", "render_ray_bounced"}, {"sample_ray", "sample_ray"},
+      {"render_pixel_rays", "render_pixel_rays"},
       // shade.h
       {"face_forward", "face_forward"}, {"blinn_phong", "blinn_phong"},
       {"invalid_highlight", "invalid_highlight"},
@@ -205,8 +209,13 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
     Scene scene = load_scene(file.string());
     scene.image = {64, 36};
     const Plan compiled = make_plan(scene);
-    // The heavy scenes in their own configuration only (test_support::is_heavy_scene).
+    // The heavy scenes (test_support::is_heavy_scene) and a scene with secondary rays run their
+    // own test and refiner only. Secondary rays: with Mesa's shader cache cold, their programs
+    // under every method took this test from 12 s to 625 s on CI's kind of machine (issue 18's
+    // three scenes), and the twin compiled for the host holds them to every method, to the bit
+    // (tests/codegen/glsl_twin_on_host_test.cpp).
     const bool heavy = test_support::is_heavy_scene(file);
+    const bool own_methods_only = compiled.needs_secondary();
     for (const std::string& test_name : interval_test_names()) {
       if (!test_applies(*parse_interval_test(test_name), compiled)) continue;  // refused
       if (heavy && test_name != name_of(compiled.march.test)) continue;
@@ -214,6 +223,8 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
         if (heavy && refine_name != name_of(compiled.march.refine)) continue;
         const IntervalTest test = *parse_interval_test(test_name);
         const Refiner refine = *parse_refiner(refine_name);
+        if (own_methods_only && (test != compiled.march.test || refine != compiled.march.refine))
+          continue;
         scene.march.test = test;
         scene.march.refine = refine;
         const Plan plan = make_plan(scene);
