@@ -31,9 +31,13 @@ struct Plan {
   std::vector<Param> params;  // index = Instr::index of Op::param
   std::vector<PlannedSurface> surfaces;
 
-  // Only a test that reads df/dt (taylor) needs the derivative along the ray, and only one that
-  // reads the interval extension (interval) needs f_range: a plan generates nothing else.
-  bool needs_df_dt() const { return traits_of(march.test).uses_derivative; }
+  // Only a test or refiner that reads df/dt (taylor, newton) needs the derivative along the
+  // ray, and only a test that reads the interval extension (interval) needs f_range: a plan
+  // generates nothing else. The march's samples carry df/dt only where the test reads it.
+  bool needs_df_dt() const {
+    return samples_df_dt() || refiner_uses_derivative(march.refine);
+  }
+  bool samples_df_dt() const { return traits_of(march.test).uses_derivative; }
   bool needs_range() const { return traits_of(march.test).uses_range; }
   bool needs_affine() const { return traits_of(march.test).uses_affine; }
   bool needs_slope_range() const { return traits_of(march.test).uses_slope_range; }

@@ -120,7 +120,8 @@ class Printer {
       h += "\n";
     }
     h += "// Generated for this plan: derivative along the ray ";
-    h += p_.core.df_dt ? "yes" : "no (the interval test does not read it)";
+    h += p_.core.df_dt ? (p_.core.samples_df_dt ? "yes" : "yes (for the refiner)")
+                       : "no (neither the interval test nor the refiner reads it)";
     h += "; shadow rays ";
     h += p_.core.shadows ? "yes\n" : "no\n";
     out_.append(h, "header");
@@ -412,7 +413,7 @@ class Printer {
     for (std::string name : names) {
       name = substitute(name, "test", std::string(isotrace::name_of(p_.core.test)));
       name = substitute(name, "refine", std::string(isotrace::name_of(p_.core.refine)));
-      name = substitute(name, "sample", p_.core.df_dt ? "f_dfdt" : "f");
+      name = substitute(name, "sample", p_.core.samples_df_dt ? "f_dfdt" : "f");
       out_.append("\n", name);
       append_template(out_, name, splices);
     }

@@ -57,6 +57,7 @@ GpuProgram describe_program(const Plan& plan, const ProgramOptions& options) {
   p.core.test = plan.march.test;
   p.core.refine = plan.march.refine;
   p.core.df_dt = plan.needs_df_dt();
+  p.core.samples_df_dt = plan.samples_df_dt();
   p.core.range = plan.needs_range();
   p.core.affine = plan.needs_affine();
   p.core.slope_range = plan.needs_slope_range();

@@ -39,7 +39,8 @@ struct ProgramOptions {
 struct CoreSelection {
   IntervalTest test = IntervalTest::taylor;
   Refiner refine = Refiner::ridders;
-  bool df_dt = false;    // the test reads the derivative along the ray
+  bool df_dt = false;    // the test or the refiner reads the derivative along the ray
+  bool samples_df_dt = false;  // the march's samples carry it: the test reads it
   bool range = false;    // the test reads the interval extension of f over a segment
   bool affine = false;   // the test reads the affine extension of f over a segment
   bool slope_range = false;  // the test reads the interval extension of df/dt

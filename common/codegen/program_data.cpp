@@ -138,7 +138,8 @@ std::vector<std::pair<std::string, int>> core_int_constants() {
           {"kSurfaceSphere", core::kSurfaceSphere},
           {"kSurfacePlane", core::kSurfacePlane},
           {"kBoundsSphere", core::kBoundsSphere},
-          {"kBoundsBox", core::kBoundsBox}};
+          {"kBoundsBox", core::kBoundsBox},
+          {"kValidityNarrowing", core::kValidityNarrowing}};
 }
 
 }  // namespace isotrace::codegen

@@ -37,15 +37,19 @@
 //     (`interval`), a leaf at the depth limit that still fires is searched as it is
 //     (search_leaf): a sign change inside it is a bracket, a tangent root there is found and
 //     validated, a loose bound is left for the next interval, and the leaf is counted.
-//  5. Refine (refine_root). The refiner narrows the bracket to width min(tolerance, w0 / 16),
-//     w0 its start width, under max_refine iterations. The /16 makes a bracket that starts
-//     narrow shrink a few more times anyway, so that the validity check can see the trend.
+//     For the other tests a step with f NaN at one end only is searched towards the domain
+//     boundary it holds (search_domain_edge): its ends' signs say nothing.
+//  5. Refine (refine_root). The refiner narrows the bracket in two stages under one cap of
+//     max_refine iterations: to w0 / kValidityNarrowing (w0 its start width) for the validity
+//     check, then a valid root on to the tolerance.
 //  6. Validity. Let F = max(|f(lo)|, |f(hi)|) over the bracket ends. The root is invalid when
-//     f is NaN at an end, or F at the end of refinement > validity_shrink * F at its start: a
-//     pole makes |f| grow as the bracket closes on it, a jump keeps it constant, a genuine root
-//     makes it fall with the bracket width. (|f| / |grad f| alone would be fooled by a pole.)
-//     An invalid root is counted, never shaded, and marching goes on from b. The first valid
-//     root of a surface ends its march.
+//     f is NaN at an end, or F at the end of the first stage > validity_shrink * F at its
+//     start: a pole makes |f| grow as the bracket closes on it, a jump keeps it constant, a
+//     genuine root makes it fall with the bracket width. (|f| / |grad f| alone would be fooled
+//     by a pole.) No tolerance enters the first stage, so neither does the verdict.
+//     An invalid root is counted, never shaded, and marching goes on through the rest of its
+//     step, from the far end of the checked bracket. The first valid root of a surface ends its
+//     march.
 //  7. Normal. Closed form for spheres and planes, else normalize(grad f) at the hit; stored as
 //     it is (unflipped), turned towards the eye only for shading.
 //  8. Shade (shade_hit). ambient * colour, plus per light Lambert + Blinn-Phong (shade.h). When
@@ -84,6 +88,12 @@ struct RayFunction {
   ISOTRACE_HD R operator()(R t) const {
     ++tally->evals;
     return surfaces->f(k, along(ray.origin, ray.dir, t));
+  }
+  // f and df/dt at t, for a refiner that reads the slope (newton): two evaluations in the
+  // tally, f's and its derivative's (refiners.h, RefinerRule<Refiner::newton>, says why).
+  ISOTRACE_HD R with_slope(R t, R& df_dt) const {
+    tally->evals += 2u;
+    return surfaces->f_dfdt(k, along(ray.origin, ray.dir, t), ray.dir, df_dt);
   }
 };
 
@@ -130,6 +140,38 @@ struct Found {
   R t;  // kFoundTangent: the root
 };
 
+// A span with f undefined (NaN) at one end only holds a domain boundary, and a root may lie
+// between the finite end and it (scenes/hard/nan-domain.toml: f < 0 in a thin layer between
+// the surface and the boundary). A NaN is "not negative", so the span's ends show no sign change
+// where f > 0 at the finite end, and one towards a NaN where f < 0 there: neither says anything.
+// The span is bisected towards the boundary instead, to min(tolerance, width / 16) under
+// max_refine evaluations: a NaN midpoint moves the boundary end, a finite one without a sign
+// change the finite end, and a sign change against the finite end is the bracket. Nothing
+// found: no root is left beside the boundary that a sample this fine can see.
+template <class R, class Fn>
+ISOTRACE_HD inline Found<R> search_domain_edge(const Fn& fn, Bracket<R> span,
+                                               const MarchData<R>& m) {
+  const bool nan_hi = is_nan(span.f_hi);
+  R ok = nan_hi ? span.lo : span.hi, bad = nan_hi ? span.hi : span.lo;
+  R f_ok = nan_hi ? span.f_lo : span.f_hi;
+  const R tol = core_min(m.tolerance, (span.hi - span.lo) / R(16));
+  for (int it = 0; it < m.max_refine && core_abs(bad - ok) > tol; ++it) {
+    const R mid = R(0.5) * (ok + bad);
+    const R f_mid = fn(mid);
+    if (is_nan(f_mid)) {
+      bad = mid;
+    } else if (sign_change(f_ok, f_mid)) {
+      const Bracket<R> br =
+          nan_hi ? Bracket<R>{ok, mid, f_ok, f_mid} : Bracket<R>{mid, ok, f_mid, f_ok};
+      return Found<R>{kFoundBracket, br, mid};
+    } else {
+      ok = mid;
+      f_ok = f_mid;
+    }
+  }
+  return Found<R>{kFoundNothing, span, span.lo};
+}
+
 // A leaf of the split tree that a never-missing test kept without a sign change at its ends:
 // a root touches the ray there (a tangent contact), two roots lie closer than the leaf, or
 // nothing does and the test's bound was loose. Golden-section search for the least |f| in the
@@ -142,36 +184,14 @@ struct Found {
 //   - a search that has narrowed to a quarter of the leaf with |f| still above that bound
 //     stops: a loose bound, not a root, and the bracket search goes on to the next interval.
 // A leaf with f undefined (NaN) at one end only holds a domain boundary; the extension, taken
-// over the part of the leaf where f is defined, still held 0, so a root may lie between the
-// finite end and the boundary (scenes/hard/nan-domain.toml): the leaf is bisected towards the
-// boundary, a sign change against the finite end's being the bracket.
+// over the part of the leaf where f is defined, still held 0: search_domain_edge.
 // Every leaf searched is counted as uncertain.
 template <class R, class Fn>
 ISOTRACE_HD inline Found<R> search_leaf(const Fn& fn, Bracket<R> leaf, const MarchData<R>& m,
                                         Tally& tally) {
   ++tally.uncertain;
   const R width = leaf.hi - leaf.lo;
-  if (is_nan(leaf.f_lo) != is_nan(leaf.f_hi)) {
-    const bool nan_hi = is_nan(leaf.f_hi);
-    R ok = nan_hi ? leaf.lo : leaf.hi, bad = nan_hi ? leaf.hi : leaf.lo;
-    R f_ok = nan_hi ? leaf.f_lo : leaf.f_hi;
-    const R tol = core_min(m.tolerance, width / R(16));
-    for (int it = 0; it < m.max_refine && core_abs(bad - ok) > tol; ++it) {
-      const R mid = R(0.5) * (ok + bad);
-      const R f_mid = fn(mid);
-      if (is_nan(f_mid)) {
-        bad = mid;
-      } else if (sign_change(f_ok, f_mid)) {
-        const Bracket<R> br = nan_hi ? Bracket<R>{ok, mid, f_ok, f_mid}
-                                     : Bracket<R>{mid, ok, f_mid, f_ok};
-        return Found<R>{kFoundBracket, br, mid};
-      } else {
-        ok = mid;
-        f_ok = f_mid;
-      }
-    }
-    return Found<R>{kFoundNothing, leaf, leaf.lo};
-  }
+  if (is_nan(leaf.f_lo) != is_nan(leaf.f_hi)) return search_domain_edge(fn, leaf, m);
   const R g = R(0.38196601125010515);  // 1 - 1 / golden ratio
   const R start = core_min(core_abs(leaf.f_lo), core_abs(leaf.f_hi));
   R lo = leaf.lo, hi = leaf.hi, f_lo = leaf.f_lo, f_hi = leaf.f_hi;
@@ -216,6 +236,10 @@ ISOTRACE_HD inline Found<R> find_bracket(const S& s, const Fn& fn, const MarchDa
                                          Tally& tally) {
   using Test = IntervalTestRule<TEST>;
   Found<R> found{kFoundNothing, Bracket<R>{a.t, b.t, a.f, b.f}, a.t};
+  // f undefined at one end only: the ends' signs say nothing, the span beside the boundary is
+  // searched (search_domain_edge). A never-missing test's extension sees into the step itself.
+  if (!Test::kNeverMisses && is_nan(a.f) != is_nan(b.f))
+    return search_domain_edge(fn, found.bracket, m);
   // A sign change across [a, b] is the bracket, except for a test that never misses: [a, b]
   // may hold three roots, of which the refiner would find any. Such a test splits on, left
   // half first, and its bracket is the first leaf at the split depth that changes sign (or
@@ -278,17 +302,30 @@ template <class R>
 struct RootVerdict {
   R t;
   bool valid;
+  R past;  // the far end of the bracket the check read: an invalid root's step goes on from here
 };
 
-// Steps 5 and 6: refine the bracket, then decide whether f really vanishes there.
+// Steps 5 and 6: refine the bracket, then decide whether f really vanishes there, in two stages
+// of the same refiner under one max_refine between them:
+//   1. for the check: to w0 / kValidityNarrowing, w0 the start width. No tolerance enters
+//      this stage, and the verdict reads its bracket alone: invalid when f is NaN at an end, or
+//      F = max |f| at its ends exceeds validity_shrink times F at the start;
+//   2. for the answer: a valid root's bracket on to the tolerance, where stage 1 left it
+//      wider. An invalid root costs no second stage.
 template <Refiner REFINE, class R, class Fn>
 ISOTRACE_HD inline RootVerdict<R> refine_root(const Fn& fn, Bracket<R> br, const MarchData<R>& m) {
+  using Rule = RefinerRule<REFINE>;
   const R start = core_max(core_abs(br.f_lo), core_abs(br.f_hi));
-  const R tol = core_min(m.tolerance, (br.hi - br.lo) / R(16));
-  const Refined<R> r = RefinerRule<REFINE>::refine(fn, br, tol, m.max_refine);
-  const R end = core_max(core_abs(r.bracket.f_lo), core_abs(r.bracket.f_hi));
-  const bool finite = !is_nan(r.bracket.f_lo) && !is_nan(r.bracket.f_hi) && !is_nan(start);
-  return RootVerdict<R>{r.t, finite && end <= m.validity_shrink * start};
+  const R check_width = (br.hi - br.lo) / R(kValidityNarrowing);
+  const Refined<R> checked = Rule::refine(fn, br, check_width, m.max_refine);
+  const Bracket<R> c = checked.bracket;
+  const R end = core_max(core_abs(c.f_lo), core_abs(c.f_hi));
+  const bool finite = !is_nan(c.f_lo) && !is_nan(c.f_hi) && !is_nan(start);
+  const bool valid = finite && end <= m.validity_shrink * start;
+  R t = checked.t;
+  if (valid && c.hi - c.lo > m.tolerance && checked.iterations < m.max_refine)
+    t = Rule::refine(fn, c, m.tolerance, m.max_refine - checked.iterations).t;
+  return RootVerdict<R>{t, valid, c.hi};
 }
 
 // What marching one implicit surface found.
@@ -314,16 +351,25 @@ ISOTRACE_HD inline SurfaceRoot<R> march_surface(const SceneData<R>& sc, const S&
   Sample<R> a = sample_at<TEST>(s, k, ray, span.t0, tally);
   typename Test::template State<R> st;
   Test::begin(sc, s, k, ray, a, st, tally);
+  // After an invalid root the rest of its step, from just past the bracket the check read to
+  // the step's end, is searched as a step of its own (a root behind a pole in the same step:
+  // scenes/hard/pole-near-root.toml); it counts against max_steps like any other.
+  bool rest = false;
+  Sample<R> rest_end = a;
   for (int i = 0; i < m.max_steps && a.t < span.t1; ++i) {
-    const R h = Test::step(sc, s, k, ray, a, span.t1, st, tally);
-    const Sample<R> b = sample_at<TEST>(s, k, ray, core_min(a.t + h, span.t1), tally);
-    Test::check(sc, k, a, b, st, tally);
+    Sample<R> b = rest_end;
+    if (!rest) {
+      const R h = Test::step(sc, s, k, ray, a, span.t1, st, tally);
+      b = sample_at<TEST>(s, k, ray, core_min(a.t + h, span.t1), tally);
+      Test::check(sc, k, a, b, st, tally);
+    }
+    rest = false;
     const Found<R> found = find_bracket<TEST>(s, fn, m, k, ray, a, b, st, tally);
     if (found.kind != kFoundNothing) {
       // A tangent root was validated by the leaf search itself; a bracket is refined here.
       const RootVerdict<R> root =
           found.kind == kFoundTangent
-              ? RootVerdict<R>{found.t, true}
+              ? RootVerdict<R>{found.t, true, found.t}
               : refine_root<REFINE>(fn, Test::widen(st, found.bracket), m);
       if (root.valid) {
         out.t = root.t;
@@ -331,6 +377,12 @@ ISOTRACE_HD inline SurfaceRoot<R> march_surface(const SceneData<R>& sc, const S&
       }
       if (out.invalid == 0u) out.first_invalid_t = root.t;
       ++out.invalid;
+      if (root.past > a.t && root.past < b.t) {
+        a = sample_at<TEST>(s, k, ray, root.past, tally);
+        rest_end = b;
+        rest = true;
+        continue;
+      }
     }
     a = b;
   }

@@ -1,4 +1,4 @@
-// What each interval test reads, as run-time values for the host: the code generator, the plan
+// What each interval test (and refiner) reads, as run-time values for the host: the code generator, the plan
 // and the reports ask which parts of a program a plan needs. Read off the rules themselves
 // (interval_tests.h), so a new test's properties are stated once, in its rule.
 #pragma once
@@ -32,6 +32,19 @@ inline TestTraits traits_of(IntervalTest test) {
 #undef ISOTRACE_TEST_TRAITS
   }
   return TestTraits{false, false, false, false, false, true, false};
+}
+
+// Whether a refiner reads df/dt along the ray (newton), read off its rule (refiners.h): its
+// program generates the surfaces' f_dfdt even where the interval test reads f alone.
+inline bool refiner_uses_derivative(Refiner refine) {
+  switch (refine) {
+#define ISOTRACE_REFINER_TRAITS(name) \
+  case Refiner::name:                 \
+    return core::RefinerRule<Refiner::name>::kUsesDerivative;
+    ISOTRACE_REFINERS(ISOTRACE_REFINER_TRAITS)
+#undef ISOTRACE_REFINER_TRAITS
+  }
+  return false;
 }
 
 }  // namespace isotrace

@@ -16,7 +16,10 @@
 
 #define ISOTRACE_REFINERS(X) \
   X(bisection)               \
-  X(ridders)
+  X(ridders)                 \
+  X(illinois)                \
+  X(newton)                  \
+  X(brent)
 
 namespace isotrace {
 

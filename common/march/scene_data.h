@@ -17,6 +17,12 @@ constexpr int kMaxLights = 8;
 // Compile-time bound of the bracket search depth (MarchOptions::max_split is clamped to it):
 // the explicit stack of the depth-first search has at most that many entries.
 constexpr int kMaxSplitDepth = 16;
+// The validity check reads a bracket once the refiner has narrowed it to this fraction of its
+// start width (march_core.h, refine_root). A fixed factor, not the tolerance, so the verdict
+// on a sign change is the same at every tolerance: a genuine root's |f| falls about with the
+// width, here to a 256th, a pole's grows, a jump's stays; and a loose tolerance no longer
+// leaves a bracket too wide to tell them apart.
+constexpr int kValidityNarrowing = 256;
 
 enum SurfaceKind : int { kSurfaceImplicit = 0, kSurfaceSphere = 1, kSurfacePlane = 2 };
 enum BoundsKind : int { kBoundsSphere = 0, kBoundsBox = 1 };

@@ -53,7 +53,8 @@ const std::map<std::string, std::string>& twin_table() {
       {"descartes_slack", "descartes_slack"}, {"descartes_may_have_root", "descartes_may_have_root"},
       {"refine", "refine"},
       // march_core.h
-      {"operator()", "ray_f"}, {"sample_at", "sample_at"}, {"find_bracket", "find_bracket"},
+      {"operator()", "ray_f"}, {"with_slope", "ray_f_dfdt"}, {"sample_at", "sample_at"},
+      {"find_bracket", "find_bracket"},
       {"refine_root", "refine_root"}, {"march_surface", "march_surface"},
       {"trace_ray", "trace_ray"}, {"surface_normal", "surface_normal"},
       {"shade_hit", "shade_hit"}, {"render_ray", "render_ray"}, {"render_pixel", "render_pixel"},
@@ -69,7 +70,7 @@ const std::map<std::string, std::string>& twin_table() {
       {"double_bits", "none: double precision, host only"},
       {"bits_double", "none: double precision, host only"},
       // march_core.h: the leaf search of never-missing tests.
-      {"search_leaf", "search_leaf"},
+      {"search_leaf", "search_leaf"}, {"search_domain_edge", "search_domain_edge"},
       // range.h, twinned by glsl/range.glsl
       {"r_point", "r_point"}, {"r_contains_zero", "r_contains_zero"}, {"next_up", "next_up"},
       {"next_down", "next_down"}, {"step_down", "step_down"}, {"step_up", "step_up"},

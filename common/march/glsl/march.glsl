@@ -22,35 +22,40 @@ struct Found {
   float t;  // kFoundTangent: the root
 };
 
+// A span with f NaN at one end only holds a domain boundary (march_core.h,
+// search_domain_edge): bisected towards it, to min(tolerance, width / 16), a sign change
+// against the finite end being the bracket.
+Found search_domain_edge(int k, Ray ray, Bracket span, inout Tally tally) {
+  bool nan_hi = is_nan(span.f_hi);
+  float ok = nan_hi ? span.lo : span.hi;
+  float bad = nan_hi ? span.hi : span.lo;
+  float f_ok = nan_hi ? span.f_lo : span.f_hi;
+  float tol = min(sc.march.tolerance, (span.hi - span.lo) / 16.0);
+  for (int it = 0; it < sc.march.max_refine && abs(bad - ok) > tol; ++it) {
+    float mid = 0.5 * (ok + bad);
+    float f_mid = ray_f(k, ray, mid, tally);
+    if (is_nan(f_mid)) {
+      bad = mid;
+    } else if (sign_change(f_ok, f_mid)) {
+      Bracket br = nan_hi ? Bracket(ok, mid, f_ok, f_mid) : Bracket(mid, ok, f_mid, f_ok);
+      return Found(kFoundBracket, br, mid);
+    } else {
+      ok = mid;
+      f_ok = f_mid;
+    }
+  }
+  return Found(kFoundNothing, span, span.lo);
+}
+
 // A leaf a never-missing test kept without a sign change at its ends (march_core.h,
 // search_leaf): golden-section search for the least |f|; a sign change met on the way is a
 // bracket; a least |f| that fell to validity_shrink of the smaller end |f| while the search
 // narrowed to a quarter of the leaf is a tangent root; otherwise the bound was loose.
-// A leaf with a NaN at one end only is bisected towards the domain boundary it holds.
+// A leaf with a NaN at one end only is searched towards the domain boundary it holds.
 Found search_leaf(int k, Ray ray, Bracket leaf, inout Tally tally) {
   ++tally.uncertain;
   float width = leaf.hi - leaf.lo;
-  if (is_nan(leaf.f_lo) != is_nan(leaf.f_hi)) {
-    bool nan_hi = is_nan(leaf.f_hi);
-    float ok = nan_hi ? leaf.lo : leaf.hi;
-    float bad = nan_hi ? leaf.hi : leaf.lo;
-    float f_ok = nan_hi ? leaf.f_lo : leaf.f_hi;
-    float tol = min(sc.march.tolerance, width / 16.0);
-    for (int it = 0; it < sc.march.max_refine && abs(bad - ok) > tol; ++it) {
-      float mid = 0.5 * (ok + bad);
-      float f_mid = ray_f(k, ray, mid, tally);
-      if (is_nan(f_mid)) {
-        bad = mid;
-      } else if (sign_change(f_ok, f_mid)) {
-        Bracket br = nan_hi ? Bracket(ok, mid, f_ok, f_mid) : Bracket(mid, ok, f_mid, f_ok);
-        return Found(kFoundBracket, br, mid);
-      } else {
-        ok = mid;
-        f_ok = f_mid;
-      }
-    }
-    return Found(kFoundNothing, leaf, leaf.lo);
-  }
+  if (is_nan(leaf.f_lo) != is_nan(leaf.f_hi)) return search_domain_edge(k, ray, leaf, tally);
   float g = 0.38196601125010515;  // 1 - 1 / golden ratio
   float start = min(abs(leaf.f_lo), abs(leaf.f_hi));
   float lo = leaf.lo;
@@ -98,6 +103,9 @@ Found search_leaf(int k, Ray ray, Bracket leaf, inout Tally tally) {
 // max_split; the array has at least one entry).
 Found find_bracket(int k, Ray ray, Sample a, Sample b, inout TestState st, inout Tally tally) {
   Found found = Found(kFoundNothing, Bracket(a.t, b.t, a.f, b.f), a.t);
+  // f undefined at one end only: the span beside the boundary is searched.
+  if (!kNeverMisses && is_nan(a.f) != is_nan(b.f))
+    return search_domain_edge(k, ray, found.bracket, tally);
   // A test that never misses splits a sign change on to the first leaf (march_core.h).
   if (!kNeverMisses && sign_change(a.f, b.f)) {
     found.kind = kFoundBracket;
@@ -146,19 +154,26 @@ Found find_bracket(int k, Ray ray, Sample a, Sample b, inout TestState st, inout
 struct RootVerdict {
   float t;
   bool valid;
+  float past;  // the far end of the bracket the check read
 };
 
-// Steps 5 and 6. The bracket is narrowed to min(tolerance, w0 / 16), so that one which starts
-// narrow still shrinks a few times and the check can see the trend. The root is valid when
-// max |f| at the bracket ends fell to at most validity_shrink of its start: a pole makes it
-// grow, a jump keeps it, a genuine root makes it fall with the bracket width.
+// Steps 5 and 6 (march_core.h, refine_root), in two stages of the refiner under one
+// max_refine: to w0 / kValidityNarrowing for the check, which no tolerance enters; then a valid
+// root on to the tolerance. The root is valid when max |f| at the first stage's ends fell to at
+// most validity_shrink of its start: a pole makes it grow, a jump keeps it, a genuine root makes
+// it fall with the bracket width.
 RootVerdict refine_root(int k, Ray ray, Bracket br, inout Tally tally) {
   float start = max(abs(br.f_lo), abs(br.f_hi));
-  float tol = min(sc.march.tolerance, (br.hi - br.lo) / 16.0);
-  Refined r = refine(k, ray, br, tol, sc.march.max_refine, tally);
-  float end_f = max(abs(r.bracket.f_lo), abs(r.bracket.f_hi));
-  bool finite = !is_nan(r.bracket.f_lo) && !is_nan(r.bracket.f_hi) && !is_nan(start);
-  return RootVerdict(r.t, finite && end_f <= sc.march.validity_shrink * start);
+  float check_width = (br.hi - br.lo) / float(kValidityNarrowing);
+  Refined checked = refine(k, ray, br, check_width, sc.march.max_refine, tally);
+  Bracket c = checked.bracket;
+  float end_f = max(abs(c.f_lo), abs(c.f_hi));
+  bool finite = !is_nan(c.f_lo) && !is_nan(c.f_hi) && !is_nan(start);
+  bool valid = finite && end_f <= sc.march.validity_shrink * start;
+  float t = checked.t;
+  if (valid && c.hi - c.lo > sc.march.tolerance && checked.iterations < sc.march.max_refine)
+    t = refine(k, ray, c, sc.march.tolerance, sc.march.max_refine - checked.iterations, tally).t;
+  return RootVerdict(t, valid, c.hi);
 }
 
 struct SurfaceRoot {
@@ -168,7 +183,8 @@ struct SurfaceRoot {
 };
 
 // Step 3: the first valid root of implicit surface k on the ray, within [0, t_max]. An invalid
-// root is counted, never shaded, and marching goes on from b.
+// root is counted, never shaded, and marching goes on through the rest of its step, from the
+// far end of the checked bracket, as a step of its own (counted against max_steps).
 SurfaceRoot march_surface(int k, Ray ray, float t_max, inout Tally tally) {
   SurfaceRoot outr = SurfaceRoot(infinity(), 0u, infinity());
   Span span = clip_to_bounds(k, ray.origin, ray.dir);
@@ -178,15 +194,21 @@ SurfaceRoot march_surface(int k, Ray ray, float t_max, inout Tally tally) {
   Sample a = sample_at(k, ray, span.t0, tally);
   TestState st;
   test_begin(k, ray, a, st, tally);
+  bool rest = false;
+  Sample rest_end = a;
   for (int i = 0; i < sc.march.max_steps && a.t < span.t1; ++i) {
-    float h = test_step(k, ray, a, span.t1, st, tally);
-    Sample b = sample_at(k, ray, min(a.t + h, span.t1), tally);
-    test_check(k, a, b, st, tally);
+    Sample b = rest_end;
+    if (!rest) {
+      float h = test_step(k, ray, a, span.t1, st, tally);
+      b = sample_at(k, ray, min(a.t + h, span.t1), tally);
+      test_check(k, a, b, st, tally);
+    }
+    rest = false;
     Found found = find_bracket(k, ray, a, b, st, tally);
     if (found.kind != kFoundNothing) {
       // A tangent root was validated by the leaf search itself; a bracket is refined here.
       RootVerdict root = found.kind == kFoundTangent
-                             ? RootVerdict(found.t, true)
+                             ? RootVerdict(found.t, true, found.t)
                              : refine_root(k, ray, test_widen(st, found.bracket), tally);
       if (root.valid) {
         outr.t = root.t;
@@ -194,6 +216,12 @@ SurfaceRoot march_surface(int k, Ray ray, float t_max, inout Tally tally) {
       }
       if (outr.invalid == 0u) outr.first_invalid_t = root.t;
       ++outr.invalid;
+      if (root.past > a.t && root.past < b.t) {
+        a = sample_at(k, ray, root.past, tally);
+        rest_end = b;
+        rest = true;
+        continue;
+      }
     }
     a = b;
   }
