@@ -172,9 +172,15 @@ struct RefinerRule<Refiner::illinois> : FOnlyRefiner {
       // The chord's zeros converge long before the far end moves (in float it cannot move once
       // they agree to the last bit): once two in a row lie within tol / 2, one probe tol / 2
       // past the newer, towards the far end, closes the bracket onto it, as Ridders' does.
+      // A probe that fails to close it means the chord stalled short of the root (a multiple
+      // root flattens f): the next step bisects.
       if (have_chord && core_abs(x - t) <= R(0.5) * tol && br.hi - br.lo > tol) {
         const R probe = x - br.lo < br.hi - x ? x + R(0.5) * tol : x - R(0.5) * tol;
         if (probe > br.lo && probe < br.hi) narrow(br, probe, fn(probe));
+        if (br.hi - br.lo > tol) {
+          chords = 3;
+          mark = R(0);
+        }
       }
       t = x;
       have_chord = true;
@@ -189,7 +195,9 @@ struct RefinerRule<Refiner::illinois> : FOnlyRefiner {
         kept = -1;
       }
     }
-    return Refined<R>{br, t, it};
+    // A probe that did not close the bracket moved an end past the last chord zero: the
+    // estimate stays inside the bracket (on a triple root the budget can run out there).
+    return Refined<R>{br, core_min(core_max(t, br.lo), br.hi), it};
   }
 };
 

@@ -1,7 +1,8 @@
 // Hard cases where f changes sign without a root, or is not defined at all: a pole, a jump,
 // NaN domains. The marcher must flag a bracket that closes on no root (docs/design.md "Marching":
 // |f| grows at a pole, stays put at a jump), never shade it, and march on; a NaN must never
-// reach the picture. Every method on the cpu path against the certified reference.
+// reach the picture, nor hide a root beside it. Every method on the cpu path against the
+// certified reference.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -90,22 +91,8 @@ TEST(HardCase, JumpIsFlaggedInvalidAtEveryRiserBeforeTheFirstRootAndNeverShaded)
   }
 }
 
-// The first run of f < 0 after the root on pixel k's ray, up to the NaN beyond a coordinate
-// plane (or f >= 0 again), sampled in double every 1e-4.
-double negative_run(const HardCase& c, size_t k) {
-  const core::Ray<double> ray = c.ray(k);
-  auto f = [&](double t) {
-    const core::Vec3d p = ray.origin + t * ray.dir;
-    return std::sqrt(p.x) + std::sqrt(p.y) + std::sqrt(p.z) - 1.2;
-  };
-  const double t0 = c.reference_at(k).t_hi;
-  double t = t0;
-  for (int n = 0; n < 40000 && f(t) < 0; ++n) t += 1e-4;
-  return t - t0;
-}
-
 // f = sqrt(x) + sqrt(y) + sqrt(z) - 1.2 is NaN outside the positive octant.
-TEST(HardCase, NoMethodShadesTheNanDomainAndMissesOnlyWhereTheNegativeLayerIsThinnerThanTheStep) {
+TEST(HardCase, NoMethodShadesTheNanDomainAndAStepIntoItNoLongerHidesTheRootBeforeIt) {
   const HardCase c("scenes/hard/nan-domain.toml", kWidth, kHeight);
   const size_t roots = c.reference_roots();
   ASSERT_GT(roots, c.pixels() / 50);
@@ -123,31 +110,17 @@ TEST(HardCase, NoMethodShadesTheNanDomainAndMissesOnlyWhereTheNegativeLayerIsThi
     }
     EXPECT_EQ(non_finite, 0u) << "no NaN in any colour, depth or normal";
   }
-  // A step from f > 0 straight into the NaN sees no sign change: the sign test misses only
-  // rays whose f < 0 layer behind the patch is thinner than the step. (At the scene's step,
-  // 0.3, every layer is: the thickest is about 0.25.)
-  for (double step : {0.1, 0.03}) {
-    const Measured r = c.measure(sign_bisection(step));
-    EXPECT_GT(r.accuracy.missed_roots, 0u) << step;
-    size_t thick_layers = 0, missed_with_thick_layer = 0;
-    for (size_t k = 0; k < c.pixels(); ++k) {
-      if (c.reference_at(k).status != RootStatus::root) continue;
-      const bool thick = negative_run(c, k) >= step;
-      thick_layers += thick;
-      missed_with_thick_layer += thick && !r.frame.hit(k);
-    }
-    EXPECT_GT(thick_layers, roots / 10) << step;
-    EXPECT_EQ(missed_with_thick_layer, 0u) << step;
-  }
-  // The misses fall with the step, and the Taylor test (its split sees f < 0 inside the step)
-  // misses fewer at each.
-  size_t previous = roots + 1;
+  // A step from f > 0 straight into the NaN shows no sign change (a NaN is "not negative").
+  // Such a step is now searched towards the domain boundary (march_core.h, search_domain_edge),
+  // where the f < 0 layer behind the patch lies: at every step the sign test finds the patch
+  // as the Taylor test does. Before, it missed every ray whose layer was thinner than the step:
+  // at 0.3 all of them (the thickest is about 0.25), and still some at 0.03.
   for (double step : {0.3, 0.1, 0.03}) {
-    const size_t sign = c.measure(sign_bisection(step)).accuracy.missed_roots;
-    const size_t taylor = c.measure(taylor_bisection(step)).accuracy.missed_roots;
-    EXPECT_LT(sign, previous) << step;
-    EXPECT_LT(taylor, sign) << step;
-    previous = sign;
+    for (const Method& m : {sign_bisection(step), taylor_bisection(step)}) {
+      const Measured r = c.measure(m);
+      EXPECT_LE(r.accuracy.missed_roots, roots / 200) << step;  // seen: 1 of 352
+      expect_only_first_roots(r);
+    }
   }
 }
 

@@ -42,10 +42,15 @@ Refined refine(int k, Ray ray, Bracket br, float tol, int max_iter, inout Tally 
       continue;
     }
     // Two chord zeros in a row within tol / 2: a probe tol / 2 past the newer, towards the far
-    // end, closes the bracket onto it.
+    // end, closes the bracket onto it; one that fails to means the chord stalled short of the
+    // root (a multiple root), and the next step bisects.
     if (have_chord && abs(x - t) <= 0.5 * tol && br.hi - br.lo > tol) {
       float probe = x - br.lo < br.hi - x ? x + 0.5 * tol : x - 0.5 * tol;
       if (probe > br.lo && probe < br.hi) narrow(br, probe, ray_f(k, ray, probe, tally));
+      if (br.hi - br.lo > tol) {
+        chords = 3;
+        mark = 0.0;
+      }
     }
     t = x;
     have_chord = true;
@@ -60,5 +65,6 @@ Refined refine(int k, Ray ray, Bracket br, float tol, int max_iter, inout Tally 
       kept = -1;
     }
   }
-  return Refined(br, t, it);
+  // The estimate stays inside the bracket, which a probe may have moved past it.
+  return Refined(br, min(max(t, br.lo), br.hi), it);
 }
