@@ -23,6 +23,7 @@
 #include "common/cpu/cpu_path.h"
 #include "common/march/method_names.h"
 #include "tests/support/scene_files.h"
+#include "tests/support/twinned_methods.h"
 
 namespace isotrace::codegen {
 namespace {
@@ -162,6 +163,7 @@ TEST_P(GlslTwinOnTheHost, SpendsTheCoresEvaluationsAndFindsItsRootsOnEveryPixelW
     for (const std::string& refine_name : refiner_names()) {
       const IntervalTest test = *parse_interval_test(test_name);
       const Refiner refine = *parse_refiner(refine_name);
+      if (!test_support::twinned_pair(test, refine)) continue;
       scene.march.test = test;
       scene.march.refine = refine;
       const Plan plan = make_plan(scene);

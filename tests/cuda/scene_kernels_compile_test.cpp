@@ -7,6 +7,7 @@
 #include <cctype>
 
 #include "common/error.h"
+#include "common/march/method_names.h"
 #include "cuda_path/kernel_source.h"
 #include "cuda_path/nvrtc_compiler.h"
 #include "cuda_test_support.h"
@@ -90,6 +91,29 @@ TEST(SceneKernels, BlobbyKernelCompilesWithFastMathToADifferentCubin) {
     EXPECT_NE(precise.cache_key, fast.cache_key);
   } catch (const Error& e) {
     FAIL() << e.format();
+  }
+}
+
+// Every refiner compiles, under the sign test (a newton kernel carries the surfaces' f_dfdt
+// though its test reads f alone: the dispatch and the adaptor must both be there) and the
+// Taylor test, whose samples carry the slope as well.
+TEST(SceneKernels, EveryRefinerCompilesUnderTheSignAndTheTaylorTests) {
+  Scene scene = load_scene((cuda_test::source_root() / "scenes/poster/torus.toml").string());
+  for (IntervalTest test : {IntervalTest::sign, IntervalTest::taylor}) {
+    for (const std::string& name : refiner_names()) {
+      scene.march.test = test;
+      scene.march.refine = *parse_refiner(name);
+      CompileOptions options;
+      options.arch = "sm_90";
+      options.no_cache = true;
+      try {
+        const Plan plan = make_plan(scene);
+        const CompiledKernel k = compile_kernel(generate_kernel_source(plan, {}), options);
+        EXPECT_TRUE(is_cuda_elf(k.cubin)) << name;
+      } catch (const Error& e) {
+        FAIL() << name_of(test) << " + " << name << ": " << e.format();
+      }
+    }
   }
 }
 

@@ -22,6 +22,7 @@
 #include "glsl_agreement.h"
 #include "glsl_test_support.h"
 #include "shader_path/glsl_path.h"
+#include "tests/support/twinned_methods.h"
 
 namespace isotrace {
 namespace {
@@ -209,6 +210,7 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
       for (const std::string& refine_name : refiner_names()) {
         const IntervalTest test = *parse_interval_test(test_name);
         const Refiner refine = *parse_refiner(refine_name);
+        if (!test_support::twinned_pair(test, refine)) continue;
         scene.march.test = test;
         scene.march.refine = refine;
         const Plan plan = make_plan(scene);

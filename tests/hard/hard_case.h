@@ -31,6 +31,7 @@ struct Method {
   Refiner refine = Refiner::ridders;
   double step = 0;       // 0: the scene's
   double tolerance = 0;  // 0: the scene's
+  int max_split = 0;     // 0: the scene's
 };
 
 inline Method sign_bisection(double step = 0) {
@@ -94,6 +95,7 @@ class HardCase {
     scene.march.refine = m.refine;
     if (m.step > 0) scene.march.step = m.step;
     if (m.tolerance > 0) scene.march.tolerance = m.tolerance;
+    if (m.max_split > 0) scene.march.max_split = m.max_split;
     const Plan plan = make_plan(scene);
     CpuRenderOptions cpu;
     cpu.threads = 2;

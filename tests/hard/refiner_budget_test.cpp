@@ -43,10 +43,11 @@ TEST(HardCase, RiddersDepthErrorOnTheBlobbyIsBelowBisectionsAtAnEqualEvaluationB
   ASSERT_LE(matched.evals_per_pixel, ridders.evals_per_pixel);
   // One halving costs one evaluation per hit pixel: the budgets match to within that.
   EXPECT_GE(matched.evals_per_pixel, ridders.evals_per_pixel - double(roots) / double(c.pixels()));
-  // (With a tolerance 500 times looser, bisection may narrow a bracket as little as 16-fold,
-  // and the validity check -- |f| at the ends must fall to a quarter -- then rejects a genuine
-  // root now and then: measured, one pixel flagged invalid and missed.)
-  ASSERT_GE(matched.found(), roots - roots / 500) << "nearly the same pixels on both sides";
+  // The validity check reads the bracket at w0 / 256 whatever the tolerance (march_core.h,
+  // refine_root), so a tolerance 500 times looser finds the same roots. (When it read the
+  // bracket at the tolerance, bisection could narrow one as little as 16-fold there and the
+  // check rejected a genuine root now and then: one pixel flagged invalid and missed.)
+  ASSERT_EQ(matched.found(), roots) << "the same pixels on both sides";
   EXPECT_LT(ridders.accuracy.dt.median, matched.accuracy.dt.median / 100);
   EXPECT_LT(ridders.accuracy.dt.p99, matched.accuracy.dt.p99 / 10);
   EXPECT_LT(ridders.accuracy.dt.max, matched.accuracy.dt.max);

@@ -145,6 +145,15 @@ TEST(ReferencePath, HardScenesAreCertifiedAlmostEverywhereWithinBudget) {
     std::printf("%-16s %5zu roots %5zu none %3zu uncertain, at most %s evaluations a ray\n",
                 scene.name.c_str(), image.count(RootStatus::root), image.count(RootStatus::none),
                 uncertain, image.metadata.at("reference.evaluations.max").c_str());
+    // A tangent contact (f = g^2) has no sign change anywhere on its surface: every pixel
+    // that sees it is uncertain by design (tests/hard/multiple_roots_test.cpp measures it
+    // against the closed form instead).
+    if (entry.path().stem() == "tangent-contact") {
+      EXPECT_EQ(image.count(RootStatus::root), 0u);
+      EXPECT_GT(uncertain, image.pixel_count() / 10);
+      ++scenes;
+      continue;
+    }
     EXPECT_GT(image.count(RootStatus::root), 0u) << scene.name;
     EXPECT_LE(uncertain, image.pixel_count() / 100) << scene.name;
     EXPECT_LT(std::stoul(image.metadata.at("reference.evaluations.max")), 100000u) << scene.name;
