@@ -93,7 +93,7 @@ Subcommand add_bench_command(CLI::App& app) {
       "bench", "time a matrix of scenes x paths x tests x refiners x steps x sizes (CSV, JSON)");
   cmd->add_option("scenes", args->scenes, "scene files (TOML)");
   cmd->add_flag("--poster", args->poster,
-                "the poster's experiment: its three scenes x every interval test that applies x bisection|ridders");
+                "the poster's experiment: its three scenes x every interval test that applies x bisection|ridders, and taylor x the other refiners");
   cmd->add_option("--poster-scenes", args->poster_scenes, "folder of the poster's scenes")
       ->capture_default_str();
   cmd->add_option("--paths", args->paths, "comma-separated paths, or all")->capture_default_str();

@@ -38,35 +38,39 @@ std::vector<Cell> plan_cells(const BenchSpec& spec, std::vector<std::string>& re
   // of the compiled surfaces (test_refusal), not of the test the scene names.
   std::vector<Plan> compiled;
   for (const Scene& scene : scenes) compiled.push_back(make_plan(scene));
+  // The tests x refiners, then the pairs named beyond them.
+  std::vector<std::pair<std::optional<std::string>, std::optional<std::string>>> methods;
+  for (const auto& test : or_keep(spec.tests))
+    for (const auto& refine : or_keep(spec.refiners)) methods.emplace_back(test, refine);
+  for (const auto& [test, refine] : spec.extra_methods) methods.emplace_back(test, refine);
   std::optional<Error> first_refusal;
   std::vector<Cell> cells;
   for (size_t s = 0; s < scenes.size(); ++s)
-    for (const auto& test : or_keep(spec.tests))
-      for (const auto& refine : or_keep(spec.refiners))
-        for (const auto& step : or_keep(spec.steps))
-          for (const auto& size : or_keep(spec.sizes)) {
-            Overrides o;
-            if (test) o.test = *test;
-            if (refine) o.refine = *refine;
-            if (step) o.step = *step;
-            if (size) o.width = size->width, o.height = size->height;
-            Scene scene = scenes[s];
-            apply_overrides(scene, o);
-            if (std::optional<Error> refused_by = test_refusal_error(scene.march.test, compiled[s])) {
-              if (!first_refusal) first_refusal = refused_by;
-              const std::string line = scene.name + ": " + std::string(name_of(scene.march.test)) +
-                                       " left out: " + refused_by->message();
-              if (std::find(refused.begin(), refused.end(), line) == refused.end())
-                refused.push_back(line);
-              continue;
-            }
-            Cell cell{s, make_plan(scene), ""};
-            const auto opts = cell.plan.options();
-            cell.label = cell.plan.scene_name + " " + opts.at("march.test") + "+" +
-                         opts.at("march.refine") + " step " + opts.at("march.step") + " " +
-                         opts.at("image.width") + "x" + opts.at("image.height");
-            cells.push_back(std::move(cell));
+    for (const auto& [test, refine] : methods)
+      for (const auto& step : or_keep(spec.steps))
+        for (const auto& size : or_keep(spec.sizes)) {
+          Overrides o;
+          if (test) o.test = *test;
+          if (refine) o.refine = *refine;
+          if (step) o.step = *step;
+          if (size) o.width = size->width, o.height = size->height;
+          Scene scene = scenes[s];
+          apply_overrides(scene, o);
+          if (std::optional<Error> refused_by = test_refusal_error(scene.march.test, compiled[s])) {
+            if (!first_refusal) first_refusal = refused_by;
+            const std::string line = scene.name + ": " + std::string(name_of(scene.march.test)) +
+                                     " left out: " + refused_by->message();
+            if (std::find(refused.begin(), refused.end(), line) == refused.end())
+              refused.push_back(line);
+            continue;
           }
+          Cell cell{s, make_plan(scene), ""};
+          const auto opts = cell.plan.options();
+          cell.label = cell.plan.scene_name + " " + opts.at("march.test") + "+" +
+                       opts.at("march.refine") + " step " + opts.at("march.step") + " " +
+                       opts.at("image.width") + "x" + opts.at("image.height");
+          cells.push_back(std::move(cell));
+        }
   if (cells.empty() && first_refusal) throw *first_refusal;
   return cells;
 }
@@ -166,6 +170,11 @@ BenchSpec poster_spec(const std::string& scene_dir) {
     spec.scenes.push_back(scene_dir + "/" + name + ".toml");
   spec.tests = interval_test_names();
   spec.refiners = {"bisection", "ridders"};
+  // The other refiners with the poster's own test only: each with every test would make the
+  // poster 100 configurations a path instead of 49, and a refiner does the same work whatever
+  // test found its bracket (tests/hard/refiner_comparison_test.cpp, docs/pareto/*-refiners).
+  for (const std::string& refine : refiner_names())
+    if (refine != "bisection" && refine != "ridders") spec.extra_methods.emplace_back("taylor", refine);
   return spec;
 }
 

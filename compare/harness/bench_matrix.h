@@ -10,6 +10,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/path.h"
@@ -26,6 +27,9 @@ struct BenchSpec {
   std::vector<std::string> paths{"all"};
   // Each list empty: the scene's own value, one entry.
   std::vector<std::string> tests, refiners;
+  // (test, refiner) pairs benchmarked beyond tests x refiners (the poster: taylor with the
+  // refiners other than bisection and ridders).
+  std::vector<std::pair<std::string, std::string>> extra_methods;
   std::vector<double> steps;
   std::vector<ImageSize> sizes;
   RenderRequest request{2, 10};

@@ -229,8 +229,10 @@ TEST(PosterTable, ThreeScenesTimesFourConfigurationsPerPathWithFpsAndOurColumns)
   spec.request = RenderRequest{0, 1};
   spec.registry = registry;
   const BenchResult result = run_bench_matrix(spec);
-  // Every test on each scene, but descartes on blobby (not a polynomial): left out, listed.
-  const size_t configurations = (3u * interval_test_names().size() - 1u) * 2u;
+  // Every test on each scene, but descartes on blobby (not a polynomial): left out, listed;
+  // with bisection and ridders, and taylor with each other refiner.
+  const size_t configurations =
+      (3u * interval_test_names().size() - 1u) * 2u + 3u * (refiner_names().size() - 2u);
   ASSERT_EQ(result.rows.size(), configurations * 2u);
   ASSERT_EQ(result.refused.size(), 1u);
   std::set<std::pair<std::string, std::string>> cells;
@@ -241,6 +243,9 @@ TEST(PosterTable, ThreeScenesTimesFourConfigurationsPerPathWithFpsAndOurColumns)
   EXPECT_TRUE(cells.count({"blobby", "interval + bisection"}));
   EXPECT_TRUE(cells.count({"blobby", "taylor + ridders"}));
   EXPECT_TRUE(cells.count({"three-spheres", "sign + bisection"}));
+  EXPECT_TRUE(cells.count({"blobby", "taylor + brent"}));
+  EXPECT_TRUE(cells.count({"torus", "taylor + newton"}));
+  EXPECT_FALSE(cells.count({"torus", "interval + newton"})) << "the poster's 49, not 100";
   for (const BenchRow& r : result.rows)
     if (r.scene == "blobby") {
       EXPECT_EQ(r.step, 0.5) << "each scene keeps its own step";
@@ -272,7 +277,8 @@ TEST(BenchCommand, WritesCsvJsonAndForThePosterItsMarkdownPrintedLast) {
   ASSERT_GE(printed.size(), md.size());
   EXPECT_EQ(printed.substr(printed.size() - md.size()), md);
   // Every configuration that applies to each poster scene (descartes not on blobby).
-  const size_t rows = (3u * interval_test_names().size() - 1u) * 2u;
+  const size_t rows =
+      (3u * interval_test_names().size() - 1u) * 2u + 3u * (refiner_names().size() - 2u);
   EXPECT_EQ(csv_rows(test_support::read_text_file(args.output + ".csv")).size(), 1u + rows);
   EXPECT_EQ(nlohmann::json::parse(test_support::read_text_file(args.output + ".json")).at("rows").size(), rows);
 
@@ -288,6 +294,7 @@ TEST(BenchRefusals, ABenchLeavesOutTheCellsATestRefusesAndRefusesABenchOfNoneLef
   BenchSpec spec = poster_spec("scenes/poster");
   spec.tests = {"descartes"};
   spec.refiners = {"bisection"};
+  spec.extra_methods.clear();
   spec.paths = {"cpu"};
   spec.sizes = {{16, 9}};
   spec.request = RenderRequest{0, 1};

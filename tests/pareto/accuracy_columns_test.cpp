@@ -157,6 +157,7 @@ TEST(PosterTable, CarriesTheReferencesErrorFiguresWhenTheRowsHaveThem) {
   spec.paths = {"cpu"};
   spec.tests = {"sign"};
   spec.refiners = {"bisection"};
+  spec.extra_methods.clear();
   spec.sizes = {{24, 14}};
   spec.request = RenderRequest{0, 1};
   spec.registry = testing::fake_registry({});
