@@ -11,6 +11,7 @@
 #include "common/codegen/program.h"
 #include "common/codegen/program_data.h"
 #include "common/march/method_names.h"
+#include "common/scene/scene_loader.h"
 #include "tests/support/scene_files.h"
 
 namespace isotrace::codegen {
@@ -94,6 +95,32 @@ TEST(ProgramDescription, BothDialectsPrintTheSameSurfacesDispatchAndFallbackForE
     }
   }
   EXPECT_GE(compared, 40);
+}
+
+// newton reads df/dt along the ray whatever the test: under the sign test its program has the
+// surfaces' f_dfdt (for the refiner) while the march's samples still carry f alone.
+TEST(ProgramDescription, ANewtonProgramCarriesTheDerivativeForTheRefinerNotForTheSamples) {
+  Scene scene = load_scene((test_support::source_root() / "scenes/poster/torus.toml").string());
+  scene.march.test = IntervalTest::sign;
+  scene.march.refine = Refiner::newton;
+  const Plan plan = make_plan(scene);
+  EXPECT_TRUE(plan.needs_df_dt());
+  EXPECT_FALSE(plan.samples_df_dt());
+  const std::string glsl = print(plan, Target::glsl_compute, Specialization::runtime);
+  const std::string cuda = print(plan, Target::cuda_kernel, Specialization::runtime);
+  for (const std::string* text : {&glsl, &cuda}) {
+    EXPECT_TRUE(generated_functions(*text).count("f_dfdt_0"));
+    EXPECT_TRUE(contains(*text, "surface_f_dfdt("));
+  }
+  EXPECT_TRUE(contains(glsl, "ray_f_dfdt("));
+  EXPECT_TRUE(contains(glsl, "sample_f.glsl")) << "samples of f alone";
+  EXPECT_FALSE(contains(glsl, "sample_f_dfdt.glsl"));
+  EXPECT_TRUE(contains(cuda, "Refiner::newton"));
+  // bisection under the sign test generates no derivative at all.
+  scene.march.refine = Refiner::bisection;
+  EXPECT_FALSE(generated_functions(print(make_plan(scene), Target::glsl_compute,
+                                         Specialization::runtime))
+                   .count("f_dfdt_0"));
 }
 
 TEST(ProgramDescription, CompiledInTheSceneIsTheSameNumbersInBothDialects) {

@@ -14,12 +14,6 @@ namespace {
 
 constexpr int kWidth = 120, kHeight = 68;
 
-std::vector<Refiner> all_refiners() {
-  std::vector<Refiner> out;
-  for (const std::string& name : refiner_names()) out.push_back(*parse_refiner(name));
-  return out;
-}
-
 // Pixels whose ray met an invalid root (the pole) before a root the reference certifies, and
 // how many of them hit that root (to 1e-4).
 struct AfterInvalid {

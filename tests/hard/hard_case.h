@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "common/cpu/cpu_render.h"
 #include "common/march/method_names.h"
@@ -45,6 +46,13 @@ inline Method taylor_bisection(double step = 0) {
 }
 inline Method taylor_ridders(double step = 0) {
   return {IntervalTest::taylor, Refiner::ridders, step, 0};
+}
+
+// Every refiner of the method table, in its order.
+inline std::vector<Refiner> all_refiners() {
+  std::vector<Refiner> out;
+  for (const std::string& name : refiner_names()) out.push_back(*parse_refiner(name));
+  return out;
 }
 
 class HardCase {

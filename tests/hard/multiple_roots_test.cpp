@@ -15,12 +15,6 @@ namespace {
 
 constexpr int kWidth = 120, kHeight = 68;
 
-std::vector<Refiner> all_refiners() {
-  std::vector<Refiner> out;
-  for (const std::string& name : refiner_names()) out.push_back(*parse_refiner(name));
-  return out;
-}
-
 // The nearer root of the unit sphere on pixel k's ray, in double (+inf where it misses).
 double unit_sphere_t(const HardCase& c, size_t k) {
   const core::Ray<double> ray = c.ray(k);

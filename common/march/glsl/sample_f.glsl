@@ -1,5 +1,5 @@
-// ---- sample_f.glsl: the samples of a test that reads f alone (march_core.h, sample_at): this
-// program never computes a slope.
+// ---- sample_f.glsl: the samples of a test that reads f alone (march_core.h, sample_at): they
+// carry no slope (a refiner that reads one, newton, evaluates its own).
 
 Sample sample_at(int k, Ray ray, float t, inout Tally tally) {
   ++tally.evals;
