@@ -268,7 +268,7 @@ struct RefinerRule<Refiner::newton> {
 // well inside the bracket and shrinks faster than the step before last; otherwise bisection.
 // A step shorter than tol / 2 is taken as tol / 2 towards c, which is what closes the bracket
 // (the root then lies between the new b and the old one). zbrent's 2 eps |b| term is left out:
-// the loop stops at the resolution of R instead, where no point lies strictly inside.
+// a step that rounds to b bisects instead, and the loop stops where no midpoint is left.
 // One evaluation per step.
 template <>
 struct RefinerRule<Refiner::brent> : FOnlyRefiner {
@@ -320,8 +320,17 @@ struct RefinerRule<Refiner::brent> : FOnlyRefiner {
         d = xm;
         e = d;
       }
-      const R next = b + (core_abs(d) > half_tol ? d : (xm > R(0) ? half_tol : -half_tol));
-      if (!(core_min(b, c) < next && next < core_max(b, c))) break;  // the resolution of R
+      R next = b + (core_abs(d) > half_tol ? d : (xm > R(0) ? half_tol : -half_tol));
+      if (!(core_min(b, c) < next && next < core_max(b, c))) {
+        // A step below the resolution of R (tol / 2 under half an ulp of b, as on a leaf a few
+        // ulps wide): bisect, so that the bracket still closes from c's side; stopping here
+        // would leave c's |f| as it started, and the validity check would call the root
+        // invalid.
+        next = R(0.5) * (b + c);
+        d = xm;
+        e = d;
+        if (!(core_min(b, c) < next && next < core_max(b, c))) break;  // no midpoint left
+      }
       a = b;
       fa = fb;
       b = next;

@@ -86,8 +86,7 @@ TEST(BlindSpots, ANanAtAStepEndIsSearchedAroundSoTheLayerBesideTheDomainYieldsIt
         const Measured m = c.measure({test, refine, step, 0});
         const std::string what = std::string(name_of(test)) + "+" +
                                  std::string(name_of(refine)) + " step " + std::to_string(step);
-        // Seen: 1 of 352 for every refiner but brent, which judges one more invalid.
-        EXPECT_LE(m.accuracy.missed_roots, roots / 100) << what;
+        EXPECT_LE(m.accuracy.missed_roots, roots / 200) << what;  // seen: 1 of 352
         EXPECT_EQ(m.accuracy.wrong_roots + m.accuracy.false_hits + m.accuracy.early_hits, 0u)
             << what;
         EXPECT_EQ(m.accuracy.invalid_shaded, 0u) << what;

@@ -103,11 +103,9 @@ TEST(MultipleRoots, ACloseClusterOfRootsHidesFromTheSignTestAndTheFirstRootNeeds
     EXPECT_GT(coarse.accuracy.wrong_roots, roots / 20) << name_of(test);
     for (Refiner refine : all_refiners()) {
       const Measured fine = c.measure({test, refine, 0, 0, 10});
-      // brent judges 6 of these 3393 genuine roots invalid and goes on to the next plane (seen
-      // with every never-missing test; not yet understood: brent on the same polynomial in
-      // isolation, over leaves of the same width, passes the check 2e5 times in 2e5).
-      const size_t allowed = refine == Refiner::brent ? roots / 500 : 0;
-      EXPECT_LE(wrong_or_missed(fine), allowed) << name_of(test) << "+" << name_of(refine);
+      // (brent once judged 6 of these roots invalid: on a leaf a few ulps wide its closing
+      // step of tol / 2 rounded to b and it stopped with c's |f| untouched; it bisects now.)
+      EXPECT_EQ(wrong_or_missed(fine), 0u) << name_of(test) << "+" << name_of(refine);
       EXPECT_LE(fine.accuracy.dt.p99, c.scene().march.tolerance);
     }
   }

@@ -60,7 +60,13 @@ Refined refine(int k, Ray ray, Bracket br, float tol, int max_iter, inout Tally 
       e = d;
     }
     float next = b + (abs(d) > half_tol ? d : (xm > 0.0 ? half_tol : -half_tol));
-    if (!(min(b, c) < next && next < max(b, c))) break;  // the resolution of float
+    if (!(min(b, c) < next && next < max(b, c))) {
+      // A step below the resolution of float: bisect, so the bracket still closes from c's side.
+      next = 0.5 * (b + c);
+      d = xm;
+      e = d;
+      if (!(min(b, c) < next && next < max(b, c))) break;  // no midpoint left
+    }
     a = b;
     fa = fb;
     b = next;
