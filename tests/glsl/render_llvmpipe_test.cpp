@@ -4,6 +4,8 @@
 // check marks the same invalid roots.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "common/march/method_names.h"
@@ -122,11 +124,27 @@ TEST(GlslOnLlvmpipe, EverySceneUnderScenesAgreesWithTheCpuPathAtThumbnailSize) {
     s.image = {128, 72};
     const Plan plan = make_plan(s);
     const Frame cpu = glsl_test::cpu_frame(plan);
+    // hard/tangent-contact has no sign change, so its own test (taylor) hits nothing: nothing
+    // to compare (tests/glsl/twin_test.cpp compares it under the tests that find it).
+    if (std::none_of(cpu.z.begin(), cpu.z.end(), [](float z) { return std::isfinite(z); })) continue;
     for (Variant variant : {Variant::fragment, Variant::compute}) {
       const Frame gl = path_for(variant, gl::Backend::egl).render(plan, {}).frame;
       glsl_test::Limits limits = glsl_test::llvmpipe_limits();
       limits.hit_mismatch_share = 1e-3;  // small frames: one pixel is 0.01 %
       limits.evaluations_rel = 0.05;     // grazing rays (hard/grazing-sphere) amplify an ulp
+      // hard/cancellation: float knows its expanded sum only to its rounding noise near the
+      // roots, so each compiler's rounding finds other noise crossings there (seen on llvmpipe:
+      // median |dZ| 2.8e-5, evaluations 13 % apart, the hit masks equal). hard/root-cluster's
+      // fragment shader rounds the eight-factor product otherwise too (seen: median |dZ|
+      // 6e-6, 2 of 9216 invalid counts apart; the compute shader agrees to the bit).
+      if (file.stem() == "cancellation") {
+        limits.median_dz = 1e-4;
+        limits.evaluations_rel = 0.2;
+      }
+      if (file.stem() == "root-cluster") {
+        limits.median_dz = 2e-5;
+        limits.invalid_mismatch_share = 1e-3;
+      }
       glsl_test::expect_agreement(cpu, gl,
                                   std::string(glsl::name_of(variant)) + " vs cpu, " +
                                       file.filename().string() +

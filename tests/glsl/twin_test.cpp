@@ -10,6 +10,7 @@
 //     statement (the same evaluations on every pixel) is tests/codegen/glsl_twin_on_host_test.cpp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -250,6 +251,21 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
           // (seen: PSNR 58 dB, max |dZ| 6e-5, the hit masks equal).
           if (file.stem() == "steep-ripples" && run.policy == codegen::Specialization::constants)
             these.psnr_db = 50.0;
+          // hard/cancellation: the expanded polynomial is known only to its rounding noise near
+          // its roots, and each compiler's rounding meets other noise crossings (seen in the
+          // fragment and compute shaders alike: median |dZ| 2.8e-5, evaluations 13 % apart).
+          // hard/root-cluster: the product of eight small factors, rounded otherwise by a
+          // driver, moves a few leaves' verdicts (seen: median |dZ| 6e-6, 2 invalid counts).
+          if (file.stem() == "cancellation") {
+            these.median_dz = 1e-4;
+            these.evaluations_rel = 0.2;
+            these.psnr_db = std::min(these.psnr_db, 60.0);
+          }
+          if (file.stem() == "root-cluster") {
+            these.median_dz = 2e-5;
+            these.invalid_mismatch_share = 1e-3;
+            these.psnr_db = std::min(these.psnr_db, 60.0);
+          }
           glsl_test::expect_agreement(cpu, run.path->render(plan, {}).frame,
                                       file.filename().string() + " " + std::string(name_of(test)) +
                                           " + " + std::string(name_of(refine)) + " (" +

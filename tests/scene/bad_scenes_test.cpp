@@ -43,7 +43,7 @@ const BadScene kBadScenes[] = {
     {"unknown-test.toml", 2, 8, "march.test",
      "unknown interval test 'tailor'; expected one of: sign, taylor, "},
     {"unknown-refine.toml", 2, 10, "march.refine",
-     "unknown refiner 'newton'; expected one of: bisection, ridders"},
+     "unknown refiner 'secant'; expected one of: bisection, ridders, illinois, newton, brent"},
     {"fov-out-of-range.toml", 2, 9, "camera.fov_y", "strictly between 0 and 180 degrees, got 180"},
     {"eye-equals-target.toml", 3, 10, "camera.target", "eye and target coincide"},
     {"zero-radius-bounds.toml", 3, 41, "surface[0].bounds.radius", "must be positive, got 0"},
