@@ -251,6 +251,21 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
           // (seen: PSNR 58 dB, max |dZ| 6e-5, the hit masks equal).
           if (file.stem() == "steep-ripples" && run.policy == codegen::Specialization::constants)
             these.psnr_db = 50.0;
+          // illinois divides for every chord, and GLSL lets the driver round a division to
+          // 2.5 ulp: its closing probes and its stall test then fire on other steps (seen:
+          // evaluations up to 7.3 % apart on high-frequency, rounded-cube-shadows and
+          // root-cluster, depth and hits as close as the other refiners').
+          if (refine == Refiner::illinois)
+            these.evaluations_rel = std::max(these.evaluations_rel, 0.1);
+          // Grazing rays under amp, whose step reads f: since the validity check refines every
+          // bracket to w0 / 256, an ulp that moves a step moves more evaluations (seen: 7.8 %).
+          if (file.stem() == "grazing-sphere" && test == IntervalTest::amp)
+            these.evaluations_rel = 0.1;
+          // The far object under `constants` with newton: the folded arithmetic near t = 1e4
+          // moves newton's slope-driven steps (seen: 11.9 % apart, the hit masks equal).
+          if (file.stem() == "far-object" && refine == Refiner::newton &&
+              run.policy == codegen::Specialization::constants)
+            these.evaluations_rel = 0.15;
           // hard/cancellation: the expanded polynomial is known only to its rounding noise near
           // its roots, and each compiler's rounding meets other noise crossings (seen in the
           // fragment and compute shaders alike: median |dZ| 2.8e-5, evaluations 13 % apart).
