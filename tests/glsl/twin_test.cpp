@@ -254,9 +254,12 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
           // illinois divides for every chord, and GLSL lets the driver round a division to
           // 2.5 ulp: its closing probes and its stall test then fire on other steps (seen:
           // evaluations up to 7.3 % apart on high-frequency, rounded-cube-shadows and
-          // root-cluster, depth and hits as close as the other refiners').
-          if (refine == Refiner::illinois)
+          // root-cluster, depth and hits as close as the other refiners'; on steep-ripples the
+          // estimates' shift within the tolerance shades a few normals otherwise: PSNR 87 dB).
+          if (refine == Refiner::illinois) {
             these.evaluations_rel = std::max(these.evaluations_rel, 0.1);
+            these.psnr_db = std::min(these.psnr_db, 80.0);
+          }
           // Grazing rays under amp, whose step reads f: since the validity check refines every
           // bracket to w0 / 256, an ulp that moves a step moves more evaluations (seen: 7.8 %).
           if (file.stem() == "grazing-sphere" && test == IntervalTest::amp)
