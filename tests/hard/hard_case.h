@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "common/cpu/cpu_render.h"
 #include "common/march/method_names.h"
@@ -31,6 +32,7 @@ struct Method {
   Refiner refine = Refiner::ridders;
   double step = 0;       // 0: the scene's
   double tolerance = 0;  // 0: the scene's
+  int max_split = 0;     // 0: the scene's
 };
 
 inline Method sign_bisection(double step = 0) {
@@ -44,6 +46,13 @@ inline Method taylor_bisection(double step = 0) {
 }
 inline Method taylor_ridders(double step = 0) {
   return {IntervalTest::taylor, Refiner::ridders, step, 0};
+}
+
+// Every refiner of the method table, in its order.
+inline std::vector<Refiner> all_refiners() {
+  std::vector<Refiner> out;
+  for (const std::string& name : refiner_names()) out.push_back(*parse_refiner(name));
+  return out;
 }
 
 class HardCase {
@@ -94,6 +103,7 @@ class HardCase {
     scene.march.refine = m.refine;
     if (m.step > 0) scene.march.step = m.step;
     if (m.tolerance > 0) scene.march.tolerance = m.tolerance;
+    if (m.max_split > 0) scene.march.max_split = m.max_split;
     const Plan plan = make_plan(scene);
     CpuRenderOptions cpu;
     cpu.threads = 2;
