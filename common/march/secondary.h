@@ -85,6 +85,7 @@ ISOTRACE_HD inline PixelResult<R> render_ray_bounced(const SceneData<R>& sc,
   PendingRay<R> stack[kBounceStackDepth + 1];
   int top = 0;
   stack[top++] = PendingRay<R>{primary, R(1), 0};
+  const Vec3<R> zero{R(0), R(0), R(0)};  // a bounced ray leaves a hit, not the eye (camera.h)
   // One ray of the tree per pass: at most 2^(max_bounces + 1) - 1 of them.
   const int rays = (2 << max_bounces) - 1;
   for (int n = 0; n < rays && top > 0; ++n) {
@@ -100,7 +101,9 @@ ISOTRACE_HD inline PixelResult<R> render_ray_bounced(const SceneData<R>& sc,
       continue;
     }
     const Vec3<R> p = along(pr.ray.origin, pr.ray.dir, hit.t);
-    const Vec3<R> normal = surface_normal(sc, s, hit.surface, p);
+    // An implicit surface's normal at its hit in its own frame (render_ray, march_core.h).
+    const bool implicit = sc.surfaces[hit.surface].kind == kSurfaceImplicit;
+    const Vec3<R> normal = surface_normal(sc, s, hit.surface, implicit ? hit.point : p);
     if (n == 0) out.normal = normal;
     if (!shade) break;
     const Vec3<R> nf = face_forward(normal, pr.ray.dir);
@@ -133,10 +136,10 @@ ISOTRACE_HD inline PixelResult<R> render_ray_bounced(const SceneData<R>& sc,
     const R offset = xr.bias * core_max(R(1), hit.t);
     if (w_refract > R(0))
       stack[top++] = PendingRay<R>{
-          Ray<R>{p - offset * nf, refract_dir(pr.ray.dir, nf, eta, cos_i, cos2_t)},
+          Ray<R>{p - offset * nf, refract_dir(pr.ray.dir, nf, eta, cos_i, cos2_t), zero, R(0)},
           pr.weight * w_refract, pr.depth + 1};
     if (w_reflect > R(0))
-      stack[top++] = PendingRay<R>{Ray<R>{p + offset * nf, reflect_dir(pr.ray.dir, nf)},
+      stack[top++] = PendingRay<R>{Ray<R>{p + offset * nf, reflect_dir(pr.ray.dir, nf), zero, R(0)},
                                    pr.weight * w_reflect, pr.depth + 1};
   }
   out.evals = tally.evals;

@@ -33,7 +33,10 @@ ISOTRACE_HD inline Ray<R> sample_ray(const CameraData<R>& cam, int width, int he
   const R h = R(height);
   const R sx = (R(2) * (R(i) + x) / w - R(1)) * cam.tan_half_fov_y * w / h;
   const R sy = (R(1) - R(2) * (R(j) + y) / h) * cam.tan_half_fov_y;
-  return Ray<R>{cam.eye, normalize(cam.forward + sx * cam.right + sy * cam.up)};
+  // Built as primary_ray builds its ray (camera.h): the local frames place a ray from the eye
+  // by its lateral part and aim length (docs/design.md "Local frames").
+  const Vec3<R> aim = cam.forward + sx * cam.right + sy * cam.up;
+  return Ray<R>{cam.eye, normalize(aim), sx * cam.right + sy * cam.up, length(aim)};
 }
 
 // Every sample of pixel (i, j), each with its tree of secondary rays.

@@ -170,6 +170,8 @@ BenchRow row(const Reader& r) {
   row.cuda_math = r.text("cuda_math");
   row.gl_work_group = r.text("gl_work_group");
   row.specialize = r.text("specialize");
+  row.precision = r.text("precision");
+  row.frame = r.text("frame");
   row.test = r.text("test");
   row.refine = r.text("refine");
   row.step = r.number("step");

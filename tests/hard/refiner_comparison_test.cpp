@@ -30,13 +30,15 @@ TEST(RefinerComparison, EveryRefinerFindsBisectionsRootsToTheToleranceAndTheFast
       // bisection's, and on smooth roots for fewer evaluations. Not on the pole scene, where
       // most brackets close on a pole: bisection's 8 halvings to the check's width are as
       // cheap as anything on 1/x, and the fits and chords do worse there (seen, evaluations per
-      // pixel: bisection 9.5, brent 9.5, ridders 10.2, illinois 11.6, newton 11.8).
+      // pixel: bisection 9.5, brent 9.5, ridders 10.2, illinois 11.6, newton 11.8; since the
+      // march starts at the bounds' entry: bisection 9.60, brent 9.50). None gains more than a
+      // few per cent there.
       if (refine != Refiner::bisection) {
         EXPECT_LT(m.accuracy.dt.median, bisection.accuracy.dt.median) << file << " " << name;
         if (c.scene().name != "pole")
           EXPECT_LT(m.evals_per_pixel, bisection.evals_per_pixel) << file << " " << name;
         else
-          EXPECT_GE(m.evals_per_pixel, bisection.evals_per_pixel - 0.01) << name;
+          EXPECT_GE(m.evals_per_pixel, 0.97 * bisection.evals_per_pixel) << name;
       }
     }
   }

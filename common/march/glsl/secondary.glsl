@@ -52,7 +52,9 @@ PixelResult render_ray_bounced(Ray primary, bool shade) {
       continue;
     }
     vec3 p = along(pr.ray.origin, pr.ray.dir, hit.t);
-    vec3 normal = surface_normal(hit.surface, p);
+    // An implicit surface's normal at its hit in its own frame (shade.glsl, render_pixel).
+    bool implicit_hit = sc.surfaces[hit.surface].kind == kSurfaceImplicit;
+    vec3 normal = surface_normal(hit.surface, implicit_hit ? hit.point : p);
     if (n == 0) outp.normal = normal;
     if (!shade) break;
     vec3 nf = face_forward(normal, pr.ray.dir);
@@ -84,10 +86,10 @@ PixelResult render_ray_bounced(Ray primary, bool shade) {
     float offset = rays.bias * max(1.0, hit.t);
     if (w_refract > 0.0)
       stack[top++] = PendingRay(
-          Ray(p - offset * nf, refract_dir(pr.ray.dir, nf, eta, cos_i, cos2_t)),
+          Ray(p - offset * nf, refract_dir(pr.ray.dir, nf, eta, cos_i, cos2_t), vec3(0.0), 0.0),
           pr.weight * w_refract, pr.depth + 1);
     if (w_reflect > 0.0)
-      stack[top++] = PendingRay(Ray(p + offset * nf, reflect_dir(pr.ray.dir, nf)),
+      stack[top++] = PendingRay(Ray(p + offset * nf, reflect_dir(pr.ray.dir, nf), vec3(0.0), 0.0),
                                 pr.weight * w_reflect, pr.depth + 1);
   }
   outp.evals = tally.evals;

@@ -14,7 +14,9 @@ Ray sample_ray(CameraData cam, int width, int height, int i, int j, int s, int n
   float h = float(height);
   float sx = (2.0 * (float(i) + x) / w - 1.0) * cam.tan_half_fov_y * w / h;
   float sy = (1.0 - 2.0 * (float(j) + y) / h) * cam.tan_half_fov_y;
-  return Ray(cam.eye, normalize_safe(cam.forward + sx * cam.right + sy * cam.up));
+  // Built as primary_ray builds its ray (core.glsl; docs/design.md "Local frames").
+  vec3 aim = cam.forward + sx * cam.right + sy * cam.up;
+  return Ray(cam.eye, normalize_safe(aim), sx * cam.right + sy * cam.up, sqrt(dot3(aim, aim)));
 }
 
 PixelResult render_pixel_rays(int i, int j) {
