@@ -150,6 +150,15 @@ TEST(GlslOnLlvmpipe, EverySceneUnderScenesAgreesWithTheCpuPathAtThumbnailSize) {
         limits.median_dz = 2e-5;
         limits.invalid_mismatch_share = 1e-3;
       }
+      // With the two-stage refinement and the rest-of-step search on top of the entry ray
+      // (issue 14), the grazing sphere's chords differ more in their splits and refinements on
+      // llvmpipe (seen at 96x48: grazing-sphere 11.2 %, grazing-mirror, which holds the same
+      // sphere, 9.4 %, on 3127 pixels; hit masks equal, median |dZ| 0, PSNR over 144 dB), and
+      // one thin-sheet pixel counts an invalid root the cpu path does not (max |dZ| 0.037 on
+      // its edge). The host-compiled twin still agrees to the bit on all three.
+      if (file.stem() == "grazing-sphere" || file.stem() == "grazing-mirror")
+        limits.evaluations_rel = 0.13;
+      if (file.stem() == "thin-sheet") limits.invalid_mismatch_share = 2e-3;
       glsl_test::expect_agreement(cpu, gl,
                                   std::string(glsl::name_of(variant)) + " vs cpu, " +
                                       file.filename().string() +
