@@ -47,9 +47,10 @@
 //     check, then a valid root on to the tolerance.
 //  6. Validity. Let F = max(|f(lo)|, |f(hi)|) over the bracket ends. The root is invalid when
 //     f is NaN at an end, or F at the end of the first stage > validity_shrink * F at its
-//     start: a pole makes |f| grow as the bracket closes on it, a jump keeps it constant, a
-//     genuine root makes it fall with the bracket width. (|f| / |grad f| alone would be fooled
-//     by a pole.) No tolerance enters the first stage, so neither does the verdict.
+//     start and a second look (where F fell at all), the bracket narrowed by
+//     kValidityNarrowing again, does not see F fall to validity_shrink of that: a pole makes
+//     |f| grow as the bracket closes on it, a jump keeps it constant, a genuine root makes it
+//     fall with the bracket width. (|f| / |grad f| alone would be fooled by a pole.) No tolerance enters the first stage, so neither does the verdict.
 //     An invalid root is counted, never shaded, and marching goes on through the rest of its
 //     step, from the far end of the checked bracket. The first valid root of a surface ends its
 //     march.
@@ -312,7 +313,8 @@ struct RootVerdict {
 // of the same refiner under one max_refine between them:
 //   1. for the check: to w0 / kValidityNarrowing, w0 the start width. No tolerance enters
 //      this stage, and the verdict reads its bracket alone: invalid when f is NaN at an end, or
-//      F = max |f| at its ends exceeds validity_shrink times F at the start;
+//      F = max |f| at its ends exceeds validity_shrink times F at the start and, narrowed
+//      once more by kValidityNarrowing, F does not fall to validity_shrink of that again;
 //   2. for the answer: a valid root's bracket on to the tolerance, where stage 1 left it
 //      wider. An invalid root costs no second stage.
 template <Refiner REFINE, class R, class Fn>
@@ -320,15 +322,31 @@ ISOTRACE_HD inline RootVerdict<R> refine_root(const Fn& fn, Bracket<R> br, const
   using Rule = RefinerRule<REFINE>;
   const R start = core_max(core_abs(br.f_lo), core_abs(br.f_hi));
   const R check_width = (br.hi - br.lo) / R(kValidityNarrowing);
-  const Refined<R> checked = Rule::refine(fn, br, check_width, m.max_refine);
+  Refined<R> checked = Rule::refine(fn, br, check_width, m.max_refine);
+  int used = checked.iterations;
+  R end = core_max(core_abs(checked.bracket.f_lo), core_abs(checked.bracket.f_hi));
+  bool finite = !is_nan(checked.bracket.f_lo) && !is_nan(checked.bracket.f_hi) && !is_nan(start);
+  bool valid = finite && end <= m.validity_shrink * start;
+  // A second look where the first failed: a step that holds several roots of a steep f (hard/
+  // high-frequency) starts from ends whose |f| says little of f's slope, and a genuine root's
+  // bracket at w0 / 256 can still keep |f| above validity_shrink of them. Narrowed by the same
+  // factor again, a root's |f| falls again with the width, a pole's grows and a jump's stays.
+  // Only where |f| fell at all (a pole's grew: it pays nothing more); an invalid root's step
+  // goes on from the first look's bracket, as it did without the second.
+  const R past = checked.bracket.hi;
+  if (finite && !valid && end < start && used < m.max_refine) {
+    checked = Rule::refine(fn, checked.bracket, check_width / R(kValidityNarrowing),
+                           m.max_refine - used);
+    used += checked.iterations;
+    const R again = core_max(core_abs(checked.bracket.f_lo), core_abs(checked.bracket.f_hi));
+    finite = !is_nan(checked.bracket.f_lo) && !is_nan(checked.bracket.f_hi);
+    valid = finite && again <= m.validity_shrink * end;
+  }
   const Bracket<R> c = checked.bracket;
-  const R end = core_max(core_abs(c.f_lo), core_abs(c.f_hi));
-  const bool finite = !is_nan(c.f_lo) && !is_nan(c.f_hi) && !is_nan(start);
-  const bool valid = finite && end <= m.validity_shrink * start;
   R t = checked.t;
-  if (valid && c.hi - c.lo > m.tolerance && checked.iterations < m.max_refine)
-    t = Rule::refine(fn, c, m.tolerance, m.max_refine - checked.iterations).t;
-  return RootVerdict<R>{t, valid, c.hi};
+  if (valid && c.hi - c.lo > m.tolerance && used < m.max_refine)
+    t = Rule::refine(fn, c, m.tolerance, m.max_refine - used).t;
+  return RootVerdict<R>{t, valid, past};
 }
 
 // What marching one implicit surface found.
@@ -489,7 +507,7 @@ ISOTRACE_HD inline Vec3<R> shade_hit(const SceneData<R>& sc, const S& s, int k, 
       const Vec3<R> o = p + sc.march.shadow_bias * n;
       const Vec3<R> to = light.position - o;
       const R reach = length(to);
-      const Ray<R> shadow{o, to * (R(1) / reach)};
+      const Ray<R> shadow{o, to * (R(1) / reach), Vec3<R>{R(0), R(0), R(0)}, R(0)};
       if (trace_ray<TEST, REFINE>(sc, s, shadow, reach, tally).surface >= 0) continue;
     }
     color += blinn_phong(mat, light.color, n, l, v);

@@ -133,5 +133,33 @@ TEST(BlindSpots, TheValidityVerdictIsTheSameAtEveryToleranceForEveryRefiner) {
   }
 }
 
+// A smooth f has no invalid roots. A step of hard/high-frequency holds up to three roots of a
+// steep f between ends where |f| is small: a genuine root's bracket at w0 / 256 could keep max
+// |f| above validity_shrink of the start, and it was judged invalid (sign + ridders, one ray of
+// 64x36, then shaded at the next root, 0.21 further). The second look (march_core.h,
+// refine_root) narrows once more and sees |f| fall with the width. Every test at the fixed step
+// and every refiner, on the high-frequency sphere and the poster's blobby and torus.
+TEST(BlindSpots, OnASmoothSurfaceNoRootIsJudgedInvalid) {
+  struct Case {
+    const char* file;
+    int width, height;
+  };
+  for (const auto& [file, width, height] :
+       {Case{"scenes/hard/high-frequency.toml", 64, 36}, Case{"scenes/hard/high-frequency.toml", 128, 72},
+        Case{"scenes/poster/blobby.toml", 128, 72}, Case{"scenes/poster/torus.toml", 128, 72}}) {
+    const HardCase c(file, width, height);
+    for (IntervalTest test : {IntervalTest::sign, IntervalTest::taylor, IntervalTest::amp}) {
+      for (Refiner refine : all_refiners()) {
+        const std::string what = std::string(file) + " " + std::to_string(width) + "x" +
+                                 std::to_string(height) + " " + std::string(name_of(test)) + "+" +
+                                 std::string(name_of(refine));
+        const Measured m = c.measure({test, refine, 0, 0});
+        EXPECT_EQ(m.accuracy.invalid_flagged, 0u) << what;
+        EXPECT_EQ(m.accuracy.false_hits, 0u) << what;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace isotrace::test

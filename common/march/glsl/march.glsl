@@ -160,20 +160,34 @@ struct RootVerdict {
 // Steps 5 and 6 (march_core.h, refine_root), in two stages of the refiner under one
 // max_refine: to w0 / kValidityNarrowing for the check, which no tolerance enters; then a valid
 // root on to the tolerance. The root is valid when max |f| at the first stage's ends fell to at
-// most validity_shrink of its start: a pole makes it grow, a jump keeps it, a genuine root makes
-// it fall with the bracket width.
+// most validity_shrink of its start, or, narrowed by kValidityNarrowing once more, to at most
+// validity_shrink of that: a pole makes it grow, a jump keeps it, a genuine root makes it fall
+// with the bracket width.
 RootVerdict refine_root(int k, Ray ray, Bracket br, inout Tally tally) {
   float start = max(abs(br.f_lo), abs(br.f_hi));
   float check_width = (br.hi - br.lo) / float(kValidityNarrowing);
   Refined checked = refine(k, ray, br, check_width, sc.march.max_refine, tally);
-  Bracket c = checked.bracket;
-  float end_f = max(abs(c.f_lo), abs(c.f_hi));
-  bool finite = !is_nan(c.f_lo) && !is_nan(c.f_hi) && !is_nan(start);
+  int used = checked.iterations;
+  float end_f = max(abs(checked.bracket.f_lo), abs(checked.bracket.f_hi));
+  bool finite = !is_nan(checked.bracket.f_lo) && !is_nan(checked.bracket.f_hi) && !is_nan(start);
   bool valid = finite && end_f <= sc.march.validity_shrink * start;
+  // The second look where the first failed (march_core.h): narrowed by the same factor again,
+  // a root's |f| falls again with the width, a pole's grows and a jump's stays. Only where |f|
+  // fell at all; an invalid root's step goes on from the first look's bracket.
+  float past = checked.bracket.hi;
+  if (finite && !valid && end_f < start && used < sc.march.max_refine) {
+    checked = refine(k, ray, checked.bracket, check_width / float(kValidityNarrowing),
+                     sc.march.max_refine - used, tally);
+    used += checked.iterations;
+    float again = max(abs(checked.bracket.f_lo), abs(checked.bracket.f_hi));
+    finite = !is_nan(checked.bracket.f_lo) && !is_nan(checked.bracket.f_hi);
+    valid = finite && again <= sc.march.validity_shrink * end_f;
+  }
+  Bracket c = checked.bracket;
   float t = checked.t;
-  if (valid && c.hi - c.lo > sc.march.tolerance && checked.iterations < sc.march.max_refine)
-    t = refine(k, ray, c, sc.march.tolerance, sc.march.max_refine - checked.iterations, tally).t;
-  return RootVerdict(t, valid, c.hi);
+  if (valid && c.hi - c.lo > sc.march.tolerance && used < sc.march.max_refine)
+    t = refine(k, ray, c, sc.march.tolerance, sc.march.max_refine - used, tally).t;
+  return RootVerdict(t, valid, past);
 }
 
 struct SurfaceRoot {
