@@ -124,6 +124,7 @@ const Module& CudaPath::prepare_launch(const Plan& plan) {
   context_->make_current();
   KernelOptions kernel_options;
   kernel_options.specialize = options_.specialize;
+  kernel_options.precision = options_.precision;
   const codegen::GpuProgram program = describe_kernel(plan, kernel_options);
   const Module& module = module_for(program);
 
@@ -198,7 +199,7 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   result.frame.metadata["device"] = device();
   result.frame.metadata["cuda.arch"] = last_compile_.arch;
   result.frame.metadata["cuda.math"] = std::string(codegen::name_of(options_.math));
-  result.frame.metadata["precision"] = "float";
+  result.frame.metadata["precision"] = std::string(codegen::name_of(options_.precision));
   result.frame.metadata["specialize"] = std::string(codegen::name_of(options_.specialize));
   result.frame.metadata["cuda.nvrtc"] = nvrtc_version();
   result.frame.metadata["cuda.driver"] = std::to_string(d.version());

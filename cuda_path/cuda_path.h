@@ -27,6 +27,8 @@ struct CudaOptions {
   int device = 0;          // device ordinal
   std::filesystem::path cache_dir;  // empty: ModuleCache::default_directory()
   codegen::Specialization specialize = codegen::kDefaultSpecialization;  // --specialize
+  // --precision: the kernel's march in float or double; the frame is float either way.
+  codegen::Precision precision = codegen::Precision::f32;
 };
 
 // What the last render compiled, for reports and tests.

@@ -9,6 +9,7 @@ codegen::GpuProgram describe_kernel(const Plan& plan, const KernelOptions& optio
   o.group_x = kBlockWidth;
   o.group_y = kBlockHeight;
   o.highlight_invalid = options.highlight_invalid || plan.shading.highlight_invalid;
+  o.precision = options.precision;
   return codegen::describe_program(plan, o);
 }
 
@@ -17,6 +18,7 @@ KernelSource kernel_source_of(const codegen::GpuProgram& program) {
   ks.text = codegen::print_program(program).text();
   ks.scene_name = program.scene_name;
   ks.scene_path = program.scene_path;
+  ks.precision = program.options.precision;
   return ks;
 }
 

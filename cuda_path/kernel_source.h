@@ -14,8 +14,8 @@ namespace isotrace::cuda {
 
 // Names shared by the generated source and the host code that launches it.
 inline constexpr const char* kKernelName = codegen::kKernelName;
-inline constexpr const char* kSceneSymbol = codegen::kSceneSymbol;    // SceneData<float>
-inline constexpr const char* kParamsSymbol = codegen::kParamsSymbol;  // ParamData (floats)
+inline constexpr const char* kSceneSymbol = codegen::kSceneSymbol;    // SceneData<R>
+inline constexpr const char* kParamsSymbol = codegen::kParamsSymbol;  // ParamData (of R)
 // The empty kernel whose launch, between the frame's events, is the overhead in every frame time.
 inline constexpr const char* kEmptyKernelName = "isotrace_empty";
 // The thread block: 8 x 8 threads, so that each warp covers an 8 x 4 tile of pixels, whose
@@ -28,6 +28,9 @@ struct KernelSource {
   std::string file_name = "scene.cu";  // the name NVRTC reports errors against
   std::string scene_name;
   std::string scene_path;
+  // The march's scalar. The text says it already (types, literals, functions); it is part of
+  // the module cache key all the same, so that no two precisions can ever share a module.
+  codegen::Precision precision = codegen::Precision::f32;
 };
 
 // The pointers the kernel writes through, one per Frame channel; the same layout as the
@@ -45,6 +48,7 @@ struct DeviceFrame {
 struct KernelOptions {
   codegen::Specialization specialize = codegen::kDefaultSpecialization;
   bool highlight_invalid = false;  // or the plan's own
+  codegen::Precision precision = codegen::Precision::f32;  // --precision
 };
 
 // The description of the plan's kernel (block kBlockWidth x kBlockHeight).

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <nvrtc.h>
 
+#include <algorithm>
 #include <atomic>
 #include <mutex>
 #include <regex>
@@ -126,6 +127,32 @@ std::string quote_log(const std::string& log, const KernelSource& source) {
   return out;
 }
 
+// Creates and compiles `prog` from `source` under `nvrtc_args`; returns NVRTC's log. A compile
+// error is an isotrace::Error against the scene quoting the offending generated lines.
+std::string run_nvrtc(Program& prog, const KernelSource& source,
+                      const std::vector<std::string>& nvrtc_args, const std::string& arch) {
+  preload_nvrtc_builtins();
+  std::vector<const char*> header_texts, header_names;
+  for (const EmbeddedFile& f : core_source_files()) {
+    header_texts.push_back(f.text);
+    header_names.push_back(f.name);
+  }
+  ISOTRACE_NVRTC(nvrtcCreateProgram(&prog.handle, source.text.c_str(), source.file_name.c_str(),
+                                    int(header_texts.size()), header_texts.data(),
+                                    header_names.data()));
+  std::vector<const char*> argv;
+  for (const std::string& o : nvrtc_args) argv.push_back(o.c_str());
+  ++compile_count;
+  const nvrtcResult compiled = nvrtcCompileProgram(prog.handle, int(argv.size()), argv.data());
+  std::string log = program_log(prog.handle);
+  if (compiled == NVRTC_ERROR_COMPILATION)
+    throw Error("NVRTC could not compile the generated CUDA kernel of scene '" + source.scene_name +
+                    "' (" + arch + "):\n" + quote_log(log, source),
+                {source.scene_path, 0, 0}, "cuda");
+  ISOTRACE_NVRTC(compiled);
+  return log;
+}
+
 }  // namespace
 
 int nvrtc_compile_count() {
@@ -177,6 +204,9 @@ std::string cache_key(const KernelSource& source, const CompileOptions& options)
   parts.push_back("isotrace-cuda-module-v1");
   parts.push_back(version);
   for (const std::string& o : opts) parts.push_back(o);
+  // A float module's key has no precision part, so the modules cached before --precision
+  // reached this path keep their keys; a double one's has.
+  if (source.precision != codegen::Precision::f32) parts.push_back(codegen::name_of(source.precision));
   parts.push_back(source.file_name);
   parts.push_back(source.text);
   for (const EmbeddedFile& f : core_source_files()) {
@@ -215,27 +245,8 @@ CompiledKernel compile_kernel(const KernelSource& source, const CompileOptions& 
     }
   }
 
-  preload_nvrtc_builtins();
-  std::vector<const char*> header_texts, header_names;
-  for (const EmbeddedFile& f : core_source_files()) {
-    header_texts.push_back(f.text);
-    header_names.push_back(f.name);
-  }
   Program prog;
-  ISOTRACE_NVRTC(nvrtcCreateProgram(&prog.handle, source.text.c_str(), source.file_name.c_str(),
-                                    int(header_texts.size()), header_texts.data(),
-                                    header_names.data()));
-  std::vector<const char*> argv;
-  for (const std::string& o : result.options) argv.push_back(o.c_str());
-  ++compile_count;
-  const nvrtcResult compiled = nvrtcCompileProgram(prog.handle, int(argv.size()), argv.data());
-  result.log = program_log(prog.handle);
-  if (compiled == NVRTC_ERROR_COMPILATION)
-    throw Error("NVRTC could not compile the generated CUDA kernel of scene '" + source.scene_name +
-                    "' (" + options.arch + "):\n" + quote_log(result.log, source),
-                {source.scene_path, 0, 0}, "cuda");
-  ISOTRACE_NVRTC(compiled);
-
+  result.log = run_nvrtc(prog, source, result.options, options.arch);
   size_t size = 0;
   ISOTRACE_NVRTC(nvrtcGetCUBINSize(prog.handle, &size));
   if (size == 0)
@@ -249,6 +260,24 @@ CompiledKernel compile_kernel(const KernelSource& source, const CompileOptions& 
     cache.store(result.cache_key, result.cubin);
   }
   return result;
+}
+
+std::string kernel_ptx(const KernelSource& source, const CompileOptions& options) {
+  if (options.arch.rfind("sm_", 0) != 0)
+    throw Error("kernel_ptx: expected a real architecture sm_XX, got '" + options.arch + "'", {},
+                "--arch");
+  CompileOptions virtual_arch = options;
+  virtual_arch.arch = "compute_" + options.arch.substr(3);
+  std::vector<std::string> args = nvrtc_options(virtual_arch);
+  args.erase(std::remove(args.begin(), args.end(), std::string("-Xptxas=-v")), args.end());
+  Program prog;
+  run_nvrtc(prog, source, args, virtual_arch.arch);
+  size_t size = 0;
+  ISOTRACE_NVRTC(nvrtcGetPTXSize(prog.handle, &size));
+  std::string ptx(size, '\0');
+  if (size > 0) ISOTRACE_NVRTC(nvrtcGetPTX(prog.handle, ptx.data()));
+  while (!ptx.empty() && ptx.back() == '\0') ptx.pop_back();
+  return ptx;
 }
 
 }  // namespace isotrace::cuda

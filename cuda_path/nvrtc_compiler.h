@@ -51,6 +51,10 @@ std::string cache_key(const KernelSource& source, const CompileOptions& options)
 // an unsupported architecture is an Error naming the supported ones.
 CompiledKernel compile_kernel(const KernelSource& source, const CompileOptions& options);
 
+// The kernel as PTX for the virtual architecture of options.arch (sm_90 -> compute_90), never
+// cached: for tests that read what arithmetic the program does (f32 or f64 instructions).
+std::string kernel_ptx(const KernelSource& source, const CompileOptions& options);
+
 // How many times this process has called nvrtcCompileProgram: tests use it to tell a cache hit
 // (or an error caught before NVRTC) from a compile.
 int nvrtc_compile_count();

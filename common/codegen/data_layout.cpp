@@ -29,6 +29,10 @@ size_t array_stride(const DataType& element, LayoutRule rule) {
 }
 
 void put_scalar(std::vector<std::byte>& out, size_t at, DataType::Kind kind, double v) {
+  if (kind == DataType::Kind::f64) {
+    std::memcpy(out.data() + at, &v, 8);
+    return;
+  }
   std::byte bytes[4];
   if (kind == DataType::Kind::i32) {
     const std::int32_t i = static_cast<std::int32_t>(v);
@@ -45,11 +49,15 @@ void pack_at(const DataType& type, const DataValue* value, LayoutRule rule,
   using Kind = DataType::Kind;
   switch (type.kind) {
     case Kind::f32:
+    case Kind::f64:
     case Kind::i32:
       put_scalar(out, at, type.kind, value ? value->number : 0.0);
       return;
     case Kind::vec3:
       for (int c = 0; c < 3; ++c) put_scalar(out, at + 4 * size_t(c), Kind::f32, value ? value->vec[c] : 0.0);
+      return;
+    case Kind::dvec3:
+      for (int c = 0; c < 3; ++c) put_scalar(out, at + 8 * size_t(c), Kind::f64, value ? value->vec[c] : 0.0);
       return;
     case Kind::record: {
       if (value && value->parts.size() != type.fields.size())
@@ -83,8 +91,10 @@ void collect_leaves(const DataType& type, LayoutRule rule, const std::string& pa
   using Kind = DataType::Kind;
   switch (type.kind) {
     case Kind::f32:
+    case Kind::f64:
     case Kind::i32:
     case Kind::vec3:
+    case Kind::dvec3:
       out.push_back({path, type.kind, at});
       return;
     case Kind::record: {
@@ -133,6 +143,16 @@ DataTypeRef vec3_type() {
   return t;
 }
 
+DataTypeRef f64_type() {
+  static const DataTypeRef t = leaf_type(DataType::Kind::f64);
+  return t;
+}
+
+DataTypeRef dvec3_type() {
+  static const DataTypeRef t = leaf_type(DataType::Kind::dvec3);
+  return t;
+}
+
 DataTypeRef record_type(std::string name, std::vector<DataField> fields, bool core_record) {
   DataType t;
   t.kind = DataType::Kind::record;
@@ -176,6 +196,10 @@ size_t align_of(const DataType& type, LayoutRule rule) {
       return 4;
     case Kind::vec3:
       return rule == LayoutRule::std140 ? 16 : 4;
+    case Kind::f64:
+      return 8;
+    case Kind::dvec3:
+      return rule == LayoutRule::std140 ? 32 : 8;
     case Kind::record: {
       size_t a = 1;
       for (const DataField& f : type.fields) a = std::max(a, align_of(*f.type, rule));
@@ -197,6 +221,10 @@ size_t size_of(const DataType& type, LayoutRule rule) {
       return 4;
     case Kind::vec3:
       return 12;
+    case Kind::f64:
+      return 8;
+    case Kind::dvec3:
+      return 24;
     case Kind::record: {
       size_t end = 0;
       for (const DataField& f : type.fields)

@@ -25,7 +25,9 @@ struct DataField {
 };
 
 struct DataType {
-  enum class Kind { f32, i32, vec3, record, array };
+  // f64 and dvec3 are the double-precision program's scalars and vectors
+  // (--precision double: common/codegen/target.h, Precision).
+  enum class Kind { f32, i32, vec3, f64, dvec3, record, array };
   Kind kind = Kind::f32;
   std::string name;               // record: "SceneData"; scalars: empty
   std::vector<DataField> fields;  // record
@@ -38,10 +40,12 @@ struct DataType {
 DataTypeRef f32_type();
 DataTypeRef i32_type();
 DataTypeRef vec3_type();
+DataTypeRef f64_type();
+DataTypeRef dvec3_type();
 DataTypeRef record_type(std::string name, std::vector<DataField> fields, bool core_record);
 DataTypeRef array_type(DataTypeRef element, int count);
 
-// A value of a DataType: a number (f32, i32), three numbers (vec3), or its parts in order
+// A value of a DataType: a number (f32, f64, i32), three numbers (vec3, dvec3), or its parts in order
 // (record fields, array elements). An array value may hold fewer elements than the type's
 // count: the rest are zero.
 struct DataValue {
@@ -55,10 +59,12 @@ DataValue vec3_value(double x, double y, double z);
 DataValue parts_value(std::vector<DataValue> parts);
 
 // How a block is laid out in memory.
-//   c       natural alignment: scalars 4, vec3 as three floats (Vec3<float>), records at their
-//           largest member's alignment: what the host compiler and NVRTC do with scene_data.h.
-//   std140  the GLSL uniform-block rule: vec3 aligned to 16 bytes, records and array elements
-//           to 16 (OpenGL 4.5 core specification, section 7.6.2.2).
+//   c       natural alignment: scalars 4 (double 8), vec3 as three floats (Vec3<float>), dvec3
+//           as three doubles (Vec3<double>, aligned to 8), records at their largest member's
+//           alignment: what the host compiler and NVRTC do with scene_data.h.
+//   std140  the GLSL uniform-block rule: vec3 aligned to 16 bytes, dvec3 to 32 (a dvec4's),
+//           double to 8, records and array elements to 16 or their largest member's alignment
+//           (OpenGL 4.5 core specification, section 7.6.2.2).
 enum class LayoutRule { c, std140 };
 
 size_t align_of(const DataType& type, LayoutRule rule);

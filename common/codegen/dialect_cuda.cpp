@@ -1,46 +1,66 @@
-// CUDA C++ under NVRTC: the spelling of every operation, literal and input in the cuda path.
-// The single-precision functions (sinf, not sin) keep the arithmetic in float, as GLSL's is.
+// CUDA C++ under NVRTC: the spelling of every operation, literal and input in the cuda path,
+// in either precision. In float the single-precision functions (sinf, not sin) keep the
+// arithmetic in float, as GLSL's is; in double every function is the double one (sin), every
+// literal unsuffixed, and the core is instantiated with R = double. --use_fast_math changes
+// float arithmetic only: CUDA has no fast double intrinsics, so a double kernel under `fast`
+// differs from `fmad` only in what remains in float (the frame's channels).
 #include "common/codegen/dialect_table.h"
 
 namespace isotrace::codegen {
+namespace {
 
-const Dialect& cuda_dialect() {
-  static const Dialect d = build_dialect(
-      Dialect{
+Dialect cuda_dialect_of(Precision precision) {
+  const bool f64 = precision == Precision::f64;
+  // {R}: the scalar; {V}, {G}, {A}, {P}: the vector, range, affine and ray-polynomial aliases
+  // the preamble declares; {f}: a float function's suffix.
+  const auto spell = [f64](std::string pattern) {
+    pattern = substitute(pattern, "R", f64 ? "double" : "float");
+    pattern = substitute(pattern, "V", f64 ? "Vec3d" : "Vec3f");
+    pattern = substitute(pattern, "G", f64 ? "Ranged" : "Rangef");
+    pattern = substitute(pattern, "A", f64 ? "Affined" : "Affinef");
+    pattern = substitute(pattern, "P", f64 ? "RayPolyd" : "RayPolyf");
+    return substitute(pattern, "f", f64 ? "" : "f");
+  };
+  const std::string zero = f64 ? "0.0" : "0.0f", one = f64 ? "1.0" : "1.0f";
+  Dialect base{
           .name = "cuda",
           .language = "CUDA C++",
-          .scalar = "float",
+          .precision = precision,
+          .scalar = spell("{R}"),
           .integer = "int",
-          // isotrace::core::Vec3<float> of common/march/vec.h, aliased in the preamble.
-          .vec3 = "Vec3f",
+          // isotrace::core::Vec3<R> of common/march/vec.h, aliased in the preamble.
+          .vec3 = spell("{V}"),
           .function_qualifier = "__device__ inline",
-          .out_param = "float& {name}",
-          .vec3_ctor = "Vec3f{{0}, {1}, {2}}",
-          .literal_suffix = "f",
-          .infinity = "__int_as_float(0x7f800000)",
-          .nan = "__int_as_float(0x7fffffff)",
+          .out_param = spell("{R}& {name}"),
+          .vec3_ctor = spell("{V}{{0}, {1}, {2}}"),
+          .literal_suffix = spell("{f}"),
+          .infinity = f64 ? "__longlong_as_double(0x7ff0000000000000LL)"
+                          : "__int_as_float(0x7f800000)",
+          .nan = f64 ? "__longlong_as_double(0x7fffffffffffffffLL)" : "__int_as_float(0x7fffffff)",
           .inputs = {"p.x", "p.y", "p.z", "d.x", "d.y", "d.z"},
           .param = "params.{field}",
           .ops = {},  // filled from the list below
-          .range_type = "Rangef",
-          .range_ctor = "Rangef{{0}, {1}}",
-          .affine_type = "Affinef",
-          .ray_poly_type = "RayPolyf",
+          .range_type = spell("{G}"),
+          .range_ctor = spell("{G}{{0}, {1}}"),
+          .affine_type = spell("{A}"),
+          .ray_poly_type = spell("{P}"),
           .inout_param = "{type}& {name}",
           .prologue = "",
           // The core is compiled from the very headers the cpu path compiles: NVRTC receives
           // them as in-memory headers under these names (cuda_path/core_source.h).
-          .core_preamble =
+          .core_preamble = spell(
               "// The split stack sized for this plan's depth, and shadow rays compiled in only\n"
               "// when the scene traces them (common/march/march_core.h).\n"
               "#define ISOTRACE_SPLIT_STACK_DEPTH {split_depth}\n"
               "#define ISOTRACE_SHADOW_RAYS {shadow_rays}\n"
               "#include \"common/march/march_core.h\"\n"
               "\n"
-              "using isotrace::core::Vec3f;\n"
-              "using Rangef = isotrace::core::Range<float>;\n"
-              "using Affinef = isotrace::core::Affine<float>;\n"
-              "using RayPolyf = isotrace::core::RayPoly<float>;\n"
+              "// The march's scalar (--precision): the core is instantiated with it.\n"
+              "using Real = {R};\n"
+              "using isotrace::core::{V};\n"
+              "using {G} = isotrace::core::Range<{R}>;\n"
+              "using {A} = isotrace::core::Affine<{R}>;\n"
+              "using {P} = isotrace::core::RayPoly<{R}>;\n"
               "// The other range and affine functions are found by argument-dependent lookup.\n"
               "using isotrace::core::a_point;\n"
               "using isotrace::core::a_segment;\n"
@@ -50,9 +70,9 @@ const Dialect& cuda_dialect() {
               "// The interval test and refiner are template arguments of the core: this kernel\n"
               "// holds the code of these two only.\n"
               "constexpr isotrace::IntervalTest kTest = isotrace::IntervalTest::{test};\n"
-              "constexpr isotrace::Refiner kRefine = isotrace::Refiner::{refine};\n",
+              "constexpr isotrace::Refiner kRefine = isotrace::Refiner::{refine};\n"),
           .declares_core_records = false,
-          .core_record_type = "isotrace::core::{name}<float>",
+          .core_record_type = spell("isotrace::core::{name}<{R}>"),
           .int_constant = "",
           // __constant__ memory broadcasts one read to a whole warp: every thread reads the
           // same scene.
@@ -80,34 +100,44 @@ const Dialect& cuda_dialect() {
               "#include \"common/march/supersample.h\"\n",
           .extra_rays_templates = {},
           .pixel_rays_call =
-              "  const isotrace::core::PixelResult<float> px =\n"
+              "  const isotrace::core::PixelResult<Real> px =\n"
               "      isotrace::core::render_pixel_rays<kTest, kRefine>(sc, rays, surfaces, i, j);\n",
-      },
+  };
+  // No signf in CUDA; operands are plain names, so repeating {0} evaluates nothing twice.
+  const std::string sign =
+      "({0} > " + zero + " ? " + one + " : ({0} < " + zero + " ? -" + one + " : " + zero + "))";
+  return build_dialect(
+      std::move(base),
       {
           {expr::Op::add, "{0} + {1}"},
           {expr::Op::sub, "{0} - {1}"},
           {expr::Op::mul, "{0} * {1}"},
           {expr::Op::div, "{0} / {1}"},
           {expr::Op::neg, "-{0}"},
-          {expr::Op::pow, "powf({0}, {1})"},
-          {expr::Op::sin, "sinf({0})"},
-          {expr::Op::cos, "cosf({0})"},
-          {expr::Op::tan, "tanf({0})"},
-          {expr::Op::asin, "asinf({0})"},
-          {expr::Op::acos, "acosf({0})"},
-          {expr::Op::atan, "atanf({0})"},
-          {expr::Op::atan2, "atan2f({0}, {1})"},
-          {expr::Op::exp, "expf({0})"},
-          {expr::Op::log, "logf({0})"},
-          {expr::Op::sqrt, "sqrtf({0})"},
-          {expr::Op::abs, "fabsf({0})"},
-          {expr::Op::min, "fminf({0}, {1})"},
-          {expr::Op::max, "fmaxf({0}, {1})"},
-          {expr::Op::floor, "floorf({0})"},
-          // No signf in CUDA; operands are plain names, so repeating {0} evaluates nothing twice.
-          {expr::Op::sign, "({0} > 0.0f ? 1.0f : ({0} < 0.0f ? -1.0f : 0.0f))"},
+          {expr::Op::pow, spell("pow{f}({0}, {1})")},
+          {expr::Op::sin, spell("sin{f}({0})")},
+          {expr::Op::cos, spell("cos{f}({0})")},
+          {expr::Op::tan, spell("tan{f}({0})")},
+          {expr::Op::asin, spell("asin{f}({0})")},
+          {expr::Op::acos, spell("acos{f}({0})")},
+          {expr::Op::atan, spell("atan{f}({0})")},
+          {expr::Op::atan2, spell("atan2{f}({0}, {1})")},
+          {expr::Op::exp, spell("exp{f}({0})")},
+          {expr::Op::log, spell("log{f}({0})")},
+          {expr::Op::sqrt, spell("sqrt{f}({0})")},
+          {expr::Op::abs, spell("fabs{f}({0})")},
+          {expr::Op::min, spell("fmin{f}({0}, {1})")},
+          {expr::Op::max, spell("fmax{f}({0}, {1})")},
+          {expr::Op::floor, spell("floor{f}({0})")},
+          {expr::Op::sign, sign},
       });
-  return d;
+}
+
+}  // namespace
+
+const Dialect& cuda_dialect(Precision precision) {
+  static const Dialect f32 = cuda_dialect_of(Precision::f32), f64 = cuda_dialect_of(Precision::f64);
+  return precision == Precision::f64 ? f64 : f32;
 }
 
 }  // namespace isotrace::codegen

@@ -1,13 +1,18 @@
 // GLSL 4.50: the spelling of every operation, literal and input in the shader paths.
+#include <stdexcept>
+
 #include "common/codegen/dialect_table.h"
 
 namespace isotrace::codegen {
 
-const Dialect& glsl_dialect() {
-  static const Dialect d = build_dialect(
+namespace {
+
+Dialect glsl_float_dialect() {
+  return build_dialect(
       Dialect{
           .name = "glsl",
           .language = "GLSL",
+          .precision = Precision::f32,
           .scalar = "float",
           .integer = "int",
           .vec3 = "vec3",
@@ -82,7 +87,17 @@ const Dialect& glsl_dialect() {
           {expr::Op::floor, "floor({0})"},
           {expr::Op::sign, "sign({0})"},
       });
-  return d;
+}
+
+}  // namespace
+
+const Dialect& glsl_dialect(Precision precision) {
+  static const Dialect f32 = glsl_float_dialect();
+  // The GLSL twin (common/march/glsl/*.glsl) is written in float: the GLSL paths refuse double
+  // before a program is described (compare/paths/path_table.cpp), so no caller gets here.
+  if (precision == Precision::f64)
+    throw std::logic_error("the GLSL dialect prints float programs only");
+  return f32;
 }
 
 }  // namespace isotrace::codegen

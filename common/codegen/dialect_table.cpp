@@ -10,8 +10,8 @@
 namespace isotrace::codegen {
 
 Dialect build_dialect(Dialect base,
-                      std::initializer_list<std::pair<expr::Op, const char*>> spellings) {
-  for (const auto& [op, pattern] : spellings) base.ops[static_cast<int>(op)] = std::string(pattern);
+                      std::initializer_list<std::pair<expr::Op, std::string>> spellings) {
+  for (const auto& [op, pattern] : spellings) base.ops[static_cast<int>(op)] = pattern;
   for (int i = 0; i < kOpCount; ++i) {
     const expr::OpInfo& info = expr::op_info(static_cast<expr::Op>(i));
     if (info.arity > 0 && base.ops[i].empty())
@@ -30,13 +30,19 @@ std::string substitute(std::string pattern, const std::string& key, const std::s
 }
 
 std::string format_literal(double v, const Dialect& d) {
-  const float f = static_cast<float>(v);  // the generated code computes in float
+  const bool f64 = d.precision == Precision::f64;
+  // The generated code computes in the dialect's scalar: a float program's literal is the
+  // float nearest v, a double program's v itself.
+  const double f = f64 ? v : static_cast<double>(static_cast<float>(v));
   if (std::isnan(f)) return d.nan;
   if (std::isinf(f)) return f > 0 ? d.infinity : "(-" + d.infinity + ")";
-  char buf[32];
-  for (int precision = 1; precision <= 9; ++precision) {  // 9 digits round-trip any float
-    std::snprintf(buf, sizeof buf, "%.*g", precision, static_cast<double>(f));
-    if (std::strtof(buf, nullptr) == f) break;
+  char buf[40];
+  // 9 digits round-trip any float, 17 any double; the shortest that does is printed.
+  for (int precision = 1; precision <= (f64 ? 17 : 9); ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, f);
+    if (f64 ? std::strtod(buf, nullptr) == f
+            : std::strtof(buf, nullptr) == static_cast<float>(f))
+      break;
   }
   std::string s(buf);
   if (s.find_first_of(".e") == std::string::npos) s += ".0";

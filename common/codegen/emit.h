@@ -10,6 +10,7 @@
 #include "common/expr/ops.h"
 #include "common/expr/program.h"
 #include "common/expr/surface_code.h"
+#include "common/codegen/target.h"
 
 namespace isotrace::codegen {
 
@@ -25,7 +26,8 @@ inline constexpr int kOpCount = 0
 struct Dialect {
   std::string name;                // "glsl", "cuda"
   std::string language;            // for messages: "GLSL", "CUDA C++"
-  std::string scalar;              // "float"
+  Precision precision = Precision::f32;  // of the scalar, the vectors and the literals
+  std::string scalar;              // "float", "double"
   std::string integer;             // "int"
   std::string vec3;                // "vec3", "Vec3f"
   std::string function_qualifier;  // "" or "__device__ inline" (followed by a space when set)
@@ -85,13 +87,15 @@ struct Dialect {
   std::string pixel_rays_call;
 };
 
-const Dialect& glsl_dialect();
-const Dialect& cuda_dialect();
+// Each language in either precision (--precision; common/codegen/target.h).
+const Dialect& glsl_dialect(Precision precision = Precision::f32);
+const Dialect& cuda_dialect(Precision precision = Precision::f32);
 // "glsl" or "cuda"; throws isotrace::Error for another name.
 const Dialect& dialect_named(const std::string& name);
 
-// A float literal in the dialect: enough digits to round-trip a float, always with a decimal
-// point or exponent ("1.0", "1.5f", "1e-05f"); negative values in parentheses.
+// A literal of the dialect's scalar: `v` rounded to float for a float dialect, with enough
+// digits to round-trip it (9 for a float, 17 for a double), always with a decimal point or
+// exponent ("1.0", "1.5f", "1e-05f", GLSL's double "0.1lf"); negative values in parentheses.
 std::string format_literal(double v, const Dialect& d);
 
 // The signature of one emitted function.

@@ -18,8 +18,8 @@
 namespace isotrace::codegen {
 namespace {
 
-const Dialect& dialect_of(Target target) {
-  return target == Target::cuda_kernel ? cuda_dialect() : glsl_dialect();
+const Dialect& dialect_of(Target target, Precision precision) {
+  return target == Target::cuda_kernel ? cuda_dialect(precision) : glsl_dialect(precision);
 }
 
 std::string what_target_is(Target target) {
@@ -91,7 +91,8 @@ void append_template(ProgramText& out, const std::string& name,
 
 class Printer {
  public:
-  explicit Printer(const GpuProgram& p) : p_(p), d_(dialect_of(p.options.target)) {}
+  explicit Printer(const GpuProgram& p)
+      : p_(p), d_(dialect_of(p.options.target, p.options.precision)) {}
 
   ProgramText print() {
     header();
@@ -122,6 +123,10 @@ class Printer {
          (d_.declares_core_records ? std::string("common/march/glsl/*.glsl, the twin of")
                                    : std::string("compiled from")) +
          " common/march/*.h.\n//\n";
+    if (p_.options.precision == Precision::f64)
+      h += "// Precision: double (--precision double): the data, the surfaces' functions, their\n"
+           "// literals and the march are in double; the frame's channels are stored as float.\n"
+           "//\n";
     h += "// Specialisation: " + std::string(name_of(p_.options.specialize)) + ". ";
     h += runtime() ? "The scene's values and the parameters are read at run time\n"
                      "// (" +
@@ -172,20 +177,27 @@ class Printer {
   DataTypeRef scene_type() const {
     // A run-time block has the core's fixed layout (the host packs it so); compiled-in values
     // need room for the plan's own surfaces and lights only. CUDA always has the core's type.
-    if (runtime() || !d_.declares_core_records) return scene_data_type_of_core();
-    return scene_data_type(std::max(p_.scene.surface_count, 1), std::max(p_.scene.light_count, 1));
+    const Precision precision = p_.options.precision;
+    if (runtime() || !d_.declares_core_records) return scene_data_type_of_core(precision);
+    return scene_data_type(std::max(p_.scene.surface_count, 1), std::max(p_.scene.light_count, 1),
+                           precision);
   }
 
   DataTypeRef extra_rays_type() const {
-    if (runtime() || !d_.declares_core_records) return extra_rays_data_type_of_core();
-    return extra_rays_data_type(std::max(p_.scene.surface_count, 1));
+    const Precision precision = p_.options.precision;
+    if (runtime() || !d_.declares_core_records) return extra_rays_data_type_of_core(precision);
+    return extra_rays_data_type(std::max(p_.scene.surface_count, 1), precision);
   }
 
   std::string type_name(const DataType& t) const {
     switch (t.kind) {
-      case DataType::Kind::f32: return d_.scalar;
+      // The data's reals are of the dialect's precision (program_data.h), so a double leaf
+      // is its scalar, as a float one is in a float program.
+      case DataType::Kind::f32:
+      case DataType::Kind::f64: return d_.scalar;
       case DataType::Kind::i32: return d_.integer;
-      case DataType::Kind::vec3: return d_.vec3;
+      case DataType::Kind::vec3:
+      case DataType::Kind::dvec3: return d_.vec3;
       case DataType::Kind::record:
         return t.core_record ? substitute(d_.core_record_type, "name", t.name) : t.name;
       case DataType::Kind::array: return type_name(*t.element);
@@ -215,10 +227,12 @@ class Printer {
   std::string literal(const DataType& t, const DataValue* v, const std::string& indent) const {
     switch (t.kind) {
       case DataType::Kind::f32:
+      case DataType::Kind::f64:
         return format_literal(v ? v->number : 0.0, d_);
       case DataType::Kind::i32:
         return std::to_string(v ? static_cast<long long>(v->number) : 0);
-      case DataType::Kind::vec3: {
+      case DataType::Kind::vec3:
+      case DataType::Kind::dvec3: {
         std::string s = d_.vec3_literal;
         for (int c = 0; c < 3; ++c)
           s = substitute(s, std::to_string(c), format_literal(v ? v->vec[c] : 0.0, d_));
@@ -432,30 +446,38 @@ class Printer {
     if (p_.core.shadows)
       splices.push_back({"shadow_test", std::string(template_text("glsl/shadow_test.glsl")),
                          "glsl/shadow_test.glsl"});
+    // The CUDA adaptor's member functions, in the program's scalar and its aliases.
+    const auto adaptor = [this](std::string text) {
+      text = substitute(text, "R", d_.scalar);
+      text = substitute(text, "V", d_.vec3);
+      text = substitute(text, "G", d_.range_type);
+      text = substitute(text, "A", d_.affine_type);
+      return substitute(text, "P", d_.ray_poly_type);
+    };
     if (p_.core.df_dt)
       splices.push_back({"f_dfdt",
-                         "  __device__ float f_dfdt(int k, Vec3f p, Vec3f d, float& df_dt) const {\n"
-                         "    return surface_f_dfdt(k, p, d, df_dt);\n  }",
+                         adaptor("  __device__ {R} f_dfdt(int k, {V} p, {V} d, {R}& df_dt) const {\n"
+                                 "    return surface_f_dfdt(k, p, d, df_dt);\n  }"),
                          "cuda/surfaces.cu"});
     if (p_.core.affine)
       splices.push_back({"f_affine",
-                         "  __device__ Affinef f_affine(int k, Vec3f o, Vec3f d, float t0, float t1) "
-                         "const {\n    return surface_f_affine(k, o, d, t0, t1);\n  }",
+                         adaptor("  __device__ {A} f_affine(int k, {V} o, {V} d, {R} t0, {R} t1) "
+                                 "const {\n    return surface_f_affine(k, o, d, t0, t1);\n  }"),
                          "cuda/surfaces.cu"});
     if (p_.core.slope_range)
       splices.push_back({"f_slope_range",
-                         "  __device__ Rangef f_slope_range(int k, Vec3f o, Vec3f d, float t0, "
-                         "float t1) const {\n    return surface_f_slope_range(k, o, d, t0, t1);\n  }",
+                         adaptor("  __device__ {G} f_slope_range(int k, {V} o, {V} d, {R} t0, "
+                                 "{R} t1) const {\n    return surface_f_slope_range(k, o, d, t0, t1);\n  }"),
                          "cuda/surfaces.cu"});
     if (p_.core.ray_poly)
       splices.push_back({"ray_poly",
-                         "  __device__ void ray_poly(int k, Vec3f o, Vec3f d, RayPolyf& poly) const "
-                         "{\n    surface_ray_poly(k, o, d, poly);\n  }",
+                         adaptor("  __device__ void ray_poly(int k, {V} o, {V} d, {P}& poly) const "
+                                 "{\n    surface_ray_poly(k, o, d, poly);\n  }"),
                          "cuda/surfaces.cu"});
     if (p_.core.range)
       splices.push_back({"f_range",
-                         "  __device__ Rangef f_range(int k, Vec3f o, Vec3f d, float t0, float t1) "
-                         "const {\n    return surface_f_range(k, o, d, t0, t1);\n  }",
+                         adaptor("  __device__ {G} f_range(int k, {V} o, {V} d, {R} t0, {R} t1) "
+                                 "const {\n    return surface_f_range(k, o, d, t0, t1);\n  }"),
                          "cuda/surfaces.cu"});
     for (std::string name : names) {
       name = substitute(name, "test", std::string(isotrace::name_of(p_.core.test)));

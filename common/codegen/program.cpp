@@ -45,9 +45,14 @@ GpuProgram describe_program(const Plan& plan, const ProgramOptions& options) {
   SceneDataOptions scene_options;
   scene_options.highlight_invalid = options.highlight_invalid;
   p.scene = make_scene_data<float>(plan, scene_options);  // checks the core's fixed limits
-  p.scene_value = scene_data_value(p.scene);
-  p.params_type = param_data_type(plan.params);
-  p.params_value = param_data_value(plan.params);
+  const Precision precision = options.precision;
+  // A double program's values are the double SceneData's, made from the plan in double as the
+  // cpu path's are: rounding them through float first would lose what double is for.
+  p.scene_value = precision == Precision::f64
+                      ? scene_data_value(make_scene_data<double>(plan, scene_options))
+                      : scene_data_value(p.scene);
+  p.params_type = param_data_type(plan.params, precision);
+  p.params_value = param_data_value(plan.params, precision);
   p.param_names = plan.param_names();
 
   for (size_t k = 0; k < plan.surfaces.size(); ++k)
@@ -69,20 +74,24 @@ GpuProgram describe_program(const Plan& plan, const ProgramOptions& options) {
     p.core.extra_rays = true;
     p.extra_rays = make_extra_rays_data<float>(plan);  // checks the core's caps
     p.core.bounce_depth = p.extra_rays.max_bounces;
-    p.extra_rays_value = extra_rays_data_value(p.extra_rays, int(plan.surfaces.size()));
+    p.extra_rays_value =
+        precision == Precision::f64
+            ? extra_rays_data_value(make_extra_rays_data<double>(plan), int(plan.surfaces.size()))
+            : extra_rays_data_value(p.extra_rays, int(plan.surfaces.size()));
   }
   return p;
 }
 
 std::vector<std::byte> glsl_uniform_block(const GpuProgram& program) {
-  std::vector<DataField> fields = {{kSceneSymbol, scene_data_type_of_core(), ""}};
+  const Precision precision = program.options.precision;
+  std::vector<DataField> fields = {{kSceneSymbol, scene_data_type_of_core(precision), ""}};
   std::vector<DataValue> parts = {program.scene_value};
   if (program.params_type) {
     fields.push_back({kParamsSymbol, program.params_type, ""});
     parts.push_back(program.params_value);
   }
   if (program.core.extra_rays) {
-    fields.push_back({kExtraRaysSymbol, extra_rays_data_type_of_core(), ""});
+    fields.push_back({kExtraRaysSymbol, extra_rays_data_type_of_core(precision), ""});
     parts.push_back(program.extra_rays_value);
   }
   const DataTypeRef block = record_type(kUniformBlock, std::move(fields), false);
@@ -93,7 +102,8 @@ std::vector<std::byte> glsl_uniform_block(const GpuProgram& program) {
 
 std::vector<std::byte> cuda_scene_bytes(const GpuProgram& program) {
   std::vector<std::byte> out;
-  pack(*scene_data_type_of_core(), program.scene_value, LayoutRule::c, out);
+  pack(*scene_data_type_of_core(program.options.precision), program.scene_value, LayoutRule::c,
+       out);
   return out;
 }
 
@@ -106,7 +116,8 @@ std::vector<std::byte> cuda_param_bytes(const GpuProgram& program) {
 std::vector<std::byte> cuda_extra_rays_bytes(const GpuProgram& program) {
   std::vector<std::byte> out;
   if (program.core.extra_rays)
-    pack(*extra_rays_data_type_of_core(), program.extra_rays_value, LayoutRule::c, out);
+    pack(*extra_rays_data_type_of_core(program.options.precision), program.extra_rays_value,
+         LayoutRule::c, out);
   return out;
 }
 

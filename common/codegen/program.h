@@ -34,6 +34,9 @@ struct ProgramOptions {
   // lanes idle at divergent loop exits than with a 32 x 1 row.
   int group_x = 8, group_y = 8;
   bool highlight_invalid = false;  // or the plan's own Shading::highlight_invalid
+  // The scalar of the march (--precision): the data's reals, the generated functions, the
+  // literals and the core's instantiation (CUDA) or its twin's types (GLSL) are all of it.
+  Precision precision = Precision::f32;
 };
 
 // The parts of the marching core the program needs.
@@ -66,7 +69,9 @@ struct GpuProgram {
   std::string scene_name, scene_path;
   // Every option of the plan (Plan::options()), and which of them the text compiles in.
   std::vector<std::pair<std::string, std::string>> compiled_in, at_run_time;
-  // The data: types and values (common/codegen/program_data.h).
+  // The data: types and values (common/codegen/program_data.h). `scene` is the float
+  // SceneData, for its counts and flags; scene_value holds the values in the program's
+  // precision (made from core::SceneData<double> for a double program, not from `scene`).
   core::SceneData<float> scene{};
   DataValue scene_value;
   DataTypeRef params_type;  // null: the plan has no parameters
@@ -74,7 +79,8 @@ struct GpuProgram {
   std::vector<std::string> param_names;
   std::vector<SurfaceFunctions> surfaces;  // implicit surfaces, in scene order
   CoreSelection core;
-  // core.extra_rays only: the samples and secondary rays (core::ExtraRaysData).
+  // core.extra_rays only: the samples and secondary rays (core::ExtraRaysData; its value in
+  // the program's precision).
   core::ExtraRaysData<float> extra_rays{};
   DataValue extra_rays_value;
 };
@@ -90,8 +96,8 @@ ProgramText print_program(const GpuProgram& program);
 // The bytes of the run-time data for a program specialised on `runtime`:
 //   GLSL: the std140 uniform block IsoData { SceneData sc; ParamData params; ExtraRaysData
 //         rays; } (binding 0), params without parameters and rays without extra rays;
-//   CUDA: core::SceneData<float> for the __constant__ symbol `sc`, ParamData for `params` and
-//         core::ExtraRaysData<float> for `rays`.
+//   CUDA: core::SceneData<R> for the __constant__ symbol `sc`, ParamData for `params` and
+//         core::ExtraRaysData<R> for `rays`, R the program's precision.
 std::vector<std::byte> glsl_uniform_block(const GpuProgram& program);
 std::vector<std::byte> cuda_scene_bytes(const GpuProgram& program);
 std::vector<std::byte> cuda_param_bytes(const GpuProgram& program);  // empty: no parameters

@@ -128,6 +128,9 @@ std::string emitted_source(const Plan& plan, const std::string& path, const Path
   const std::optional<codegen::Target> target = id ? path_info(*id).emitter : std::nullopt;
   if (!target)
     throw Error("path '" + path + "' runs no generated program", {}, "--emit");
+  if (options.precision == codegen::Precision::f64 && *target != codegen::Target::cuda_kernel)
+    throw Error(path + ": unavailable (" + *unavailable_reason(path, options) + ")", {},
+                "--precision");
   glsl::EmitOptions emit;
   emit.specialize = options.specialize;
   if (const auto group = glsl::parse_compute_group(options.gl_workgroup)) emit.group = *group;
@@ -138,7 +141,9 @@ std::string emitted_source(const Plan& plan, const std::string& path, const Path
       return glsl::emit_checked_shader(plan, glsl::Variant::compute, emit).text();
     case codegen::Target::cuda_kernel:
 #ifdef ISOTRACE_HAVE_CUDA
-      return cuda::generate_kernel_source(plan, cuda::KernelOptions{options.specialize, false}).text;
+      return cuda::generate_kernel_source(
+                 plan, cuda::KernelOptions{options.specialize, false, options.precision})
+          .text;
 #else
       break;
 #endif

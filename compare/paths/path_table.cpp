@@ -25,20 +25,20 @@ std::optional<std::string> always_available(const PathOptions&) {
   return std::nullopt;
 }
 
-// The GPU paths' programs are printed in float only (common/codegen/target.h, Precision).
-std::optional<std::string> double_refused(const PathOptions& options) {
+// The GLSL twin is printed in float only (common/codegen/dialect_glsl.cpp): the GLSL paths
+// refuse double with that reason. The cuda path prints either (common/codegen/target.h).
+std::optional<std::string> gl_double_refused(const PathOptions& options) {
   if (options.precision == codegen::Precision::f32) return std::nullopt;
-  return std::string("--precision double: this path's generated program is float only; the cpu "
-                     "path marches in double");
+  return std::string("--precision double: the GLSL twin (common/march/glsl) is printed in float "
+                     "only; the cpu and cuda paths march in double");
 }
 
 std::optional<std::string> gl_unavailable(const PathOptions& options) {
-  if (auto why = double_refused(options)) return why;
+  if (auto why = gl_double_refused(options)) return why;
   return glsl_unavailable_reason(backend_of(options), options.device);
 }
 
 std::optional<std::string> cuda_unavailable(const PathOptions& options) {
-  if (auto why = double_refused(options)) return why;
 #ifdef ISOTRACE_HAVE_CUDA
   if (auto why = cuda::CudaPath::unavailable_reason()) return why;
   return cuda::device_missing(std::max(options.device, 0));
@@ -87,6 +87,7 @@ std::unique_ptr<Path> make_cuda([[maybe_unused]] const PathOptions& options) {
   o.no_cache = options.no_cache;
   o.arch = options.arch;
   o.specialize = options.specialize;
+  o.precision = options.precision;
   o.device = std::max(options.device, 0);
   return std::make_unique<cuda::CudaPath>(o);
 #else

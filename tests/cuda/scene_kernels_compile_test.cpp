@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <regex>
+#include <cstdio>
 
 #include "common/error.h"
 #include "common/march/method_names.h"
@@ -142,6 +144,127 @@ TEST(SceneKernels, EveryRefinerCompilesUnderTheSignAndTheTaylorTests) {
         FAIL() << name_of(test) << " + " << name << ": " << e.format();
       }
     }
+  }
+}
+
+// --precision double on the cuda path: the poster scenes' kernels are printed in double and
+// compile; "in double" is checked twice, on the text (the data and the core's instantiation are
+// double; the generated code between the data and the core's adaptor has no float type, no
+// float-suffixed literal, no float function) and on what NVRTC made of it (PTX whose arithmetic
+// is f64, where the float kernel's is f32).
+struct PtxCounts {
+  int f32 = 0, f64 = 0;
+};
+
+// add/sub/mul/fma/div/sqrt/min/max/abs/neg instructions on .f32 and .f64 operands.
+PtxCounts arithmetic_of(const std::string& ptx) {
+  static const std::regex op(R"(\b(add|sub|mul|fma|div|sqrt|min|max|abs|neg)(\.[a-z]+)*\.(f32|f64)\b)");
+  PtxCounts c;
+  for (auto it = std::sregex_iterator(ptx.begin(), ptx.end(), op); it != std::sregex_iterator(); ++it)
+    ((*it)[3] == "f64" ? c.f64 : c.f32) += 1;
+  return c;
+}
+
+// The generated part of the text: the data, the surfaces' functions and the dispatch.
+std::string generated_part(const std::string& text) {
+  const size_t from = text.find("// ---- Data");
+  const size_t to = text.find("struct SceneSurfaces");
+  EXPECT_NE(from, std::string::npos);
+  EXPECT_NE(to, std::string::npos);
+  if (from == std::string::npos || to == std::string::npos || to < from) return "";
+  return text.substr(from, to - from);
+}
+
+class DoublePoster : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DoublePoster, KernelIsDoubleInTextAndInPtx) {
+  try {
+    const Plan plan = cuda_test::plan_of("scenes/poster/" + GetParam() + ".toml");
+    KernelOptions f64;
+    f64.precision = codegen::Precision::f64;
+    const KernelSource source = generate_kernel_source(plan, f64);
+    const KernelSource single = generate_kernel_source(plan, {});
+    EXPECT_EQ(source.precision, codegen::Precision::f64);
+    EXPECT_NE(source.text.find("using Real = double;"), std::string::npos);
+    EXPECT_NE(source.text.find("__constant__ isotrace::core::SceneData<double> sc;"),
+              std::string::npos);
+    EXPECT_NE(source.text.find("// Precision: double"), std::string::npos);
+
+    const std::string generated = generated_part(source.text);
+    // three-spheres is closed-form spheres only: its generated part is the data and the
+    // dispatch's fallbacks.
+    const bool implicit = std::any_of(plan.surfaces.begin(), plan.surfaces.end(), [](const auto& s) {
+      return s.surface.kind == Surface::Kind::implicit;
+    });
+    if (implicit) EXPECT_NE(generated.find("double f_"), std::string::npos) << "no double f_k";
+    EXPECT_NE(generated.find("double surface_f(int k, Vec3d p)"), std::string::npos);
+    static const std::regex float_literal(R"(\b[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?f\b)");
+    static const std::regex float_call(
+        R"(\b(sinf|cosf|tanf|asinf|acosf|atanf|atan2f|expf|logf|powf|sqrtf|fabsf|fminf|fmaxf|floorf)\()");
+    std::smatch m;
+    EXPECT_FALSE(std::regex_search(generated, m, float_literal)) << "float literal " << m.str();
+    EXPECT_FALSE(std::regex_search(generated, m, float_call)) << "float function " << m.str();
+    EXPECT_EQ(generated.find("float"), std::string::npos) << "a float type in the generated code";
+    // The float kernel of the same scene does have them: the checks above can fail.
+    EXPECT_NE(generated_part(single.text).find("float surface_f(int k, Vec3f p)"), std::string::npos);
+    if (implicit) EXPECT_TRUE(std::regex_search(generated_part(single.text), float_literal));
+
+    CompileOptions options;
+    options.arch = "sm_90";
+    options.no_cache = true;
+    const CompiledKernel k = compile_kernel(source, options);
+    EXPECT_TRUE(is_cuda_elf(k.cubin));
+    EXPECT_NE(cache_key(source, options), cache_key(single, options));
+
+    const PtxCounts d = arithmetic_of(kernel_ptx(source, options));
+    const PtxCounts f = arithmetic_of(kernel_ptx(single, options));
+    std::printf("%s PTX arithmetic: double kernel %d f64 / %d f32, float kernel %d f64 / %d f32\n",
+                GetParam().c_str(), d.f64, d.f32, f.f64, f.f32);
+    EXPECT_GT(d.f64, 100) << "the double kernel does its arithmetic in f64";
+    EXPECT_LT(d.f32, d.f64 / 10) << "what stays f32 is the frame's channels, not the march";
+    EXPECT_GT(f.f32, 100);
+    EXPECT_LT(f.f64, f.f32 / 10);
+  } catch (const Error& e) {
+    FAIL() << e.format();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Poster, DoublePoster,
+                         ::testing::Values("torus", "three-spheres", "blobby"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (!std::isalnum((unsigned char)c)) c = '_';
+                           return n;
+                         });
+
+// The math modes apply to the double kernel as to the float one: precise (no FMA
+// contraction) and fmad are different CUBINs. --use_fast_math approximates float division,
+// square root and transcendentals and flushes float subnormals; CUDA has no fast double
+// intrinsics, so for a double kernel it changes only what is still float.
+TEST(DoubleKernels, MathModesApplyToTheDoubleKernel) {
+  try {
+    const Plan plan = cuda_test::plan_of("scenes/poster/blobby.toml");
+    KernelOptions f64;
+    f64.precision = codegen::Precision::f64;
+    const KernelSource source = generate_kernel_source(plan, f64);
+    std::vector<CompiledKernel> k;
+    for (codegen::CudaMath math :
+         {codegen::CudaMath::precise, codegen::CudaMath::fmad, codegen::CudaMath::fast}) {
+      CompileOptions options;
+      options.arch = "sm_90";
+      options.math = math;
+      options.no_cache = true;
+      k.push_back(compile_kernel(source, options));
+      EXPECT_TRUE(is_cuda_elf(k.back().cubin));
+    }
+    EXPECT_NE(k[0].cubin, k[1].cubin) << "precise and fmad must differ in double too";
+    EXPECT_NE(k[0].cache_key, k[1].cache_key);
+    EXPECT_NE(k[1].cache_key, k[2].cache_key);
+    std::printf("double blobby: fast and fmad CUBINs %s\n",
+                k[1].cubin == k[2].cubin ? "identical" : "differ");
+  } catch (const Error& e) {
+    FAIL() << e.format();
   }
 }
 

@@ -3,7 +3,9 @@
 // core has a bound from the scene's march constants, so no launch can run unbounded. Pixel
 // (i, j): i from the left, j from the top (row-major, top row first, as Frame stores it).
 // Blocks of the program's work group: neighbouring rays take nearly the same march, so fewer
-// lanes idle at divergent loop exits than with a row of 32.
+// lanes idle at divergent loop exits than with a row of 32. The march is in Real (float, or
+// double under --precision double); the channels are float whichever it is, as Frame stores
+// them, so a double march's depth and normal are rounded to float here, once.
 
 // @splice work_group
 
@@ -27,15 +29,16 @@ extern "C" __global__ void __launch_bounds__(kBlockWidth * kBlockHeight)
   if (i >= sc.width || j >= sc.height) return;
   const SceneSurfaces surfaces{};
   // @splice-begin pixel_rays
-  const isotrace::core::PixelResult<float> px =
+  const isotrace::core::PixelResult<Real> px =
       isotrace::core::render_pixel<kTest, kRefine>(sc, surfaces, i, j);
   // @splice-end pixel_rays
   const unsigned idx = unsigned(j) * unsigned(sc.width) + unsigned(i);
-  out.rgba[idx] = make_float4(px.rgba[0], px.rgba[1], px.rgba[2], px.rgba[3]);
-  out.z[idx] = px.t;
-  out.nx[idx] = px.normal.x;
-  out.ny[idx] = px.normal.y;
-  out.nz[idx] = px.normal.z;
+  out.rgba[idx] = make_float4(float(px.rgba[0]), float(px.rgba[1]), float(px.rgba[2]),
+                              float(px.rgba[3]));
+  out.z[idx] = float(px.t);
+  out.nx[idx] = float(px.normal.x);
+  out.ny[idx] = float(px.normal.y);
+  out.nz[idx] = float(px.normal.z);
   out.steps[idx] = px.evals;
   out.invalid[idx] = px.invalid;
   out.uncertain[idx] = px.uncertain;
