@@ -41,6 +41,7 @@ codegen::GpuProgram describe_shader(const Plan& plan, Variant variant, const Emi
   codegen::ProgramOptions o;
   o.target = target_of(variant);
   o.specialize = options.specialize;
+  o.precision = options.precision;
   o.group_x = options.group.x;
   o.group_y = options.group.y;
   o.highlight_invalid = options.highlight_invalid;

@@ -37,6 +37,9 @@ struct EmitOptions {
   ComputeGroup group;
   codegen::Specialization specialize = codegen::kDefaultSpecialization;
   bool highlight_invalid = false;  // or the plan's own; a value like any other of the scene
+  // --precision: double needs fp64 (GL 4.0 core, GL_ARB_gpu_shader_fp64) and refuses, naming
+  // them, the functions and the interval tests the twin lacks in double (dialect_glsl.cpp).
+  codegen::Precision precision = codegen::Precision::f32;
 };
 
 // The description of the plan's program for this variant. Throws isotrace::Error against the

@@ -25,6 +25,7 @@ struct GlslPathOptions {
   glsl::ComputeGroup group;                      // glsl-compute: --gl-workgroup WxH
   codegen::Specialization specialize = codegen::kDefaultSpecialization;  // --specialize
   int device = -1;  // --device: the GPU by CUDA ordinal (gl_context.h); -1 the first that works
+  codegen::Precision precision = codegen::Precision::f32;  // --precision
 };
 
 class GlslPath : public Path {

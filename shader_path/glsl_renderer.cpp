@@ -28,7 +28,34 @@ std::string GlslRenderer::name() const {
   return std::string(name_of(options_.variant));
 }
 
+namespace {
+
+// GL_ARB_gpu_shader_fp64 (core since GL 4.0, so every GL 4.5 context has it, llvmpipe's too):
+// a double program asks for it, and a context that does not list it is refused in words
+// rather than with a compile log.
+void require_fp64() {
+  GLint count = 0;
+  ISOTRACE_GL(glGetIntegerv(GL_NUM_EXTENSIONS, &count));
+  for (GLint i = 0; i < count; ++i) {
+    const auto* name =
+        reinterpret_cast<const char*>(ISOTRACE_GL(glGetStringi(GL_EXTENSIONS, GLuint(i))));
+    if (name && std::string_view(name) == "GL_ARB_gpu_shader_fp64") return;
+  }
+  const auto* renderer = reinterpret_cast<const char*>(ISOTRACE_GL(glGetString(GL_RENDERER)));
+  throw Error(std::string("--precision double: this GL context (") +
+                  (renderer ? renderer : "unknown renderer") +
+                  ") lacks GL_ARB_gpu_shader_fp64, so GLSL has no double; the cpu and cuda paths "
+                  "march in double",
+              {}, "--precision");
+}
+
+}  // namespace
+
 codegen::GpuProgram GlslRenderer::prepare(const Plan& plan) {
+  if (options_.emit.precision == codegen::Precision::f64 && !fp64_checked_) {
+    require_fp64();
+    fp64_checked_ = true;
+  }
   EmitOptions emit = options_.emit;
   emit.highlight_invalid = emit.highlight_invalid || plan.shading.highlight_invalid;
   codegen::GpuProgram description = describe_shader(plan, options_.variant, emit);
@@ -178,7 +205,7 @@ std::map<std::string, std::string> GlslRenderer::metadata(const Plan& plan) cons
   m["gl.backend"] = context_.backend();
   m["gl.version"] = context_.version();
   m["specialize"] = std::string(codegen::name_of(options_.emit.specialize));
-  m["precision"] = "float";
+  m["precision"] = std::string(codegen::name_of(options_.emit.precision));
   if (options_.variant == Variant::compute) {
     const ComputeGroup g = work_group();
     m["gl.work_group"] = std::to_string(g.x) + "x" + std::to_string(g.y);

@@ -86,6 +86,7 @@ class GlslRenderer {
   std::unique_ptr<EmptyDispatch> empty_;  // the overhead's empty shader, made on first use
   GLuint vertex_array_ = 0;  // empty: the full-screen triangle comes from gl_VertexID
   int programs_built_ = 0;
+  bool fp64_checked_ = false;  // a double program's context has GL_ARB_gpu_shader_fp64
 };
 
 }  // namespace isotrace::glsl

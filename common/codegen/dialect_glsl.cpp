@@ -1,6 +1,4 @@
 // GLSL 4.50: the spelling of every operation, literal and input in the shader paths.
-#include <stdexcept>
-
 #include "common/codegen/dialect_table.h"
 
 namespace isotrace::codegen {
@@ -31,7 +29,8 @@ Dialect glsl_float_dialect() {
           .affine_type = "Affine",
           .ray_poly_type = "RayPoly",
           .inout_param = "inout {type} {name}",
-          .prologue = "#version 450 core\n",
+          // `real` and `real3`, the twin templates' scalar and vector, are the precision's.
+          .prologue = "#version 450 core\n#define real float\n#define real3 vec3\n",
           .core_preamble = "",
           .declares_core_records = true,
           .core_record_type = "{name}",
@@ -89,15 +88,52 @@ Dialect glsl_float_dialect() {
       });
 }
 
+// GLSL 4.50 in double: GL_ARB_gpu_shader_fp64, core since 4.0, gives double arithmetic, dvec3,
+// sqrt, abs, min, max, floor, sign (and isnan, inversesqrt), but no transcendental function:
+// those ops have no spelling here, and a surface that needs one is refused by name (emit.cpp)
+// rather than evaluated in float. The twin's templates are written in `real` and `real3`, which
+// the prologue makes double and dvec3; a literal gets "lf", so that 0.1 is the double 0.1.
+Dialect glsl_double_dialect() {
+  Dialect d = glsl_float_dialect();
+  d.precision = Precision::f64;
+  d.scalar = "double";
+  d.vec3 = "dvec3";
+  d.out_param = "out double {name}";
+  d.vec3_ctor = "dvec3({0}, {1}, {2})";
+  d.literal_suffix = "lf";
+  // A float infinity or NaN converts to the double one; a constant expression either way.
+  d.infinity = "double(uintBitsToFloat(0x7F800000u))";
+  d.nan = "double(uintBitsToFloat(0x7FC00000u))";
+  // The extension is core in 4.50, so the directive costs nothing there; a context without
+  // fp64 is refused before compiling (shader_path/glsl_renderer.cpp).
+  d.prologue =
+      "#version 450 core\n#extension GL_ARB_gpu_shader_fp64 : enable\n"
+      "#define real double\n#define real3 dvec3\n";
+  d.vec3_literal = "dvec3({0}, {1}, {2})";
+  for (expr::Op op : {expr::Op::pow, expr::Op::sin, expr::Op::cos, expr::Op::tan, expr::Op::asin,
+                      expr::Op::acos, expr::Op::atan, expr::Op::atan2, expr::Op::exp, expr::Op::log})
+    d.ops[static_cast<int>(op)].clear();
+  d.missing_op_reason =
+      "GLSL has no double-precision {op} (GL_ARB_gpu_shader_fp64 has no transcendental "
+      "functions); --precision double on the GLSL paths refuses it rather than evaluate it in "
+      "float (the cpu and cuda paths march it in double)";
+  // The interval and affine arithmetic (range.glsl, affine.glsl), the ray's polynomial and the
+  // tests built on them round outward by stepping a float's bits and bound libm's float
+  // errors; their twins are written for float only.
+  d.double_tests = {"sign", "taylor"};
+  d.double_tests_reason =
+      "the GLSL twin has it in float only: its interval and affine arithmetic rounds outward "
+      "by a float's ulp (floatBitsToInt in range.glsl) with float libm bounds, and the never-"
+      "missing tests' leaf search and the ray polynomial's bounds are float's; in double the "
+      "GLSL paths run the tests sign and taylor (the cpu and cuda paths run every test)";
+  return d;
+}
+
 }  // namespace
 
 const Dialect& glsl_dialect(Precision precision) {
-  static const Dialect f32 = glsl_float_dialect();
-  // The GLSL twin (common/march/glsl/*.glsl) is written in float: the GLSL paths refuse double
-  // before a program is described (compare/paths/path_table.cpp), so no caller gets here.
-  if (precision == Precision::f64)
-    throw std::logic_error("the GLSL dialect prints float programs only");
-  return f32;
+  static const Dialect f32 = glsl_float_dialect(), f64 = glsl_double_dialect();
+  return precision == Precision::f64 ? f64 : f32;
 }
 
 }  // namespace isotrace::codegen

@@ -39,6 +39,9 @@ struct Dialect {
   std::array<std::string, expr::kInputCount> inputs;  // "p.x" ... "d.z"
   std::string param;                                  // a parameter's value: "params.{field}"
   std::array<std::string, kOpCount> ops;  // per Op: "{0} + {1}", "sinf({0})"; leaves unused
+  // Where an op has no spelling (GLSL in double has no sin): why, "{op}" its name. An
+  // expression that uses it is refused with this (emit_function throws isotrace::Error).
+  std::string missing_op_reason;
   // Interval and reduced affine arithmetic (common/march/range.h, affine.h and their GLSL twins):
   // the types, and a range's constructor. The operations are functions of the same names in
   // both languages (r_add, a_mul, ...).
@@ -85,6 +88,10 @@ struct Dialect {
   std::string extra_rays_preamble;
   std::vector<std::string> extra_rays_templates;
   std::string pixel_rays_call;
+  // --- Double precision: the interval tests the dialect's core has in double (empty: every
+  // one), and why another is refused.
+  std::vector<std::string> double_tests;
+  std::string double_tests_reason;
 };
 
 // Each language in either precision (--precision; common/codegen/target.h).

@@ -95,6 +95,7 @@ class Printer {
       : p_(p), d_(dialect_of(p.options.target, p.options.precision)) {}
 
   ProgramText print() {
+    refuse_what_the_precision_lacks();
     header();
     if (!d_.core_preamble.empty()) out_.append(std::string("\n").append(core_preamble()), "core");
     if (p_.core.extra_rays && !d_.extra_rays_preamble.empty())
@@ -112,6 +113,18 @@ class Printer {
 
  private:
   bool runtime() const { return p_.options.specialize == Specialization::runtime; }
+
+  // A dialect whose core has some interval tests in float only refuses the others in double,
+  // naming the test and the path, before printing anything.
+  void refuse_what_the_precision_lacks() const {
+    if (p_.options.precision != Precision::f64 || d_.double_tests.empty()) return;
+    const std::string test(isotrace::name_of(p_.core.test));
+    if (std::find(d_.double_tests.begin(), d_.double_tests.end(), test) != d_.double_tests.end())
+      return;
+    throw Error("test " + test + " under --precision double on " + what_target_is(p_.options.target) +
+                    ": " + d_.double_tests_reason,
+                {p_.scene_path, 0, 0}, "march.test");
+  }
 
   void header() {
     std::string h = d_.prologue;

@@ -128,11 +128,9 @@ std::string emitted_source(const Plan& plan, const std::string& path, const Path
   const std::optional<codegen::Target> target = id ? path_info(*id).emitter : std::nullopt;
   if (!target)
     throw Error("path '" + path + "' runs no generated program", {}, "--emit");
-  if (options.precision == codegen::Precision::f64 && *target != codegen::Target::cuda_kernel)
-    throw Error(path + ": unavailable (" + *unavailable_reason(path, options) + ")", {},
-                "--precision");
   glsl::EmitOptions emit;
   emit.specialize = options.specialize;
+  emit.precision = options.precision;
   if (const auto group = glsl::parse_compute_group(options.gl_workgroup)) emit.group = *group;
   switch (*target) {
     case codegen::Target::glsl_fragment:

@@ -25,16 +25,11 @@ std::optional<std::string> always_available(const PathOptions&) {
   return std::nullopt;
 }
 
-// The GLSL twin is printed in float only (common/codegen/dialect_glsl.cpp): the GLSL paths
-// refuse double with that reason. The cuda path prints either (common/codegen/target.h).
-std::optional<std::string> gl_double_refused(const PathOptions& options) {
-  if (options.precision == codegen::Precision::f32) return std::nullopt;
-  return std::string("--precision double: the GLSL twin (common/march/glsl) is printed in float "
-                     "only; the cpu and cuda paths march in double");
-}
-
+// Every path marches in either precision (--precision; common/codegen/target.h). What the
+// GLSL paths lack in double (transcendental functions, the interval tests other than sign and
+// taylor, a context without fp64) depends on the scene and the context, so it is refused when
+// the program is printed or the context is asked (common/codegen/dialect_glsl.cpp), by name.
 std::optional<std::string> gl_unavailable(const PathOptions& options) {
-  if (auto why = gl_double_refused(options)) return why;
   return glsl_unavailable_reason(backend_of(options), options.device);
 }
 
@@ -62,6 +57,7 @@ GlslPathOptions glsl_options(glsl::Variant variant, const PathOptions& options) 
   o.variant = variant;
   o.backend = backend_of(options);
   o.specialize = options.specialize;
+  o.precision = options.precision;
   o.device = options.device;
   const auto group = glsl::parse_compute_group(options.gl_workgroup);
   if (!group)

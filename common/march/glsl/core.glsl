@@ -5,72 +5,75 @@
 // The scene is the global `sc` (core::SceneData, declared above by the program's data), read
 // as the C++ core reads its argument of that name.
 
-float infinity() { return uintBitsToFloat(0x7F800000u); }
+// `real` and `real3` are the march's scalar and vector: float and vec3, or double and dvec3
+// under --precision double (the program's first lines #define them; common/codegen/dialect_glsl.cpp).
+// A float infinity converts to the double one.
+real infinity() { return real(uintBitsToFloat(0x7F800000u)); }
 
 // core_math.h writes is_nan as x != x; GLSL compilers may fold that comparison away, while
 // isnan() is specified to survive, so the builtin stands in for it here.
-bool is_nan(float x) { return isnan(x); }
+bool is_nan(real x) { return isnan(x); }
 
 // Zero and NaN count as not negative, so a sign change means one end strictly below zero.
-bool negative(float x) { return x < 0.0; }
-bool sign_change(float fa, float fb) { return negative(fa) != negative(fb); }
+bool negative(real x) { return x < 0.0; }
+bool sign_change(real fa, real fb) { return negative(fa) != negative(fb); }
 
 // vec.h's dot, written out: the builtin may sum in another order (or fused), which moves
 // rays by an ulp and is enough to send a refiner down another branch than the cpu path's.
-float dot3(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+real dot3(real3 a, real3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 // A zero (or NaN) vector stays zero instead of becoming NaN (vec.h).
-vec3 normalize_safe(vec3 a) {
-  float len = sqrt(dot3(a, a));
-  if (!(len > 0.0)) return vec3(0.0);
+real3 normalize_safe(real3 a) {
+  real len = sqrt(dot3(a, a));
+  if (!(len > 0.0)) return real3(0.0);
   return a * (1.0 / len);
 }
 
-vec3 along(vec3 o, vec3 d, float t) { return vec3(o.x + t * d.x, o.y + t * d.y, o.z + t * d.z); }
+real3 along(real3 o, real3 d, real t) { return real3(o.x + t * d.x, o.y + t * d.y, o.z + t * d.z); }
 
 struct Ray {
-  vec3 origin;
-  vec3 dir;  // unit length; t is distance from the origin
+  real3 origin;
+  real3 dir;  // unit length; t is distance from the origin
   // A primary ray: dir = normalize(forward + lateral), aim_length = |forward + lateral|; what a
   // surface's local frame places the ray by (camera.h). 0 for any other ray.
-  vec3 lateral;
-  float aim_length;
+  real3 lateral;
+  real aim_length;
 };
 
 // docs/design.md "Camera and pixels": i counts columns from the left, j rows from the top.
 Ray primary_ray(CameraData cam, int width, int height, int i, int j) {
-  float w = float(width);
-  float h = float(height);
-  float sx = (2.0 * (float(i) + 0.5) / w - 1.0) * cam.tan_half_fov_y * w / h;
-  float sy = (1.0 - 2.0 * (float(j) + 0.5) / h) * cam.tan_half_fov_y;
-  vec3 aim = cam.forward + sx * cam.right + sy * cam.up;
+  real w = real(width);
+  real h = real(height);
+  real sx = (2.0 * (real(i) + 0.5) / w - 1.0) * cam.tan_half_fov_y * w / h;
+  real sy = (1.0 - 2.0 * (real(j) + 0.5) / h) * cam.tan_half_fov_y;
+  real3 aim = cam.forward + sx * cam.right + sy * cam.up;
   return Ray(cam.eye, normalize_safe(aim), sx * cam.right + sy * cam.up, sqrt(dot3(aim, aim)));
 }
 
 // A parameter range [t0, t1] of a ray; empty when !(t0 <= t1).
 struct Span {
-  float t0;
-  float t1;
+  real t0;
+  real t1;
 };
 bool span_empty(Span s) { return !(s.t0 <= s.t1); }
 
 // Both roots of |o + t d - c|^2 = r^2 for unit d, near one first (geometry.h: the
 // discriminant from the perpendicular part, the second root as c / q, to avoid cancellation).
-Span sphere_roots(vec3 o, vec3 d, vec3 center, float radius) {
-  vec3 oc = o - center;
-  float b = dot3(oc, d);
-  vec3 perp = oc - b * d;
-  float disc = radius * radius - dot3(perp, perp);
+Span sphere_roots(real3 o, real3 d, real3 center, real radius) {
+  real3 oc = o - center;
+  real b = dot3(oc, d);
+  real3 perp = oc - b * d;
+  real disc = radius * radius - dot3(perp, perp);
   if (!(disc >= 0.0)) return Span(1.0, 0.0);
-  float c = dot3(oc, oc) - radius * radius;
-  float q = -b - (b >= 0.0 ? 1.0 : -1.0) * sqrt(disc);
+  real c = dot3(oc, oc) - radius * radius;
+  real q = -b - (b >= 0.0 ? 1.0 : -1.0) * sqrt(disc);
   if (q == 0.0) return Span(0.0, 0.0);
-  float r1 = c / q;
-  float r2 = q;
+  real r1 = c / q;
+  real r2 = q;
   return Span(min(r1, r2), max(r1, r2));
 }
 
-float intersect_sphere(vec3 o, vec3 d, vec3 center, float radius, float t_min) {
+real intersect_sphere(real3 o, real3 d, real3 center, real radius, real t_min) {
   Span s = sphere_roots(o, d, center, radius);
   if (span_empty(s)) return infinity();
   if (s.t0 >= t_min) return s.t0;
@@ -78,36 +81,36 @@ float intersect_sphere(vec3 o, vec3 d, vec3 center, float radius, float t_min) {
   return infinity();
 }
 
-float intersect_plane(vec3 o, vec3 d, vec3 n, float offset, float t_min) {
-  float denom = dot3(n, d);
+real intersect_plane(real3 o, real3 d, real3 n, real offset, real t_min) {
+  real denom = dot3(n, d);
   if (denom == 0.0) return infinity();
-  float t = (offset - dot3(n, o)) / denom;
+  real t = (offset - dot3(n, o)) / denom;
   return t >= t_min ? t : infinity();
 }
 
-Span clip_sphere_from(vec3 o, vec3 d, vec3 center, float radius, float t_min) {
+Span clip_sphere_from(real3 o, real3 d, real3 center, real radius, real t_min) {
   Span s = sphere_roots(o, d, center, radius);
   if (span_empty(s) || s.t1 < t_min) return Span(1.0, 0.0);
   s.t0 = max(s.t0, t_min);
   return s;
 }
 
-Span clip_sphere(vec3 o, vec3 d, vec3 center, float radius) {
+Span clip_sphere(real3 o, real3 d, real3 center, real radius) {
   return clip_sphere_from(o, d, center, radius, 0.0);
 }
 
 // A direction component of exactly zero is handled apart: 0 * inf would be NaN.
-bool clip_slab(float o, float d, float lo, float hi, inout Span s) {
+bool clip_slab(real o, real d, real lo, real hi, inout Span s) {
   if (d == 0.0) return o >= lo && o <= hi;
-  float inv = 1.0 / d;
-  float ta = (lo - o) * inv;
-  float tb = (hi - o) * inv;
+  real inv = 1.0 / d;
+  real ta = (lo - o) * inv;
+  real tb = (hi - o) * inv;
   s.t0 = max(s.t0, min(ta, tb));
   s.t1 = min(s.t1, max(ta, tb));
   return true;
 }
 
-Span clip_box_from(vec3 o, vec3 d, vec3 lo, vec3 hi, float t_min) {
+Span clip_box_from(real3 o, real3 d, real3 lo, real3 hi, real t_min) {
   Span s = Span(t_min, infinity());
   Span none = Span(1.0, 0.0);
   if (!clip_slab(o.x, d.x, lo.x, hi.x, s)) return none;
@@ -116,9 +119,9 @@ Span clip_box_from(vec3 o, vec3 d, vec3 lo, vec3 hi, float t_min) {
   return s;
 }
 
-Span clip_box(vec3 o, vec3 d, vec3 lo, vec3 hi) { return clip_box_from(o, d, lo, hi, 0.0); }
+Span clip_box(real3 o, real3 d, real3 lo, real3 hi) { return clip_box_from(o, d, lo, hi, 0.0); }
 
-Span clip_to_bounds(int k, vec3 o, vec3 d) {
+Span clip_to_bounds(int k, real3 o, real3 d) {
   if (sc.surfaces[k].bounds_kind == kBoundsBox) {
     return clip_box(o, d, sc.surfaces[k].box_min, sc.surfaces[k].box_max);
   }
@@ -126,8 +129,8 @@ Span clip_to_bounds(int k, vec3 o, vec3 d) {
 }
 
 // The bounds of surface k for a ray whose origin is in the surface's frame (geometry.h).
-Span clip_to_frame_bounds(int k, vec3 o, vec3 d, float t_min) {
-  vec3 fo = sc.surfaces[k].frame_origin;
+Span clip_to_frame_bounds(int k, real3 o, real3 d, real t_min) {
+  real3 fo = sc.surfaces[k].frame_origin;
   if (sc.surfaces[k].bounds_kind == kBoundsBox) {
     return clip_box_from(o, d, sc.surfaces[k].box_min - fo, sc.surfaces[k].box_max - fo, t_min);
   }
@@ -146,28 +149,28 @@ struct Tally {
 // f at one point of the ray, and its slope along the ray when the interval test reads it
 // (0 otherwise).
 struct Sample {
-  float t;
-  float f;
-  float df;
+  real t;
+  real f;
+  real df;
 };
 
 // A bracket [lo, hi] across which f changes sign (or both ends 0 once a root was hit exactly).
 struct Bracket {
-  float lo;
-  float hi;
-  float f_lo;
-  float f_hi;
+  real lo;
+  real hi;
+  real f_lo;
+  real f_hi;
 };
 
 struct Refined {
   Bracket bracket;  // the final bracket
-  float t;          // the refiner's estimate of the root, inside the bracket
+  real t;          // the refiner's estimate of the root, inside the bracket
   int iterations;
 };
 
 // Keeps the half of the bracket that still changes sign; a point outside it changes nothing.
 // An exact zero collapses the bracket onto that point (refiners.h).
-void narrow(inout Bracket br, float p, float fp) {
+void narrow(inout Bracket br, real p, real fp) {
   if (!(p > br.lo && p < br.hi)) return;
   if (fp == 0.0) {
     br = Bracket(p, p, fp, fp);

@@ -3,14 +3,14 @@
 // refines the bracket it found as it is.
 
 struct TestState {
-  float unused;
+  real unused;
 };
 
 void test_begin(int k, Ray ray, Sample a, inout TestState st, inout Tally tally) {
   st.unused = 0.0;
 }
 
-float test_step(int k, Ray ray, Sample a, float t_end, inout TestState st, inout Tally tally) {
+real test_step(int k, Ray ray, Sample a, real t_end, inout TestState st, inout Tally tally) {
   return sc.march.step;
 }
 

@@ -15,6 +15,6 @@ void main() {
   // Texel row r holds image row j = r (top first), as in the fragment path.
   PixelResult r = render_pixel(px.x, px.y);
   imageStore(o_rgba, px, r.rgba);
-  imageStore(o_normal_t, px, vec4(r.normal, r.t));
+  imageStore(o_normal_t, px, vec4(vec3(r.normal), float(r.t)));  // float in either precision
   imageStore(o_counts, px, uvec4(r.evals, r.invalid, r.uncertain, r.splits));
 }

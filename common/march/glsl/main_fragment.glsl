@@ -11,6 +11,6 @@ void main() {
   ivec2 px = ivec2(gl_FragCoord.xy);
   PixelResult r = render_pixel(px.x, px.y);
   o_rgba = r.rgba;
-  o_normal_t = vec4(r.normal, r.t);
+  o_normal_t = vec4(vec3(r.normal), float(r.t));  // float in either precision
   o_counts = uvec4(r.evals, r.invalid, r.uncertain, r.splits);
 }

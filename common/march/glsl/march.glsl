@@ -19,7 +19,7 @@ const int kFoundTangent = 2;
 struct Found {
   int kind;
   Bracket bracket;
-  float t;  // kFoundTangent: the root
+  real t;  // kFoundTangent: the root
 };
 
 // A span with f NaN at one end only holds a domain boundary (march_core.h,
@@ -27,13 +27,13 @@ struct Found {
 // against the finite end being the bracket.
 Found search_domain_edge(int k, Ray ray, Bracket span, inout Tally tally) {
   bool nan_hi = is_nan(span.f_hi);
-  float ok = nan_hi ? span.lo : span.hi;
-  float bad = nan_hi ? span.hi : span.lo;
-  float f_ok = nan_hi ? span.f_lo : span.f_hi;
-  float tol = min(sc.march.tolerance, (span.hi - span.lo) / 16.0);
+  real ok = nan_hi ? span.lo : span.hi;
+  real bad = nan_hi ? span.hi : span.lo;
+  real f_ok = nan_hi ? span.f_lo : span.f_hi;
+  real tol = min(sc.march.tolerance, (span.hi - span.lo) / 16.0);
   for (int it = 0; it < sc.march.max_refine && abs(bad - ok) > tol; ++it) {
-    float mid = 0.5 * (ok + bad);
-    float f_mid = ray_f(k, ray, mid, tally);
+    real mid = 0.5 * (ok + bad);
+    real f_mid = ray_f(k, ray, mid, tally);
     if (is_nan(f_mid)) {
       bad = mid;
     } else if (sign_change(f_ok, f_mid)) {
@@ -54,25 +54,25 @@ Found search_domain_edge(int k, Ray ray, Bracket span, inout Tally tally) {
 // A leaf with a NaN at one end only is searched towards the domain boundary it holds.
 Found search_leaf(int k, Ray ray, Bracket leaf, inout Tally tally) {
   ++tally.uncertain;
-  float width = leaf.hi - leaf.lo;
+  real width = leaf.hi - leaf.lo;
   if (is_nan(leaf.f_lo) != is_nan(leaf.f_hi)) return search_domain_edge(k, ray, leaf, tally);
-  float g = 0.38196601125010515;  // 1 - 1 / golden ratio
-  float start = min(abs(leaf.f_lo), abs(leaf.f_hi));
-  float lo = leaf.lo;
-  float hi = leaf.hi;
-  float f_lo = leaf.f_lo;
-  float f_hi = leaf.f_hi;
-  float x1 = lo + g * (hi - lo);
-  float x2 = hi - g * (hi - lo);
-  float f1 = ray_f(k, ray, x1, tally);
-  float f2 = ray_f(k, ray, x2, tally);
-  float tol = min(sc.march.tolerance, width / 16.0);
+  real g = 0.38196601125010515;  // 1 - 1 / golden ratio
+  real start = min(abs(leaf.f_lo), abs(leaf.f_hi));
+  real lo = leaf.lo;
+  real hi = leaf.hi;
+  real f_lo = leaf.f_lo;
+  real f_hi = leaf.f_hi;
+  real x1 = lo + g * (hi - lo);
+  real x2 = hi - g * (hi - lo);
+  real f1 = ray_f(k, ray, x1, tally);
+  real f2 = ray_f(k, ray, x2, tally);
+  real tol = min(sc.march.tolerance, width / 16.0);
   for (int it = 0; it < sc.march.max_refine; ++it) {
     if (sign_change(f_lo, f1)) return Found(kFoundBracket, Bracket(lo, x1, f_lo, f1), x1);
     if (sign_change(f1, f2)) return Found(kFoundBracket, Bracket(x1, x2, f1, f2), x1);
     if (sign_change(f2, f_hi)) return Found(kFoundBracket, Bracket(x2, hi, f2, f_hi), x2);
     bool first = abs(f1) < abs(f2);
-    float best = first ? f1 : f2;
+    real best = first ? f1 : f2;
     bool narrowed = 4.0 * (hi - lo) <= width;
     if (is_nan(best) || is_nan(start)) break;
     if (narrowed && abs(best) > sc.march.validity_shrink * start) break;  // a loose bound
@@ -152,9 +152,9 @@ Found find_bracket(int k, Ray ray, Sample a, Sample b, inout TestState st, inout
 }
 
 struct RootVerdict {
-  float t;
+  real t;
   bool valid;
-  float past;  // the far end of the bracket the check read
+  real past;  // the far end of the bracket the check read
 };
 
 // Steps 5 and 6 (march_core.h, refine_root), in two stages of the refiner under one
@@ -164,37 +164,37 @@ struct RootVerdict {
 // validity_shrink of that: a pole makes it grow, a jump keeps it, a genuine root makes it fall
 // with the bracket width.
 RootVerdict refine_root(int k, Ray ray, Bracket br, inout Tally tally) {
-  float start = max(abs(br.f_lo), abs(br.f_hi));
-  float check_width = (br.hi - br.lo) / float(kValidityNarrowing);
+  real start = max(abs(br.f_lo), abs(br.f_hi));
+  real check_width = (br.hi - br.lo) / real(kValidityNarrowing);
   Refined checked = refine(k, ray, br, check_width, sc.march.max_refine, tally);
   int used = checked.iterations;
-  float end_f = max(abs(checked.bracket.f_lo), abs(checked.bracket.f_hi));
+  real end_f = max(abs(checked.bracket.f_lo), abs(checked.bracket.f_hi));
   bool finite = !is_nan(checked.bracket.f_lo) && !is_nan(checked.bracket.f_hi) && !is_nan(start);
   bool valid = finite && end_f <= sc.march.validity_shrink * start;
   // The second look where the first failed (march_core.h): narrowed by the same factor again,
   // a root's |f| falls again with the width, a pole's grows and a jump's stays. Only where |f|
   // fell at all; an invalid root's step goes on from the first look's bracket.
-  float past = checked.bracket.hi;
+  real past = checked.bracket.hi;
   if (finite && !valid && end_f < start && used < sc.march.max_refine) {
-    checked = refine(k, ray, checked.bracket, check_width / float(kValidityNarrowing),
+    checked = refine(k, ray, checked.bracket, check_width / real(kValidityNarrowing),
                      sc.march.max_refine - used, tally);
     used += checked.iterations;
-    float again = max(abs(checked.bracket.f_lo), abs(checked.bracket.f_hi));
+    real again = max(abs(checked.bracket.f_lo), abs(checked.bracket.f_hi));
     finite = !is_nan(checked.bracket.f_lo) && !is_nan(checked.bracket.f_hi);
     valid = finite && again <= sc.march.validity_shrink * end_f;
   }
   Bracket c = checked.bracket;
-  float t = checked.t;
+  real t = checked.t;
   if (valid && c.hi - c.lo > sc.march.tolerance && used < sc.march.max_refine)
     t = refine(k, ray, c, sc.march.tolerance, sc.march.max_refine - used, tally).t;
   return RootVerdict(t, valid, past);
 }
 
 struct SurfaceRoot {
-  float t;                // the first valid root, +inf if none
+  real t;                // the first valid root, +inf if none
   uint invalid;           // invalid roots met before it
-  float first_invalid_t;  // where the first of them was, +inf if none
-  vec3 point;             // the root in the surface's frame
+  real first_invalid_t;  // where the first of them was, +inf if none
+  real3 point;             // the root in the surface's frame
 };
 
 // The ray in the surface's frame from its entry into the bounds (march_core.h, entry_ray;
@@ -202,19 +202,19 @@ struct SurfaceRoot {
 // The given ray's t at the march's s is t_frame + (t_in + s).
 struct EntryRay {
   Ray ray;        // origin: the entry point, relative to frame_origin
-  float t_frame;  // the given ray's t where the frame places its origin
-  float t_in;     // from there to the entry
-  float reach;    // the march covers [0, reach] from the entry; below 0 or NaN: a miss
+  real t_frame;  // the given ray's t where the frame places its origin
+  real t_in;     // from there to the entry
+  real reach;    // the march covers [0, reach] from the entry; below 0 or NaN: a miss
 };
 
-EntryRay entry_ray(int k, Ray ray, float t_max) {
+EntryRay entry_ray(int k, Ray ray, real t_max) {
   bool from_eye = ray.aim_length > 0.0;
-  vec3 o = from_eye ? sc.surfaces[k].view_origin + sc.surfaces[k].view_t * ray.lateral
+  real3 o = from_eye ? sc.surfaces[k].view_origin + sc.surfaces[k].view_t * ray.lateral
                     : ray.origin - sc.surfaces[k].frame_origin;
-  float t_base = from_eye ? sc.surfaces[k].view_t * ray.aim_length : 0.0;
+  real t_base = from_eye ? sc.surfaces[k].view_t * ray.aim_length : 0.0;
   Span span = clip_to_frame_bounds(k, o, ray.dir, -t_base);
-  float t1 = min(span.t1, t_max - t_base);
-  Ray local = Ray(along(o, ray.dir, span.t0), ray.dir, vec3(0.0), 0.0);
+  real t1 = min(span.t1, t_max - t_base);
+  Ray local = Ray(along(o, ray.dir, span.t0), ray.dir, real3(0.0), 0.0);
   return EntryRay(local, t_base, span.t0, t1 - span.t0);
 }
 
@@ -222,8 +222,8 @@ EntryRay entry_ray(int k, Ray ray, float t_max) {
 // the entry ray (t from the entry). An invalid root is counted, never shaded, and marching goes
 // on through the rest of its step, from the far end of the checked bracket, as a step of its
 // own (counted against max_steps).
-SurfaceRoot march_surface(int k, Ray given, float t_max, inout Tally tally) {
-  SurfaceRoot outr = SurfaceRoot(infinity(), 0u, infinity(), vec3(0.0));
+SurfaceRoot march_surface(int k, Ray given, real t_max, inout Tally tally) {
+  SurfaceRoot outr = SurfaceRoot(infinity(), 0u, infinity(), real3(0.0));
   EntryRay entry = entry_ray(k, given, t_max);
   if (!(entry.reach >= 0.0)) return outr;
   Ray ray = entry.ray;
@@ -237,7 +237,7 @@ SurfaceRoot march_surface(int k, Ray given, float t_max, inout Tally tally) {
   for (int i = 0; i < sc.march.max_steps && a.t < span.t1; ++i) {
     Sample b = rest_end;
     if (!rest) {
-      float h = test_step(k, ray, a, span.t1, st, tally);
+      real h = test_step(k, ray, a, span.t1, st, tally);
       b = sample_at(k, ray, min(a.t + h, span.t1), tally);
       test_check(k, a, b, st, tally);
     }
@@ -268,19 +268,19 @@ SurfaceRoot march_surface(int k, Ray given, float t_max, inout Tally tally) {
 }
 
 struct Hit {
-  float t;                // +inf: no hit
+  real t;                // +inf: no hit
   int surface;            // -1: no hit
   uint invalid;           // invalid roots met on the way
-  float first_invalid_t;  // +inf: none
-  vec3 point;             // an implicit surface's hit in its frame
+  real first_invalid_t;  // +inf: none
+  real3 point;             // an implicit surface's hit in its frame
 };
 
 // Step 2: surfaces in scene order; an implicit surface is marched over [0, best] only, so a
 // later surface never searches beyond a nearer hit.
-Hit trace_ray(Ray ray, float t_max, inout Tally tally) {
-  Hit hit = Hit(t_max, -1, 0u, infinity(), vec3(0.0));
+Hit trace_ray(Ray ray, real t_max, inout Tally tally) {
+  Hit hit = Hit(t_max, -1, 0u, infinity(), real3(0.0));
   for (int k = 0; k < sc.surface_count; ++k) {
-    float t = infinity();
+    real t = infinity();
     if (sc.surfaces[k].kind == kSurfaceSphere) {
       t = intersect_sphere(ray.origin, ray.dir, sc.surfaces[k].center, sc.surfaces[k].radius, 0.0);
     } else if (sc.surfaces[k].kind == kSurfacePlane) {
@@ -303,7 +303,7 @@ Hit trace_ray(Ray ray, float t_max, inout Tally tally) {
 
 // Step 7: the unit normal of surface k at p, as the gradient points (unflipped); p in the
 // surface's frame (Hit.point for an implicit surface, scene coordinates for the closed forms).
-vec3 surface_normal(int k, vec3 p) {
+real3 surface_normal(int k, real3 p) {
   if (sc.surfaces[k].kind == kSurfaceSphere) return normalize_safe(p - sc.surfaces[k].center);
   if (sc.surfaces[k].kind == kSurfacePlane) return sc.surfaces[k].normal;
   return normalize_safe(surface_grad(k, p));

@@ -1,7 +1,7 @@
 // ---- ray_function.glsl: f along the ray as a function of t, for the refiners and the leaf
 // search; counts every evaluation (march_core.h, RayFunction).
 
-float ray_f(int k, Ray ray, float t, inout Tally tally) {
+real ray_f(int k, Ray ray, real t, inout Tally tally) {
   ++tally.evals;
   return surface_f(k, along(ray.origin, ray.dir, t));
 }

@@ -1,11 +1,11 @@
 // ---- refine_bisection.glsl: the `bisection` refiner (refiners.h). One evaluation per halving,
 // so exactly ceil(log2(width / tol)) of them, fewer only at an exact zero or at the resolution
-// of float.
+// of real.
 
-Refined refine(int k, Ray ray, Bracket br, float tol, int max_iter, inout Tally tally) {
+Refined refine(int k, Ray ray, Bracket br, real tol, int max_iter, inout Tally tally) {
   int it = 0;
   while (it < max_iter && br.hi - br.lo > tol) {
-    float m = 0.5 * (br.lo + br.hi);
+    real m = 0.5 * (br.lo + br.hi);
     if (!(m > br.lo && m < br.hi)) break;  // no representable midpoint left
     ++it;
     narrow(br, m, ray_f(k, ray, m, tally));

@@ -4,16 +4,16 @@
 // the bracket and shrinking faster than the step before last, else bisection; a step shorter
 // than tol / 2 is taken as tol / 2 towards c, which closes the bracket. One evaluation a step.
 
-Refined refine(int k, Ray ray, Bracket br, float tol, int max_iter, inout Tally tally) {
-  float a = br.lo;
-  float fa = br.f_lo;
-  float b = br.hi;
-  float fb = br.f_hi;
-  float c = a;
-  float fc = fa;
-  float d = b - a;  // the last step
-  float e = d;      // and the one before
-  float half_tol = 0.5 * tol;
+Refined refine(int k, Ray ray, Bracket br, real tol, int max_iter, inout Tally tally) {
+  real a = br.lo;
+  real fa = br.f_lo;
+  real b = br.hi;
+  real fb = br.f_hi;
+  real c = a;
+  real fc = fa;
+  real d = b - a;  // the last step
+  real e = d;      // and the one before
+  real half_tol = 0.5 * tol;
   int it = 0;
   // Each pass but the last evaluates once, so max_iter + 1 passes bound the loop.
   for (int pass = 0; pass <= max_iter; ++pass) {
@@ -31,18 +31,18 @@ Refined refine(int k, Ray ray, Bracket br, float tol, int max_iter, inout Tally 
       fb = fc;
       fc = fa;
     }
-    float xm = 0.5 * (c - b);
+    real xm = 0.5 * (c - b);
     if (fb == 0.0 || abs(xm) <= half_tol || it >= max_iter) break;
     if (abs(e) >= half_tol && abs(fa) > abs(fb)) {
-      float s = fb / fa;
-      float p;
-      float q;
+      real s = fb / fa;
+      real p;
+      real q;
       if (a == c) {  // secant
         p = 2.0 * xm * s;
         q = 1.0 - s;
       } else {  // inverse quadratic interpolation
-        float qa = fa / fc;
-        float r = fb / fc;
+        real qa = fa / fc;
+        real r = fb / fc;
         p = s * (2.0 * xm * qa * (qa - r) - (b - a) * (r - 1.0));
         q = (qa - 1.0) * (r - 1.0) * (s - 1.0);
       }
@@ -59,9 +59,9 @@ Refined refine(int k, Ray ray, Bracket br, float tol, int max_iter, inout Tally 
       d = xm;
       e = d;
     }
-    float next = b + (abs(d) > half_tol ? d : (xm > 0.0 ? half_tol : -half_tol));
+    real next = b + (abs(d) > half_tol ? d : (xm > 0.0 ? half_tol : -half_tol));
     if (!(min(b, c) < next && next < max(b, c))) {
-      // A step below the resolution of float: bisect, so the bracket still closes from c's side.
+      // A step below the resolution of real: bisect, so the bracket still closes from c's side.
       next = 0.5 * (b + c);
       d = xm;
       e = d;

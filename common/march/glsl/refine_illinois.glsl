@@ -6,17 +6,17 @@
 // so do three chord steps that together failed to halve the bracket. Once two chord zeros agree
 // to tol / 2, a probe past the newer closes the bracket onto it.
 
-Refined refine(int k, Ray ray, Bracket br, float tol, int max_iter, inout Tally tally) {
-  float g_lo = br.f_lo;
-  float g_hi = br.f_hi;
+Refined refine(int k, Ray ray, Bracket br, real tol, int max_iter, inout Tally tally) {
+  real g_lo = br.f_lo;
+  real g_hi = br.f_hi;
   int kept = 0;  // the end the last chord step kept: -1 lo, +1 hi, 0 none (start, bisection)
-  float mark = br.hi - br.lo;  // the width three chord steps ago
+  real mark = br.hi - br.lo;  // the width three chord steps ago
   int chords = 0;              // chord steps since then
-  float t = 0.5 * (br.lo + br.hi);
+  real t = 0.5 * (br.lo + br.hi);
   bool have_chord = false;  // t is the last chord step's point
   int it = 0;
   while (it < max_iter && br.hi - br.lo > tol) {
-    float x = br.hi - g_hi * (br.hi - br.lo) / (g_hi - g_lo);
+    real x = br.hi - g_hi * (br.hi - br.lo) / (g_hi - g_lo);
     bool chord = x > br.lo && x < br.hi;
     if (chords == 3) {  // three chord steps that did not halve the bracket: bisect once
       chord = chord && 2.0 * (br.hi - br.lo) <= mark;
@@ -28,7 +28,7 @@ Refined refine(int k, Ray ray, Bracket br, float tol, int max_iter, inout Tally 
       if (!(x > br.lo && x < br.hi)) break;  // no representable midpoint left
     }
     ++it;
-    float fx = ray_f(k, ray, x, tally);
+    real fx = ray_f(k, ray, x, tally);
     narrow(br, x, fx);
     if (fx == 0.0) {
       t = x;
@@ -45,7 +45,7 @@ Refined refine(int k, Ray ray, Bracket br, float tol, int max_iter, inout Tally 
     // end, closes the bracket onto it; one that fails to means the chord stalled short of the
     // root (a multiple root), and the next step bisects.
     if (have_chord && abs(x - t) <= 0.5 * tol && br.hi - br.lo > tol) {
-      float probe = x - br.lo < br.hi - x ? x + 0.5 * tol : x - 0.5 * tol;
+      real probe = x - br.lo < br.hi - x ? x + 0.5 * tol : x - 0.5 * tol;
       if (probe > br.lo && probe < br.hi) narrow(br, probe, ray_f(k, ray, probe, tally));
       if (br.hi - br.lo > tol) {
         chords = 3;

@@ -6,29 +6,29 @@
 
 // f and df/dt at t (march_core.h, RayFunction::with_slope): two evaluations in the tally, f's
 // and its derivative's.
-float ray_f_dfdt(int k, Ray ray, float t, out float df_dt, inout Tally tally) {
+real ray_f_dfdt(int k, Ray ray, real t, out real df_dt, inout Tally tally) {
   tally.evals += 2u;
   return surface_f_dfdt(k, along(ray.origin, ray.dir, t), ray.dir, df_dt);
 }
 
-Refined refine(int k, Ray ray, Bracket br, float tol, int max_iter, inout Tally tally) {
-  float step_before = br.hi - br.lo;  // rtsafe's dxold
-  float step_last = step_before;      // and its dx
-  float x = 0.5 * (br.lo + br.hi);
+Refined refine(int k, Ray ray, Bracket br, real tol, int max_iter, inout Tally tally) {
+  real step_before = br.hi - br.lo;  // rtsafe's dxold
+  real step_last = step_before;      // and its dx
+  real x = 0.5 * (br.lo + br.hi);
   if (!(max_iter > 0 && br.hi - br.lo > tol && x > br.lo && x < br.hi)) return Refined(br, x, 0);
-  float df = 0.0;
-  float fx = ray_f_dfdt(k, ray, x, df, tally);
+  real df = 0.0;
+  real fx = ray_f_dfdt(k, ray, x, df, tally);
   int it = 1;
   narrow(br, x, fx);
   while (fx != 0.0 && it < max_iter && br.hi - br.lo > tol) {
-    float next = x - fx / df;
-    float step = abs(next - x);
+    real next = x - fx / df;
+    real step = abs(next - x);
     bool newton = next > br.lo && next < br.hi && 2.0 * step <= step_before;
     ++it;
     if (next >= br.lo && next <= br.hi && step <= 0.5 * tol) {
       // Converged: a probe tol / 2 past `next`, towards the far end, closes the bracket onto
       // it; where it does not, `next` is evaluated, or bisection takes over.
-      float probe = next - br.lo < br.hi - next ? next + 0.5 * tol : next - 0.5 * tol;
+      real probe = next - br.lo < br.hi - next ? next + 0.5 * tol : next - 0.5 * tol;
       if (probe > br.lo && probe < br.hi) narrow(br, probe, ray_f(k, ray, probe, tally));
       if (br.hi - br.lo <= tol) {
         x = next;

@@ -5,34 +5,34 @@
 // moving (|x - x_prev| <= tol) while the bracket is still wide, one probe half a tolerance past
 // x on its far side closes the bracket onto the root.
 
-Refined refine(int k, Ray ray, Bracket br, float tol, int max_iter, inout Tally tally) {
-  float t = 0.5 * (br.lo + br.hi);
-  float x_prev = 0.0;
+Refined refine(int k, Ray ray, Bracket br, real tol, int max_iter, inout Tally tally) {
+  real t = 0.5 * (br.lo + br.hi);
+  real x_prev = 0.0;
   bool have_prev = false;
   int it = 0;
   while (it < max_iter && br.hi - br.lo > tol) {
-    float lo = br.lo;
-    float f_lo = br.f_lo;
-    float f_hi = br.f_hi;
-    float m = 0.5 * (br.lo + br.hi);
+    real lo = br.lo;
+    real f_lo = br.f_lo;
+    real f_hi = br.f_hi;
+    real m = 0.5 * (br.lo + br.hi);
     if (!(m > br.lo && m < br.hi)) break;
     ++it;
-    float fm = ray_f(k, ray, m, tally);
+    real fm = ray_f(k, ray, m, tally);
     t = m;
     narrow(br, m, fm);
     if (fm == 0.0) break;
-    float s = sqrt(fm * fm - f_lo * f_hi);
+    real s = sqrt(fm * fm - f_lo * f_hi);
     if (!(s > 0.0)) continue;
-    float x = m + (m - lo) * ((f_lo >= f_hi ? 1.0 : -1.0) * fm / s);
+    real x = m + (m - lo) * ((f_lo >= f_hi ? 1.0 : -1.0) * fm / s);
     if (!(x >= br.lo && x <= br.hi)) continue;  // outside (rounding) or NaN: bisection only
     t = x;
     if (x > br.lo && x < br.hi) {  // at an end, x was evaluated already
-      float fx = ray_f(k, ray, x, tally);
+      real fx = ray_f(k, ray, x, tally);
       narrow(br, x, fx);
       if (fx == 0.0) break;
     }
     if (have_prev && abs(x - x_prev) <= tol && br.hi - br.lo > tol) {
-      float probe = x - br.lo < br.hi - x ? x + 0.5 * tol : x - 0.5 * tol;
+      real probe = x - br.lo < br.hi - x ? x + 0.5 * tol : x - 0.5 * tol;
       if (probe > br.lo && probe < br.hi) narrow(br, probe, ray_f(k, ray, probe, tally));
     }
     x_prev = x;

@@ -4,23 +4,23 @@
 // tree of rays is walked depth-first with an explicit stack (kBounceStackDepth + 1 rays, the
 // plan's max_bounces), never by recursion; its data is the global `rays` (ExtraRaysData).
 
-float schlick(float cos_air, float ior) {
-  float r = (ior - 1.0) / (ior + 1.0);
-  float f0 = r * r;
-  float m = 1.0 - cos_air;
-  float m2 = m * m;
+real schlick(real cos_air, real ior) {
+  real r = (ior - 1.0) / (ior + 1.0);
+  real f0 = r * r;
+  real m = 1.0 - cos_air;
+  real m2 = m * m;
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-vec3 reflect_dir(vec3 dir, vec3 n) { return dir - (2.0 * dot3(dir, n)) * n; }
+real3 reflect_dir(real3 dir, real3 n) { return dir - (2.0 * dot3(dir, n)) * n; }
 
-vec3 refract_dir(vec3 dir, vec3 n, float eta, float cos_i, float cos2_t) {
+real3 refract_dir(real3 dir, real3 n, real eta, real cos_i, real cos2_t) {
   return normalize_safe(eta * dir + (eta * cos_i - sqrt(cos2_t)) * n);
 }
 
 struct PendingRay {
   Ray ray;
-  float weight;
+  real weight;
   int depth;
 };
 
@@ -30,9 +30,9 @@ PixelResult render_ray_bounced(Ray primary, bool shade) {
   Tally tally = Tally(0u, 0u, 0u);
   outp.t = infinity();
   outp.invalid = 0u;
-  outp.normal = vec3(0.0);
+  outp.normal = real3(0.0);
   bool highlight = false;
-  vec3 color = vec3(0.0);
+  real3 color = real3(0.0);
   int max_bounces = clamp(rays.max_bounces, 0, kBounceStackDepth);
   PendingRay stack[kBounceStackDepth + 1];
   int top = 0;
@@ -51,51 +51,51 @@ PixelResult render_ray_bounced(Ray primary, bool shade) {
       if (shade) color += pr.weight * sc.background;
       continue;
     }
-    vec3 p = along(pr.ray.origin, pr.ray.dir, hit.t);
+    real3 p = along(pr.ray.origin, pr.ray.dir, hit.t);
     // An implicit surface's normal at its hit in its own frame (shade.glsl, render_pixel).
     bool implicit_hit = sc.surfaces[hit.surface].kind == kSurfaceImplicit;
-    vec3 normal = surface_normal(hit.surface, implicit_hit ? hit.point : p);
+    real3 normal = surface_normal(hit.surface, implicit_hit ? hit.point : p);
     if (n == 0) outp.normal = normal;
     if (!shade) break;
-    vec3 nf = face_forward(normal, pr.ray.dir);
-    vec3 local = shade_hit(hit.surface, p, nf, pr.ray.dir, tally);
+    real3 nf = face_forward(normal, pr.ray.dir);
+    real3 local = shade_hit(hit.surface, p, nf, pr.ray.dir, tally);
     OpticsData op = rays.optics[hit.surface];
     // Entering where the ray runs against the gradient, which points out of f < 0.
     bool entering = dot3(normal, pr.ray.dir) < 0.0;
-    float cos_i = -dot3(pr.ray.dir, nf);
-    float eta = entering ? 1.0 / op.ior : op.ior;
-    float cos2_t = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
+    real cos_i = -dot3(pr.ray.dir, nf);
+    real eta = entering ? 1.0 / op.ior : op.ior;
+    real cos2_t = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
     bool total_internal = op.refract > 0.0 && !(cos2_t > 0.0);
     // Fresnel shares the light between mirror and transmission only where both are set.
-    float fresnel = 1.0;
+    real fresnel = 1.0;
     if (op.reflect > 0.0 && op.refract > 0.0)
       fresnel = total_internal ? 1.0 : schlick(entering ? cos_i : sqrt(cos2_t), op.ior);
-    float w_reflect = op.reflect * fresnel;
-    float w_refract = op.reflect > 0.0 ? op.refract * (1.0 - fresnel) : op.refract;
+    real w_reflect = op.reflect * fresnel;
+    real w_refract = op.reflect > 0.0 ? op.refract * (1.0 - fresnel) : op.refract;
     if (total_internal) {
       w_reflect = w_reflect + w_refract;
       w_refract = 0.0;
     }
-    float w_local = max(1.0 - w_reflect - w_refract, 0.0);
+    real w_local = max(1.0 - w_reflect - w_refract, 0.0);
     color += (pr.weight * w_local) * local;
     if (pr.depth >= max_bounces) {
       color += (pr.weight * (w_reflect + w_refract)) * sc.background;
       continue;
     }
     // Off the surface by the bias, more for a far hit, whose point is known less exactly.
-    float offset = rays.bias * max(1.0, hit.t);
+    real offset = rays.bias * max(1.0, hit.t);
     if (w_refract > 0.0)
       stack[top++] = PendingRay(
-          Ray(p - offset * nf, refract_dir(pr.ray.dir, nf, eta, cos_i, cos2_t), vec3(0.0), 0.0),
+          Ray(p - offset * nf, refract_dir(pr.ray.dir, nf, eta, cos_i, cos2_t), real3(0.0), 0.0),
           pr.weight * w_refract, pr.depth + 1);
     if (w_reflect > 0.0)
-      stack[top++] = PendingRay(Ray(p + offset * nf, reflect_dir(pr.ray.dir, nf), vec3(0.0), 0.0),
+      stack[top++] = PendingRay(Ray(p + offset * nf, reflect_dir(pr.ray.dir, nf), real3(0.0), 0.0),
                                 pr.weight * w_reflect, pr.depth + 1);
   }
   outp.evals = tally.evals;
   outp.uncertain = tally.uncertain;
   outp.splits = tally.splits;
   if (highlight) color = invalid_highlight();
-  outp.rgba = vec4(color, 1.0);
+  outp.rgba = vec4(vec3(color), 1.0);  // the frame's colour is float in either precision
   return outp;
 }

@@ -4,31 +4,33 @@
 
 // The normal turned towards the viewer. Frames store the unflipped normal; only shading needs
 // the facing side. (GLSL's own faceforward() takes its arguments the other way round.)
-vec3 face_forward(vec3 n, vec3 dir) { return dot3(n, dir) > 0.0 ? -n : n; }
+real3 face_forward(real3 n, real3 dir) { return dot3(n, dir) > 0.0 ? -n : n; }
 
-vec3 blinn_phong(MaterialData mat, vec3 light_color, vec3 n, vec3 l, vec3 v) {
-  float n_dot_l = dot3(n, l);
-  if (!(n_dot_l > 0.0)) return vec3(0.0);
-  vec3 h = normalize_safe(l + v);
-  float n_dot_h = max(dot3(n, h), 0.0);
-  float specular = mat.specular * pow(n_dot_h, mat.shininess);
-  vec3 diffuse = (mat.diffuse * n_dot_l) * mat.color;
-  return light_color * (diffuse + vec3(specular, specular, specular));
+real3 blinn_phong(MaterialData mat, real3 light_color, real3 n, real3 l, real3 v) {
+  real n_dot_l = dot3(n, l);
+  if (!(n_dot_l > 0.0)) return real3(0.0);
+  real3 h = normalize_safe(l + v);
+  real n_dot_h = max(dot3(n, h), 0.0);
+  // GLSL has no double pow: the highlight's power is taken in float in either precision (its
+  // colour only; the hit, its depth and its normal are the march's).
+  real specular = mat.specular * real(pow(float(n_dot_h), float(mat.shininess)));
+  real3 diffuse = (mat.diffuse * n_dot_l) * mat.color;
+  return light_color * (diffuse + real3(specular, specular, specular));
 }
 
-vec3 invalid_highlight() { return vec3(1.0, 0.0, 1.0); }
+real3 invalid_highlight() { return real3(1.0, 0.0, 1.0); }
 
 // The colour of a hit at p on surface k, seen along dir, with facing normal n.
-vec3 shade_hit(int k, vec3 p, vec3 n, vec3 dir, inout Tally tally) {
+real3 shade_hit(int k, real3 p, real3 n, real3 dir, inout Tally tally) {
   MaterialData mat = sc.surfaces[k].material;
-  vec3 color = sc.ambient * mat.color;
-  vec3 v = -dir;
+  real3 color = sc.ambient * mat.color;
+  real3 v = -dir;
   for (int li = 0; li < sc.light_count; ++li) {
     LightData light = sc.lights[li];
-    vec3 to_light = light.position - p;
-    float dist = sqrt(dot3(to_light, to_light));
+    real3 to_light = light.position - p;
+    real dist = sqrt(dot3(to_light, to_light));
     if (!(dist > 0.0)) continue;
-    vec3 l = to_light * (1.0 / dist);
+    real3 l = to_light * (1.0 / dist);
     if (!(dot3(n, l) > 0.0)) continue;  // behind the surface: no light, and no shadow ray
     // @splice shadow_test
     color += blinn_phong(mat, light.color, n, l, v);
@@ -38,8 +40,8 @@ vec3 shade_hit(int k, vec3 p, vec3 n, vec3 dir, inout Tally tally) {
 
 struct PixelResult {
   vec4 rgba;
-  float t;       // +inf: no hit
-  vec3 normal;   // unit, unflipped; 0 where no hit
+  real t;       // +inf: no hit
+  real3 normal;   // unit, unflipped; 0 where no hit
   uint evals;      // evaluations of f (or its slope, or its extension), shadow rays included
   uint invalid;    // invalid roots met
   uint uncertain;  // leaves kept on the suspicion of a tangent root
@@ -53,20 +55,20 @@ PixelResult render_ray(Ray ray) {
   Hit hit = trace_ray(ray, infinity(), tally);
   outp.t = hit.t;
   outp.invalid = hit.invalid;
-  vec3 color = sc.background;
-  outp.normal = vec3(0.0);
+  real3 color = sc.background;
+  outp.normal = real3(0.0);
   if (hit.surface >= 0) {
-    vec3 p = along(ray.origin, ray.dir, hit.t);
+    real3 p = along(ray.origin, ray.dir, hit.t);
     bool implicit_hit = sc.surfaces[hit.surface].kind == kSurfaceImplicit;
     outp.normal = surface_normal(hit.surface, implicit_hit ? hit.point : p);
-    vec3 n = face_forward(outp.normal, ray.dir);
+    real3 n = face_forward(outp.normal, ray.dir);
     color = shade_hit(hit.surface, p, n, ray.dir, tally);
   }
   outp.evals = tally.evals;
   outp.uncertain = tally.uncertain;
   outp.splits = tally.splits;
   if (sc.highlight_invalid != 0 && hit.first_invalid_t < hit.t) color = invalid_highlight();
-  outp.rgba = vec4(color, 1.0);
+  outp.rgba = vec4(vec3(color), 1.0);  // the frame's colour is float in either precision
   return outp;
 }
 
