@@ -1,7 +1,10 @@
 // A scene that asks for neither secondary rays nor supersampling compiles to the program it
 // compiled to before they existed (issue 18): the text of every target, byte for byte, against
 // tests/golden/emitted/, which the isotrace of commit 277858b (the last without them) printed
-// with `isotrace check SCENE --emit PATH --specialize POLICY`. The files cover every entry
+// with `isotrace check SCENE --emit PATH --specialize POLICY`, regenerated since by the changes
+// meant to change every program (local frames; --precision, which spells the float programs'
+// scalar real/real3 in GLSL and Real in CUDA: the same arithmetic, the same tokens once the
+// #defines and aliases are read). The files cover every entry
 // point, both policies, parameters and shadow rays. A change to the marcher that is meant to
 // change the programs regenerates them (scripts/regen-golden.sh), and the diff shows what
 // changed; and a scene that does ask gets code that the plain one lacks.
