@@ -561,4 +561,22 @@ ProgramText print_program(const GpuProgram& program) {
   return Printer(program).print();
 }
 
+std::optional<std::string> precision_refusal(const Plan& plan, Target target, Precision precision) {
+  if (precision == Precision::f32) return std::nullopt;
+  const Dialect& d = dialect_of(target, precision);
+  // Only a dialect that lacks something in this precision can refuse for it.
+  bool lacks = !d.double_tests.empty();
+  for (const std::string& spelling : d.ops) lacks |= spelling.empty() && !d.missing_op_reason.empty();
+  if (!lacks) return std::nullopt;
+  ProgramOptions options;
+  options.target = target;
+  options.precision = precision;
+  try {
+    print_program(describe_program(plan, options));
+  } catch (const Error& e) {
+    return e.message();
+  }
+  return std::nullopt;
+}
+
 }  // namespace isotrace::codegen

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -92,6 +93,12 @@ GpuProgram describe_program(const Plan& plan, const ProgramOptions& options);
 // The program's source in its target's dialect. Throws isotrace::Error naming the surface
 // (file:line:column of its `f`) when a surface's code cannot be generated.
 ProgramText print_program(const GpuProgram& program);
+
+// Why `target` cannot have `plan`'s program in `precision`, in the words a render would throw
+// (GLSL in double: a transcendental function, an interval test its twin has in float only), or
+// nullopt. Prints the program to find out; for bench and check, which list a refusal instead
+// of failing a row.
+std::optional<std::string> precision_refusal(const Plan& plan, Target target, Precision precision);
 
 // The bytes of the run-time data for a program specialised on `runtime`:
 //   GLSL: the std140 uniform block IsoData { SceneData sc; ParamData params; ExtraRaysData

@@ -149,6 +149,22 @@ std::string emitted_source(const Plan& plan, const std::string& path, const Path
   throw Error("this build cannot emit '" + path + "'", {}, "--emit");
 }
 
+// Under --precision double, what each generated-program path does with this plan: march it in
+// double, or refuse it and why (codegen::precision_refusal: the very words a render throws).
+void print_precision(const Plan& plan, const PathOptions& options, std::ostream& out) {
+  if (options.precision == codegen::Precision::f32) return;
+  out << "precision " << codegen::name_of(options.precision) << ":\n";
+  out << "  cpu: marches in double\n";
+  for (const PathInfo& p : path_infos()) {
+    if (!p.emitter) continue;
+    const std::optional<std::string> why = codegen::precision_refusal(plan, *p.emitter, options.precision);
+    out << "  " << p.name << ": " << (why ? "refused: " + *why : std::string("marches in double"));
+    if (!why && *p.emitter == codegen::Target::cuda_kernel)
+      out << " (--cuda-math fast approximates float only: double arithmetic is fmad's)";
+    out << "\n";
+  }
+}
+
 }  // namespace
 
 int run_check(const CheckArgs& args, std::ostream& out, std::ostream& err) {
@@ -157,6 +173,7 @@ int run_check(const CheckArgs& args, std::ostream& out, std::ostream& err) {
     out << emitted_source(plan, args.emit, args.path_options);
   } else {
     print_plan(plan, out);
+    print_precision(plan, args.path_options, out);
   }
   // The static findings are part of what `check` is for: a scene that is valid but will render
   // nothing is told so here, before anyone renders it.

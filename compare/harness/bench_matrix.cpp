@@ -9,6 +9,7 @@
 #include <optional>
 #include <tuple>
 
+#include "common/codegen/program.h"
 #include "common/march/method_names.h"
 #include "common/path_ids.h"
 #include "common/scene/scene_loader.h"
@@ -87,6 +88,17 @@ std::string choose_baseline(const BenchSpec& spec, const PathSelection& selectio
   const std::string cpu = path_name(PathId::cpu);
   if (!spec.registry.unavailable(cpu, spec.path_options)) return cpu;
   return selection.runnable.empty() ? "" : selection.runnable.front().path;
+}
+
+// Why the path named `name` cannot run `plan` in the options' precision (its generated program
+// lacks something there: common/codegen/program.h, precision_refusal), or nullopt.
+std::optional<std::string> precision_refusal_of(const std::string& name, const Plan& plan,
+                                                const PathOptions& options) {
+  const std::optional<PathId> id = parse_path_id(name);
+  if (!id) return std::nullopt;
+  const std::optional<codegen::Target> target = path_info(*id).emitter;
+  if (!target) return std::nullopt;
+  return codegen::precision_refusal(plan, *target, options.precision);
 }
 
 BenchRow row_of(const Cell& cell, const std::string& path, const RenderRequest& request) {
@@ -254,8 +266,9 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
   if (spec.shard)
     throw Error("--shard takes one precision: run each of --precisions as its own sharded sweep",
                 {}, "--shard");
-  // One matrix per precision, rows appended in the order asked. A path that refuses one
-  // precision (the GPU paths refuse double) is listed as skipped for it; only a precision with
+  // One matrix per precision, rows appended in the order asked. A path that cannot run one
+  // precision is listed as skipped for it, and a cell a path's program lacks something for in
+  // it (GLSL in double: a transcendental function, an interval test) as refused; only a precision with
   // no path at all stops the bench.
   BenchResult all;
   for (codegen::Precision p : spec.precisions) {
@@ -270,6 +283,9 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
       all.path_options = r.path_options;
     }
     for (BenchRow& row : r.rows) all.rows.push_back(std::move(row));
+    for (std::string& line : r.refused)
+      if (std::find(all.refused.begin(), all.refused.end(), line) == all.refused.end())
+        all.refused.push_back(std::move(line));
     for (SkippedPath& s : r.skipped) {
       const bool listed = std::any_of(all.skipped.begin(), all.skipped.end(), [&](const auto& o) {
         return o.path == s.path && o.reason == s.reason;
@@ -355,6 +371,19 @@ BenchResult run_one_precision(const BenchSpec& spec) {
       }
     }
     for (const std::string& name : order) {
+      // What a path lacks in this precision for this cell (GLSL in double: sin, the interval
+      // test) is a refusal listed once, as a test's is, not a failed row.
+      if (std::optional<std::string> why = precision_refusal_of(name, cell.plan, spec.path_options)) {
+        const std::string line = cell.plan.scene_name + ": " + name + " " +
+                                 std::string(codegen::name_of(spec.path_options.precision)) +
+                                 " left out: " + *why;
+        if (std::find(result.refused.begin(), result.refused.end(), line) == result.refused.end()) {
+          result.refused.push_back(line);
+          if (spec.log) *spec.log << line << "\n";
+        }
+        ++done;
+        continue;
+      }
       Path* path = live.get(name);
       if (!path) {
         ++done;

@@ -130,11 +130,12 @@ TEST(BenchMatrix, OneRowPerCellInCsvAndJsonWithItsFrameStatisticsAndDiff) {
   }
 }
 
-// --precisions float,double: the matrix once per scalar, each row saying which. The cpu path
-// marches in both; a GPU path refuses double and is listed as skipped for it, with the reason.
+// --precisions float,double: the matrix once per scalar, each row saying which. The cpu and
+// glsl-compute paths march in both; a cell whose program GLSL lacks something for in double
+// (blobby's sin) is listed as refused, with the reason, and has no row.
 TEST(BenchMatrix, PrecisionsRunTheMatrixOncePerScalarAndEveryRowSaysWhichAndInWhatFrame) {
   BenchSpec spec;
-  spec.scenes = {"scenes/hard/far-object.toml"};
+  spec.scenes = {"scenes/hard/far-object.toml", "scenes/poster/blobby.toml"};
   spec.paths = {"cpu", "glsl-compute"};
   spec.tests = {"taylor"};
   spec.refiners = {"ridders"};
@@ -145,20 +146,31 @@ TEST(BenchMatrix, PrecisionsRunTheMatrixOncePerScalarAndEveryRowSaysWhichAndInWh
   spec.frame = "global";
   const bool gl = !spec.registry.unavailable("glsl-compute", PathOptions{});
   const BenchResult result = run_bench_matrix(spec);
-  ASSERT_EQ(result.rows.size(), gl ? 3u : 2u);
+  // Float: 2 scenes x (cpu, glsl-compute); double: cpu on both, glsl-compute on far-object.
+  ASSERT_EQ(result.rows.size(), gl ? 7u : 4u);
   EXPECT_EQ(result.rows.front().path, "cpu");
   EXPECT_EQ(result.rows.front().precision, "float");
-  EXPECT_EQ(result.rows.back().path, "cpu");
   EXPECT_EQ(result.rows.back().precision, "double");
+  size_t glsl_double = 0;
   for (const BenchRow& r : result.rows) {
     EXPECT_TRUE(r.ok()) << r.error;
     EXPECT_EQ(r.frame, "global");
-    if (r.path == "glsl-compute") EXPECT_EQ(r.precision, "float");
+    if (r.path == "glsl-compute" && r.precision == "double") {
+      ++glsl_double;
+      EXPECT_EQ(r.scene, "far-object") << "blobby's sin has no double in GLSL";
+    }
   }
-  const auto refused = std::find_if(result.skipped.begin(), result.skipped.end(),
-                                    [](const SkippedPath& s) { return s.path == "glsl-compute"; });
-  ASSERT_NE(refused, result.skipped.end());
-  if (gl) EXPECT_NE(refused->reason.find("--precision double"), std::string::npos) << refused->reason;
+  EXPECT_EQ(glsl_double, gl ? 1u : 0u);
+  if (gl) {
+    const auto refused = std::find_if(result.refused.begin(), result.refused.end(), [](const auto& line) {
+      return line.rfind("blobby: glsl-compute double left out: ", 0) == 0;
+    });
+    ASSERT_NE(refused, result.refused.end());
+    EXPECT_NE(refused->find("GLSL has no double-precision sin"), std::string::npos) << *refused;
+  } else {
+    EXPECT_TRUE(std::any_of(result.skipped.begin(), result.skipped.end(),
+                            [](const SkippedPath& s) { return s.path == "glsl-compute"; }));
+  }
   const auto csv = csv_rows(bench_csv(result));
   const size_t precision = size_t(std::find(csv[0].begin(), csv[0].end(), "precision") - csv[0].begin());
   const size_t frame = size_t(std::find(csv[0].begin(), csv[0].end(), "frame") - csv[0].begin());
