@@ -50,6 +50,72 @@ TEST(DataLayout, TheCLayoutOfSceneDataIsTheCoresStructFieldForField) {
   EXPECT_EQ(at.size(), 5 + 2 + 7 + 2 + 3 + 2 * core::kMaxLights + 1 + 18 * core::kMaxSurfaces);
 }
 
+// --precision double: the same description with f64 and dvec3 leaves is core::SceneData<double>
+// byte for byte (what the cuda path's double kernel reads from __constant__ memory).
+TEST(DataLayout, InDoubleTheCLayoutIsSceneDataOfDoubleAndEveryScenesBytesAreMakeSceneDatas) {
+  using core::SceneData;
+  const DataType& t = *scene_data_type_of_core(Precision::f64);
+  EXPECT_EQ(size_of(t, LayoutRule::c), sizeof(SceneData<double>));
+  const std::map<std::string, size_t> at = offsets(t, LayoutRule::c);
+  const SceneData<double> sd{};
+  const auto off = [&sd](const void* member) {
+    return size_t(static_cast<const char*>(member) - reinterpret_cast<const char*>(&sd));
+  };
+  EXPECT_EQ(at.at("camera.tan_half_fov_y"), off(&sd.camera.tan_half_fov_y));
+  EXPECT_EQ(at.at("width"), off(&sd.width));
+  EXPECT_EQ(at.at("march.step"), off(&sd.march.step));
+  EXPECT_EQ(at.at("march.max_split"), off(&sd.march.max_split));
+  EXPECT_EQ(at.at("background"), off(&sd.background));
+  EXPECT_EQ(at.at("lights[7].color"), off(&sd.lights[7].color));
+  EXPECT_EQ(at.at("surfaces[3].box_max"), off(&sd.surfaces[3].box_max));
+  EXPECT_EQ(at.at("surfaces[15].material.shininess"), off(&sd.surfaces[15].material.shininess));
+  EXPECT_EQ(at.at("surfaces[2].view_t"), off(&sd.surfaces[2].view_t));
+  int scenes = 0;
+  for (const auto& file : test_support::scene_files()) {
+    const Plan plan = make_plan(load_scene(file.string()));
+    const core::SceneData<double> data = make_scene_data<double>(plan);
+    std::vector<std::byte> packed;
+    pack(t, scene_data_value(data), LayoutRule::c, packed);
+    ASSERT_EQ(packed.size(), sizeof data) << file;
+    EXPECT_EQ(std::memcmp(packed.data(), &data, sizeof data), 0) << file;
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 10);
+}
+
+// std140 for doubles (OpenGL 4.5 core, 7.6.2.2): a double is 8 aligned, a dvec3 takes 24 bytes
+// aligned to 32 (a dvec4's), a record holding one is 32 aligned, an array of doubles strides 16.
+TEST(DataLayout, Std140AlignsDvec3To32AndDoublesTo8) {
+  const DataTypeRef t = record_type(
+      "T",
+      {{"i", i32_type(), ""},                    // 0
+       {"d", f64_type(), ""},                    // 8
+       {"v", dvec3_type(), ""},                  // 32
+       {"e", f64_type(), ""},                    // 56: a double fills the dvec3's fourth slot
+       {"a", array_type(f64_type(), 2), ""}},    // 64, stride 16
+      false);
+  const std::map<std::string, size_t> at = offsets(*t, LayoutRule::std140);
+  EXPECT_EQ(at.at("d"), 8u);
+  EXPECT_EQ(at.at("v"), 32u);
+  EXPECT_EQ(at.at("e"), 56u);
+  EXPECT_EQ(at.at("a[0]"), 64u);
+  EXPECT_EQ(at.at("a[1]"), 80u);
+  EXPECT_EQ(align_of(*t, LayoutRule::std140), 32u);
+  EXPECT_EQ(size_of(*t, LayoutRule::std140), 96u);
+  const std::map<std::string, size_t> c = offsets(*t, LayoutRule::c);
+  EXPECT_EQ(c.at("v"), 16u);
+  EXPECT_EQ(c.at("e"), 40u);
+  std::vector<std::byte> out;
+  DataValue v = parts_value({number_value(1), number_value(0.1), vec3_value(0.1, 0.2, 0.3),
+                             number_value(1e-300), parts_value({number_value(0.7)})});
+  pack(*t, v, LayoutRule::std140, out);
+  double x = 0;
+  std::memcpy(&x, out.data() + 40, 8);  // v.y
+  EXPECT_EQ(x, 0.2) << "a double is packed whole, not through float";
+  std::memcpy(&x, out.data() + 56, 8);
+  EXPECT_EQ(x, 1e-300);
+}
+
 TEST(DataLayout, PackedByTheCRulesEveryScenesDataIsTheBytesOfMakeSceneData) {
   int scenes = 0;
   for (const auto& file : test_support::scene_files()) {

@@ -8,8 +8,10 @@
 #include <regex>
 #include <set>
 
+#include "common/codegen/emit.h"
 #include "common/codegen/program.h"
 #include "common/codegen/program_data.h"
+#include "common/device_scene.h"
 #include "common/march/method_names.h"
 #include "common/scene/scene_loader.h"
 #include "tests/support/scene_files.h"
@@ -182,6 +184,37 @@ TEST(ProgramDescription, TheRunTimeBlocksAreTheDescriptionsValuesInEachLayout) {
   std::memcpy(r, block.data() + scene_std140, sizeof r);
   EXPECT_EQ(r[0], 1.0f);
   EXPECT_EQ(r[1], 0.4f);
+}
+
+// --precision double: the cuda bytes are core::SceneData<double> made in double (not the float
+// data widened), the parameters doubles whole, and both dialects print double source.
+TEST(ProgramDescription, ADoubleProgramsDataIsSceneDataOfDoubleAndItsParametersWhole) {
+  const Plan plan = test_support::plan_of("scenes/poster/torus.toml");
+  ProgramOptions o;
+  o.target = Target::cuda_kernel;
+  o.precision = Precision::f64;
+  const GpuProgram p = describe_program(plan, o);
+  const core::SceneData<double> sd = make_scene_data<double>(plan);
+  const std::vector<std::byte> scene = cuda_scene_bytes(p);
+  ASSERT_EQ(scene.size(), sizeof sd);
+  EXPECT_EQ(std::memcmp(scene.data(), &sd, sizeof sd), 0);
+  const std::vector<std::byte> params = cuda_param_bytes(p);
+  ASSERT_EQ(params.size(), 2 * sizeof(double));
+  double r[2];
+  std::memcpy(r, params.data(), sizeof r);
+  EXPECT_EQ(r[0], 1.0);
+  EXPECT_EQ(r[1], 0.4) << "0.4 whole, not 0.4f";
+  const std::string cuda = print_program(p).text();
+  EXPECT_NE(cuda.find("__constant__ isotrace::core::SceneData<double> sc;"), std::string::npos);
+  o.target = Target::glsl_compute;
+  const std::string glsl = print_program(describe_program(plan, o)).text();
+  EXPECT_NE(glsl.find("#define real double\n#define real3 dvec3\n"), std::string::npos);
+  EXPECT_NE(glsl.find("  double tan_half_fov_y;"), std::string::npos);
+  EXPECT_NE(glsl.find("lf"), std::string::npos);
+  EXPECT_EQ(format_literal(0.1, glsl_dialect(Precision::f64)), "0.1lf");
+  EXPECT_EQ(format_literal(0.1, cuda_dialect(Precision::f64)), "0.1");
+  EXPECT_EQ(format_literal(1.0 / 3.0, cuda_dialect(Precision::f64)), "0.3333333333333333");  // shortest that round-trips
+  EXPECT_EQ(format_literal(1.0 / 3.0, cuda_dialect()), "0.33333334f");
 }
 
 }  // namespace
