@@ -260,5 +260,58 @@ TEST(CudaPathOnGpu, FrameMetadataNamesTheDeviceAndTheMathMode) {
   EXPECT_EQ(r.frame.metadata.at("cuda.arch"), cuda.arch());
 }
 
+// --precision double: the kernel in double against the cpu path in double, on every poster
+// scene (blobby's sin and cos included: CUDA has them in double), in every math mode. Both march
+// the same core with R = double and store float channels, so they should agree at least as
+// well as the float pair; the limits are the float test's until the GPU host measures them
+// (scripts/gpu-precision.sh). Skips here, without a driver, saying why.
+class CudaDoubleVsCpuDouble : public ::testing::TestWithParam<Case> {};
+
+TEST_P(CudaDoubleVsCpuDouble, HitMaskAndDepthAgreeAt320x180) {
+  ISOTRACE_SKIP_WITHOUT_GPU();
+  const Plan plan = poster_plan(GetParam().scene, 320, 180);
+  CpuRenderOptions cpu_options;
+  cpu_options.progress = false;
+  cpu_options.double_precision = true;
+  const Frame cpu = CpuPath(cpu_options).render(plan, {}).frame;
+  CudaOptions options;
+  options.math = GetParam().math;
+  options.specialize = GetParam().policy;
+  options.precision = codegen::Precision::f64;
+  CudaPath cuda(options);
+  const RenderResult gpu = cuda.render(plan, RenderRequest{1, 3});
+  EXPECT_EQ(gpu.frame.metadata.at("precision"), "double");
+  const Agreement agree = compare(cpu, gpu.frame);
+  std::printf("%s double, math %s %s on %s: hit mismatches %zu of %zu, median |dZ| %.3g, max |dZ| "
+              "%.3g, median |dN| %.3g, gpu %.3f ms\n",
+              GetParam().scene.c_str(), std::string(codegen::name_of(GetParam().math)).c_str(),
+              std::string(codegen::name_of(GetParam().policy)).c_str(), cuda.device().c_str(),
+              agree.mismatched_hits, agree.pixels, agree.median_dz, agree.max_dz, agree.median_dn,
+              gpu.times.gpu_ms.back());
+  EXPECT_GT(agree.both_hit, agree.pixels / 20);
+  EXPECT_LE(agree.mismatch_fraction(), 0.001);
+  EXPECT_LE(agree.median_dz, 1e-4);
+  EXPECT_LE(agree.median_dn, 1e-2);
+}
+
+std::vector<Case> double_cases() {
+  std::vector<Case> cases;
+  for (const char* scene : {"torus.toml", "blobby.toml", "three-spheres.toml"})
+    for (codegen::CudaMath math :
+         {codegen::CudaMath::precise, codegen::CudaMath::fmad, codegen::CudaMath::fast})
+      cases.push_back({scene, math, codegen::Specialization::runtime});
+  cases.push_back({"torus.toml", codegen::CudaMath::fmad, codegen::Specialization::constants});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(PosterScenes, CudaDoubleVsCpuDouble, ::testing::ValuesIn(double_cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           std::string name = info.param.scene.substr(0, info.param.scene.find('.'));
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name + "_" + std::string(codegen::name_of(info.param.math)) +
+                                  "_" + std::string(codegen::name_of(info.param.policy));
+                         });
+
 }  // namespace
 }  // namespace isotrace::cuda
