@@ -34,6 +34,7 @@ constexpr const char* kShim = R"(#include <cctype>
 struct float4 { float x, y, z, w; };
 inline float4 make_float4(float x, float y, float z, float w) { return float4{x, y, z, w}; }
 inline float __int_as_float(int i) { float f; std::memcpy(&f, &i, sizeof f); return f; }
+inline double __longlong_as_double(long long i) { double f; std::memcpy(&f, &i, sizeof f); return f; }
 struct uint3 { unsigned x, y, z; };
 extern "C" { uint3 blockIdx, threadIdx, blockDim; }
 )";
@@ -43,8 +44,8 @@ struct HostKernel {
   void (*render)(DeviceFrame) = nullptr;
   // The run-time data's symbols; absent from a kernel of constants (and `params` from a plan
   // without parameters).
-  core::SceneData<float>* scene = nullptr;
-  float* params = nullptr;
+  void* scene = nullptr;   // core::SceneData<R>, R the program's precision
+  void* params = nullptr;  // ParamData: one R per parameter
   void* rays = nullptr;  // a plan with samples or secondary rays only
   struct Uint3 {
     unsigned x, y, z;
@@ -70,8 +71,8 @@ std::string build(const KernelSource& source, const std::filesystem::path& dir, 
   k.lib = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!k.lib) return dlerror();
   k.render = reinterpret_cast<void (*)(DeviceFrame)>(dlsym(k.lib, kKernelName));
-  k.scene = static_cast<core::SceneData<float>*>(dlsym(k.lib, kSceneSymbol));
-  k.params = static_cast<float*>(dlsym(k.lib, kParamsSymbol));
+  k.scene = dlsym(k.lib, kSceneSymbol);
+  k.params = dlsym(k.lib, kParamsSymbol);
   k.rays = dlsym(k.lib, codegen::kExtraRaysSymbol);
   k.block_idx = static_cast<HostKernel::Uint3*>(dlsym(k.lib, "blockIdx"));
   k.thread_idx = static_cast<HostKernel::Uint3*>(dlsym(k.lib, "threadIdx"));
@@ -125,6 +126,7 @@ Frame run(const Plan& plan, const codegen::GpuProgram& program, HostKernel& k) {
 struct Case {
   std::string scene;
   codegen::Specialization specialize;
+  codegen::Precision precision = codegen::Precision::f32;
 };
 
 class EmulatedKernel : public ::testing::TestWithParam<Case> {};
@@ -136,13 +138,16 @@ TEST_P(EmulatedKernel, RunOnTheHostMatchesTheCpuPath) {
   plan.image = {61, 35};  // odd sizes: partial blocks on both edges
   cuda_test::ScratchDir dir;
   HostKernel k;
-  const codegen::GpuProgram program = describe_kernel(plan, {GetParam().specialize, false});
+  const bool f64 = GetParam().precision == codegen::Precision::f64;
+  const codegen::GpuProgram program =
+      describe_kernel(plan, {GetParam().specialize, false, GetParam().precision});
   const std::string failure = build(kernel_source_of(program), dir.path(), k);
   ASSERT_TRUE(failure.empty()) << failure;
 
   const Frame kernel = run(plan, program, k);
   CpuRenderOptions options;
   options.progress = false;
+  options.double_precision = f64;  // the double kernel against the cpu path in double
   const Frame cpu = CpuPath(options).render(plan, {}).frame;
 
   size_t hits = 0, mismatched = 0;
@@ -159,9 +164,10 @@ TEST_P(EmulatedKernel, RunOnTheHostMatchesTheCpuPath) {
     EXPECT_EQ(cpu.steps[p], kernel.steps[p]) << "pixel " << p;
     EXPECT_EQ(cpu.invalid[p], kernel.invalid[p]) << "pixel " << p;
   }
-  std::printf("%s (%s): %zu hit pixels, %zu hit mismatches, max |dZ| %.3g, max |dRGBA| %.3g\n",
+  std::printf("%s (%s, %s): %zu hit pixels, %zu hit mismatches, max |dZ| %.3g, max |dRGBA| %.3g\n",
               GetParam().scene.c_str(), std::string(codegen::name_of(GetParam().specialize)).c_str(),
-              hits, mismatched, max_dz, max_drgb);
+              std::string(codegen::name_of(GetParam().precision)).c_str(), hits, mismatched,
+              max_dz, max_drgb);
   if (GetParam().scene.rfind("poster/", 0) == 0) {
     EXPECT_GT(hits, cpu.pixel_count() / 20);
   }
@@ -181,6 +187,15 @@ std::vector<Case> all_cases() {
     for (codegen::Specialization s :
          {codegen::Specialization::runtime, codegen::Specialization::constants})
       cases.push_back({std::filesystem::relative(f, root).replace_extension().string(), s});
+  // --precision double: the kernel printed in double (double literals, sin not sinf, the core
+  // with R = double) against the cpu path in double, on the poster scenes, a far object in the
+  // scene's frame, shadows and secondary rays.
+  for (const char* scene : {"poster/torus", "poster/blobby", "poster/three-spheres",
+                            "hard/far-object", "examples/rounded-cube-shadows",
+                            "examples/mirror-torus"})
+    for (codegen::Specialization s :
+         {codegen::Specialization::runtime, codegen::Specialization::constants})
+      cases.push_back({scene, s, codegen::Precision::f64});
   return cases;
 }
 
@@ -188,6 +203,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, EmulatedKernel, ::testing::ValuesIn(all_cases()
                          [](const ::testing::TestParamInfo<Case>& info) {
                            std::string n =
                                info.param.scene + "_" + std::string(codegen::name_of(info.param.specialize));
+                           if (info.param.precision == codegen::Precision::f64) n += "_double";
                            for (char& c : n)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
