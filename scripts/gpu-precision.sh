@@ -2,15 +2,19 @@
 # On the GPU host, from the repository root with bundle/ beside it (docs/gpu-host.md), issue 14's
 # arithmetic figures, each row with the reference's error columns:
 #   1. the poster scenes at 1920x1080 (taylor + ridders, their own step), cuda in each math mode
-#      (--cuda-math precise | fmad | fast) and glsl-compute; then with --precisions float,double:
-#      the GPU paths print their programs in float only and are listed as skipped for double,
-#      the cpu path gives the double rows (3 frames: the host's cores, not the GPU);
-#   2. the large-coordinate hard cases (far-object at 1e4, far-object-1e6, far-camera at 1e5) at
+#      (--cuda-math precise | fmad | fast) and glsl-compute;
+#   2. float against double (--precisions float,double) at 1920x1080 on cuda, glsl-compute and
+#      glsl, timed as every GPU row is, each row with the reference's error: cuda in double with
+#      fmad and with fast (which leaves double arithmetic as fmad's: the pair shows it), the GLSL
+#      paths in double where GLSL has the scene (blobby's sin is refused: listed under "refused"
+#      in the log and below the table); then the cpu path in double, one frame (its error
+#      columns only: the host's cores are not the GPU);
+#   3. the large-coordinate hard cases (far-object at 1e4, far-object-1e6, far-camera at 1e5) at
 #      640x360 on cuda and glsl-compute, in the surfaces' own frames (the default) and with
-#      --frame global (the behaviour before local frames).
+#      --frame global (the behaviour before local frames), in float and in double.
 # Prints one table last: scene, path, cuda math, precision, frame, GPU p50 ms, evaluations per
 # pixel, missed and wrong roots, |dt| median and p99 against the reference. Logs, CSVs and JSON
-# go to $OUT/precision.tgz. About 6 minutes, most of it the host's reference renders.
+# go to $OUT/precision.tgz. About 9 minutes, most of it the host's reference renders.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out="${OUT:-$PWD/gpu-precision-out}"
@@ -39,12 +43,19 @@ for math in precise fmad fast; do
   run "poster-cuda-$math" "${poster[@]}" --paths "$paths" --baseline cuda --cuda-math "$math" \
     --tests taylor --refiners ridders --sizes 1920x1080 --warmup 5 --frames "$frames"
 done
-run poster-double "${poster[@]}" --paths cpu,cuda,glsl-compute --baseline cpu \
-  --precisions float,double --tests taylor --refiners ridders --sizes 1920x1080 --warmup 0 \
-  --frames 3
+for math in fmad fast; do
+  paths=cuda
+  [[ $math == fmad ]] && paths=cuda,glsl-compute,glsl
+  run "poster-double-$math" "${poster[@]}" --paths "$paths" --baseline cuda --cuda-math "$math" \
+    --precisions float,double --tests taylor --refiners ridders --sizes 1920x1080 --warmup 5 \
+    --frames "$frames"
+done
+run poster-cpu-double "${poster[@]}" --paths cpu --baseline cpu --precision double \
+  --tests taylor --refiners ridders --sizes 1920x1080 --warmup 0 --frames 1
 for frame in local global; do
   run "far-$frame" "${far[@]}" --paths cuda,glsl-compute --baseline cuda --frame "$frame" \
-    --tests taylor --refiners ridders --sizes 640x360 --warmup 5 --frames "$frames"
+    --precisions float,double --tests taylor --refiners ridders --sizes 640x360 --warmup 5 \
+    --frames "$frames"
 done
 tar czf "$out/precision.tgz" -C "$res" .
 
@@ -67,5 +78,10 @@ for r in rows:
           f'{num(r, "gpu_p50_ms"):10.3f} {num(r, "evals_per_pixel"):8.1f} '
           f'{r.get("acc.missed_roots", "-"):>6} {r.get("acc.wrong_roots", "-"):>6} '
           f'{num(r, "acc.dt.median"):9.2e} {num(r, "acc.dt.p99"):9.2e}')
+refused = set()
+for log in sorted(glob.glob(os.path.join(sys.argv[1], "*.log"))):
+    refused.update(l.strip() for l in open(log, errors="replace") if " left out: " in l)
+for line in sorted(refused):
+    print("refused:", line)
 PY
 tar czf "$out/precision.tgz" -C "$res" .

@@ -46,10 +46,12 @@ std::string_view name_of(CudaMath m);  // "precise", "fmad", "fast"
 std::optional<CudaMath> parse_cuda_math(std::string_view name);
 const std::vector<std::string>& cuda_math_names();
 
-// The scalar a path marches in (--precision): float, as every GPU path has always done, or
-// double. The cpu path has both (the core is a template over the scalar); the GPU paths'
-// programs are printed for float only, so they refuse double (path_table.cpp) until their
-// dialects print it.
+// The scalar a path marches in (--precision): float, or double. The cpu path has both (the
+// core is a template over the scalar); the cuda dialect prints either, with the core
+// instantiated in it; the GLSL dialect prints either, with what GLSL lacks in double (its
+// transcendental functions, the twin's float-only interval arithmetic) refused by name
+// (dialect_glsl.cpp). Frames are float whatever the march (docs/design.md "Precision and math
+// modes").
 enum class Precision { f32, f64 };
 
 std::string_view name_of(Precision p);  // "float", "double"

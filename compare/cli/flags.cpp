@@ -100,8 +100,9 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
   cmd.add_option_function<std::string>(
          "--precision",
          [&options](const std::string& text) { options.precision = *codegen::parse_precision(text); },
-         "the scalar of the march: float (every path) or double (cpu; the GPU paths refuse "
-         "it); default float")
+         "the scalar of the march: float or double (every path; GLSL refuses, by name, what it "
+         "lacks in double: sin and the other transcendentals, tests other than sign and "
+         "taylor); default float")
       ->check(CLI::IsMember(codegen::precision_names()));
 }
 
@@ -113,7 +114,8 @@ void add_arithmetic_flags(CLI::App& cmd, std::vector<codegen::Precision>& precis
            precisions.clear();
            for (const std::string& n : names) precisions.push_back(*codegen::parse_precision(n));
          },
-         "run the matrix once per scalar, e.g. float,double (the GPU paths skip double)")
+         "run the matrix once per scalar, e.g. float,double (a cell a path cannot run in "
+         "double is listed as refused, with the reason)")
       ->delimiter(',')
       ->check(CLI::IsMember(codegen::precision_names()));
   cmd.add_option("--frame", frame,

@@ -70,7 +70,8 @@ Subcommand add_view_command(CLI::App& app) {
       throw CLI::ValidationError("--gl-api", "applies to a window; --offscreen uses EGL's device");
     if (args.path_options.precision != codegen::Precision::f32)
       throw CLI::ValidationError("--precision",
-                                 "the viewer's paths (glsl, cuda, glsl-compute) march in float only");
+                                 "the viewer marches in float only (render, compare, bench and pareto take "
+                                 "--precision double)");
   });
   return {cmd, [s] {
             s->args.overrides = s->march.resolved();
