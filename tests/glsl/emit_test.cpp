@@ -95,7 +95,7 @@ TEST(GlslEmitter, SceneWithoutShadowsHasNoShadowRay) {
     EXPECT_EQ(count(without, "trace_ray("), 2u);
     EXPECT_EQ(count(with, "trace_ray("), 3u);
     EXPECT_FALSE(contains(without, "Ray shadow"));
-    EXPECT_TRUE(contains(with, "Ray shadow = Ray(o, to * (1.0 / reach), vec3(0.0), 0.0);"));
+    EXPECT_TRUE(contains(with, "Ray shadow = Ray(o, to * (1.0 / reach), real3(0.0), 0.0);"));
     EXPECT_FALSE(contains(without, "@splice"));
   }
 }
