@@ -138,7 +138,37 @@ TEST(UniformBlockOnNvidia, TheDriversStd140OffsetsAreTheHostsForEveryMember) {
   // A frame makes the path's context current on this thread.
   path->render(glsl_test::plan_of("scenes/poster/torus.toml", 16, 9), {});
   glsl_test::expect_driver_std140_offsets_are_the_hosts(path->device());
+  glsl_test::expect_driver_std140_offsets_are_the_hosts(path->device(), codegen::Precision::f64);
 }
+
+// --precision double with the NVIDIA driver (fp64 through GL_ARB_gpu_shader_fp64) against the
+// cpu path in double, on the poster scenes GLSL has in double (blobby's sin is refused), at
+// 320x180, within the agreement limits; the GPU host's log states the figures reached.
+class GlslDoubleOnNvidia : public ::testing::TestWithParam<Variant> {};
+
+TEST_P(GlslDoubleOnNvidia, AgreesWithTheCpuPathInDouble) {
+  ISOTRACE_NVIDIA_PATH_OR_SKIP(probe, GetParam());
+  GlslPathOptions options{GetParam(), gl::Backend::egl, false, 8};
+  options.precision = codegen::Precision::f64;
+  GlslPath path(options);
+  for (const char* scene : {"torus", "three-spheres"}) {
+    const Plan plan = glsl_test::plan_of(std::string("scenes/poster/") + scene + ".toml", 320, 180);
+    const RenderResult r = path.render(plan, RenderRequest{1, 1});
+    EXPECT_EQ(r.frame.metadata.at("precision"), "double");
+    CpuRenderOptions cpu;
+    cpu.progress = false;
+    cpu.double_precision = true;
+    glsl_test::expect_agreement(CpuPath(cpu).render(plan, {}).frame, r.frame,
+                                path.name() + " double (" + path.device() + ") vs cpu double, " +
+                                    scene);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, GlslDoubleOnNvidia,
+                         ::testing::Values(Variant::fragment, Variant::compute),
+                         [](const ::testing::TestParamInfo<Variant>& info) {
+                           return info.param == Variant::fragment ? "fragment" : "compute";
+                         });
 
 // Not a limit but the figures a reader wants beside the agreement: median and std of the GPU
 // time per frame, and the wall time with readback, over 100 frames after 10 of warm-up.

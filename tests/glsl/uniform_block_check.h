@@ -1,7 +1,8 @@
 // The run-time data's std140 layout as the GL driver current on this thread lays it out: every
 // member's offset the driver reports is the one the host packs at (common/codegen/data_layout.h),
 // so the bytes uploaded are the scene the shader reads. Used with llvmpipe (CI) and with the
-// NVIDIA driver (the GPU host).
+// NVIDIA driver (the GPU host). In double too: the block of doubles and dvec3s (32-aligned)
+// that a --precision double program reads.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -12,14 +13,16 @@
 
 namespace isotrace::glsl_test {
 
-inline void expect_driver_std140_offsets_are_the_hosts(const std::string& driver) {
+inline void expect_driver_std140_offsets_are_the_hosts(
+    const std::string& driver, codegen::Precision precision = codegen::Precision::f32) {
   const Plan plan = plan_of("scenes/poster/torus.toml", 64, 36);
   glsl::EmitOptions options;
   options.specialize = codegen::Specialization::runtime;
+  options.precision = precision;
   const codegen::DataTypeRef block = codegen::record_type(
       codegen::kUniformBlock,
-      {{codegen::kSceneSymbol, codegen::scene_data_type_of_core(), ""},
-       {codegen::kParamsSymbol, codegen::param_data_type(plan.params), ""}},
+      {{codegen::kSceneSymbol, codegen::scene_data_type_of_core(precision), ""},
+       {codegen::kParamsSymbol, codegen::param_data_type(plan.params, precision), ""}},
       false);
   const size_t host_size = codegen::size_of(*block, codegen::LayoutRule::std140);
   for (glsl::Variant variant : {glsl::Variant::fragment, glsl::Variant::compute}) {

@@ -16,5 +16,16 @@ TEST(UniformBlock, TheDriversStd140OffsetsAreTheHostsForEveryMember) {
   glsl_test::expect_driver_std140_offsets_are_the_hosts(context->renderer());
 }
 
+TEST(UniformBlock, InDoubleTheDriversStd140OffsetsAreTheHostsForEveryMember) {
+  std::unique_ptr<gl::Context> context;
+  try {
+    context = gl::create_headless_context(gl::Backend::egl);
+  } catch (const Error& e) {
+    GTEST_SKIP() << "no GL 4.5 context through EGL here: " << e.message();
+  }
+  glsl_test::expect_driver_std140_offsets_are_the_hosts(context->renderer(),
+                                                        codegen::Precision::f64);
+}
+
 }  // namespace
 }  // namespace isotrace::glsl
