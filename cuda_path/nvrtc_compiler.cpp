@@ -204,8 +204,8 @@ std::string cache_key(const KernelSource& source, const CompileOptions& options)
   parts.push_back("isotrace-cuda-module-v1");
   parts.push_back(version);
   for (const std::string& o : opts) parts.push_back(o);
-  // A float module's key has no precision part, so the modules cached before --precision
-  // reached this path keep their keys; a double one's has.
+  // The precision, though the text says it too, so that no two precisions can ever share a
+  // module; a part of a double module's key only, so a float key is what it was for its text.
   if (source.precision != codegen::Precision::f32) parts.push_back(codegen::name_of(source.precision));
   parts.push_back(source.file_name);
   parts.push_back(source.text);

@@ -58,6 +58,10 @@ TEST(ModuleCache, SecondCompileHitsAndAnOptionChangeMisses) {
   EXPECT_NE(cache_key(source, fast), first.cache_key);
   EXPECT_NE(cache_key(source, other_arch), first.cache_key);
   EXPECT_NE(cache_key(source, fast), cache_key(source, other_arch));
+  // And the precision, even for the very same text (a double kernel's text differs anyway).
+  KernelSource as_double = source;
+  as_double.precision = codegen::Precision::f64;
+  EXPECT_NE(cache_key(as_double, options), first.cache_key);
 }
 
 TEST(ModuleCache, NoCacheNeitherReadsNorWrites) {
