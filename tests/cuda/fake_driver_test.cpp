@@ -9,6 +9,7 @@
 #include <cstdlib>
 
 #include "common/error.h"
+#include "common/device_scene.h"
 #include "common/march/scene_data.h"
 #include "cuda_path/cuda_path.h"
 #include "cuda_path/device_peaks_query.h"
@@ -59,6 +60,28 @@ class FakeDriver : public ::testing::Test {
   cuda_test::ScratchDir cache;
   CudaOptions options;
 };
+
+// --precision double: the scene that reaches __constant__ memory is core::SceneData<double>,
+// made in double (the parameter 1.1 whole, not 1.1f), and the frame says double.
+TEST_F(FakeDriver, InDoubleTheSceneAndParametersUploadedAreDoubles) {
+  ASSERT_EQ(CudaPath::unavailable_reason(), std::nullopt);
+  fake.declare(kSceneSymbol, sizeof(core::SceneData<double>));
+  fake.declare(kParamsSymbol, sizeof(double) * 2);
+  Plan plan = cuda_test::plan_of("scenes/poster/torus.toml");
+  plan.image = {16, 9};
+  plan.params[0].value = 1.1;
+  CudaOptions f64 = options;
+  f64.precision = codegen::Precision::f64;
+  CudaPath path(f64);
+  const RenderResult r = path.render(plan, RenderRequest{0, 1});
+  EXPECT_EQ(r.frame.metadata.at("precision"), "double");
+  const auto* scene = static_cast<const core::SceneData<double>*>(fake.global(kSceneSymbol));
+  EXPECT_EQ(scene->width, 16);
+  EXPECT_EQ(scene->march.step, plan.march.step);
+  EXPECT_EQ(scene->camera.tan_half_fov_y, make_scene_data<double>(plan).camera.tan_half_fov_y);
+  const auto* params = static_cast<const double*>(fake.global(kParamsSymbol));
+  EXPECT_EQ(params[0], 1.1);
+}
 
 TEST_F(FakeDriver, RenderUploadsTheSceneCoversTheImageAndReadsEveryChannelBack) {
   ASSERT_EQ(CudaPath::unavailable_reason(), std::nullopt);
