@@ -1,6 +1,6 @@
 // The data of a plan's GPU program, described once (common/codegen/data_layout.h): the scene
 // (core::SceneData, field for field as common/march/scene_data.h declares it, so the marcher
-// reads `sc.march.step` in either language) and the scene's parameters (ParamData, one float
+// reads `sc.march.step` in either language) and the scene's parameters (ParamData, one number
 // per parameter, read by the generated surface code as `params.p_<name>`). Every real number
 // of them is of the program's precision (--precision: common/codegen/target.h): float, or
 // double for core::SceneData<double>.
