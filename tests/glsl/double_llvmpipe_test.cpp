@@ -101,6 +101,36 @@ TEST_P(DoubleOnLlvmpipe, DoubleReachesTheToleranceOnTheFarObjectInTheScenesFrame
   EXPECT_GT(f.dt.median, 100 * d.dt.median);
 }
 
+// scenes/hard/cancellation.toml ((x - 1)^10 - 1e-3 written out expanded: eleven terms up to
+// 252 x^5 that cancel to 1e-3 at the roots): in float the sum is known to about 1e-5 there, so
+// every refiner lands 7 to 9 tolerances off at p99 (docs/methods.md); in double the terms'
+// rounding is 1e-13 and the march reaches the tolerance (seen on llvmpipe at 96x54, both
+// variants: double |dt| median 6.7e-8, p99 2.3e-7, the cpu path's in double to the digit;
+// float median 2.2e-5, p99 9.1e-5).
+TEST_P(DoubleOnLlvmpipe, DoubleReachesTheToleranceOnTheCancellationCaseAndFloatDoesNot) {
+  if (auto why = glsl_unavailable_reason(gl::Backend::egl)) GTEST_SKIP() << *why;
+  const Plan plan = make_plan(scene_at("scenes/hard/cancellation.toml", 96, 54));
+  reference::ReferenceOptions ro;
+  ro.threads = 2;
+  const ReferenceImage ref = render_reference(plan, ro);
+  const auto accuracy = [&](codegen::Precision p) {
+    GlslPath path(double_options(GetParam(), p));
+    return measure_accuracy(path.render(plan, {}).frame, ref, accuracy_options_for(plan),
+                            reference_probe(plan, ro));
+  };
+  const AccuracyReport d = accuracy(codegen::Precision::f64);
+  const AccuracyReport f = accuracy(codegen::Precision::f32);
+  const double tolerance = plan.march.tolerance;
+  std::printf("  cancellation, %s: double |dt| median %.3g p99 %.3g; float median %.3g p99 %.3g\n",
+              std::string(glsl::name_of(GetParam())).c_str(), d.dt.median, d.dt.p99, f.dt.median,
+              f.dt.p99);
+  ASSERT_GT(d.reference_roots, d.pixels / 5);
+  EXPECT_LE(d.dt.p99, tolerance);
+  EXPECT_EQ(d.wrong_roots + d.early_hits + d.missed_roots + d.false_hits, 0u);
+  EXPECT_GT(f.dt.p99, 5 * tolerance);
+  EXPECT_GT(f.dt.median, 100 * d.dt.median);
+}
+
 // The refusals, word for word: a scene whose f needs a transcendental function (the poster's
 // blobby has sin and cos), and an interval test the twin has in float only.
 TEST_P(DoubleOnLlvmpipe, WhatGlslLacksInDoubleIsRefusedByName) {
