@@ -6,8 +6,9 @@
 # scene and size: the floor and which peak binds it (FP32, SFU or bytes; the card's peaks read
 # from the device), each path's median GPU ms and the share of the floor it reaches, cuda over
 # glsl-compute in both math modes, the back-to-back per-frame time and the empty-kernel
-# overhead, and the cuda kernel's registers and occupancy from ptxas. CSV, JSON, Markdown and
-# logs go to $OUT/floors.tgz.
+# overhead, and the cuda kernel's registers and occupancy from ptxas; then the frame-time
+# coefficient of variation over 1000 frames (poster scenes, 1920x1080, cuda and glsl-compute).
+# CSV, JSON, Markdown and logs go to $OUT/floors.tgz.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out="${OUT:-$PWD/gpu-floors-out}"
@@ -26,6 +27,29 @@ timeout "${GPU_FLOORS_TIMEOUT:-330}" "$iso" bench "${scenes[@]}" --paths cuda,gl
 timeout "${GPU_FLOORS_TIMEOUT:-200}" "$iso" bench "${scenes[@]}" --paths cuda --fast-math \
   --sizes "$sizes" --no-accuracy --warmup 5 --frames "$frames" --quiet -o "$res/floors-fast" \
   >"$res/floors-fast.log" 2>&1 || tail -n 5 "$res/floors-fast.log"
+# Frame-time stability (issue 16's target: coefficient of variation at most 2 % over 1000
+# frames): the poster scenes at 1920x1080, 1000 frames each on cuda and glsl-compute.
+timeout "${GPU_FLOORS_COV_TIMEOUT:-150}" "$iso" bench scenes/poster/three-spheres.toml \
+  scenes/poster/torus.toml scenes/poster/blobby.toml --paths cuda,glsl-compute --sizes 1920x1080 \
+  --no-accuracy --warmup 20 --frames "${GPU_FLOORS_COV_FRAMES:-1000}" --quiet -o "$res/cov" \
+  >"$res/cov.log" 2>&1 || tail -n 5 "$res/cov.log"
+tar czf "$out/floors.tgz" -C "$res" .
+python3 - "$res/cov.csv" <<'PY' | tee "$res/cov.txt"
+import csv, sys
+try:
+    rows = list(csv.DictReader(open(sys.argv[1])))
+except OSError:
+    sys.exit("no cov.csv: the 1000-frame bench did not finish (see cov.log)")
+print(f'{"scene":14} {"path":13} {"frames":>6} {"gpu mean ms":>11} {"gpu std ms":>10} {"CoV %":>6} {"p95/p50":>7}')
+for r in rows:
+    try:
+        mean, std = float(r["gpu_mean_ms"]), float(r["gpu_std_ms"])
+        p50, p95 = float(r["gpu_p50_ms"]), float(r["gpu_p95_ms"])
+    except (KeyError, ValueError):
+        print(f'{r.get("scene", "?"):14} {r.get("path", "?"):13} n/a {r.get("error", "")}')
+        continue
+    print(f'{r["scene"]:14} {r["path"]:13} {r["gpu_n"]:>6} {mean:11.4f} {std:10.4f} {100 * std / mean:6.2f} {p95 / p50:7.3f}')
+PY
 tar czf "$out/floors.tgz" -C "$res" .
 python3 - "$res/floors.csv" "$res/floors-fast.csv" "$res/device.txt" <<'PY' | tee "$res/table.txt"
 import csv, sys

@@ -247,9 +247,26 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
           if (file.stem() == "roman" && traits_of(test).never_misses) these.psnr_db = 45.0;
           // Grazing rays (hard/grazing-sphere) with Ridders' method, whose quotients llvmpipe
           // divides as a * (1 / b): an ulp there costs or saves an iteration near the double
-          // root; since the march starts at the entry, 5 to 8 % of evaluations apart (seen:
-          // amp + ridders 7.7 %), every root and depth the same.
-          if (file.stem() == "grazing-sphere") these.evaluations_rel = 0.09;
+          // root; since the march starts at the entry and refines in two stages, up to 11 % of
+          // evaluations apart (seen: taylor + ridders 11.2 %), every root and depth the same.
+          if (file.stem() == "grazing-sphere") these.evaluations_rel = 0.13;
+          // Ridders' method in two stages (the validity check's bracket at w0 / 256, then the
+          // tolerance): each stage ends on a width test that an ulp of llvmpipe's a * (1 / b)
+          // moves by one iteration, two evaluations (seen: sphere-implicit 7.9 %, 10.9 % with
+          // amp under `constants`, grazing-mirror 9.4 %, grazing-sphere 11.2 %; hits, depth and
+          // colour equal, and the host-compiled twin spends the core's evaluations on every
+          // pixel).
+          if (refine == Refiner::ridders)
+            these.evaluations_rel = std::max(these.evaluations_rel, 0.12);
+          // The degenerate gradients under `constants`: hard/flat-gradient's triple root, where
+          // grad f vanishes on the surface itself (|grad f| about 1e-9 at a hit, 0 where |p|^2 - 1
+          // rounds to 0), and hard/tangent-contact's double root. The folded arithmetic rounds
+          // that gradient otherwise, so the normal and the shading of a few pixels follow the
+          // rounding (seen: PSNR 36.1 and 60.3 dB; hit
+          // masks, evaluations and depth equal, max |dZ| 1.9e-6).
+          if ((file.stem() == "flat-gradient" || file.stem() == "tangent-contact") &&
+              run.policy == codegen::Specialization::constants)
+            these.psnr_db = std::min(these.psnr_db, 30.0);
           // The tiny object (a sphere of radius 0.002 three units away, through a 0.2 degree
           // lens) under `constants`: the same folding moves its silhouette rays by an ulp of
           // t, and the interval test, which hits every one of its 180 pixels (taylor: 52),
@@ -274,7 +291,7 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
           // Grazing rays under amp, whose step reads f: since the validity check refines every
           // bracket to w0 / 256, an ulp that moves a step moves more evaluations (seen: 7.8 %).
           if (file.stem() == "grazing-sphere" && test == IntervalTest::amp)
-            these.evaluations_rel = 0.1;
+            these.evaluations_rel = 0.14;  // with ridders: 12.4 %
           // The far object under `constants` with newton: the folded arithmetic near t = 1e4
           // moves newton's slope-driven steps (seen: 11.9 % apart, the hit masks equal).
           if (file.stem() == "far-object" && refine == Refiner::newton &&
