@@ -1,20 +1,21 @@
 #!/usr/bin/env bash
 # On the GPU host, from the repository root with bundle/ beside it (docs/gpu-host.md), issue 14's
 # arithmetic figures, each row with the reference's error columns:
-#   1. the poster scenes at 1920x1080 (taylor + ridders, their own step), cuda in each math mode
-#      (--cuda-math precise | fmad | fast) and glsl-compute;
-#   2. float against double (--precisions float,double) at 1920x1080 on cuda, glsl-compute and
-#      glsl, timed as every GPU row is, each row with the reference's error: cuda in double with
-#      fmad and with fast (which leaves double arithmetic as fmad's: the pair shows it), the GLSL
-#      paths in double where GLSL has the scene (blobby's sin is refused: listed under "refused"
-#      in the log and below the table); then the cpu path in double, one frame (its error
-#      columns only: the host's cores are not the GPU);
+#   1. float against double (--precisions float,double) at 1920x1080 on cuda (fmad),
+#      glsl-compute and glsl, the poster scenes (taylor + ridders, their own step), timed as
+#      every GPU row is, each row with the reference's error; the GLSL paths in double where
+#      GLSL has the scene (blobby's sin is refused: listed under "refused" in the log and below
+#      the table);
+#   2. cuda in the other math modes (--cuda-math precise, fast), float; with
+#      GPU_PRECISION_FULL=1 also fast in double (the same double arithmetic as fmad) and the cpu
+#      path in double, one frame (its error columns only);
 #   3. the large-coordinate hard cases (far-object at 1e4, far-object-1e6, far-camera at 1e5) at
 #      640x360 on cuda and glsl-compute, in the surfaces' own frames (the default) and with
 #      --frame global (the behaviour before local frames), in float and in double.
 # Prints one table last: scene, path, cuda math, precision, frame, GPU p50 ms, evaluations per
 # pixel, missed and wrong roots, |dt| median and p99 against the reference. Logs, CSVs and JSON
-# go to $OUT/precision.tgz. About 9 minutes, most of it the host's reference renders.
+# go to $OUT/precision.tgz. About 4 minutes (9 with GPU_PRECISION_FULL=1), most of it the host's
+# reference renders.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out="${OUT:-$PWD/gpu-precision-out}"
@@ -35,23 +36,25 @@ run() {  # $1 name, then isotrace bench arguments
   tar czf "$out/precision.tgz" -C "$res" .  # what was measured survives a lease that runs out
 }
 
-# Each run certifies its reference at 1920x1080 on the host (about 20 s a scene on 16 cores):
-# glsl-compute rides along with the fmad run, so four runs pay for it.
-for math in precise fmad fast; do
-  paths=cuda
-  [[ $math == fmad ]] && paths=cuda,glsl-compute
-  run "poster-cuda-$math" "${poster[@]}" --paths "$paths" --baseline cuda --cuda-math "$math" \
+# Each run certifies its reference at 1920x1080 on the host (about 20 s a scene on 16 cores),
+# so the runs are few: fmad (the default) in float and double on every GPU path in one run,
+# then cuda alone in precise and in fast, float only (fast leaves double arithmetic as fmad's,
+# so its double rows would repeat fmad's; GPU_PRECISION_FULL=1 runs them anyway, and the cpu
+# path in double at this size).
+run poster-double-fmad "${poster[@]}" --paths cuda,glsl-compute,glsl --baseline cuda \
+  --cuda-math fmad --precisions float,double --tests taylor --refiners ridders \
+  --sizes 1920x1080 --warmup 5 --frames "$frames"
+for math in precise fast; do
+  run "poster-cuda-$math" "${poster[@]}" --paths cuda --baseline cuda --cuda-math "$math" \
     --tests taylor --refiners ridders --sizes 1920x1080 --warmup 5 --frames "$frames"
 done
-for math in fmad fast; do
-  paths=cuda
-  [[ $math == fmad ]] && paths=cuda,glsl-compute,glsl
-  run "poster-double-$math" "${poster[@]}" --paths "$paths" --baseline cuda --cuda-math "$math" \
+if [[ "${GPU_PRECISION_FULL:-0}" == 1 ]]; then
+  run poster-double-fast "${poster[@]}" --paths cuda --baseline cuda --cuda-math fast \
     --precisions float,double --tests taylor --refiners ridders --sizes 1920x1080 --warmup 5 \
     --frames "$frames"
-done
-run poster-cpu-double "${poster[@]}" --paths cpu --baseline cpu --precision double \
-  --tests taylor --refiners ridders --sizes 1920x1080 --warmup 0 --frames 1
+  run poster-cpu-double "${poster[@]}" --paths cpu --baseline cpu --precision double \
+    --tests taylor --refiners ridders --sizes 1920x1080 --warmup 0 --frames 1
+fi
 for frame in local global; do
   run "far-$frame" "${far[@]}" --paths cuda,glsl-compute --baseline cuda --frame "$frame" \
     --precisions float,double --tests taylor --refiners ridders --sizes 640x360 --warmup 5 \
