@@ -39,6 +39,8 @@ class GlProgram {
   void bind_data(const codegen::GpuProgram& program);
 
  private:
+  void check_block_layout(const codegen::GpuProgram& program) const;
+
   Variant variant_;
   codegen::ProgramText source_;
   GLuint program_ = 0;

@@ -82,21 +82,21 @@ GpuProgram describe_program(const Plan& plan, const ProgramOptions& options) {
   return p;
 }
 
-std::vector<std::byte> glsl_uniform_block(const GpuProgram& program) {
+DataTypeRef glsl_uniform_block_type(const GpuProgram& program) {
   const Precision precision = program.options.precision;
   std::vector<DataField> fields = {{kSceneSymbol, scene_data_type_of_core(precision), ""}};
-  std::vector<DataValue> parts = {program.scene_value};
-  if (program.params_type) {
-    fields.push_back({kParamsSymbol, program.params_type, ""});
-    parts.push_back(program.params_value);
-  }
-  if (program.core.extra_rays) {
+  if (program.params_type) fields.push_back({kParamsSymbol, program.params_type, ""});
+  if (program.core.extra_rays)
     fields.push_back({kExtraRaysSymbol, extra_rays_data_type_of_core(precision), ""});
-    parts.push_back(program.extra_rays_value);
-  }
-  const DataTypeRef block = record_type(kUniformBlock, std::move(fields), false);
+  return record_type(kUniformBlock, std::move(fields), false);
+}
+
+std::vector<std::byte> glsl_uniform_block(const GpuProgram& program) {
+  std::vector<DataValue> parts = {program.scene_value};
+  if (program.params_type) parts.push_back(program.params_value);
+  if (program.core.extra_rays) parts.push_back(program.extra_rays_value);
   std::vector<std::byte> out;
-  pack(*block, parts_value(std::move(parts)), LayoutRule::std140, out);
+  pack(*glsl_uniform_block_type(program), parts_value(std::move(parts)), LayoutRule::std140, out);
   return out;
 }
 

@@ -106,6 +106,9 @@ std::optional<std::string> precision_refusal(const Plan& plan, Target target, Pr
 //   CUDA: core::SceneData<R> for the __constant__ symbol `sc`, ParamData for `params` and
 //         core::ExtraRaysData<R> for `rays`, R the program's precision.
 std::vector<std::byte> glsl_uniform_block(const GpuProgram& program);
+// The type those GLSL bytes are laid out from (std140): what a driver's offsets are checked
+// against before the bytes are uploaded (shader_path/gl_program.cpp).
+DataTypeRef glsl_uniform_block_type(const GpuProgram& program);
 std::vector<std::byte> cuda_scene_bytes(const GpuProgram& program);
 std::vector<std::byte> cuda_param_bytes(const GpuProgram& program);  // empty: no parameters
 std::vector<std::byte> cuda_extra_rays_bytes(const GpuProgram& program);  // empty: none

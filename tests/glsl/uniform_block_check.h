@@ -43,4 +43,26 @@ inline void expect_driver_std140_offsets_are_the_hosts(
   }
 }
 
+// How many members of the torus's block (runtime, compute) the driver current on this thread
+// places elsewhere than the host's std140 packing.
+inline size_t driver_std140_mismatches(codegen::Precision precision) {
+  const Plan plan = plan_of("scenes/poster/torus.toml", 64, 36);
+  glsl::EmitOptions options;
+  options.specialize = codegen::Specialization::runtime;
+  options.precision = precision;
+  const codegen::DataTypeRef block = codegen::record_type(
+      codegen::kUniformBlock,
+      {{codegen::kSceneSymbol, codegen::scene_data_type_of_core(precision), ""},
+       {codegen::kParamsSymbol, codegen::param_data_type(plan.params, precision), ""}},
+      false);
+  glsl::GlProgram program(plan, glsl::Variant::compute,
+                          glsl::emit_shader(plan, glsl::Variant::compute, options));
+  size_t mismatches = 0;
+  for (const codegen::LeafOffset& leaf : codegen::leaf_offsets(*block, codegen::LayoutRule::std140)) {
+    const GLint offset = program.uniform_offset(leaf.path.c_str());
+    mismatches += offset >= 0 && size_t(offset) != leaf.offset;
+  }
+  return mismatches;
+}
+
 }  // namespace isotrace::glsl_test

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "common/scene/scene_loader.h"
+#include "tests/support/scene_files.h"
 #include "compare/harness/frame_diff.h"
 #include "compare/paths/path_table.h"
 #include "compare/viewer/cuda_interop_source.h"
@@ -46,7 +47,9 @@ std::unique_ptr<gl::Context> nvidia_gl(std::string& why) {
 }
 
 Plan poster_plan(const std::string& name) {
-  Scene scene = load_scene(std::string(ISOTRACE_SOURCE_DIR) + "/scenes/poster/" + name + ".toml");
+  // Through source_root(): on the GPU host the bundle's scenes are found by $ISOTRACE_SOURCE_DIR.
+  Scene scene = load_scene(
+      (test_support::source_root() / "scenes/poster" / (std::string(name) + ".toml")).string());
   scene.image = {320, 180};
   return make_plan(scene);
 }
