@@ -13,17 +13,27 @@
 
 namespace isotrace::glsl_test {
 
-inline void expect_driver_std140_offsets_are_the_hosts(
-    const std::string& driver, codegen::Precision precision = codegen::Precision::f32) {
-  const Plan plan = plan_of("scenes/poster/torus.toml", 64, 36);
-  glsl::EmitOptions options;
-  options.specialize = codegen::Specialization::runtime;
-  options.precision = precision;
-  const codegen::DataTypeRef block = codegen::record_type(
+// The torus's uniform block (scene and parameters) as the host lays it out.
+inline codegen::DataTypeRef torus_block(const Plan& plan, codegen::Precision precision) {
+  return codegen::record_type(
       codegen::kUniformBlock,
       {{codegen::kSceneSymbol, codegen::scene_data_type_of_core(precision), ""},
        {codegen::kParamsSymbol, codegen::param_data_type(plan.params, precision), ""}},
       false);
+}
+
+inline glsl::EmitOptions runtime_options(codegen::Precision precision) {
+  glsl::EmitOptions options;
+  options.specialize = codegen::Specialization::runtime;
+  options.precision = precision;
+  return options;
+}
+
+inline void expect_driver_std140_offsets_are_the_hosts(
+    const std::string& driver, codegen::Precision precision = codegen::Precision::f32) {
+  const Plan plan = plan_of("scenes/poster/torus.toml", 64, 36);
+  const glsl::EmitOptions options = runtime_options(precision);
+  const codegen::DataTypeRef block = torus_block(plan, precision);
   const size_t host_size = codegen::size_of(*block, codegen::LayoutRule::std140);
   for (glsl::Variant variant : {glsl::Variant::fragment, glsl::Variant::compute}) {
     glsl::GlProgram program(plan, variant, glsl::emit_shader(plan, variant, options));
@@ -47,16 +57,9 @@ inline void expect_driver_std140_offsets_are_the_hosts(
 // places elsewhere than the host's std140 packing.
 inline size_t driver_std140_mismatches(codegen::Precision precision) {
   const Plan plan = plan_of("scenes/poster/torus.toml", 64, 36);
-  glsl::EmitOptions options;
-  options.specialize = codegen::Specialization::runtime;
-  options.precision = precision;
-  const codegen::DataTypeRef block = codegen::record_type(
-      codegen::kUniformBlock,
-      {{codegen::kSceneSymbol, codegen::scene_data_type_of_core(precision), ""},
-       {codegen::kParamsSymbol, codegen::param_data_type(plan.params, precision), ""}},
-      false);
+  const codegen::DataTypeRef block = torus_block(plan, precision);
   glsl::GlProgram program(plan, glsl::Variant::compute,
-                          glsl::emit_shader(plan, glsl::Variant::compute, options));
+                          glsl::emit_shader(plan, glsl::Variant::compute, runtime_options(precision)));
   size_t mismatches = 0;
   for (const codegen::LeafOffset& leaf : codegen::leaf_offsets(*block, codegen::LayoutRule::std140)) {
     const GLint offset = program.uniform_offset(leaf.path.c_str());
