@@ -106,8 +106,9 @@ DataTypeRef scene_data_type(int surfaces, int lights, Precision p) {
        field("background", real3(p)), field("ambient", real(p)),
        field("shadows", i32_type(), "trace shadow rays"),
        field("highlight_invalid", i32_type(), "paint invalid-first rays magenta"),
-       field("light_count", i32_type()), field("lights", array_type(light_type(p), lights)),
-       field("surface_count", i32_type()), field("surfaces", array_type(surface_type(p), surfaces))},
+       field("light_count", i32_type()), field("surface_count", i32_type()),
+       field("lights", array_type(light_type(p), lights)),
+       field("surfaces", array_type(surface_type(p), surfaces))},
       true);
 }
 
@@ -140,7 +141,7 @@ DataValue scene_data_value(const core::SceneData<R>& sd) {
        parts_value({num(m.step), num(m.tolerance), num(m.validity_shrink), num(m.shadow_bias),
                     num(m.max_refine), num(m.max_steps), num(m.max_split)}),
        vec(sd.background), num(sd.ambient), num(sd.shadows), num(sd.highlight_invalid),
-       num(sd.light_count), parts_value(std::move(lights)), num(sd.surface_count),
+       num(sd.light_count), num(sd.surface_count), parts_value(std::move(lights)),
        parts_value(std::move(surfaces))});
 }
 
