@@ -52,6 +52,15 @@ TEST(DataLayout, TheCLayoutOfSceneDataIsTheCoresStructFieldForField) {
 
 // --precision double: the same description with f64 and dvec3 leaves is core::SceneData<double>
 // byte for byte (what the cuda path's double kernel reads from __constant__ memory).
+size_t leaf_bytes(const LeafOffset& leaf) {
+  switch (leaf.kind) {
+    case DataType::Kind::f64: return 8;
+    case DataType::Kind::dvec3: return 24;
+    case DataType::Kind::vec3: return 12;
+    default: return 4;
+  }
+}
+
 TEST(DataLayout, InDoubleTheCLayoutIsSceneDataOfDoubleAndEveryScenesBytesAreMakeSceneDatas) {
   using core::SceneData;
   const DataType& t = *scene_data_type_of_core(Precision::f64);
@@ -77,7 +86,12 @@ TEST(DataLayout, InDoubleTheCLayoutIsSceneDataOfDoubleAndEveryScenesBytesAreMake
     std::vector<std::byte> packed;
     pack(t, scene_data_value(data), LayoutRule::c, packed);
     ASSERT_EQ(packed.size(), sizeof data) << file;
-    EXPECT_EQ(std::memcmp(packed.data(), &data, sizeof data), 0) << file;
+    // Member by member: the struct's padding bytes are not values (a copy need not keep them).
+    for (const LeafOffset& leaf : leaf_offsets(t, LayoutRule::c))
+      EXPECT_EQ(std::memcmp(packed.data() + leaf.offset,
+                            reinterpret_cast<const char*>(&data) + leaf.offset, leaf_bytes(leaf)),
+                0)
+          << file << ": " << leaf.path;
     ++scenes;
   }
   EXPECT_GE(scenes, 10);
