@@ -32,22 +32,21 @@ nvidia-smi --query-gpu=name,driver_version,clocks.max.sm,clocks.max.mem --format
 summary=()
 for i in "${!stages[@]}"; do
   name="${stages[$i]}"
+  stage_out="$(mktemp -d)"
   case "$name" in
-    tests) cmd=(bundle/gpu-run.sh --no-bench --out) ;;  # its folder follows
-    robust) cmd=(bash scripts/gpu-robust-tests.sh) ;;
-    *) cmd=(bash "scripts/gpu-$name.sh") ;;
+    tests) script=bundle/gpu-run.sh cmd=(bundle/gpu-run.sh --no-bench --out "$stage_out") ;;
+    robust) script=scripts/gpu-robust-tests.sh cmd=(bash "$script") ;;
+    *) script="scripts/gpu-$name.sh" cmd=(bash "$script") ;;
   esac
-  if [[ "$name" != tests && ! -f "${cmd[1]}" ]]; then summary+=("$name: no script ${cmd[1]}"); continue; fi
+  if [[ ! -f "$script" ]]; then summary+=("$name: no script $script"); continue; fi
   left=$((deadline - SECONDS))
   remaining=$((${#stages[@]} - i))
   share_var="STAGE_SECONDS_$name"
   share="${!share_var:-$((left / remaining))}"
   ((share > left)) && share=$left
   if ((share < 20)); then summary+=("$name: not run (${left} s left)"); continue; fi
-  stage_out="$(mktemp -d)"
   echo "=== $name (at most $share s)"
   start=$SECONDS
-  [[ "$name" == tests ]] && cmd+=("$stage_out")
   OUT="$stage_out" timeout --kill-after=10 "$share" "${cmd[@]}" >"$stage_out/stdout.txt" 2>&1
   rc=$?
   tail -n "${GPU_SESSION_TAIL:-25}" "$stage_out/stdout.txt"
