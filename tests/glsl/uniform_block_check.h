@@ -7,19 +7,20 @@
 
 #include <gtest/gtest.h>
 
+#include "common/codegen/program.h"
 #include "common/codegen/program_data.h"
 #include "glsl_test_support.h"
 #include "shader_path/gl_program.h"
 
 namespace isotrace::glsl_test {
 
-// The torus's uniform block (scene and parameters) as the host lays it out.
+// The torus's uniform block as the host packs it: the type the GL path uploads from.
 inline codegen::DataTypeRef torus_block(const Plan& plan, codegen::Precision precision) {
-  return codegen::record_type(
-      codegen::kUniformBlock,
-      {{codegen::kSceneSymbol, codegen::scene_data_type_of_core(precision), ""},
-       {codegen::kParamsSymbol, codegen::param_data_type(plan.params, precision), ""}},
-      false);
+  codegen::ProgramOptions o;
+  o.target = codegen::Target::glsl_compute;
+  o.specialize = codegen::Specialization::runtime;
+  o.precision = precision;
+  return codegen::glsl_uniform_block_type(codegen::describe_program(plan, o));
 }
 
 inline glsl::EmitOptions runtime_options(codegen::Precision precision) {
