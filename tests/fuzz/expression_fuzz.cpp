@@ -1,7 +1,8 @@
 // Expression text -> parser -> printer -> simplifier (the DAG) -> lowered program. Checked:
 // errors point inside the text; print_ast's text parses back to the same tree; the lowered
 // program is well formed; and the simplified program computes what the tree says, wherever
-// the tree's own arithmetic stays finite (the simplifier's one promise, common/expr/simplify.cpp).
+// the tree's own arithmetic stays finite and well conditioned (the simplifier's one promise,
+// common/expr/simplify.cpp).
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -23,50 +24,153 @@ struct Point {
 const Point kPoints[] = {{{0.37, -1.21, 0.83, 0, 0, 1}, {1.3, 0.45, -0.7}},
                          {{1.7, 0.29, -0.64, 0, 1, 0}, {0.8, 2.25, 3.1}}};
 
-// The tree's value as written (no simplification), and the largest magnitude met on the way;
-// NaN when any step leaves the finite numbers, or underflows: a product, quotient, power or
-// exponential of non-zero operands that comes out zero or subnormal. Past an underflow the
-// order of operations decides the result (x^-21610 taken as 1/x^21610 is inf where pow gives
-// 0), and the simplifier promises its values only up to rounding, which assumes neither.
-double eval_tree(const Ast& root, const Point& p, double& magnitude) {
+// What rounding may change in a value: `error` bounds, to first order, how far any evaluation
+// that rounds differently from the tree (folded constants, reassociated sums, x^201 expanded
+// into multiplications) can land from the tree's value, propagated through each operation's
+// derivative. Where that bound stops being small against the operand (an argument of tan known
+// only to 1e30, a divisor known to less than its own size, floor or sign at their jump), no
+// evaluation order is more right than another and the two values are not compared.
+struct Value {
+  double value;
+  double error;
+};
+constexpr double kUnit = 0x1p-53;  // the unit roundoff of double
+constexpr double kSmall = 1e-3;    // the largest relative operand error first order trusts
+
+// The error of n = op(a, b) from the operands' errors, plus the rounding of n itself; NaN where
+// the result is not determined by the operands to within rounding.
+double propagate(Op op, const Value& a, const Value& b, double n) {
+  const double ea = a.error, eb = b.error, va = std::fabs(a.value), vb = std::fabs(b.value);
+  const bool exact = ea == 0.0 && eb == 0.0;
+  double rounding = 8 * kUnit * std::fabs(n);  // libm's transcendentals and one reordering
+  double e = NAN;
+  switch (op) {
+    case Op::add:
+    case Op::sub:
+      e = ea + eb;
+      break;
+    case Op::mul:
+      e = vb * ea + va * eb + ea * eb;
+      break;
+    case Op::div:
+      if (eb <= kSmall * vb) e = (ea + std::fabs(n) * eb) / (vb - eb);
+      break;
+    case Op::neg:
+    case Op::abs:
+      e = ea;
+      rounding = 0;
+      break;
+    case Op::min:
+    case Op::max:
+      e = std::max(ea, eb);
+      rounding = 0;
+      break;
+    case Op::pow: {
+      // An integer power may be expanded into |b| multiplications, each rounding once.
+      if (b.value == std::round(b.value)) rounding *= 1 + std::min(std::fabs(b.value), 1e6) / 4;
+      if (exact) {
+        e = 0;
+      } else if (a.value > 0 && ea <= kSmall * va) {
+        const double relative = vb * ea / (va - ea) + std::fabs(std::log(va)) * eb;
+        if (relative <= kSmall) e = std::fabs(n) * std::expm1(relative);
+      } else if (a.value < 0 && eb == 0 && ea <= kSmall * va) {
+        const double relative = vb * ea / (va - ea);
+        if (relative <= kSmall) e = std::fabs(n) * std::expm1(relative);
+      }
+      break;
+    }
+    case Op::sin:
+    case Op::cos:
+      e = std::min(ea, 2.0);
+      break;
+    case Op::tan:
+      if (ea <= kSmall && ea * std::fabs(n) <= kSmall) e = (1 + n * n) * ea * (1 + 4 * kSmall);
+      break;
+    case Op::asin:
+    case Op::acos:
+      if (va + ea < 1 && ea <= kSmall * (1 - va)) e = ea / std::sqrt(1 - (va + ea) * (va + ea));
+      break;
+    case Op::atan:
+      e = ea;
+      break;
+    case Op::atan2: {
+      const double r = std::hypot(a.value, b.value);
+      const bool cut = b.value < 0 && va <= ea && ea > 0;  // the jump from pi to -pi
+      if (!cut && std::max(ea, eb) <= kSmall * r) e = (ea + eb) / (r * (1 - 2 * kSmall));
+      break;
+    }
+    case Op::exp:
+      e = std::fabs(n) * std::expm1(ea);
+      break;
+    case Op::log:
+      if (ea <= kSmall * va) e = ea / (va - ea);
+      break;
+    case Op::sqrt:
+      if (ea == 0 || a.value - ea >= 0) e = ea == 0 ? 0 : std::min(ea / std::sqrt(va), std::sqrt(ea));
+      break;
+    case Op::floor:
+      if (std::floor(a.value - ea) == std::floor(a.value + ea)) e = 0;
+      rounding = 0;
+      break;
+    case Op::sign:
+      if (ea == 0 || ea < va) e = 0;
+      rounding = 0;
+      break;
+    case Op::constant:
+    case Op::input:
+    case Op::param:
+      e = 0;
+      break;
+  }
+  return e + rounding;
+}
+
+// The tree's value as written (no simplification), its error bound, and the largest magnitude
+// met on the way; NaN when any step leaves the finite numbers, when rounding alone could change
+// the result beyond first order (propagate), or when a step underflows: a product, quotient,
+// power or exponential of non-zero operands that comes out zero or subnormal. Past an
+// underflow the order of operations decides the result (x^-21610 taken as 1/x^21610 is inf
+// where pow gives 0), and the simplifier promises its values only up to rounding.
+Value eval_tree(const Ast& root, const Point& p, double& magnitude) {
   struct Visit {
     const Ast* n;
     bool done;
   };
   std::vector<Visit> todo{{&root, false}};
-  std::vector<double> values;
+  std::vector<Value> values;
   bool finite = true;
   while (!todo.empty()) {
     const Visit v = todo.back();
     todo.pop_back();
     const Ast& n = *v.n;
-    double value = 0;
+    Value value{0.0, 0.0};
     if (n.op == Op::constant) {
-      value = n.value;
+      value.value = n.value;
     } else if (n.op == Op::input) {
-      value = p.in[n.index];
+      value.value = p.in[n.index];
     } else if (n.op == Op::param) {
-      value = p.params[n.index];
+      value.value = p.params[n.index];
     } else if (!v.done) {
       todo.push_back({&n, true});
       for (std::size_t i = n.args.size(); i-- > 0;) todo.push_back({n.args[i].get(), false});
       continue;
     } else {
-      const double b = n.args.size() > 1 ? values.back() : 0.0;
+      const Value b = n.args.size() > 1 ? values.back() : Value{0.0, 0.0};
       if (n.args.size() > 1) values.pop_back();
-      const double a = values.back();
+      const Value a = values.back();
       values.pop_back();
-      value = apply_op<double>(n.op, a, b);
+      value.value = apply_op<double>(n.op, a.value, b.value);
+      value.error = propagate(n.op, a, b, value.value);
       const bool scales = n.op == Op::mul || n.op == Op::div || n.op == Op::pow || n.op == Op::exp;
-      if (scales && std::fabs(value) < std::numeric_limits<double>::min() && a != 0.0 &&
-          (n.op != Op::mul || b != 0.0))
+      if (scales && std::fabs(value.value) < std::numeric_limits<double>::min() && a.value != 0.0 &&
+          (n.op != Op::mul || b.value != 0.0))
         finite = false;
     }
-    finite = finite && std::isfinite(value);
-    if (std::isfinite(value)) magnitude = std::max(magnitude, std::fabs(value));
+    finite = finite && std::isfinite(value.value) && std::isfinite(value.error);
+    if (std::isfinite(value.value)) magnitude = std::max(magnitude, std::fabs(value.value));
     values.push_back(value);
   }
-  return finite ? values.back() : NAN;
+  return finite ? values.back() : Value{NAN, NAN};
 }
 
 void check_program(const Program& p) {
@@ -116,7 +220,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Evaluator<double> evaluator(program);
   for (const Point& p : kPoints) {
     double magnitude = 0.0;
-    const double expected = eval_tree(*ast, p, magnitude);
+    const Value tree = eval_tree(*ast, p, magnitude);
+    const double expected = tree.value;
     if (!std::isfinite(expected)) continue;
     double got = 0.0;
     evaluator.run(p.in, p.params, &got);
@@ -124,8 +229,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (std::isfinite(v)) magnitude = std::max(magnitude, std::fabs(v));
     // Folding constants and expanding integer powers round differently from the tree; the
     // error is relative to the largest value met, as cancellation makes a small result carry
-    // the error of large terms.
-    if (!(std::fabs(got - expected) <= 1e-9 * std::max(1.0, magnitude)))
+    // the error of large terms, or the tree's own error bound where an operation amplifies it.
+    const double tolerance = std::max(1e-9 * std::max(1.0, magnitude), 4 * tree.error);
+    if (!(std::fabs(got - expected) <= tolerance))
       fuzz::finding("simplified value " + std::to_string(got) + " differs from the tree's " +
                     std::to_string(expected) + " for: " + printed);
   }
