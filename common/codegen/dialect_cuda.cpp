@@ -40,6 +40,7 @@ Dialect cuda_dialect_of(Precision precision) {
           .inputs = {"p.x", "p.y", "p.z", "d.x", "d.y", "d.z"},
           .param = "params.{field}",
           .ops = {},  // filled from the list below
+          .missing_op_reason = {},  // CUDA spells every op in both precisions
           .range_type = spell("{G}"),
           .range_ctor = spell("{G}{{0}, {1}}"),
           .affine_type = spell("{A}"),
@@ -102,6 +103,8 @@ Dialect cuda_dialect_of(Precision precision) {
           .pixel_rays_call =
               "  const isotrace::core::PixelResult<Real> px =\n"
               "      isotrace::core::render_pixel_rays<kTest, kRefine>(sc, rays, surfaces, i, j);\n",
+          .double_tests = {},  // every interval test; GLSL in double narrows it
+          .double_tests_reason = {},
   };
   // No signf in CUDA; operands are plain names, so repeating {0} evaluates nothing twice.
   const std::string sign =

@@ -24,6 +24,7 @@ Dialect glsl_float_dialect() {
           .inputs = {"p.x", "p.y", "p.z", "d.x", "d.y", "d.z"},
           .param = "params.{field}",
           .ops = {},  // filled from the list below
+          .missing_op_reason = {},  // set below where the precision lacks an op
           .range_type = "Range",
           .range_ctor = "Range({0}, {1})",
           .affine_type = "Affine",
@@ -62,6 +63,8 @@ Dialect glsl_float_dialect() {
           .extra_rays_preamble = "",
           .extra_rays_templates = {"glsl/secondary.glsl", "glsl/supersample.glsl"},
           .pixel_rays_call = "  return render_pixel_rays(i, j);\n",
+          .double_tests = {},  // every interval test; narrowed below in double
+          .double_tests_reason = {},
       },
       {
           {expr::Op::add, "{0} + {1}"},

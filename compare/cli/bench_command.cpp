@@ -16,6 +16,7 @@
 #include "compare/report/html_page.h"
 #include "compare/report/summary_json.h"
 #include "compare/cli/data_dir.h"
+#include "compare/cli/number_flags.h"
 #include "compare/report/poster_table.h"
 #include "compare/cli/warnings.h"
 #include "compare/report/text_file.h"
@@ -89,6 +90,7 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress,
   warnings.add(sweep_warnings(spec.scenes, spec.tests, spec.steps));
   if (warnings.stop("nothing was rendered")) return WarningReport::exit_code();
   for (const std::string& s : args.sizes) spec.sizes.push_back(parse_image_size(s));
+  spec.samples = args.samples;
   spec.registry = path_table_registry();
   spec.paths = split_list(args.paths);
   if (spec.paths.empty()) throw Error("no path named", {}, "--paths");
@@ -127,7 +129,7 @@ int run_bench_merge(const BenchMergeArgs& args, std::ostream& out) {
 Subcommand add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "bench", "time a matrix of scenes x paths x tests x refiners x steps x sizes (CSV, JSON)");
+      "bench", "time a matrix of scenes x paths x tests x refiners x steps x sizes x samples (CSV, JSON)");
   cmd->add_option("scenes", args->scenes, "scene files (TOML)");
   cmd->add_flag("--poster", args->poster,
                 "the poster's experiment: its three scenes x every interval test that applies x bisection|ridders, and taylor x the other refiners");
@@ -137,6 +139,12 @@ Subcommand add_bench_command(CLI::App& app) {
   add_method_list_flags(*cmd, args->tests, args->refiners, args->steps, "each scene's");
   cmd->add_option("--sizes", args->sizes, "WIDTHxHEIGHT sizes (default: each scene's)")
       ->delimiter(',');
+  // Checked with the scene's own image.samples rule when each cell is made (apply_overrides).
+  cmd->add_option("--samples", args->samples,
+                  "rays per pixel, e.g. 1,4: n x n in a fixed rotated grid, 1 to 64 (default: "
+                  "each scene's image.samples)")
+      ->delimiter(',')
+      ->check(whole_number_from(1));
   cmd->add_option("--baseline", args->baseline,
                   "path every row is diffed against (default: cpu when it can run)");
   add_frame_flags(*cmd, args->warmup, args->frames);

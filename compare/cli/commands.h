@@ -57,6 +57,7 @@ struct BenchArgs {
   std::vector<std::string> tests, refiners;  // empty: each scene's own
   std::vector<double> steps;                 // empty: each scene's own
   std::vector<std::string> sizes;            // WIDTHxHEIGHT; empty: each scene's own
+  std::vector<int> samples;  // --samples: rays per pixel, a matrix dimension
   std::string baseline;                      // empty: cpu when it can run
   std::string output;                        // FILE_PREFIX: .csv, .json (and .md for --poster)
   bool poster = false;                       // the poster's experiment (bench_matrix.h)

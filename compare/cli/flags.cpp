@@ -21,14 +21,14 @@ Overrides MarchFlags::resolved() const {
 }
 
 void add_march_flags(CLI::App& cmd, MarchFlags& flags, bool with_size) {
-  if (with_size) {
+  if (with_size)
     cmd.add_option("--size", flags.size, "image size, WIDTHxHEIGHT (overrides [image])");
-    // Checked with the scene's own image.samples rule (apply_overrides), so both say the same.
-    cmd.add_option("--samples", flags.overrides.samples,
-                   "rays per pixel, n x n in a fixed rotated grid: 1, 4, 9, ..., 64 "
-                   "(overrides image.samples)")
-        ->check(whole_number_from(1));
-  }
+  // Checked with the scene's own image.samples rule (apply_overrides), so both say the same.
+  // The viewer takes it too: its window sets the size, not the rays per pixel.
+  cmd.add_option("--samples", flags.overrides.samples,
+                 "rays per pixel, n x n in a fixed rotated grid: 1, 4, 9, ..., 64 "
+                 "(overrides image.samples)")
+      ->check(whole_number_from(1));
   cmd.add_option("--step", flags.overrides.step, "marching step in t (overrides march.step)")
       ->check(positive_number());
   cmd.add_option("--test", flags.overrides.test, "interval test")

@@ -50,30 +50,35 @@ std::vector<Cell> plan_cells(const BenchSpec& spec, std::vector<std::string>& re
   for (size_t s = 0; s < scenes.size(); ++s)
     for (const auto& [test, refine] : methods)
       for (const auto& step : or_keep(spec.steps))
-        for (const auto& size : or_keep(spec.sizes)) {
-          Overrides o;
-          if (test) o.test = *test;
-          if (refine) o.refine = *refine;
-          o.frame = spec.frame;
-          if (step) o.step = *step;
-          if (size) o.width = size->width, o.height = size->height;
-          Scene scene = scenes[s];
-          apply_overrides(scene, o);
-          if (std::optional<Error> refused_by = test_refusal_error(scene.march.test, compiled[s])) {
-            if (!first_refusal) first_refusal = refused_by;
-            const std::string line = scene.name + ": " + std::string(name_of(scene.march.test)) +
-                                     " left out: " + refused_by->message();
-            if (std::find(refused.begin(), refused.end(), line) == refused.end())
-              refused.push_back(line);
-            continue;
+        for (const auto& size : or_keep(spec.sizes))
+          for (const auto& samples : or_keep(spec.samples)) {
+            Overrides o;
+            if (test) o.test = *test;
+            if (refine) o.refine = *refine;
+            o.frame = spec.frame;
+            if (step) o.step = *step;
+            if (size) o.width = size->width, o.height = size->height;
+            if (samples) o.samples = *samples;
+            Scene scene = scenes[s];
+            apply_overrides(scene, o);
+            if (std::optional<Error> refused_by =
+                    test_refusal_error(scene.march.test, compiled[s])) {
+              if (!first_refusal) first_refusal = refused_by;
+              const std::string line = scene.name + ": " + std::string(name_of(scene.march.test)) +
+                                       " left out: " + refused_by->message();
+              if (std::find(refused.begin(), refused.end(), line) == refused.end())
+                refused.push_back(line);
+              continue;
+            }
+            Cell cell{s, make_plan(scene), ""};
+            const auto opts = cell.plan.options();
+            cell.label = cell.plan.scene_name + " " + opts.at("march.test") + "+" +
+                         opts.at("march.refine") + " step " + opts.at("march.step") + " " +
+                         opts.at("image.width") + "x" + opts.at("image.height");
+            if (cell.plan.image.samples > 1)
+              cell.label += " samples " + std::to_string(cell.plan.image.samples);
+            cells.push_back(std::move(cell));
           }
-          Cell cell{s, make_plan(scene), ""};
-          const auto opts = cell.plan.options();
-          cell.label = cell.plan.scene_name + " " + opts.at("march.test") + "+" +
-                       opts.at("march.refine") + " step " + opts.at("march.step") + " " +
-                       opts.at("image.width") + "x" + opts.at("image.height");
-          cells.push_back(std::move(cell));
-        }
   if (cells.empty() && first_refusal) throw *first_refusal;
   return cells;
 }
@@ -113,6 +118,7 @@ BenchRow row_of(const Cell& cell, const std::string& path, const RenderRequest& 
   row.step = cell.plan.march.step;
   row.width = cell.plan.image.width;
   row.height = cell.plan.image.height;
+  row.samples = cell.plan.image.samples;
   row.warmup = request.warmup;
   row.frames = request.frames;
   row.fps_mean = row.fps_std = row.evals_per_pixel = row.splits_per_pixel =

@@ -43,6 +43,9 @@ struct BenchSpec {
   std::vector<std::pair<std::string, std::string>> extra_methods;
   std::vector<double> steps;
   std::vector<ImageSize> sizes;
+  // Rays per pixel (--samples 1,4): a matrix dimension beside sizes; empty: each scene's
+  // image.samples.
+  std::vector<int> samples;
   RenderRequest request{2, 10};
   PathOptions path_options;
   // The scalars to march in (--precisions float,double): the matrix runs once per entry, its
@@ -75,6 +78,7 @@ struct BenchRow {
   std::string test, refine;
   double step = 0;
   int width = 0, height = 0;
+  int samples = 1;  // rays per pixel (image.samples, --samples)
   int warmup = 0, frames = 0;
   stats::Distribution gpu_ms, wall_ms;  // n == 0 when the row failed
   // Non-empty when the GPU clock does not bracket this path's work (gpu_clock.h): the GPU
@@ -111,6 +115,12 @@ struct BenchRow {
 
   bool ok() const { return error.empty(); }
   std::string configuration() const { return test + " + " + refine; }
+  // "1920x1080", or "1920x1080, 4 samples" where a pixel takes several rays.
+  std::string size_label() const {
+    std::string s = std::to_string(width) + "x" + std::to_string(height);
+    if (samples > 1) s += ", " + std::to_string(samples) + " samples";
+    return s;
+  }
 };
 
 struct BenchResult {

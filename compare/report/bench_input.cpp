@@ -177,6 +177,8 @@ BenchRow row(const Reader& r) {
   row.step = r.number("step");
   row.width = r.whole<int>("width");
   row.height = r.whole<int>("height");
+  // Files written before --samples have no such key: one ray per pixel.
+  row.samples = r.has("samples") ? r.whole<int>("samples") : 1;
   row.warmup = r.whole<int>("warmup");
   row.frames = r.whole<int>("frames");
   row.baseline = r.text("baseline");

@@ -27,7 +27,7 @@ std::string path_section(const BenchResult& result, const std::string& path) {
     if (r.path != path) continue;
     device = r.device;
     if (!r.gpu_time_na.empty()) na = r.gpu_time_na;
-    const std::string size = std::to_string(r.width) + "x" + std::to_string(r.height);
+    const std::string size = r.size_label();
     if (!r.ok()) {
       t.add({r.scene, r.configuration(), sig(r.step), size, "failed: " + r.error, "-", "-", "-",
              "-", "-", "-", "-", "-", "-"});

@@ -80,6 +80,7 @@ std::vector<std::string> csv_cells(const BenchRow& r) {
       sig(r.step),
       std::to_string(r.width),
       std::to_string(r.height),
+      std::to_string(r.samples),
       std::to_string(r.warmup),
       std::to_string(r.frames),
       r.cuda_math,
@@ -156,7 +157,7 @@ nlohmann::json json_peaks(const DevicePeaks& p) {
 const std::vector<std::string>& bench_csv_columns() {
   const std::vector<std::string> columns = {
       "scene",       "path",           "device",        "test",
-      "refine",      "step",           "width",         "height",
+      "refine",      "step",           "width",         "height",        "samples",
       "warmup",      "frames",         "cuda_math",     "gl_work_group",
       "specialize",  "precision",   "frame",       "gpu_n",       "gpu_mean_ms",    "gpu_std_ms",    "gpu_p50_ms",
       "gpu_p95_ms",  "wall_n",         "wall_mean_ms",  "wall_std_ms",
@@ -207,7 +208,7 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
         {"specialize", r.specialize}, {"precision", r.precision}, {"frame", r.frame},
         {"test", r.test},
         {"refine", r.refine},       {"step", r.step},
-        {"width", r.width},         {"height", r.height},
+        {"width", r.width},         {"height", r.height},       {"samples", r.samples},
         {"warmup", r.warmup},       {"frames", r.frames},
         {"baseline", r.baseline},   {"accuracy", accuracy},
     };

@@ -38,7 +38,7 @@ std::string floor_markdown(const BenchResult& result) {
                   "llllrrrrrrrlrrrrrl");
   for (const BenchRow& r : result.rows) {
     if (!r.ok() || !r.work) continue;
-    const std::string size = std::to_string(r.width) + "x" + std::to_string(r.height);
+    const std::string size = r.size_label();
     std::vector<std::string> cells = {r.scene,
                                       r.configuration(),
                                       size,

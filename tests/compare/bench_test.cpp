@@ -180,6 +180,34 @@ TEST(BenchMatrix, PrecisionsRunTheMatrixOncePerScalarAndEveryRowSaysWhichAndInWh
   EXPECT_EQ(csv.back()[frame], "global");
 }
 
+TEST(BenchMatrix, SamplesAreAMatrixDimensionAndEveryRowSaysHowManyRaysAPixelTook) {
+  BenchSpec spec;
+  spec.scenes = {"scenes/examples/mirror-torus.toml"};
+  spec.paths = {"cpu"};
+  spec.sizes = {{24, 14}};
+  spec.samples = {1, 4};
+  spec.request = RenderRequest{0, 1};
+  spec.registry = path_table_registry();
+  const BenchResult result = run_bench_matrix(spec);
+  ASSERT_EQ(result.rows.size(), 2u);
+  ASSERT_TRUE(result.rows[0].ok() && result.rows[1].ok());
+  EXPECT_EQ(result.rows[0].samples, 1);
+  EXPECT_EQ(result.rows[1].samples, 4);
+  EXPECT_EQ(result.rows[1].size_label(), "24x14, 4 samples");
+  // Four rays a pixel march four times (the sub-sample rays differ, so not exactly 4x).
+  const double ratio = result.rows[1].evals_per_pixel / result.rows[0].evals_per_pixel;
+  EXPECT_GT(ratio, 3.0);
+  EXPECT_LT(ratio, 5.0);
+  const auto csv = csv_rows(bench_csv(result));
+  const size_t samples = size_t(std::find(csv[0].begin(), csv[0].end(), "samples") - csv[0].begin());
+  ASSERT_LT(samples, csv[0].size());
+  EXPECT_EQ(csv[1][samples], "1");
+  EXPECT_EQ(csv[2][samples], "4");
+  // A count that is not a square is the scene's own rule's error, before anything renders.
+  spec.samples = {3};
+  EXPECT_THROW(run_bench_matrix(spec), Error);
+}
+
 TEST(BenchMatrix, BaselineOutsideThePathListIsRenderedForTheDiffButIsNoRow) {
   const PathRegistry registry = testing::fake_registry({{"twin", {"Fake twin", {}, false}}});
   BenchSpec spec = tiny_matrix(registry);
