@@ -10,6 +10,7 @@
 
 #include "common/codegen/program.h"
 #include "common/plan.h"
+#include "shader_path/block_relocation.h"
 #include "shader_path/glsl_emitter.h"
 
 namespace isotrace::glsl {
@@ -37,9 +38,12 @@ class GlProgram {
   // Before a draw: the run-time data of `program` (the description this program was printed
   // from) into the uniform block, bound at its binding. Nothing for a program of constants.
   void bind_data(const codegen::GpuProgram& program);
+  // The uniform block's members as the driver placed them against the host's std140 packing,
+  // read at the first bind_data (empty before, and for a program of constants).
+  const BlockLayout& block_layout() const { return layout_; }
 
  private:
-  void check_block_layout(const codegen::GpuProgram& program) const;
+  BlockLayout read_block_layout(const codegen::GpuProgram& program) const;
 
   Variant variant_;
   codegen::ProgramText source_;
@@ -47,6 +51,7 @@ class GlProgram {
   ComputeGroup work_group_{1, 1};
   GLuint data_buffer_ = 0;  // the uniform block's buffer, made at the first bind_data
   GLsizeiptr data_size_ = 0;
+  BlockLayout layout_;
 };
 
 // "0:12(5): error: ..." (Mesa) and "0(12) : error C1008: ..." (NVIDIA) lines of a driver's log.

@@ -206,6 +206,14 @@ std::map<std::string, std::string> GlslRenderer::metadata(const Plan& plan) cons
   m["gl.version"] = context_.version();
   m["specialize"] = std::string(codegen::name_of(options_.emit.specialize));
   m["precision"] = std::string(codegen::name_of(options_.emit.precision));
+  // How the scene reached the shader: std140 as the host packs it, or copied member by member
+  // to where the driver reads them (gl_program.cpp, read_block_layout).
+  if (program_ && !program_->block_layout().members.empty()) {
+    const BlockLayout& b = program_->block_layout();
+    m["gl.uniform_block"] = b.identity() ? "std140"
+                                         : "driver offsets (" + std::to_string(b.moved) + " of " +
+                                               std::to_string(b.members.size()) + " members moved)";
+  }
   if (options_.variant == Variant::compute) {
     const ComputeGroup g = work_group();
     m["gl.work_group"] = std::to_string(g.x) + "x" + std::to_string(g.y);

@@ -60,6 +60,8 @@ TEST_P(DoubleOnLlvmpipe, PosterScenesAgreeWithTheCpuPathInDouble) {
     const Frame gl = path.render(plan, {}).frame;
     EXPECT_EQ(gl.metadata.at("precision"), "double");
     EXPECT_EQ(cpu.metadata.at("precision"), "double");
+    // llvmpipe follows std140 in double: the host's bytes go up unmoved (block_relocation.h).
+    EXPECT_EQ(gl.metadata.at("gl.uniform_block"), "std140");
     glsl_test::expect_agreement(cpu, gl,
                                 std::string(glsl::name_of(GetParam())) + " double vs cpu double, " +
                                     name,
