@@ -40,6 +40,10 @@ Dialect cuda_dialect_of(Precision precision) {
           .inputs = {"p.x", "p.y", "p.z", "d.x", "d.y", "d.z"},
           .param = "params.{field}",
           .ops = {},  // filled from the list below
+          // CUDA's precise sinf and cosf each reduce their argument (Payne-Hanek's slow path
+          // for a large one, with its local array); sincosf reduces it once for both. Under
+          // --use_fast_math it is __sincosf, the two SFU results of __sinf and __cosf.
+          .sincos = spell("sincos{f}({0}, &{1}, &{2})"),
           .range_type = spell("{G}"),
           .range_ctor = spell("{G}{{0}, {1}}"),
           .affine_type = spell("{A}"),
@@ -74,6 +78,8 @@ Dialect cuda_dialect_of(Precision precision) {
           .declares_core_records = false,
           .core_record_type = spell("isotrace::core::{name}<{R}>"),
           .int_constant = "",
+          .shape_count = "  static constexpr int {name} = {value};",
+          .shape_kind = "  __device__ static constexpr int kind(int k) { return {body}; }",
           // __constant__ memory broadcasts one read to a whole warp: every thread reads the
           // same scene.
           .runtime_block_begin = "",

@@ -24,6 +24,10 @@ Dialect glsl_float_dialect() {
           .inputs = {"p.x", "p.y", "p.z", "d.x", "d.y", "d.z"},
           .param = "params.{field}",
           .ops = {},  // filled from the list below
+          // sin and cos apart: GLSL has no sincos. Both calls on one value are there for the
+          // driver's compiler to share (on NVIDIA both are hardware instructions behind one
+          // scaling); what it makes of them is not visible here, no GL driver reports code.
+          .sincos = "",
           .range_type = "Range",
           .range_ctor = "Range({0}, {1})",
           .affine_type = "Affine",
@@ -35,6 +39,8 @@ Dialect glsl_float_dialect() {
           .declares_core_records = true,
           .core_record_type = "{name}",
           .int_constant = "const int {name} = {value};",
+          .shape_count = "const int {name} = {value};",
+          .shape_kind = "int surface_kind(int k) { return {body}; }",
           // std140 because it is the one block layout GL 4.5 fixes for every driver; the host
           // packs the same rule (common/codegen/data_layout.h), and a test reads the driver's
           // own offsets back to check it.

@@ -62,9 +62,25 @@ std::string emit_function(const expr::Program& p, const Dialect& d, const Functi
     throw Error("emit_function: " + s.name + " reads the ray direction but takes no d");
 
   std::string out = signature_line(p, d, s) + " {\n";
+  // sin and cos of one value: one call where the dialect has one, at the first of the two.
+  const std::vector<int> partner =
+      d.sincos.empty() ? std::vector<int>(p.code.size(), -1) : expr::sincos_partners(p.code);
   for (std::size_t i = 0; i < p.code.size(); ++i) {
     const Instr& in = p.code[i];
     if (in.op == Op::constant || in.op == Op::input || in.op == Op::param) continue;
+    if (partner[i] >= 0) {
+      if (partner[i] < static_cast<int>(i)) continue;  // written with its partner
+      const bool sin_first = in.op == Op::sin;
+      const std::string a = operand(p, in.a, d, params);
+      const std::string first = operand(p, static_cast<int>(i), d, params);
+      const std::string second = operand(p, partner[i], d, params);
+      const std::string& sin_name = sin_first ? first : second;
+      const std::string& cos_name = sin_first ? second : first;
+      std::string call = substitute(d.sincos, "0", a);
+      call = substitute(substitute(call, "1", sin_name), "2", cos_name);
+      out += expr::cat({"  ", d.scalar, " ", first, ", ", second, ";\n  ", call, ";\n"});
+      continue;
+    }
     std::string rhs = d.ops[static_cast<int>(in.op)];
     if (rhs.empty())
       throw Error(substitute(d.missing_op_reason, "op",

@@ -39,6 +39,10 @@ struct Dialect {
   std::array<std::string, expr::kInputCount> inputs;  // "p.x" ... "d.z"
   std::string param;                                  // a parameter's value: "params.{field}"
   std::array<std::string, kOpCount> ops;  // per Op: "{0} + {1}", "sinf({0})"; leaves unused
+  // The sine and cosine of one value in one call, {0} the value, {1} and {2} the names they are
+  // written to: "sincosf({0}, &{1}, &{2})". Empty: the two are spelled apart (GLSL, whose
+  // compiler shares their argument reduction itself).
+  std::string sincos;
   // Where an op has no spelling (GLSL in double has no sin): why, "{op}" its name. An
   // expression that uses it is refused with this (emit_function throws isotrace::Error).
   std::string missing_op_reason;
@@ -62,6 +66,12 @@ struct Dialect {
   bool declares_core_records = false;  // GLSL prints SceneData and its parts; CUDA includes them
   std::string core_record_type;        // "{name}", "isotrace::core::{name}<float>"
   std::string int_constant;            // "const int {name} = {value};"; empty: the core has them
+  // The scene's structure, compiled in in either policy (march_core.h, SceneShape; GLSL: the
+  // twin's trace_ray and shade_hit read the same names): a count, {name} and {value}, and the
+  // kind of surface k, {body} an expression of k. CUDA's are members of SceneSurfaces, GLSL's
+  // globals printed with the data.
+  std::string shape_count;   // "const int {name} = {value};"
+  std::string shape_kind;    // "int surface_kind(int k) { return {body}; }"
   // Run-time data: a block around its members (GLSL) or one global per member (CUDA).
   std::string runtime_block_begin, runtime_member, runtime_block_end;
   // Compiled-in data: one global per member, {value} a literal of the whole record.

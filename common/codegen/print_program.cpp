@@ -310,6 +310,7 @@ class Printer {
         s += substitute(substitute(d_.int_constant, "name", name), "value",
                         std::to_string(value)) +
              "\n";
+      s += shape_text();
     }
     const DataTypeRef scene = scene_type();
     std::set<std::string> declared;
@@ -351,6 +352,27 @@ class Printer {
       }
     }
     out_.append(s, "data");
+  }
+
+  // The scene's structure as compile-time facts, in either policy: the plan compiles its
+  // surfaces in, so their number and kinds (and the number of lights) decide the code as the
+  // expressions do. The kind is one literal where every surface has the same kind, else a
+  // choice on k that folds wherever k is a constant (the unrolled loop over surfaces).
+  std::string shape_text() const {
+    const int n = p_.scene.surface_count;
+    std::string kind = std::to_string(n > 0 ? p_.scene.surfaces[n - 1].kind : 0);
+    for (int k = n - 2; k >= 0; --k)
+      if (p_.scene.surfaces[k].kind != p_.scene.surfaces[k + 1].kind || kind.find('?') != kind.npos)
+        kind = "k == " + std::to_string(k) + " ? " + std::to_string(p_.scene.surfaces[k].kind) +
+               " : " + kind;
+    const auto count = [this](const char* name, int value) {
+      return substitute(substitute(d_.shape_count, "name", name), "value",
+                        std::to_string(value)) + "\n";
+    };
+    return "// The scene's structure, compiled in (march_core.h, SceneShape): the loops over\n"
+           "// surfaces and lights run to these bounds, and each surface's kind is a constant.\n" +
+           count("kSurfaceCount", n) + count("kLightCount", p_.scene.light_count) +
+           substitute(d_.shape_kind, "body", kind) + "\n";
   }
 
   // --- The implicit surfaces' generated functions, and the dispatch over them.
@@ -456,6 +478,13 @@ class Printer {
 
   void append_templates(const std::vector<std::string>& names) {
     std::vector<Splice> splices = extra_rays_splices();
+    if (d_.int_constant.empty()) {
+      std::string shape = shape_text();
+      for (size_t at = shape.find("\n//"); at != shape.npos; at = shape.find("\n//", at + 3))
+        shape.insert(at + 1, "  ");  // the comment indented as the members under it
+      shape.pop_back();
+      splices.push_back({"shape", "  " + shape, "scene shape"});
+    }
     if (p_.core.shadows)
       splices.push_back({"shadow_test", std::string(template_text("glsl/shadow_test.glsl")),
                          "glsl/shadow_test.glsl"});

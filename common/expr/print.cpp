@@ -70,7 +70,10 @@ std::string print_op_counts(const OpCounts& c) {
   using std::to_string;
   return cat({"add_mul ", to_string(c.add_mul), ", div ", to_string(c.div), ", sqrt ",
               to_string(c.sqrt), ", transcendental ", to_string(c.transcendental), ", other ",
-              to_string(c.other), " (total ", to_string(c.total()), ")"});
+              to_string(c.other), " (total ", to_string(c.total()), ")",
+              // Only where there are any, so a program without them prints what it printed.
+              c.sincos_pairs ? "; " + to_string(c.sincos_pairs) + " sin/cos pair(s) of one argument"
+                             : ""});
 }
 
 }  // namespace isotrace::expr

@@ -24,8 +24,16 @@ struct OpCounts {
   int sqrt = 0;
   int transcendental = 0;
   int other = 0;  // abs, min, max, floor, sign
+  // Of the transcendentals, pairs of sin and cos of one value: counted twice above, and
+  // computed by one sincos where the dialect has it (codegen/emit.cpp); their argument scaling
+  // is shared (counted_work.cpp charges the pair two SFU results and one multiply).
+  int sincos_pairs = 0;
   int total() const { return add_mul + div + sqrt + transcendental + other; }
 };
+
+// For each instruction, the index of its sin/cos partner: the cos of the same operand for a sin,
+// the sin for a cos; -1 for every other instruction and for a sin or cos without one.
+std::vector<int> sincos_partners(const std::vector<Instr>& code);
 
 struct Program {
   std::vector<Instr> code;

@@ -8,8 +8,12 @@
 
 #if defined(__CUDACC__) || defined(__CUDACC_RTC__)
 #define ISOTRACE_HD __host__ __device__
+// Unrolls a loop whose bound is a compile-time constant (the scene's surfaces: march_core.h,
+// SceneShape); the host compiler decides for itself.
+#define ISOTRACE_UNROLL _Pragma("unroll")
 #else
 #define ISOTRACE_HD
+#define ISOTRACE_UNROLL
 #endif
 
 namespace isotrace::core {

@@ -133,6 +133,39 @@ static_assert(kSplitStackDepth >= 0 && kSplitStackDepth <= kMaxSplitDepth,
 constexpr int kSplitStackDepth = kMaxSplitDepth;
 #endif
 
+// The scene's structure: how many surfaces and lights, and each surface's kind. A kernel
+// compiled for one plan states it at compile time through S (the printed program's
+// SceneSurfaces, docs/design.md "Kernel specialisation"):
+//   static constexpr int kSurfaceCount, kLightCount;
+//   static constexpr int kind(int k);   // SurfaceKind of surface k
+// Then the loops over surfaces and lights have compile-time bounds and each surface's kind is
+// a constant: a scene of one implicit surface keeps no loop over surfaces, no closed-form
+// branch and no kind test, and the marcher holds no state for the others. An S without them
+// (the cpu path's) reads SceneData's counts and kinds at run time: the same code, the same
+// visits in the same order, so the same results and evaluation counts.
+template <class...>
+using VoidT = void;
+
+template <class S, class = void>
+struct SceneShape {
+  template <class R>
+  ISOTRACE_HD static int surface_count(const SceneData<R>& sc) { return sc.surface_count; }
+  template <class R>
+  ISOTRACE_HD static int light_count(const SceneData<R>& sc) { return sc.light_count; }
+  template <class R>
+  ISOTRACE_HD static int kind(const SceneData<R>& sc, int k) { return sc.surfaces[k].kind; }
+};
+
+template <class S>
+struct SceneShape<S, VoidT<decltype(S::kSurfaceCount), decltype(S::kLightCount)>> {
+  template <class R>
+  ISOTRACE_HD static constexpr int surface_count(const SceneData<R>&) { return S::kSurfaceCount; }
+  template <class R>
+  ISOTRACE_HD static constexpr int light_count(const SceneData<R>&) { return S::kLightCount; }
+  template <class R>
+  ISOTRACE_HD static constexpr int kind(const SceneData<R>&, int k) { return S::kind(k); }
+};
+
 // What the bracket search found in one step: nothing, a bracket (a sign change, to refine), or
 // a tangent root that the leaf search accepted (already refined).
 enum FoundKind : int { kFoundNothing = 0, kFoundBracket = 1, kFoundTangent = 2 };
@@ -455,13 +488,17 @@ struct Hit {
 template <IntervalTest TEST, Refiner REFINE, class R, class S>
 ISOTRACE_HD inline Hit<R> trace_ray(const SceneData<R>& sc, const S& s, Ray<R> ray, R t_max,
                                     Tally& tally) {
+  using Shape = SceneShape<S>;
   Hit<R> hit{t_max, -1, 0u, infinity<R>(), Vec3<R>{R(0), R(0), R(0)}};
-  for (int k = 0; k < sc.surface_count; ++k) {
+  // A compile-time count is unrolled, so that each surface's kind and index are constants.
+  ISOTRACE_UNROLL
+  for (int k = 0; k < Shape::surface_count(sc); ++k) {
     const SurfaceData<R>& surf = sc.surfaces[k];
+    const int kind = Shape::kind(sc, k);
     R t = infinity<R>();
-    if (surf.kind == kSurfaceSphere) {
+    if (kind == kSurfaceSphere) {
       t = intersect_sphere(ray.origin, ray.dir, surf.center, surf.radius, R(0));
-    } else if (surf.kind == kSurfacePlane) {
+    } else if (kind == kSurfacePlane) {
       t = intersect_plane(ray.origin, ray.dir, surf.normal, surf.offset, R(0));
     } else {
       const SurfaceRoot<R> root = march_surface<TEST, REFINE>(sc, s, k, ray, hit.t, tally);
@@ -484,8 +521,9 @@ ISOTRACE_HD inline Hit<R> trace_ray(const SceneData<R>& sc, const S& s, Ray<R> r
 template <class R, class S>
 ISOTRACE_HD inline Vec3<R> surface_normal(const SceneData<R>& sc, const S& s, int k, Vec3<R> p) {
   const SurfaceData<R>& surf = sc.surfaces[k];
-  if (surf.kind == kSurfaceSphere) return normalize(p - surf.center);
-  if (surf.kind == kSurfacePlane) return surf.normal;
+  const int kind = SceneShape<S>::kind(sc, k);
+  if (kind == kSurfaceSphere) return normalize(p - surf.center);
+  if (kind == kSurfacePlane) return surf.normal;
   return normalize(s.grad(k, p));
 }
 
@@ -496,7 +534,7 @@ ISOTRACE_HD inline Vec3<R> shade_hit(const SceneData<R>& sc, const S& s, int k, 
   const MaterialData<R>& mat = sc.surfaces[k].material;
   Vec3<R> color = sc.ambient * mat.color;
   const Vec3<R> v = -dir;
-  for (int li = 0; li < sc.light_count; ++li) {
+  for (int li = 0; li < SceneShape<S>::light_count(sc); ++li) {
     const LightData<R>& light = sc.lights[li];
     const Vec3<R> to_light = light.position - p;
     const R dist = length(to_light);
@@ -538,7 +576,7 @@ ISOTRACE_HD inline PixelResult<R> render_ray(const SceneData<R>& sc, const S& s,
   out.normal = Vec3<R>{R(0), R(0), R(0)};
   if (hit.surface >= 0) {
     const Vec3<R> p = along(ray.origin, ray.dir, hit.t);
-    const bool implicit = sc.surfaces[hit.surface].kind == kSurfaceImplicit;
+    const bool implicit = SceneShape<S>::kind(sc, hit.surface) == kSurfaceImplicit;
     out.normal = surface_normal(sc, s, hit.surface, implicit ? hit.point : p);
     const Vec3<R> n = face_forward(out.normal, ray.dir);
     color = shade_hit<TEST, REFINE>(sc, s, hit.surface, p, n, ray.dir, tally);

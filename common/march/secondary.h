@@ -102,7 +102,7 @@ ISOTRACE_HD inline PixelResult<R> render_ray_bounced(const SceneData<R>& sc,
     }
     const Vec3<R> p = along(pr.ray.origin, pr.ray.dir, hit.t);
     // An implicit surface's normal at its hit in its own frame (render_ray, march_core.h).
-    const bool implicit = sc.surfaces[hit.surface].kind == kSurfaceImplicit;
+    const bool implicit = SceneShape<S>::kind(sc, hit.surface) == kSurfaceImplicit;
     const Vec3<R> normal = surface_normal(sc, s, hit.surface, implicit ? hit.point : p);
     if (n == 0) out.normal = normal;
     if (!shade) break;

@@ -12,13 +12,16 @@ namespace {
 // FP32 peak already counts as two operations; a division is a reciprocal on the SFU and a
 // multiply; a square root is the SFU's reciprocal square root (precise mode adds Newton steps
 // on the FP32 lanes, not counted); every transcendental is one SFU result and one multiply
-// (__sinf, __expf: a scale, then MUFU; pow is two SFU results in fact, counted as one). What
+// (__sinf, __expf: a scale, then MUFU; pow is two SFU results in fact, counted as one), except
+// that the sin and cos of one argument (one sincos, OpCounts::sincos_pairs) share their scale:
+// the pair is two SFU results and one multiply, not two and two. What
 // runs on neither pipe (comparisons, selects, integer work, loads) is not counted.
 constexpr OpTally kAddMul{1, 0};
 constexpr OpTally kDivide{1, 1};
 constexpr OpTally kSqrt{0, 1};
 constexpr OpTally kTranscendental{1, 1};
 constexpr OpTally kOther{1, 0};
+constexpr OpTally kSharedScale{1, 0};  // taken back once per sin/cos pair of one argument
 
 // The marching core's own arithmetic (common/march/), counted by hand from the code as written
 // along the way a ray takes: a vector dot is 3 multiplies and 2 adds; normalize is a dot, a
@@ -79,6 +82,7 @@ OpTally ops_of(const expr::OpCounts& c) {
   t += scale(kSqrt, c.sqrt);
   t += scale(kTranscendental, c.transcendental);
   t += scale(kOther, c.other);
+  t += scale(kSharedScale, -c.sincos_pairs);
   return t;
 }
 

@@ -7,6 +7,10 @@ endif()
 isotrace_add_gtest(isotrace_cuda_compile_tests LABEL cpu
   SOURCES scene_kernels_compile_test.cpp
   LIBS isotrace_cuda isotrace_common)
+# ptxas's registers and spills of the poster and heavy scenes' kernels for sm_90, every math mode.
+isotrace_add_gtest(isotrace_cuda_budget_tests LABEL cpu
+  SOURCES kernel_budget_test.cpp
+  LIBS isotrace_cuda isotrace_common)
 isotrace_add_gtest(isotrace_cuda_source_tests LABEL cpu
   SOURCES core_source_test.cpp kernel_source_test.cpp module_cache_test.cpp driver_probe_test.cpp
           kernel_resources_test.cpp

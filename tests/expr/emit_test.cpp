@@ -85,7 +85,23 @@ void expect_well_formed(const std::string& src) {
   while (std::getline(lines, line)) {
     if (line.find(" {") != std::string::npos && line.back() == '{')
       defined.clear();  // new function
+    // A sine and cosine of one value (codegen/emit.cpp): "  float vA, vB;" declares both, the
+    // call on the next line defines them from what it reads.
+    if (line.rfind("  sincos", 0) == 0) {
+      ASSERT_EQ(line.back(), ';') << line;
+      // The value read may be an input or a parameter (no name), the last two are written.
+      const std::vector<std::string> names = value_names(line);
+      ASSERT_GE(names.size(), 2u) << line;
+      if (names.size() == 3) {
+        EXPECT_TRUE(defined.count(names[0])) << names[0] << " used before it is defined: " << line;
+      }
+      for (std::size_t k = names.size() - 2; k < names.size(); ++k)
+        EXPECT_TRUE(defined.insert(names[k]).second) << "defined twice: " << line;
+      statements += 2;
+      continue;
+    }
     if (line.rfind(prefix, 0) != 0) continue;
+    if (line.find(" = ") == std::string::npos && line.find(", ") != std::string::npos) continue;
     const std::size_t eq = line.find(" = ");
     ASSERT_NE(eq, std::string::npos) << line;
     ASSERT_EQ(line.back(), ';') << "one statement per line: " << line;
@@ -116,6 +132,29 @@ TEST(CodegenEmit, EveryFunctionOfTheLanguageIsEmittedWellFormed) {
     EXPECT_TRUE(contains(cuda, fn)) << fn;
   expect_well_formed(glsl);
   expect_well_formed(cuda);
+}
+
+// sin and cos of one value: one sincosf in CUDA (one argument reduction, where precise sinf and
+// cosf would reduce it twice), two calls in GLSL; counted as a pair by op_counts, which the
+// floors read (compare/harness/counted_work.cpp), and named in the cost comment.
+TEST(CodegenEmit, SinAndCosOfOneValueAreOneSincosInCuda) {
+  const auto sc = expr::compile_surface("sin(x + z) + R*cos(x + z) + cos(y) + x*y*z + exp(x*y) - y^3", kParams);
+  const std::string cuda = emit_surface_functions(sc, 0, cuda_dialect(), kParams, true);
+  EXPECT_TRUE(contains(cuda, "  sincosf(")) << cuda;
+  const std::string f_only = cuda.substr(0, cuda.find("f_dfdt_0"));
+  EXPECT_FALSE(contains(f_only, "sinf(")) << "a sine left alone beside its cosine:\n" << f_only;
+  EXPECT_TRUE(contains(cuda, "cosf(p.y)")) << "cos(y) has no sine to pair with:\n" << cuda;
+  EXPECT_TRUE(contains(cuda, "pair(s) of one argument")) << cuda;
+  const std::string cuda64 =
+      emit_surface_functions(sc, 0, cuda_dialect(Precision::f64), kParams, true);
+  EXPECT_TRUE(contains(cuda64, "  sincos(")) << cuda64;
+  const std::string glsl = emit_surface_functions(sc, 0, glsl_dialect(), kParams, true);
+  EXPECT_FALSE(contains(glsl, "sincos(")) << glsl;
+  EXPECT_TRUE(contains(glsl, " = sin(")) << glsl;
+  EXPECT_EQ(sc.f.op_counts().sincos_pairs, 1);
+  EXPECT_EQ(sc.f.op_counts().transcendental, 4);  // the pair still counts as two, with cos(y), exp
+  expect_well_formed(cuda);
+  expect_well_formed(glsl);
 }
 
 TEST(CodegenEmit, LiteralsRoundTripFloatAndAlwaysLookLikeFloats) {

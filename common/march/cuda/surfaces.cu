@@ -2,6 +2,7 @@
 // parameter S): its member functions call the generated dispatch above, in the march's scalar
 // Real and its vector (the preamble's aliases).
 struct SceneSurfaces {
+// @splice shape
   __device__ Real f(int k, isotrace::core::Vec3<Real> p) const { return surface_f(k, p); }
 // @splice f_dfdt
 // @splice f_range

@@ -276,14 +276,16 @@ struct Hit {
 };
 
 // Step 2: surfaces in scene order; an implicit surface is marched over [0, best] only, so a
-// later surface never searches beyond a nearer hit.
+// later surface never searches beyond a nearer hit. The count and each surface's kind are the
+// program's constants (kSurfaceCount, surface_kind: march_core.h, SceneShape).
 Hit trace_ray(Ray ray, real t_max, inout Tally tally) {
   Hit hit = Hit(t_max, -1, 0u, infinity(), real3(0.0));
-  for (int k = 0; k < sc.surface_count; ++k) {
+  for (int k = 0; k < kSurfaceCount; ++k) {
+    int kind = surface_kind(k);
     real t = infinity();
-    if (sc.surfaces[k].kind == kSurfaceSphere) {
+    if (kind == kSurfaceSphere) {
       t = intersect_sphere(ray.origin, ray.dir, sc.surfaces[k].center, sc.surfaces[k].radius, 0.0);
-    } else if (sc.surfaces[k].kind == kSurfacePlane) {
+    } else if (kind == kSurfacePlane) {
       t = intersect_plane(ray.origin, ray.dir, sc.surfaces[k].normal, sc.surfaces[k].offset, 0.0);
     } else {
       SurfaceRoot root = march_surface(k, ray, hit.t, tally);
@@ -304,7 +306,8 @@ Hit trace_ray(Ray ray, real t_max, inout Tally tally) {
 // Step 7: the unit normal of surface k at p, as the gradient points (unflipped); p in the
 // surface's frame (Hit.point for an implicit surface, scene coordinates for the closed forms).
 real3 surface_normal(int k, real3 p) {
-  if (sc.surfaces[k].kind == kSurfaceSphere) return normalize_safe(p - sc.surfaces[k].center);
-  if (sc.surfaces[k].kind == kSurfacePlane) return sc.surfaces[k].normal;
+  int kind = surface_kind(k);
+  if (kind == kSurfaceSphere) return normalize_safe(p - sc.surfaces[k].center);
+  if (kind == kSurfacePlane) return sc.surfaces[k].normal;
   return normalize_safe(surface_grad(k, p));
 }

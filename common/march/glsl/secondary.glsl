@@ -53,7 +53,7 @@ PixelResult render_ray_bounced(Ray primary, bool shade) {
     }
     real3 p = along(pr.ray.origin, pr.ray.dir, hit.t);
     // An implicit surface's normal at its hit in its own frame (shade.glsl, render_pixel).
-    bool implicit_hit = sc.surfaces[hit.surface].kind == kSurfaceImplicit;
+    bool implicit_hit = surface_kind(hit.surface) == kSurfaceImplicit;
     real3 normal = surface_normal(hit.surface, implicit_hit ? hit.point : p);
     if (n == 0) outp.normal = normal;
     if (!shade) break;

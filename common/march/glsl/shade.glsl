@@ -25,7 +25,7 @@ real3 shade_hit(int k, real3 p, real3 n, real3 dir, inout Tally tally) {
   MaterialData mat = sc.surfaces[k].material;
   real3 color = sc.ambient * mat.color;
   real3 v = -dir;
-  for (int li = 0; li < sc.light_count; ++li) {
+  for (int li = 0; li < kLightCount; ++li) {
     LightData light = sc.lights[li];
     real3 to_light = light.position - p;
     real dist = sqrt(dot3(to_light, to_light));
@@ -59,7 +59,7 @@ PixelResult render_ray(Ray ray) {
   outp.normal = real3(0.0);
   if (hit.surface >= 0) {
     real3 p = along(ray.origin, ray.dir, hit.t);
-    bool implicit_hit = sc.surfaces[hit.surface].kind == kSurfaceImplicit;
+    bool implicit_hit = surface_kind(hit.surface) == kSurfaceImplicit;
     outp.normal = surface_normal(hit.surface, implicit_hit ? hit.point : p);
     real3 n = face_forward(outp.normal, ray.dir);
     color = shade_hit(hit.surface, p, n, ray.dir, tally);

@@ -1,0 +1,98 @@
+// The register budget of the poster and heavy scenes' CUDA kernels for sm_90, in every math mode
+// (issue 16: a generated kernel of 80 registers runs 24 of 64 warps per SM). NVRTC compiles each
+// kernel to a CUBIN with -Xptxas=-v, which needs no GPU and no driver, and ptxas's report is read
+// as the bench reads it (kernel_resources.h). Each case prints one row of the table in
+// docs/design.md "Kernel specialisation"; the poster scenes must stay within the stated bound
+// with nothing spilled. One test per scene and mode, so ctest -j spreads the compiles.
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <cstdio>
+#include <ostream>
+#include <string>
+
+#include "common/error.h"
+#include "cuda_path/kernel_source.h"
+#include "cuda_path/nvrtc_compiler.h"
+#include "cuda_test_support.h"
+
+namespace isotrace::cuda {
+namespace {
+
+// The bound for the poster scenes under the default policy: at most 64 registers keeps 8 x 8
+// blocks at 32 of 64 warps per SM or more (80, the issue's figure, allowed 24). Measured
+// 2027-01 with NVRTC 13.0: torus 61 / 60 / 54 (precise / fmad / fast), blobby 48 / 48 / 56,
+// three-spheres 38 / 38 / 32; docs/design.md "Kernel specialisation" has the table.
+constexpr int kPosterRegisterBound = 64;
+// Nothing spilled, except blobby in precise and fmad (68 and 64 bytes stored): the stack beyond
+// the split stack's 96 bytes appears only in kernels with precise sin and cos, whose argument
+// reduction keeps a local array for its slow path, and the spills come with it (not traced to
+// the instructions: there is no SASS disassembler here). A ceiling there, so that more fails.
+constexpr int kBlobbyPreciseSpillCeiling = 72;
+
+struct Case {
+  std::string scene;  // relative to the source root
+  codegen::CudaMath math;
+  bool poster;
+};
+
+// gtest prints a case by its name, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.scene << " " << codegen::name_of(c.math);
+}
+
+class KernelBudget : public ::testing::TestWithParam<Case> {};
+
+TEST_P(KernelBudget, RegistersAndSpillsForSm90) {
+  const Case& c = GetParam();
+  try {
+    const Plan plan = cuda_test::plan_of(c.scene);
+    CompileOptions options;
+    options.arch = "sm_90";
+    options.math = c.math;
+    options.no_cache = true;
+    const CompiledKernel k = compile_kernel(generate_kernel_source(plan, {}), options);
+    ASSERT_TRUE(k.resources) << "no ptxas report in NVRTC's log:\n" << k.log;
+    KernelResources r = *k.resources;
+    ASSERT_TRUE(add_occupancy(r, "sm_90", kBlockWidth * kBlockHeight));
+    std::printf("budget | %-28s | %-7s | %3d registers | %4d bytes stack | %d/%d bytes spilled | "
+                "%2d/%d warps (%s)\n",
+                c.scene.c_str(), std::string(codegen::name_of(c.math)).c_str(), r.registers,
+                r.stack_bytes, r.spill_store_bytes, r.spill_load_bytes, r.active_warps,
+                r.max_warps, r.limited_by.c_str());
+    if (!c.poster) return;  // the heavy scenes are measured, not bounded
+    EXPECT_LE(r.registers, kPosterRegisterBound);
+    const bool trig_slow_path =
+        c.scene.find("blobby") != std::string::npos && c.math != codegen::CudaMath::fast;
+    const int spill_ceiling = trig_slow_path ? kBlobbyPreciseSpillCeiling : 0;
+    EXPECT_LE(r.spill_store_bytes, spill_ceiling);
+    EXPECT_LE(r.spill_load_bytes, spill_ceiling);
+  } catch (const Error& e) {
+    FAIL() << e.format();
+  }
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  for (const char* math : {"precise", "fmad", "fast"}) {
+    const codegen::CudaMath m = *codegen::parse_cuda_math(math);
+    for (const char* s : {"three-spheres", "torus", "blobby"})
+      out.push_back({std::string("scenes/poster/") + s + ".toml", m, true});
+    for (const char* s : {"blobby-75", "chmutov-50", "ripples-8"})
+      out.push_back({std::string("scenes/heavy/") + s + ".toml", m, false});
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, KernelBudget, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           std::string n = info.param.scene.substr(info.param.scene.rfind('/') + 1);
+                           n = n.substr(0, n.find('.')) + "_" +
+                               std::string(codegen::name_of(info.param.math));
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace isotrace::cuda
