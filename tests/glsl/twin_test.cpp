@@ -61,6 +61,10 @@ const std::map<std::string, std::string>& twin_table() {
       {"entry_ray", "entry_ray"}, {"march_surface", "march_surface"},
       {"trace_ray", "trace_ray"}, {"surface_normal", "surface_normal"},
       {"shade_hit", "shade_hit"}, {"render_ray", "render_ray"}, {"render_pixel", "render_pixel"},
+      // SceneShape: the GLSL program's own constants, printed with its data (print_program.cpp)
+      {"surface_count", "none: the printed constant kSurfaceCount"},
+      {"light_count", "none: the printed constant kLightCount"},
+      {"kind", "none: the printed function surface_kind"},
       // secondary.h, supersample.h: twinned by glsl/secondary.glsl and glsl/supersample.glsl
       {"schlick", "schlick"}, {"reflect_dir", "reflect_dir"}, {"refract_dir", "refract_dir"},
       {"render_ray_bounced", "render_ray_bounced"}, {"sample_ray", "sample_ray"},
