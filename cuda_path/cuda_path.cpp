@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <vector>
 
 #include "common/error.h"
@@ -21,12 +22,12 @@ double ms_between(Clock::time_point a, Clock::time_point b) {
 static_assert(sizeof(DeviceFrame) == 9 * sizeof(unsigned long long));
 static_assert(sizeof(CUdeviceptr) == sizeof(unsigned long long));
 
-// The device memory of one frame, one buffer per channel, in the layout Frame uses on the
-// host, so that readback is one copy per channel with no conversion.
-struct FrameBuffersOnDevice {
+// The device memory of one frame of the full set, one buffer per channel, in the layout Frame
+// uses on the host, so that readback is one copy per channel with no conversion.
+struct FullFrameBuffers {
   DeviceBuffer rgba, z, nx, ny, nz, steps, invalid, uncertain, splits;
 
-  FrameBuffersOnDevice(const DeviceContext& ctx, size_t n)
+  FullFrameBuffers(const DeviceContext& ctx, size_t n)
       : rgba(ctx, n * 4 * sizeof(float)),
         z(ctx, n * sizeof(float)),
         nx(ctx, n * sizeof(float)),
@@ -54,6 +55,44 @@ struct FrameBuffersOnDevice {
     uncertain.download(f.uncertain.data(), n * sizeof(uint32_t));
     splits.download(f.splits.data(), n * sizeof(uint32_t));
   }
+};
+
+// The device memory of one frame of any set, and the kernel's one argument: DeviceFrame for
+// full, one pointer for display (a uint32 a pixel, RGBA8 with R in the low byte) and depth (Z).
+class FrameBuffersOnDevice {
+ public:
+  FrameBuffersOnDevice(const DeviceContext& ctx, size_t n, ChannelSet channels)
+      : channels_(channels) {
+    if (channels == ChannelSet::full) {
+      full_ = std::make_unique<FullFrameBuffers>(ctx, n);
+      pointers_ = full_->pointers();
+    } else {
+      one_ = std::make_unique<DeviceBuffer>(ctx, n * sizeof(uint32_t));
+      single_ = one_->ptr();
+    }
+  }
+
+  // What cuLaunchKernel's args point at: the kernel's FrameBuffers, by value.
+  void* argument() { return full_ ? static_cast<void*>(&pointers_) : static_cast<void*>(&single_); }
+
+  void download(Frame& f) {
+    if (full_) return full_->download(f);
+    const size_t n = f.pixel_count();
+    if (channels_ == ChannelSet::depth) return one_->download(f.z.data(), n * sizeof(float));
+    words_.resize(n);
+    one_->download(words_.data(), n * sizeof(uint32_t));
+    for (size_t k = 0; k < n; ++k)
+      for (int c = 0; c < 4; ++c)
+        f.rgba[4 * k + size_t(c)] = unorm8_value(std::uint8_t(words_[k] >> (8 * c)));
+  }
+
+ private:
+  ChannelSet channels_;
+  std::unique_ptr<FullFrameBuffers> full_;
+  std::unique_ptr<DeviceBuffer> one_;
+  DeviceFrame pointers_{};
+  unsigned long long single_ = 0;
+  std::vector<uint32_t> words_;  // the display set's readback, before unpacking
 };
 
 }  // namespace
@@ -125,6 +164,7 @@ const Module& CudaPath::prepare_launch(const Plan& plan) {
   KernelOptions kernel_options;
   kernel_options.specialize = options_.specialize;
   kernel_options.precision = options_.precision;
+  kernel_options.channels = options_.channels;
   const codegen::GpuProgram program = describe_kernel(plan, kernel_options);
   const Module& module = module_for(program);
 
@@ -148,10 +188,9 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   const Driver& d = context_->driver();
 
   RenderResult result;
-  result.frame.resize(width, height);
-  const FrameBuffersOnDevice buffers(*context_, result.frame.pixel_count());
-  DeviceFrame pointers = buffers.pointers();
-  void* args[] = {&pointers};
+  result.frame.resize(width, height, options_.channels);
+  FrameBuffersOnDevice buffers(*context_, result.frame.pixel_count(), options_.channels);
+  void* args[] = {buffers.argument()};
   const CUfunction kernel = module.function(kKernelName);
   const unsigned grid_x = unsigned((width + kBlockWidth - 1) / kBlockWidth);
   const unsigned grid_y = unsigned((height + kBlockHeight - 1) / kBlockHeight);
@@ -201,6 +240,7 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   result.frame.metadata["cuda.math"] = std::string(codegen::name_of(options_.math));
   result.frame.metadata["precision"] = std::string(codegen::name_of(options_.precision));
   result.frame.metadata["specialize"] = std::string(codegen::name_of(options_.specialize));
+  result.frame.metadata["channels"] = std::string(name_of(options_.channels));
   result.frame.metadata["cuda.nvrtc"] = nvrtc_version();
   result.frame.metadata["cuda.driver"] = std::to_string(d.version());
   if (const auto& r = last_compile_.resources) {

@@ -29,6 +29,7 @@ struct CudaOptions {
   codegen::Specialization specialize = codegen::kDefaultSpecialization;  // --specialize
   // --precision: the kernel's march in float or double; the frame is float either way.
   codegen::Precision precision = codegen::Precision::f32;
+  ChannelSet channels = ChannelSet::full;  // --channels: what the kernel writes and reads back
 };
 
 // What the last render compiled, for reports and tests.

@@ -8,6 +8,11 @@
 namespace isotrace::cuda {
 
 float CudaPath::render_to_device(const Plan& plan, const DeviceFrame& target) {
+  // The target is the nine buffers of the full set (the viewer's packed buffer).
+  if (options_.channels != ChannelSet::full)
+    throw Error("cuda: rendering into a caller's buffers writes --channels full, not " +
+                    std::string(name_of(options_.channels)),
+                {}, "--channels");
   const Module& module = prepare_launch(plan);
   const int width = plan.image.width, height = plan.image.height;
   const Driver& d = context_->driver();

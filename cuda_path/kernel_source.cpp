@@ -10,6 +10,7 @@ codegen::GpuProgram describe_kernel(const Plan& plan, const KernelOptions& optio
   o.group_y = kBlockHeight;
   o.highlight_invalid = options.highlight_invalid || plan.shading.highlight_invalid;
   o.precision = options.precision;
+  o.channels = options.channels;
   return codegen::describe_program(plan, o);
 }
 

@@ -33,8 +33,9 @@ struct KernelSource {
   codegen::Precision precision = codegen::Precision::f32;
 };
 
-// The pointers the kernel writes through, one per Frame channel; the same layout as the
-// generated `FrameBuffers` (nine 64-bit device pointers).
+// The pointers the kernel of the full channel set writes through, one per Frame channel; the
+// same layout as the generated `FrameBuffers` (nine 64-bit device pointers). The display and
+// depth sets' FrameBuffers is one pointer (common/codegen/channel_outputs.cpp).
 struct DeviceFrame {
   unsigned long long rgba;  // float4 per pixel
   unsigned long long z;     // float
@@ -49,6 +50,9 @@ struct KernelOptions {
   codegen::Specialization specialize = codegen::kDefaultSpecialization;
   bool highlight_invalid = false;  // or the plan's own
   codegen::Precision precision = codegen::Precision::f32;  // --precision
+  // --channels: full writes DeviceFrame's nine buffers; display one uint32 a pixel (RGBA8, R
+  // in the low byte), depth one float (Z): the kernel's FrameBuffers is then one pointer.
+  ChannelSet channels = ChannelSet::full;
 };
 
 // The description of the plan's kernel (block kBlockWidth x kBlockHeight).

@@ -45,6 +45,7 @@ codegen::GpuProgram describe_shader(const Plan& plan, Variant variant, const Emi
   o.group_x = options.group.x;
   o.group_y = options.group.y;
   o.highlight_invalid = options.highlight_invalid;
+  o.channels = options.channels;
   return codegen::describe_program(plan, o);
 }
 

@@ -40,6 +40,8 @@ struct EmitOptions {
   // --precision: double needs fp64 (GL 4.0 core, GL_ARB_gpu_shader_fp64) and refuses, naming
   // them, the functions and the interval tests the twin lacks in double (dialect_glsl.cpp).
   codegen::Precision precision = codegen::Precision::f32;
+  // --channels: the targets the program writes (RenderTargets makes the same set's).
+  ChannelSet channels = ChannelSet::full;
 };
 
 // The description of the plan's program for this variant. Throws isotrace::Error against the

@@ -26,6 +26,7 @@ struct GlslPathOptions {
   codegen::Specialization specialize = codegen::kDefaultSpecialization;  // --specialize
   int device = -1;  // --device: the GPU by CUDA ordinal (gl_context.h); -1 the first that works
   codegen::Precision precision = codegen::Precision::f32;  // --precision
+  ChannelSet channels = ChannelSet::full;                  // --channels
 };
 
 class GlslPath : public Path {

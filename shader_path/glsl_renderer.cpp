@@ -73,9 +73,11 @@ codegen::GpuProgram GlslRenderer::prepare(const Plan& plan) {
 }
 
 void GlslRenderer::ensure_targets(int width, int height) {
-  if (targets_ && targets_->width() == width && targets_->height() == height) return;
+  if (targets_ && targets_->width() == width && targets_->height() == height &&
+      targets_->channels() == options_.emit.channels)
+    return;
   targets_.reset();
-  targets_ = std::make_unique<RenderTargets>(width, height);
+  targets_ = std::make_unique<RenderTargets>(width, height, options_.emit.channels);
 }
 
 ComputeGroup GlslRenderer::work_group() const {
@@ -206,6 +208,7 @@ std::map<std::string, std::string> GlslRenderer::metadata(const Plan& plan) cons
   m["gl.version"] = context_.version();
   m["specialize"] = std::string(codegen::name_of(options_.emit.specialize));
   m["precision"] = std::string(codegen::name_of(options_.emit.precision));
+  m["channels"] = std::string(name_of(options_.emit.channels));
   if (options_.variant == Variant::compute) {
     const ComputeGroup g = work_group();
     m["gl.work_group"] = std::to_string(g.x) + "x" + std::to_string(g.y);

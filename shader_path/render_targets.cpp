@@ -14,9 +14,15 @@ GLuint make_texture(GLenum format, int width, int height) {
   return gl::create_texture_2d(format, width, height, GL_NEAREST);
 }
 
+// The one texture of a set other than full, and its format.
+GLenum single_format(ChannelSet channels) {
+  return channels == ChannelSet::display ? GL_R32UI : GL_R32F;
+}
+
 }  // namespace
 
-RenderTargets::RenderTargets(int width, int height) : width_(width), height_(height) {
+RenderTargets::RenderTargets(int width, int height, ChannelSet channels)
+    : width_(width), height_(height), channels_(channels) {
   if (width <= 0 || height <= 0) throw Error("render targets need a positive size", {}, "image");
   GLint max_size = 0;
   ISOTRACE_GL(glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size));
@@ -25,32 +31,36 @@ RenderTargets::RenderTargets(int width, int height) : width_(width), height_(hei
                     " exceeds this GL's texture size limit " + std::to_string(max_size),
                 {}, "image");
   }
-  colour_ = make_texture(GL_RGBA32F, width, height);
-  normal_t_ = make_texture(GL_RGBA32F, width, height);
-  counts_ = make_texture(GL_RGBA32UI, width, height);
+  const bool full = channels == ChannelSet::full;
+  colour_ = make_texture(full ? GL_RGBA32F : single_format(channels), width, height);
   ISOTRACE_GL(glCreateFramebuffers(1, &framebuffer_));
   ISOTRACE_GL(glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT0, colour_, 0));
-  ISOTRACE_GL(glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT1, normal_t_, 0));
-  ISOTRACE_GL(glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT2, counts_, 0));
+  if (full) {
+    normal_t_ = make_texture(GL_RGBA32F, width, height);
+    counts_ = make_texture(GL_RGBA32UI, width, height);
+    ISOTRACE_GL(glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT1, normal_t_, 0));
+    ISOTRACE_GL(glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT2, counts_, 0));
+  }
   const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-  ISOTRACE_GL(glNamedFramebufferDrawBuffers(framebuffer_, 3, buffers));
+  ISOTRACE_GL(glNamedFramebufferDrawBuffers(framebuffer_, full ? 3 : 1, buffers));
   const GLenum status =
       ISOTRACE_GL(glCheckNamedFramebufferStatus(framebuffer_, GL_DRAW_FRAMEBUFFER));
   if (status != GL_FRAMEBUFFER_COMPLETE) {
-    throw Error("the float render targets are not a complete framebuffer (status 0x" +
+    throw Error("the render targets of --channels " + std::string(name_of(channels)) +
+                    " are not a complete framebuffer (status 0x" +
                     std::to_string(status) + ")",
                 {}, "gl");
   }
   const size_t pixels = size_t(width) * size_t(height);
   ISOTRACE_GL(glCreateBuffers(1, &pack_buffer_));
-  const size_t bytes = pixels * (8 * sizeof(float) + 4 * sizeof(uint32_t));
+  const size_t bytes = pixels * size_t(bytes_per_pixel(channels));
   ISOTRACE_GL(glNamedBufferData(pack_buffer_, GLsizeiptr(bytes), nullptr, GL_STREAM_READ));
 }
 
 RenderTargets::~RenderTargets() {
   glDeleteBuffers(1, &pack_buffer_);
   glDeleteFramebuffers(1, &framebuffer_);
-  const GLuint textures[] = {colour_, normal_t_, counts_};
+  const GLuint textures[] = {colour_, normal_t_, counts_};  // 0 is ignored
   glDeleteTextures(3, textures);
 }
 
@@ -60,13 +70,61 @@ void RenderTargets::bind_for_draw() const {
 }
 
 void RenderTargets::bind_as_images() const {
+  if (channels_ != ChannelSet::full) {
+    ISOTRACE_GL(glBindImageTexture(0, colour_, 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                                   single_format(channels_)));
+    return;
+  }
   ISOTRACE_GL(glBindImageTexture(0, colour_, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F));
   ISOTRACE_GL(glBindImageTexture(1, normal_t_, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F));
   ISOTRACE_GL(glBindImageTexture(2, counts_, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32UI));
 }
 
 void RenderTargets::read_into(Frame& frame) {
-  if (frame.width != width_ || frame.height != height_) frame.resize(width_, height_);
+  // The frames of a render loop are read into one Frame: reallocated only when it is not yet
+  // of this size and set.
+  const bool shaped = frame.width == width_ && frame.height == height_ &&
+                      frame.has_colour() == (channels_ != ChannelSet::depth) &&
+                      frame.has_depth() == (channels_ != ChannelSet::display) &&
+                      frame.has_counts() == (channels_ == ChannelSet::full);
+  if (!shaped) frame.resize(width_, height_, channels_);
+  if (channels_ == ChannelSet::full)
+    read_full(frame);
+  else
+    read_one(frame);
+}
+
+void RenderTargets::read_one(Frame& frame) {
+  const size_t n = frame.pixel_count();
+  const size_t bytes = n * sizeof(uint32_t);  // R32UI or R32F
+  ISOTRACE_GL(glPixelStorei(GL_PACK_ALIGNMENT, 4));
+  ISOTRACE_GL(glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT));
+  ISOTRACE_GL(glBindBuffer(GL_PIXEL_PACK_BUFFER, pack_buffer_));
+  if (channels_ == ChannelSet::display)
+    ISOTRACE_GL(glGetTextureImage(colour_, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, GLsizei(bytes),
+                                  reinterpret_cast<void*>(0)));
+  else
+    ISOTRACE_GL(glGetTextureImage(colour_, 0, GL_RED, GL_FLOAT, GLsizei(bytes),
+                                  reinterpret_cast<void*>(0)));
+  ISOTRACE_GL(glBindBuffer(GL_PIXEL_PACK_BUFFER, 0));
+  const auto* data = static_cast<const unsigned char*>(ISOTRACE_GL(
+      glMapNamedBufferRange(pack_buffer_, 0, GLsizeiptr(bytes), GL_MAP_READ_BIT)));
+  if (!data) throw Error("glMapNamedBufferRange gave no pointer for the readback", {}, "gl");
+  if (channels_ == ChannelSet::depth) {
+    std::memcpy(frame.z.data(), data, bytes);
+  } else {
+    // The shader's bytes, R lowest; the Frame holds each as q / 255 (channel_set.h).
+    for (size_t k = 0; k < n; ++k) {
+      uint32_t word;
+      std::memcpy(&word, data + 4 * k, sizeof word);
+      for (int c = 0; c < 4; ++c)
+        frame.rgba[4 * k + size_t(c)] = unorm8_value(std::uint8_t(word >> (8 * c)));
+    }
+  }
+  ISOTRACE_GL(glUnmapNamedBuffer(pack_buffer_));
+}
+
+void RenderTargets::read_full(Frame& frame) {
   const size_t n = frame.pixel_count();
   const size_t colour_bytes = n * 4 * sizeof(float), normal_t_bytes = colour_bytes;
   const size_t counts_bytes = n * 4 * sizeof(uint32_t);

@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "common/codegen/channel_outputs.h"
 #include "common/codegen/dialect_table.h"
 #include "common/codegen/emit.h"
 #include "common/codegen/program.h"
@@ -136,6 +137,10 @@ class Printer {
          (d_.declares_core_records ? std::string("common/march/glsl/*.glsl, the twin of")
                                    : std::string("compiled from")) +
          " common/march/*.h.\n//\n";
+    // Only a set other than full says so: a full program's header is what it always was.
+    if (p_.options.channels != ChannelSet::full)
+      h += "// Channels: " + std::string(isotrace::name_of(p_.options.channels)) +
+           " (--channels; common/image/channel_set.h): the entry point writes those alone.\n";
     if (p_.options.precision == Precision::f64)
       h += "// Precision: double (--precision double): the data, the surfaces' functions, their\n"
            "// literals and the march are in double; the frame's channels are stored as float.\n"
@@ -546,6 +551,9 @@ class Printer {
     group = substitute(group, "threads", std::to_string(o.group_x * o.group_y));
     std::vector<Splice> splices = extra_rays_splices();
     splices.push_back({"work_group", group, "work group"});
+    for (ChannelOutputText& c : channel_output_texts(o.channels, o.target))
+      splices.push_back({c.splice, std::move(c.text),
+                         "--channels " + std::string(isotrace::name_of(o.channels))});
     out_.append("\n", name);
     append_template(out_, name, splices);
   }

@@ -20,6 +20,7 @@
 #include "common/codegen/data_layout.h"
 #include "common/codegen/program_text.h"
 #include "common/codegen/target.h"
+#include "common/image/channel_set.h"
 #include "common/march/extra_rays.h"
 #include "common/march/methods.h"
 #include "common/march/scene_data.h"
@@ -38,6 +39,9 @@ struct ProgramOptions {
   // The scalar of the march (--precision): the data's reals, the generated functions, the
   // literals and the core's instantiation (CUDA) or its twin's types (GLSL) are all of it.
   Precision precision = Precision::f32;
+  // The channels the entry point writes (--channels; common/image/channel_set.h): `full`
+  // prints the entry templates as they are, another set its own outputs (channel_outputs.h).
+  ChannelSet channels = ChannelSet::full;
 };
 
 // The parts of the marching core the program needs.

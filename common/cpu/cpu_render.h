@@ -11,6 +11,9 @@ struct CpuRenderOptions {
   bool progress = true;            // a progress line on stderr once a frame takes over a second
   bool highlight_invalid = false;  // paint rays that met an invalid root first magenta
   bool double_precision = false;   // the cpu path marches in double (--precision double)
+  // The channels the path keeps (--channels): every one is computed, then the set's are kept,
+  // the display colour quantised by the GPU paths' rule (common/image/frame_channels.h).
+  ChannelSet channels = ChannelSet::full;
 };
 
 // One frame of the plan's image size. R = float is the cpu path (the GPU's arithmetic);

@@ -5,6 +5,8 @@
 namespace isotrace {
 
 std::vector<Warning> frame_warnings(const Plan& plan, const Frame& frame, const std::string& path) {
+  // A frame without Z (--channels display) has no hit mask to find empty.
+  if (!frame.has_depth()) return {};
   for (size_t k = 0; k < frame.pixel_count(); ++k)
     if (frame.hit(k)) return {};
   const SourceLocation file{plan.scene_path, 0, 0};

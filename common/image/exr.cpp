@@ -50,7 +50,7 @@ size_t pixel_size(Imf::PixelType t) {
 void describe_frame(Frame& f, const Imath::Box2i& dw, Imf::FrameBuffer& fb) {
   const size_t w = size_t(f.width);
   const char* rgba_names[4] = {"R", "G", "B", "A"};
-  for (int c = 0; c < 4; ++c) {
+  for (int c = 0; c < 4 && !f.rgba.empty(); ++c) {  // a depth-set frame has no colour
     char* base = reinterpret_cast<char*>(f.rgba.data() + c);
     fb.insert(rgba_names[c], Imf::Slice::Make(Imf::FLOAT, base, dw, 4 * sizeof(float),
                                               4 * sizeof(float) * w, 1, 1, c == 3 ? 1.0 : 0.0));
@@ -83,10 +83,8 @@ void write_exr(const Frame& frame, const std::string& path) {
   }
   // The writer never changes the pixels; OpenEXR's Slice wants non-const pointers.
   Frame& pixels = const_cast<Frame&>(frame);
-  header.channels().insert("R", Imf::Channel(Imf::FLOAT));
-  header.channels().insert("G", Imf::Channel(Imf::FLOAT));
-  header.channels().insert("B", Imf::Channel(Imf::FLOAT));
-  header.channels().insert("A", Imf::Channel(Imf::FLOAT));
+  if (frame.has_colour())  // a frame of the depth set has none (channel_set.h)
+    for (const char* c : {"R", "G", "B", "A"}) header.channels().insert(c, Imf::Channel(Imf::FLOAT));
   for (const ScalarChannel& ch : scalar_channels(pixels)) {
     if (ch.base) header.channels().insert(ch.name, Imf::Channel(ch.type));
   }
@@ -103,19 +101,27 @@ Frame read_exr(const std::string& path) {
   try {
     Imf::InputFile file(path.c_str());
     const Imf::Header& header = file.header();
+    // A frame of the display set has colour and no Z, one of the depth set Z and no colour
+    // (channel_set.h); any other frame has both.
+    const bool depth = header.channels().findChannel("Z") != nullptr;
+    const bool colour = header.channels().findChannel("R") != nullptr;
     for (const char* needed : {"R", "G", "B"}) {
-      if (!header.channels().findChannel(needed)) {
-        throw Error(std::string("EXR has no '") + needed + "' channel; expected R G B [A Z ...]",
+      if ((colour || !depth) && !header.channels().findChannel(needed)) {
+        throw Error(std::string("EXR has no '") + needed +
+                        "' channel; expected R G B [A Z ...] or Z alone (--channels depth)",
                     {path});
       }
     }
+    const ChannelSet set = !depth ? ChannelSet::display
+                           : !colour ? ChannelSet::depth
+                                     : ChannelSet::full;
     const Imath::Box2i dw = header.dataWindow();
     const int64_t width = int64_t(dw.max.x) - dw.min.x + 1,
                   height = int64_t(dw.max.y) - dw.min.y + 1;
     // A corrupt header must not make the reader allocate without bound.
     const std::string problem = image_size_problem(width, height);
     if (!problem.empty()) throw Error("EXR data window: " + problem, {path});
-    Frame frame{int(width), int(height)};
+    Frame frame{int(width), int(height), set};
     Imf::FrameBuffer fb;
     describe_frame(frame, dw, fb);
     file.setFrameBuffer(fb);

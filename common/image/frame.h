@@ -1,5 +1,7 @@
 // A rendered frame: the image and its auxiliary channels (docs/design.md "Images").
 // Every path (cpu, glsl, glsl-compute, cuda, reference) fills the same Frame, top row first.
+// A run of a channel set other than `full` (channel_set.h) leaves the channels the set lacks
+// empty: absent, so that no consumer compares zeros it was never given.
 #pragma once
 
 #include <cstdint>
@@ -8,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/image/channel_set.h"
 #include "common/image/image_limits.h"
 
 namespace isotrace {
@@ -25,28 +28,38 @@ struct Frame {
   std::map<std::string, std::string> metadata;  // scene, path, every march option
 
   Frame() = default;
-  Frame(int w, int h) { resize(w, h); }
+  Frame(int w, int h, ChannelSet set = ChannelSet::full) { resize(w, h, set); }
 
   // 0 x 0 is the empty frame; any other size must pass check_image_size (an isotrace::Error
-  // otherwise, before anything is allocated).
-  void resize(int w, int h) {
+  // otherwise, before anything is allocated). Allocates the set's channels and empties the
+  // others.
+  void resize(int w, int h, ChannelSet set = ChannelSet::full) {
     if (w != 0 || h != 0) check_image_size(w, h, {}, "frame");
     width = w;
     height = h;
     const size_t n = size_t(w) * size_t(h);
-    rgba.assign(4 * n, 0.0f);
-    z.assign(n, std::numeric_limits<float>::infinity());
-    nx.assign(n, 0.0f);
-    ny.assign(n, 0.0f);
-    nz.assign(n, 0.0f);
-    steps.assign(n, 0);
-    invalid.assign(n, 0);
-    uncertain.assign(n, 0);
-    splits.assign(n, 0);
+    const bool all = set == ChannelSet::full;
+    const size_t colour = set == ChannelSet::depth ? 0 : n;
+    const size_t depth = set == ChannelSet::display ? 0 : n;
+    rgba.assign(4 * colour, 0.0f);
+    z.assign(depth, std::numeric_limits<float>::infinity());
+    nx.assign(all ? n : 0, 0.0f);
+    ny.assign(all ? n : 0, 0.0f);
+    nz.assign(all ? n : 0, 0.0f);
+    steps.assign(all ? n : 0, 0);
+    invalid.assign(all ? n : 0, 0);
+    uncertain.assign(all ? n : 0, 0);
+    splits.assign(all ? n : 0, 0);
   }
+
+  bool has_colour() const { return !rgba.empty(); }
+  bool has_depth() const { return !z.empty(); }  // Z, and with it the hit mask
+  bool has_normals() const { return !nx.empty() && !ny.empty() && !nz.empty(); }
+  bool has_counts() const { return !steps.empty(); }
 
   size_t pixel_count() const { return size_t(width) * size_t(height); }
   size_t index(int i, int j) const { return size_t(j) * size_t(width) + size_t(i); }
+  // Needs Z (has_depth): a display frame has no hit mask.
   bool hit(size_t k) const { return z[k] < std::numeric_limits<float>::infinity(); }
 };
 

@@ -24,10 +24,11 @@ void check_frame_buffers(const Frame& frame, const std::string& file) {
                 {file});
   }
   const size_t n = frame.pixel_count();
-  if (frame.rgba.size() != 4 * n) {
+  // Colour is absent only in a frame of the depth set (channel_set.h).
+  if (!frame.rgba.empty() && frame.rgba.size() != 4 * n) {
     throw Error("frame colour holds " + std::to_string(frame.rgba.size()) + " floats, expected " +
                     std::to_string(4 * n) + " (RGBA for " + std::to_string(frame.width) + "x" +
-                    std::to_string(frame.height) + ")",
+                    std::to_string(frame.height) + ") or none",
                 {file});
   }
   check_channel(frame.z, n, "Z", file);

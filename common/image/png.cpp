@@ -28,6 +28,9 @@ uint8_t linear_to_srgb8(double v) {
 }
 
 Rgb8Image srgb_preview(const Frame& frame) {
+  if (!frame.has_colour())
+    throw Error("a PNG preview needs colour, which --channels depth does not write (write .exr)",
+                {}, "--channels");
   Rgb8Image image(frame.width, frame.height);
   const size_t n = frame.pixel_count();
   for (size_t k = 0; k < n; ++k) {

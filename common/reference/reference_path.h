@@ -10,7 +10,10 @@ namespace isotrace {
 
 class ReferencePath : public Path {
  public:
-  explicit ReferencePath(ReferenceOptions options = {}) : options_(options) {}
+  // `channels`: the run's channel set (--channels); the reference certifies every ray all the
+  // same and keeps only the set's channels of its frame, as the other paths write them.
+  explicit ReferencePath(ReferenceOptions options = {}, ChannelSet channels = ChannelSet::full)
+      : options_(options), channels_(channels) {}
 
   std::string name() const override { return path_name(PathId::reference); }
   // e.g. "Intel(R) Xeon(R) ... x 2 threads (double, interval arithmetic)"
@@ -23,6 +26,7 @@ class ReferencePath : public Path {
 
  private:
   ReferenceOptions options_;
+  ChannelSet channels_;
   ReferenceImage last_;
 };
 

@@ -61,6 +61,7 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress,
                 "--poster");
   if (!args.poster && args.scenes.empty())
     throw Error("give scene files, or --poster for the poster's experiment", {}, "scenes");
+  refuse_accuracy_without_depth(args.path_options, args.accuracy);
   std::optional<Shard> shard;
   if (!args.shard.empty()) shard = parse_shard(args.shard);
   // A slice writes files of its own, so that every slice of a job array can share one -o.

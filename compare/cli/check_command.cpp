@@ -131,6 +131,7 @@ std::string emitted_source(const Plan& plan, const std::string& path, const Path
   glsl::EmitOptions emit;
   emit.specialize = options.specialize;
   emit.precision = options.precision;
+  emit.channels = options.channels;
   if (const auto group = glsl::parse_compute_group(options.gl_workgroup)) emit.group = *group;
   switch (*target) {
     case codegen::Target::glsl_fragment:
@@ -140,7 +141,8 @@ std::string emitted_source(const Plan& plan, const std::string& path, const Path
     case codegen::Target::cuda_kernel:
 #ifdef ISOTRACE_HAVE_CUDA
       return cuda::generate_kernel_source(
-                 plan, cuda::KernelOptions{options.specialize, false, options.precision})
+                 plan, cuda::KernelOptions{options.specialize, false, options.precision,
+                                                   options.channels})
           .text;
 #else
       break;

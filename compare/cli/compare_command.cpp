@@ -20,6 +20,7 @@ int run_compare(const CompareArgs& args, std::ostream& out, std::ostream& err) {
   if (args.warmup < 0) throw Error("--warmup must not be negative", {}, "--warmup");
   // The scene and its expressions are checked before anything renders or is written, so a
   // bad scene leaves no folder and no half report behind.
+  refuse_accuracy_without_depth(args.path_options, args.accuracy);
   const Plan plan = make_plan(load_with_overrides(args.scene, "", args.overrides));
   // And the report folder, before the paths render: it can be made, or replaced.
   check_folder_output(args.output, "-o");
@@ -49,7 +50,7 @@ int run_compare(const CompareArgs& args, std::ostream& out, std::ostream& err) {
   std::string empty_paths;
   const Frame* empty_frame = nullptr;
   for (const PathRun& run : c.runs)
-    if (run.hit_pixels == 0) {
+    if (run.hit_pixels == 0 && run.result.frame.has_depth()) {
       empty_paths += (empty_paths.empty() ? "" : ", ") + run.label;
       empty_frame = &run.result.frame;
     }

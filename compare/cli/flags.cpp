@@ -97,6 +97,15 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
                  "(default: CUDA device 0, EGL's first that works)")
       ->check(whole_number_from(0));
   cmd.add_flag("--no-cache", options.no_cache, "cuda: bypass the module cache");
+  // The viewer (no GL back end to choose) always shows the full set's colour: no --channels.
+  if (gl_backend)
+    cmd.add_option_function<std::string>(
+           "--channels",
+           [&options](const std::string& text) { options.channels = *parse_channel_set(text); },
+           "every path: the channels a frame writes: full (colour, Z, normal, counters; 48 "
+           "bytes a pixel), display (8-bit RGBA; 4) or depth (Z, +inf for a miss; 4); "
+           "default full")
+        ->check(CLI::IsMember(channel_set_names()));
   cmd.add_option_function<std::string>(
          "--precision",
          [&options](const std::string& text) { options.precision = *codegen::parse_precision(text); },
@@ -104,6 +113,13 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
          "lacks in double: sin and the other transcendentals, tests other than sign and "
          "taylor); default float")
       ->check(CLI::IsMember(codegen::precision_names()));
+}
+
+void refuse_accuracy_without_depth(const PathOptions& options, bool accuracy) {
+  if (!accuracy || options.channels != ChannelSet::display) return;
+  throw Error("accuracy needs Z and the hit mask, which --channels display does not write "
+              "(8-bit colour alone): use --channels full or depth, or --no-accuracy",
+              {}, "--channels");
 }
 
 void add_arithmetic_flags(CLI::App& cmd, std::vector<codegen::Precision>& precisions,

@@ -42,6 +42,11 @@ void add_method_list_flags(CLI::App& cmd, std::vector<std::string>& tests,
 // --no-cache. `gl_backend`: false for the viewer, whose GLSL runs in the window's own context.
 void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend = true);
 
+// Accuracy reads Z and the hit mask, which --channels display does not write: an
+// isotrace::Error naming both ways out when `accuracy` is asked with that set (before anything
+// renders).
+void refuse_accuracy_without_depth(const PathOptions& options, bool accuracy);
+
 // --warmup N --frames N: frames dropped, then frames timed.
 // --precisions float,double and --frame local|global: what bench and pareto sweep or set
 // beyond the methods (float against double; the surfaces' frames, docs/design.md).

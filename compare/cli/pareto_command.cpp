@@ -22,6 +22,7 @@ int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* 
                        std::ostream& err) {
   if (args.output.empty()) throw Error("an output folder is required (-o DIR)", {}, "-o");
   if (args.scene.empty()) throw Error("give a scene file", {}, "scene");
+  refuse_accuracy_without_depth(args.path_options, true);  // its x axis is an error figure
   check_folder_output(args.output, "-o");  // before the sweep renders
 
   ParetoSpec spec;

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "common/diagnose/findings.h"
+#include "common/image/frame_channels.h"
 #include "common/image/image_file.h"
 #include "common/image/output_check.h"
 #include "common/text/printable_text.h"
@@ -31,14 +32,16 @@ int run_render(const RenderArgs& args, std::ostream& out, std::ostream& err) {
   if (warnings.stop("the image was not written")) return WarningReport::exit_code();
   write_image(result.frame, args.output);
 
+  const Frame& f = result.frame;
   size_t hits = 0, invalid = 0;
-  for (size_t k = 0; k < result.frame.pixel_count(); ++k) {
-    hits += result.frame.hit(k);
-    invalid += result.frame.invalid[k] != 0;
+  for (size_t k = 0; k < f.pixel_count(); ++k) {
+    hits += f.has_depth() && f.hit(k);
+    invalid += !f.invalid.empty() && f.invalid[k] != 0;
   }
   out << path->name() << " on " << path->device() << ": " << plan.image.width << "x"
-      << plan.image.height << ", " << hits << " hit pixels, " << invalid
-      << " pixels with invalid roots";
+      << plan.image.height << ", --channels " << name_of(channel_set_of(f));
+  if (f.has_depth()) out << ", " << hits << " hit pixels";
+  if (!f.invalid.empty()) out << ", " << invalid << " pixels with invalid roots";
   if (!result.times.wall_ms.empty()) out << ", last frame " << result.times.wall_ms.back() << " ms";
   out << " -> " << printable_text(args.output) << "\n";
   return 0;

@@ -1,5 +1,7 @@
 #include "compare/harness/accuracy.h"
 
+#include "common/image/frame_channels.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -70,6 +72,8 @@ AccuracyReport measure_accuracy(const Frame& path, const ReferenceImage& referen
                     std::to_string(path.height) + " but the reference is " +
                     std::to_string(reference.width) + "x" + std::to_string(reference.height),
                 {}, "accuracy");
+  // Accuracy reads Z and the hit mask: --channels full or depth, never display.
+  require_depth(path, "accuracy");
   AccuracyReport r;
   r.options = options;
   r.pixels = path.pixel_count();

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "common/codegen/program.h"
+#include "common/image/frame_channels.h"
 #include "common/march/method_names.h"
 #include "common/path_ids.h"
 #include "common/scene/scene_loader.h"
@@ -133,7 +134,8 @@ std::string matrix_key_of(const BenchSpec& spec, const std::vector<Cell>& cells,
           std::to_string(spec.request.frames) + "\ngl " + o.gl + " " + o.gl_workgroup +
           "\ncuda " + std::string(codegen::name_of(o.cuda_math)) + " " + o.arch + "\nprecision " +
           std::string(codegen::name_of(o.precision)) + "\nframe " + spec.frame + "\nspecialize " +
-          std::string(codegen::name_of(o.specialize)) + "\naccuracy " +
+          std::string(codegen::name_of(o.specialize)) + "\nchannels " +
+          std::string(name_of(o.channels)) + "\naccuracy " +
           (spec.accuracy ? "on" : "off") + "\n";
   std::uint64_t h = 14695981039346656037ull;
   for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
@@ -147,21 +149,31 @@ class LivePaths {
  public:
   LivePaths(const BenchSpec& spec, BenchResult& result) : spec_(spec), result_(result) {}
 
-  Path* get(const std::string& name) {
-    auto it = paths_.find(name);
+  Path* get(const std::string& name) { return get(name, name, spec_.path_options); }
+
+  // The same path writing --channels full, for the counters a smaller set does not write
+  // (kept apart, under its own key, so the timed path is left as it was made).
+  Path* get_full(const std::string& name) {
+    PathOptions full = spec_.path_options;
+    full.channels = ChannelSet::full;
+    return get(name + " (full channels, for the counts)", name, full);
+  }
+
+ private:
+  Path* get(const std::string& key, const std::string& name, const PathOptions& options) {
+    auto it = paths_.find(key);
     if (it != paths_.end()) return it->second.get();
     std::unique_ptr<Path> made;
     try {
-      made = spec_.registry.make(name, spec_.path_options);
+      made = spec_.registry.make(name, options);
     } catch (const Error& e) {
       SkippedPath failed{name, e.format(), true};
       if (spec_.log) *spec_.log << skipped_line(failed) << "\n";
       result_.skipped.push_back(failed);
     }
-    return (paths_[name] = std::move(made)).get();
+    return (paths_[key] = std::move(made)).get();
   }
 
- private:
   const BenchSpec& spec_;
   BenchResult& result_;
   std::map<std::string, std::unique_ptr<Path>> paths_;
@@ -225,8 +237,9 @@ std::string floor_not_applicable(const BenchRow& row, const DevicePeaksOrWhy& pe
   return row.path + " ran on " + row.device + ", not on " + card + " (whose peaks are known)";
 }
 
-void add_floor(BenchRow& row, const Plan& plan, const Frame& frame, const DevicePeaksOrWhy& peaks) {
-  row.work = count_frame_work(plan, frame);
+void add_floor(BenchRow& row, const Plan& plan, const Frame& counted, ChannelSet channels,
+               const DevicePeaksOrWhy& peaks) {
+  row.work = count_frame_work(plan, counted, channels);
   row.floor_na = floor_not_applicable(row, peaks);
   if (!row.floor_na.empty()) return;
   row.peaks = peaks.peaks;
@@ -411,12 +424,23 @@ BenchResult run_one_precision(const BenchSpec& spec) {
           row.precision = p->second;
         if (auto g = r.frame.metadata.find("gl.work_group"); g != r.frame.metadata.end())
           row.gl_work_group = g->second;
+        row.channels = std::string(name_of(channel_set_of(r.frame)));
         row.gpu_ms = stats::summarize(r.times.gpu_ms);
         row.wall_ms = stats::summarize(r.times.wall_ms);
         if (row.gpu_time_na.empty()) fps_of(r.times.gpu_ms, row.fps_mean, row.fps_std);
-        row.evals_per_pixel = evaluations_per_pixel(r.frame);
-        row.splits_per_pixel = splits_per_pixel(r.frame);
-        add_floor(row, cell.plan, r.frame, result.peaks);
+        // A display or depth frame carries no counters: the work is counted from one full
+        // frame of the same path and cell, untimed; the bytes are the set's own.
+        const ChannelSet set = spec.path_options.channels;
+        std::optional<Frame> full_frame;
+        if (set != ChannelSet::full)
+          if (Path* counter = live.get_full(name))
+            full_frame = counter->render(cell.plan, RenderRequest{0, 1}).frame;
+        const Frame& counted = full_frame ? *full_frame : r.frame;
+        if (counted.has_counts()) {
+          row.evals_per_pixel = evaluations_per_pixel(counted);
+          row.splits_per_pixel = splits_per_pixel(counted);
+          add_floor(row, cell.plan, counted, set, result.peaks);
+        }
         if (name == result.baseline) baseline_frame = r.frame;
         if (baseline_frame) row.diff = diff_frames(r.frame, *baseline_frame);
         if (spec.accuracy) row.accuracy = spec.accuracy(cell.plan, r.frame);

@@ -72,6 +72,9 @@ struct BenchRow {
   std::string specialize;     // "runtime" or "constants" (--specialize) for GPU rows, else empty
   std::string precision;      // "float" or "double" (--precision): the scalar the path marched in
   std::string frame;          // "local" or "global" (--frame, march.frame)
+  // "full", "display" or "depth" (--channels): what the path wrote and the row timed; one set
+  // for every row of a bench, so the rows compare like with like.
+  std::string channels;
   std::string test, refine;
   double step = 0;
   int width = 0, height = 0;

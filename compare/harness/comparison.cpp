@@ -38,6 +38,7 @@ std::string failure_reason(const Error& e, const std::string& path) {
 
 size_t count_hits(const Frame& frame) {
   size_t n = 0;
+  if (!frame.has_depth()) return 0;  // --channels display: no Z, so no hit mask to count
   for (size_t k = 0; k < frame.pixel_count(); ++k) n += frame.hit(k);
   return n;
 }

@@ -37,7 +37,7 @@ struct PathRun {
   // Non-empty when the GPU clock does not bracket this path's work (gpu_clock.h): its GPU
   // figures are then shown as "n/a" with this reason, the wall time in their place.
   std::string gpu_time_na;
-  size_t hit_pixels = 0;
+  size_t hit_pixels = 0;  // 0 under --channels display, which has no hit mask
   size_t invalid_pixels = 0;               // pixels whose ray met at least one invalid root
   std::map<std::string, double> accuracy;  // empty unless CompareSpec::accuracy is set
 };
@@ -79,7 +79,8 @@ struct Comparison {
 // when no path rendered at all.
 Comparison run_comparison(const Plan& plan, const CompareSpec& spec);
 
-// Counts of the hit pixels and of the pixels with invalid roots in a frame.
+// Counts of the hit pixels and of the pixels with invalid roots in a frame; 0 for a channel
+// set without Z (display) or without the invalid counter (display, depth).
 size_t count_hits(const Frame& frame);
 size_t count_invalid(const Frame& frame);
 

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "common/error.h"
+#include "common/image/frame_channels.h"
+
 namespace isotrace {
 namespace {
 
@@ -82,15 +85,16 @@ OpTally ops_of(const expr::OpCounts& c) {
   return t;
 }
 
-double frame_bytes_written(const Frame& frame) {
-  const double n = double(frame.pixel_count());
-  // rgba, z and the normal in float, the four counters in 32 bits: what every path writes.
-  const double per_pixel = (4 + 1 + 3) * sizeof(float) +
-                           4 * sizeof(std::uint32_t);  // steps, invalid, uncertain, splits
-  return n * per_pixel;
+double frame_bytes_written(const Frame& frame, ChannelSet channels) {
+  // What every path writes for the set (channel_set.cpp): 48, 4 or 4 bytes a pixel.
+  return double(frame.pixel_count()) * bytes_per_pixel(channels);
 }
 
-FrameWork count_frame_work(const Plan& plan, const Frame& frame) {
+FrameWork count_frame_work(const Plan& plan, const Frame& frame, ChannelSet channels) {
+  if (!frame.has_counts() || !frame.has_depth())
+    throw Error("counting a frame's work needs its steps and Z: a frame of --channels " +
+                std::string(name_of(channel_set_of(frame))) +
+                " has not both (count from a full frame of the same path)");
   FrameWork w;
   w.pixels = double(frame.pixel_count());
   for (std::uint32_t s : frame.steps) w.evaluations += double(s);
@@ -130,7 +134,8 @@ FrameWork count_frame_work(const Plan& plan, const Frame& frame) {
   w.total = scale(w.per_pixel, w.pixels);
   w.total += scale(w.per_evaluation, w.evaluations);
   w.total += scale(w.per_hit, w.hits);
-  w.bytes_written = frame_bytes_written(frame);
+  w.channels = channels;
+  w.bytes_written = frame_bytes_written(frame, channels);
   return w;
 }
 

@@ -1,7 +1,7 @@
 // The work one frame did, counted, and the floor it implies on a card (docs/design.md "Floors"):
 // FP32 operations and special-function (SFU) operations from the op counts of the generated
 // code times the evaluations the path reports it spent (Frame::steps), shading included, and
-// the bytes the frame's channels occupy. A floor is the least time that work can take at the
+// the bytes the frame's channels occupy (those of its channel set, channel_set.h). A floor is the least time that work can take at the
 // card's peak rates (device_peaks.h); the largest of the three binds, and a path's measured time
 // is stated as the share of that floor it reaches.
 #pragma once
@@ -37,14 +37,20 @@ struct FrameWork {
   OpTally per_evaluation;  // the point on the ray and f, at the cheapest implicit surface
   OpTally per_hit;         // the normal and the shading, every light lit
   OpTally total;           // pixels x per_pixel + evaluations x per_evaluation + hits x per_hit
-  double bytes_written = 0;  // every channel of the frame, once
+  double bytes_written = 0;  // every channel of the run's channel set, once
+  ChannelSet channels = ChannelSet::full;  // the set bytes_written counts
 };
 
-// The counted work of `frame`, which `plan` rendered.
-FrameWork count_frame_work(const Plan& plan, const Frame& frame);
+// The counted work of a frame of `plan` written in channel set `channels`. The op counts come
+// from `counted`, a frame that carries the counters and Z (a full frame of the same path and
+// plan: a display or depth frame writes neither, so the bench renders one full frame apart);
+// the bytes are the set's. An isotrace::Error when `counted` lacks steps or Z.
+FrameWork count_frame_work(const Plan& plan, const Frame& counted,
+                           ChannelSet channels = ChannelSet::full);
 
-// The bytes a frame of `frame`'s size writes: every channel the paths fill, once each.
-double frame_bytes_written(const Frame& frame);
+// The bytes a frame of `frame`'s size writes in channel set `channels`, every channel of the
+// set once: 48 a pixel (full), 4 (display: RGBA8), 4 (depth: Z, +inf for a miss).
+double frame_bytes_written(const Frame& frame, ChannelSet channels = ChannelSet::full);
 
 struct WorkFloor {
   double fp32_ms = 0, sfu_ms = 0, bytes_ms = 0;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/error.h"
+#include "common/image/frame_channels.h"
 #include "common/image/frame_check.h"
 
 namespace isotrace {
@@ -34,7 +35,13 @@ void check_comparable(const Frame& a, const Frame& b) {
                 std::to_string(a.height) + " vs " + std::to_string(b.width) + "x" +
                 std::to_string(b.height));
   }
-  if (a.z.empty() || b.z.empty()) throw Error("frames need a Z channel to be compared");
+  // A comparison of paths uses one channel set for all of them (docs/design.md "Channel
+  // sets"): frames of two sets share no channel to compare fairly.
+  const ChannelSet sa = channel_set_of(a), sb = channel_set_of(b);
+  if (sa != sb)
+    throw Error("frames of different channel sets (" + std::string(name_of(sa)) + " and " +
+                    std::string(name_of(sb)) + ") are not compared: render both with one --channels",
+                {}, "--channels");
 }
 
 bool has_normals(const Frame& f) {
@@ -70,7 +77,11 @@ FrameDiff diff_frames(const Frame& a, const Frame& b, const DiffOptions& options
   d.height = a.height;
   d.pixels = a.pixel_count();
   d.options = options;
+  d.channel_set = channel_set_of(a);
 
+  // Only the channels the set carries are compared; an absent one gives no figure (zero
+  // counts, no ChannelError), never zeros compared as if they were data.
+  const bool colour = a.has_colour(), depth = a.has_depth();
   const bool normals = has_normals(a) && has_normals(b);
   const bool steps = !a.steps.empty() && !b.steps.empty();
   const bool invalid = !a.invalid.empty() && !b.invalid.empty();
@@ -80,14 +91,16 @@ FrameDiff diff_frames(const Frame& a, const Frame& b, const DiffOptions& options
 
   for (size_t k = 0; k < d.pixels; ++k) {
     double worst = 0;
-    for (int c = 0; c < 4; ++c) rgba_err[c].add(double(a.rgba[4 * k + c]) - b.rgba[4 * k + c]);
-    for (int c = 0; c < 3; ++c) {
+    for (int c = 0; c < 4 && colour; ++c)
+      rgba_err[c].add(double(a.rgba[4 * k + c]) - b.rgba[4 * k + c]);
+    for (int c = 0; c < 3 && colour; ++c) {
       const double e = clamped_colour_error(a.rgba[4 * k + c], b.rgba[4 * k + c]);
       squares += e * e;
       worst = std::max(worst, e);
     }
     d.rgb_max_abs = std::max(d.rgb_max_abs, worst);
     if (worst > options.colour_threshold) ++d.over_threshold;
+    if (!depth) continue;
     if (steps) steps_err.add(double(a.steps[k]) - double(b.steps[k]));
     if (invalid && a.invalid[k] != b.invalid[k]) ++d.invalid_mismatches;
 
@@ -114,8 +127,9 @@ FrameDiff diff_frames(const Frame& a, const Frame& b, const DiffOptions& options
   }
 
   const char* rgba_names[4] = {"R", "G", "B", "A"};
-  for (int c = 0; c < 4; ++c) d.channels.push_back(rgba_err[c].result(rgba_names[c]));
-  d.channels.push_back(z_err.result("Z"));
+  for (int c = 0; c < 4 && colour; ++c)
+    d.channels.push_back(rgba_err[c].result(rgba_names[c]));
+  if (depth) d.channels.push_back(z_err.result("Z"));
   if (normals) {
     const char* n_names[3] = {"N.X", "N.Y", "N.Z"};
     for (int c = 0; c < 3; ++c) d.channels.push_back(n_err[c].result(n_names[c]));

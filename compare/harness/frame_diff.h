@@ -36,8 +36,12 @@ struct FrameDiff {
   size_t pixels = 0;
   DiffOptions options;
 
-  std::vector<ChannelError> channels;  // in the order named above; Z/normals/steps only when
-                                       // both frames carry them
+  // The channel set both frames were written in (one set for all paths of a comparison): the
+  // colour figures are zero and unmeasured under depth, the hit, Z and normal figures under
+  // display; `channels` lists only what was measured.
+  ChannelSet channel_set = ChannelSet::full;
+  std::vector<ChannelError> channels;  // in the order named above; colour, Z/normals/steps
+                                       // only when both frames carry them
 
   // Clamped linear RGB, all pixels, all three channels.
   double rgb_rmse = 0;
@@ -62,8 +66,8 @@ struct FrameDiff {
   bool colour_identical() const { return rgb_rmse == 0.0; }
 };
 
-// Throws isotrace::Error when the frames differ in size, a buffer is inconsistent
-// (common/image/frame_check.h) or a frame has no Z channel.
+// Throws isotrace::Error when the frames differ in size or channel set, or a buffer is
+// inconsistent (common/image/frame_check.h).
 FrameDiff diff_frames(const Frame& a, const Frame& b, const DiffOptions& options = {});
 
 // The error of one clamped colour channel. NaN is a broken pixel: it counts as the largest

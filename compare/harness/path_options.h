@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/codegen/target.h"
+#include "common/image/channel_set.h"
 
 namespace isotrace {
 
@@ -23,6 +24,9 @@ struct PathOptions {
   // device that EGL_NV_device_cuda names so, or where no EGL device is NVIDIA's, the N-th one.
   // -1: not chosen (cuda device 0; EGL's first device that gives GL 4.5, else OSMesa).
   int device = -1;
+  // Every path: the channels a frame writes (--channels full|display|depth; channel_set.h).
+  // One set for every path of a run, so that a comparison compares like with like.
+  ChannelSet channels = ChannelSet::full;
 };
 
 }  // namespace isotrace

@@ -45,11 +45,12 @@ std::optional<std::string> cuda_unavailable(const PathOptions& options) {
 std::unique_ptr<Path> make_cpu(const PathOptions& options) {
   CpuRenderOptions o;
   o.double_precision = options.precision == codegen::Precision::f64;
+  o.channels = options.channels;
   return std::make_unique<CpuPath>(o);
 }
 
-std::unique_ptr<Path> make_reference(const PathOptions&) {
-  return std::make_unique<ReferencePath>();
+std::unique_ptr<Path> make_reference(const PathOptions& options) {
+  return std::make_unique<ReferencePath>(ReferenceOptions{}, options.channels);
 }
 
 GlslPathOptions glsl_options(glsl::Variant variant, const PathOptions& options) {
@@ -59,6 +60,7 @@ GlslPathOptions glsl_options(glsl::Variant variant, const PathOptions& options) 
   o.specialize = options.specialize;
   o.precision = options.precision;
   o.device = options.device;
+  o.channels = options.channels;
   const auto group = glsl::parse_compute_group(options.gl_workgroup);
   if (!group)
     throw Error("--gl-workgroup: expected WIDTHxHEIGHT with at most 1024 invocations, got '" +
@@ -84,6 +86,7 @@ std::unique_ptr<Path> make_cuda([[maybe_unused]] const PathOptions& options) {
   o.arch = options.arch;
   o.specialize = options.specialize;
   o.precision = options.precision;
+  o.channels = options.channels;
   o.device = std::max(options.device, 0);
   return std::make_unique<cuda::CudaPath>(o);
 #else

@@ -172,6 +172,7 @@ BenchRow row(const Reader& r) {
   row.specialize = r.text("specialize");
   row.precision = r.text("precision");
   row.frame = r.text("frame");
+  row.channels = r.text("channels");
   row.test = r.text("test");
   row.refine = r.text("refine");
   row.step = r.number("step");
@@ -239,6 +240,9 @@ BenchResult bench_result_from_json(const std::string& text, const std::string& f
     const auto specialize = codegen::parse_specialization(request.text("specialize"));
     if (!specialize) request.fail("specialize", "not a specialisation policy");
     result.path_options.specialize = *specialize;
+    const auto channels = parse_channel_set(request.text("channels"));
+    if (!channels) request.fail("channels", "not a channel set (full, display, depth)");
+    result.path_options.channels = *channels;
     const json& unavailable = r.array("unavailable");
     for (size_t i = 0; i < unavailable.size(); ++i) {
       const Reader s = r.element(unavailable[i], i);

@@ -23,7 +23,8 @@ void print_compare_summary(const Comparison& c, std::ostream& out) {
       << options.at("march.test") << " + " << options.at("march.refine") << ", step "
       << options.at("march.step") << ": " << c.request.frames << " frames after "
       << c.request.warmup << " warm-up; GPU programs specialised on "
-      << codegen::name_of(c.path_options.specialize) << "\n";
+      << codegen::name_of(c.path_options.specialize) << "; every path wrote --channels "
+      << name_of(c.path_options.channels) << "\n";
   size_t width = 4;
   for (const PathRun& r : c.runs) width = std::max(width, r.label.size());
   for (const PathRun& r : c.runs) {

@@ -88,6 +88,10 @@ Rgb8Image hit_mask_map(const DiffMaps& maps) {
   size_t counts[4] = {0, 0, 0, 0};
   for (int j = 0; j < maps.height; ++j) {
     for (int i = 0; i < maps.width; ++i) {
+      if (!maps.has_hits) {  // no Z, so no hit mask: nothing to draw but "no value"
+        image.set(i, j, kNoValueColour);
+        continue;
+      }
       const int cls = int(maps.hits[size_t(j) * size_t(maps.width) + size_t(i)]);
       ++counts[cls];
       image.set(i, j, kHitColours[cls]);

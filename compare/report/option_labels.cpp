@@ -32,6 +32,7 @@ std::string option_label(const std::string& key) {
       {"gl", "GL context (--gl)"},
       {"cuda_math", "CUDA math mode (--cuda-math)"},
       {"specialize", "GPU program specialisation (--specialize)"},
+      {"channels", "channels every path wrote (--channels)"},
       {"gl_workgroup", "glsl-compute work group (--gl-workgroup)"},
   };
   if (auto it = labels.find(key); it != labels.end()) return it->second;

@@ -78,6 +78,7 @@ std::string report_json(const Comparison& c, const ReportFiles& files, const std
         {"no_cache", c.path_options.no_cache},
         {"arch", c.path_options.arch},
         {"specialize", codegen::name_of(c.path_options.specialize)},
+        {"channels", name_of(c.path_options.channels)},
         {"gl_workgroup", c.path_options.gl_workgroup}}},
       {"paths", runs},
       {"pairs", pairs},

@@ -199,6 +199,7 @@ void options_table(const Comparison& c, std::ostream& md) {
   t.add({option_label("cuda_math"), std::string(codegen::name_of(c.path_options.cuda_math))});
   t.add({option_label("precision"), std::string(codegen::name_of(c.path_options.precision))});
   t.add({option_label("specialize"), std::string(codegen::name_of(c.path_options.specialize))});
+  t.add({option_label("channels"), std::string(name_of(c.path_options.channels))});
   t.add({option_label("gl_workgroup"), c.path_options.gl_workgroup});
   md << "## Options\n\n" << t.str();
 }

@@ -53,6 +53,7 @@ std::string compare_summary_json(const Comparison& c, const std::string& dir,
       {"scene", c.plan.scene_name},
       {"width", c.plan.image.width},
       {"height", c.plan.image.height},
+      {"channels", name_of(c.path_options.channels)},  // the one set every path wrote
       {"files",
        {{"html", (root / files.html).string()},
         {"markdown", (root / files.markdown).string()},
@@ -70,7 +71,7 @@ std::string bench_summary_json(const BenchResult& result, const std::vector<std:
   for (const BenchRow& r : result.rows) {
     nlohmann::json j = {{"scene", r.scene}, {"path", r.path},   {"device", r.device},
                         {"test", r.test},   {"refine", r.refine}, {"step", r.step},
-                        {"width", r.width}, {"height", r.height}};
+                        {"width", r.width}, {"height", r.height}, {"channels", r.channels}};
     if (r.ok()) {
       j["gpu_p50_ms"] = gpu_or_null(r.gpu_ms.p50, r.gpu_time_na);
       j["wall_p50_ms"] = json_number(r.wall_ms.p50);

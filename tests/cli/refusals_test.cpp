@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -160,6 +161,61 @@ TEST(CliMessages, HelpKeepsItsLines) {
   const ChildResult r = isotrace({"render", "--help"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("\n  --step"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace isotrace
+
+namespace isotrace {
+namespace {
+
+// --channels (common/image/channel_set.h): a set that does not exist is refused naming the
+// three there are, by every command that takes it; display with accuracy (which reads Z) is
+// refused before anything renders; and a bench's rows say which set they timed.
+TEST(CliChannels, AnUnknownSetIsAnErrorNamingTheAllowedOnes) {
+  testing::ScratchDir scratch("cli-channels");
+  for (const std::string command : {"render", "compare", "bench"}) {
+    const std::string out = scratch.file(command + (command == "render" ? ".exr" : ""));
+    const ChildResult r = isotrace({command, kScene, "--channels", "bogus", "-o", out});
+    EXPECT_NE(r.exit_code, 0) << command;
+    for (const char* name : {"--channels", "bogus", "full", "display", "depth"})
+      EXPECT_NE(r.err.find(name), std::string::npos) << command << ": " << r.err;
+  }
+  EXPECT_EQ(scratch.entries(), 0u);
+}
+
+TEST(CliChannels, DisplayWithAccuracyIsRefusedBeforeRendering) {
+  testing::ScratchDir scratch("cli-channels-accuracy");
+  const ChildResult r = isotrace({"compare", kScene, "--paths", "cpu", "--channels", "display",
+                                  "--size", "16x9", "--frames", "1", "-o", scratch.file("c")});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("accuracy needs Z and the hit mask, which --channels display does not "
+                       "write"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("--no-accuracy"), std::string::npos) << r.err;
+  EXPECT_EQ(scratch.entries(), 0u);
+}
+
+TEST(CliChannels, BenchRowsCarryTheSetAndCompareSaysWhichItUsed) {
+  testing::ScratchDir scratch("cli-channels-bench");
+  const std::string prefix = scratch.file("b");
+  const ChildResult bench = isotrace({"bench", kScene, "--paths", "cpu", "--channels", "depth",
+                                      "--sizes", "16x9", "--frames", "1", "--warmup", "0",
+                                      "--no-accuracy", "-q", "-o", prefix});
+  ASSERT_EQ(bench.exit_code, 0) << bench.err;
+  std::ifstream csv(prefix + ".csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_NE(header.find(",frame,channels,"), std::string::npos) << header;
+  EXPECT_NE(row.find(",depth,"), std::string::npos) << row;
+  const ChildResult compare = isotrace({"compare", kScene, "--paths", "cpu", "--channels",
+                                        "display", "--no-accuracy", "--size", "16x9", "--frames",
+                                        "1", "--warmup", "0", "-q", "-o", scratch.file("c")});
+  ASSERT_EQ(compare.exit_code, 0) << compare.err;
+  EXPECT_NE(compare.out.find("every path wrote --channels display"), std::string::npos)
+      << compare.out;
 }
 
 }  // namespace

@@ -69,6 +69,47 @@ TEST(CountedWork, BlobbyMatchesTheHandCount) {
   EXPECT_EQ(w.bytes_written, 4 * 48);
 }
 
+// The bytes follow the run's channel set (common/image/channel_set.h); the op counts do not,
+// since every set marches and shades the same rays: display is one RGBA8 word a pixel, depth
+// one float (Z, +inf for a miss, so the hit mask costs nothing more).
+TEST(CountedWork, BytesFollowTheChannelSet) {
+  const Plan plan = make_plan(load_scene("scenes/poster/blobby.toml"));
+  const Frame counted = frame_of({10, 20, 0, 30}, {1.f, 2.f, kMiss, kMiss});
+  const FrameWork full = count_frame_work(plan, counted, ChannelSet::full);
+  const FrameWork display = count_frame_work(plan, counted, ChannelSet::display);
+  const FrameWork depth = count_frame_work(plan, counted, ChannelSet::depth);
+  EXPECT_EQ(full.bytes_written, 4 * 48);
+  EXPECT_EQ(display.bytes_written, 4 * 4);
+  EXPECT_EQ(depth.bytes_written, 4 * 4);
+  EXPECT_EQ(display.channels, ChannelSet::display);
+  for (const FrameWork* w : {&display, &depth}) {
+    EXPECT_EQ(w->total.fp32, 1668);
+    EXPECT_EQ(w->total.sfu, 220);
+  }
+  EXPECT_EQ(frame_bytes_written(Frame(1920, 1080), ChannelSet::display), 4.0 * 1920 * 1080);
+  EXPECT_EQ(bytes_per_pixel(ChannelSet::full), 48);
+  EXPECT_EQ(bytes_per_pixel(ChannelSet::display), 4);
+  EXPECT_EQ(bytes_per_pixel(ChannelSet::depth), 4);
+  // A display or depth frame carries no counters: its work is counted from a full frame.
+  try {
+    count_frame_work(plan, Frame(4, 1, ChannelSet::display), ChannelSet::display);
+    FAIL() << "counted a frame without steps";
+  } catch (const Error& e) {
+    EXPECT_NE(e.message().find("--channels display"), std::string::npos) << e.message();
+  }
+  EXPECT_THROW(count_frame_work(plan, Frame(4, 1, ChannelSet::depth), ChannelSet::depth), Error);
+}
+
+TEST(CountedWork, ASmallerSetLowersTheBytesFloor) {
+  // 1920x1080 in RGBA8 is 8.29 MB: 2.47 us at 3.35 TB/s, a twelfth of the full set's 29.7 us.
+  FrameWork w;
+  w.total = {64.0 * 1920 * 1080, 0};
+  w.bytes_written = frame_bytes_written(Frame(1920, 1080, ChannelSet::display), ChannelSet::display);
+  const WorkFloor f = floor_of(w, h100());
+  EXPECT_NEAR(f.bytes_ms, 0.02969 / 12, 0.00001);
+  EXPECT_EQ(f.binds, "bytes");
+}
+
 TEST(CountedWork, ThreeSpheresMatchesTheHandCount) {
   const Plan plan = make_plan(load_scene("scenes/poster/three-spheres.toml"));
   // By hand: no implicit surface, so no evaluation. A pixel: the primary ray (33, 5) and each

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ostream>
 
 #include "common/cpu/cpu_path.h"
@@ -312,6 +313,46 @@ INSTANTIATE_TEST_SUITE_P(PosterScenes, CudaDoubleVsCpuDouble, ::testing::ValuesI
                            return name + "_" + std::string(codegen::name_of(info.param.math)) +
                                   "_" + std::string(codegen::name_of(info.param.policy));
                          });
+
+}  // namespace
+}  // namespace isotrace::cuda
+
+namespace isotrace::cuda {
+namespace {
+
+// The channel sets on the device (--channels; common/image/channel_set.h): the kernel's display
+// frame is its full frame's colour quantised by the stated rule, every byte, and its depth
+// frame's Z is the full frame's bit for bit (the hit mask with it); the absent channels are
+// absent. The same agreement CI checks on the cpu path and llvmpipe
+// (tests/glsl/channel_sets_llvmpipe_test.cpp).
+TEST(CudaPathOnGpu, DisplayAndDepthSetsAreTheFullFrameQuantisedAndCut) {
+  ISOTRACE_SKIP_WITHOUT_GPU();
+  for (const char* name : {"torus.toml", "three-spheres.toml"}) {
+    SCOPED_TRACE(name);
+    const Plan plan = poster_plan(name, 64, 36);
+    const auto frame_of = [&plan](ChannelSet set) {
+      CudaOptions o;
+      o.channels = set;
+      return CudaPath(o).render(plan, {}).frame;
+    };
+    const Frame full = frame_of(ChannelSet::full);
+    const Frame display = frame_of(ChannelSet::display);
+    const Frame depth = frame_of(ChannelSet::depth);
+    EXPECT_TRUE(display.z.empty() && display.steps.empty());
+    EXPECT_TRUE(depth.rgba.empty() && depth.steps.empty());
+    ASSERT_EQ(display.rgba.size(), full.rgba.size());
+    size_t off = 0;
+    for (size_t i = 0; i < full.rgba.size(); ++i)
+      off += display.rgba[i] != unorm8_value(quantize_unorm8(full.rgba[i]));
+    EXPECT_EQ(off, 0u) << "display bytes that are not the full colour quantised";
+    ASSERT_EQ(depth.z.size(), full.z.size());
+    size_t z_off = 0;
+    for (size_t k = 0; k < full.z.size(); ++k)
+      z_off += std::memcmp(&depth.z[k], &full.z[k], sizeof(float)) != 0;
+    EXPECT_EQ(z_off, 0u) << "depth Z that is not the full Z bit for bit";
+    EXPECT_EQ(display.metadata.at("channels"), "display");
+  }
+}
 
 }  // namespace
 }  // namespace isotrace::cuda

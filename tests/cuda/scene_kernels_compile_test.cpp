@@ -270,3 +270,47 @@ TEST(DoubleKernels, MathModesApplyToTheDoubleKernel) {
 
 }  // namespace
 }  // namespace isotrace::cuda
+
+namespace isotrace::cuda {
+namespace {
+
+// Each channel set (--channels; common/image/channel_set.h) is its own kernel: full writes the
+// nine buffers, display one RGBA8 word a pixel with the stated rounding in the kernel, depth
+// one float. NVRTC compiles each for sm_90, under fast math too (the rounding is rintf of one
+// multiply, which --use_fast_math leaves exact).
+class ChannelSetKernels : public ::testing::TestWithParam<ChannelSet> {};
+
+TEST_P(ChannelSetKernels, TorusAndThreeSpheresCompileToCubinForSm90) {
+  try {
+    for (const char* name : {"torus", "three-spheres"}) {
+      const Plan plan = make_plan(load_scene(
+          (cuda_test::source_root() / "scenes/poster" / (std::string(name) + ".toml")).string()));
+      KernelOptions ko;
+      ko.channels = GetParam();
+      const KernelSource source = generate_kernel_source(plan, ko);
+      const bool display = GetParam() == ChannelSet::display;
+      const bool depth = GetParam() == ChannelSet::depth;
+      EXPECT_EQ(source.text.find("rintf(fminf(fmaxf(") != std::string::npos, display) << name;
+      EXPECT_EQ(source.text.find("out.nx[idx]") != std::string::npos, !display && !depth) << name;
+      EXPECT_EQ(source.text.find("out.z[idx] = float(px.t);") != std::string::npos, !display)
+          << name;
+      for (codegen::CudaMath math : {codegen::CudaMath::fmad, codegen::CudaMath::fast}) {
+        CompileOptions options;
+        options.arch = "sm_90";
+        options.math = math;
+        options.no_cache = true;
+        const CompiledKernel k = compile_kernel(source, options);
+        EXPECT_TRUE(is_cuda_elf(k.cubin)) << name << " " << codegen::name_of(math);
+      }
+    }
+  } catch (const Error& e) {
+    FAIL() << e.format();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EverySet, ChannelSetKernels,
+                         ::testing::Values(ChannelSet::full, ChannelSet::display, ChannelSet::depth),
+                         [](const auto& info) { return std::string(name_of(info.param)); });
+
+}  // namespace
+}  // namespace isotrace::cuda

@@ -4,5 +4,5 @@ isotrace_add_gtest(isotrace_image_tests LABEL cpu
   SOURCES exr_test.cpp png_test.cpp atomic_file_test.cpp limits_test.cpp
   LIBS isotrace_image)
 isotrace_add_gtest(isotrace_diff_tests LABEL cpu
-  SOURCES frame_diff_test.cpp heatmap_test.cpp
+  SOURCES frame_diff_test.cpp heatmap_test.cpp channel_set_test.cpp
   LIBS isotrace_compare)

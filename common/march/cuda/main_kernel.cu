@@ -9,6 +9,7 @@
 
 // @splice work_group
 
+// @splice-begin frame_buffers
 struct FrameBuffers {
   float4* rgba;
   float* z;
@@ -21,6 +22,7 @@ struct FrameBuffers {
   unsigned* splits;
 };
 static_assert(sizeof(FrameBuffers) == 72, "host and device disagree on FrameBuffers' layout");
+// @splice-end frame_buffers
 
 extern "C" __global__ void __launch_bounds__(kBlockWidth * kBlockHeight)
     isotrace_render(FrameBuffers out) {
@@ -33,6 +35,7 @@ extern "C" __global__ void __launch_bounds__(kBlockWidth * kBlockHeight)
       isotrace::core::render_pixel<kTest, kRefine>(sc, surfaces, i, j);
   // @splice-end pixel_rays
   const unsigned idx = unsigned(j) * unsigned(sc.width) + unsigned(i);
+  // @splice-begin frame_writes
   out.rgba[idx] = make_float4(float(px.rgba[0]), float(px.rgba[1]), float(px.rgba[2]),
                               float(px.rgba[3]));
   out.z[idx] = float(px.t);
@@ -43,4 +46,5 @@ extern "C" __global__ void __launch_bounds__(kBlockWidth * kBlockHeight)
   out.invalid[idx] = px.invalid;
   out.uncertain[idx] = px.uncertain;
   out.splits[idx] = px.splits;
+  // @splice-end frame_writes
 }
