@@ -119,6 +119,9 @@ FrameDiff frame_diff(const Reader& r) {
   d.invalid_mismatches = r.whole<size_t>("invalid_mismatches");
   d.abs_dz = distribution(r.child("abs_dz"));
   d.normal_angle_deg = distribution(r.child("normal_angle_deg"));
+  const auto set = parse_channel_set(r.text("channel_set"));
+  if (!set) r.fail("channel_set", "not a channel set (full, display, depth)");
+  d.channel_set = *set;
   const json& channels = r.array("channels");
   for (size_t i = 0; i < channels.size(); ++i) {
     const Reader c = r.element(channels[i], i);

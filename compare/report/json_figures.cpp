@@ -51,7 +51,7 @@ nlohmann::json json_diff(const FrameDiff& d) {
       {"width", d.width},
       {"height", d.height},
       {"pixels", d.pixels},
-      {"channels", name_of(d.channel_set)},
+      {"channel_set", name_of(d.channel_set)},
       {"colour_threshold", d.options.colour_threshold},
       {"rgb_rmse", json_number(d.rgb_rmse)},
       {"psnr_db", d.colour_identical() ? nlohmann::json("inf") : json_number(d.psnr_db)},
