@@ -101,9 +101,13 @@ Frame read_exr(const std::string& path) {
   try {
     Imf::InputFile file(path.c_str());
     const Imf::Header& header = file.header();
-    // A frame of the display set has colour and no Z, one of the depth set Z and no colour
-    // (channel_set.h); any other frame has both.
-    const bool depth = header.channels().findChannel("Z") != nullptr;
+    // A frame of the depth set has Z and no colour (channel_set.h); one of the display set
+    // says so in its header (an RGB file from another tool reads as a full frame with every
+    // pixel a miss, as it always did); any other frame has both.
+    const auto* set_name =
+        header.findTypedAttribute<Imf::StringAttribute>(std::string(kExrMetadataPrefix) + "channels");
+    const bool display_set = set_name && set_name->value() == name_of(ChannelSet::display);
+    const bool depth = !display_set;
     const bool colour = header.channels().findChannel("R") != nullptr;
     for (const char* needed : {"R", "G", "B"}) {
       if ((colour || !depth) && !header.channels().findChannel(needed)) {
