@@ -119,6 +119,9 @@ FrameDiff frame_diff(const Reader& r) {
   d.invalid_mismatches = r.whole<size_t>("invalid_mismatches");
   d.abs_dz = distribution(r.child("abs_dz"));
   d.normal_angle_deg = distribution(r.child("normal_angle_deg"));
+  const auto set = parse_channel_set(r.text("channel_set"));
+  if (!set) r.fail("channel_set", "not a channel set (full, display, depth)");
+  d.channel_set = *set;
   const json& channels = r.array("channels");
   for (size_t i = 0; i < channels.size(); ++i) {
     const Reader c = r.element(channels[i], i);
@@ -172,6 +175,7 @@ BenchRow row(const Reader& r) {
   row.specialize = r.text("specialize");
   row.precision = r.text("precision");
   row.frame = r.text("frame");
+  row.channels = r.text("channels");
   row.test = r.text("test");
   row.refine = r.text("refine");
   row.step = r.number("step");
@@ -241,6 +245,9 @@ BenchResult bench_result_from_json(const std::string& text, const std::string& f
     const auto specialize = codegen::parse_specialization(request.text("specialize"));
     if (!specialize) request.fail("specialize", "not a specialisation policy");
     result.path_options.specialize = *specialize;
+    const auto channels = parse_channel_set(request.text("channels"));
+    if (!channels) request.fail("channels", "not a channel set (full, display, depth)");
+    result.path_options.channels = *channels;
     const json& unavailable = r.array("unavailable");
     for (size_t i = 0; i < unavailable.size(); ++i) {
       const Reader s = r.element(unavailable[i], i);
