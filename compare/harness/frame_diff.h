@@ -64,6 +64,10 @@ struct FrameDiff {
   stats::Distribution normal_angle_deg;  // angle between the normals on common hits, degrees
 
   bool colour_identical() const { return rgb_rmse == 0.0; }
+  // Whether the set carried the colour, and Z (with the hit mask and normals): the tables print
+  // "n/a" for figures of a channel neither frame had, never a 0 that reads as agreement.
+  bool has_colour() const { return channel_set != ChannelSet::depth; }
+  bool has_depth() const { return channel_set != ChannelSet::display; }
 };
 
 // Throws isotrace::Error when the frames differ in size or channel set, or a buffer is

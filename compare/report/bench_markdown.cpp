@@ -38,7 +38,7 @@ std::string path_section(const BenchResult& result, const std::string& path) {
     t.add({r.scene, r.configuration(), sig(r.step), size, gpu_ms(r.gpu_ms.p50),
            gpu_ms(r.gpu_ms.p95), fixed(r.wall_ms.p50, 3), fixed(r.wall_ms.p95, 3),
            gpu ? fixed(r.fps_mean, 1) : "n/a", fixed(r.evals_per_pixel, 1),
-           r.diff ? std::to_string(r.diff->hit_mismatches) : "-", figure(r, "wrong_pixels"),
+           !r.diff ? "-" : r.diff->has_depth() ? std::to_string(r.diff->hit_mismatches) : "n/a", figure(r, "wrong_pixels"),
            figure(r, "dt.p99"), figure(r, "invalid_shaded")});
   }
   std::string out = "## " + path + " on " + device + "\n\n";

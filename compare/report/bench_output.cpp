@@ -104,10 +104,12 @@ std::vector<std::string> csv_cells(const BenchRow& r) {
       num(r.evals_per_pixel),
       num(r.splits_per_pixel),
       r.baseline,
-      diffed ? std::to_string(r.diff->hit_mismatches) : "",
-      diffed ? sig(r.diff->abs_dz.p50) : "",
-      diffed ? psnr_text(r.diff->psnr_db, r.diff->colour_identical()) : "",
-      diffed ? sig(r.diff->rgb_rmse) : ""};
+      diffed ? (r.diff->has_depth() ? std::to_string(r.diff->hit_mismatches) : "n/a") : "",
+      diffed ? (r.diff->has_depth() ? sig(r.diff->abs_dz.p50) : "n/a") : "",
+      diffed
+          ? (r.diff->has_colour() ? psnr_text(r.diff->psnr_db, r.diff->colour_identical()) : "n/a")
+          : "",
+      diffed ? (r.diff->has_colour() ? sig(r.diff->rgb_rmse) : "n/a") : ""};
   const std::vector<std::string> floor = floor_cells(r);
   cells.insert(cells.end(), floor.begin(), floor.end());
   cells.push_back(r.gpu_time_na);

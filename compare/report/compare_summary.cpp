@@ -51,9 +51,15 @@ void print_compare_summary(const Comparison& c, std::ostream& out) {
   for (const SkippedPath& s : c.skipped) out << "  " << skipped_line(s) << "\n";
   for (const PairComparison& pair : c.pairs) {
     const FrameDiff& d = pair.diff;
-    out << "  " << c.runs[pair.a].label << " vs " << c.runs[pair.b].label << ": "
-        << d.hit_mismatches << " hit mismatches, median |dZ| " << sig_cell(d.abs_dz.p50)
-        << ", PSNR " << psnr_text(d.psnr_db, d.colour_identical()) << " dB";
+    out << "  " << c.runs[pair.a].label << " vs " << c.runs[pair.b].label << ": ";
+    if (d.has_depth())
+      out << d.hit_mismatches << " hit mismatches, median |dZ| " << sig_cell(d.abs_dz.p50);
+    else
+      out << "no depth in the display set";
+    if (d.has_colour())
+      out << ", PSNR " << psnr_text(d.psnr_db, d.colour_identical()) << " dB";
+    else
+      out << ", no colour in the depth set";
     if (pair.gpu_ratio) out << ", gpu time ratio " << ratio_text(*pair.gpu_ratio);
     if (!pair.gpu_ratio_na.empty()) {
       // The reason in full is the note below; here, whose clock it is.

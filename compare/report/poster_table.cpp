@@ -70,7 +70,7 @@ MarkdownTable path_table(const BenchResult& result, const std::string& path) {
                fixed(r.wall_ms.p50, 3),
                sig_cell(r.evals_per_pixel),
                sig_cell(r.splits_per_pixel),
-               diffed ? std::to_string(r.diff->hit_mismatches) : "-",
+               !diffed ? "-" : r.diff->has_depth() ? std::to_string(r.diff->hit_mismatches) : "n/a",
                diffed ? sig_cell(r.diff->abs_dz.p50) : "-"};
     }
     if (accuracy)

@@ -102,12 +102,17 @@ void diff_table(const Comparison& c, std::ostream& md) {
       "lrrrrrrrrrrr");
   for (const PairComparison& p : c.pairs) {
     const FrameDiff& d = p.diff;
+    // A figure of a channel the set lacks is "n/a", not a 0 that reads as agreement.
+    const auto depth = [&](const std::string& text) { return d.has_depth() ? text : "n/a"; };
+    const auto colour = [&](const std::string& text) { return d.has_colour() ? text : "n/a"; };
     t.add({code(c.runs[p.a].label) + " vs " + code(c.runs[p.b].label),
-           std::to_string(d.hit_mismatches), fixed(100 * d.hit_mismatch_share, 3) + " %",
-           sig_cell(d.abs_dz.p50), sig_cell(d.abs_dz.p95), sig_cell(d.abs_dz.max),
-           sig_cell(d.rgb_rmse), psnr_text(d.psnr_db, d.colour_identical()),
-           sig_cell(d.rgb_max_abs), std::to_string(d.over_threshold),
-           sig_cell(d.normal_angle_deg.p95), std::to_string(d.invalid_mismatches)});
+           depth(std::to_string(d.hit_mismatches)),
+           depth(fixed(100 * d.hit_mismatch_share, 3) + " %"), depth(sig_cell(d.abs_dz.p50)),
+           depth(sig_cell(d.abs_dz.p95)), depth(sig_cell(d.abs_dz.max)),
+           colour(sig_cell(d.rgb_rmse)), colour(psnr_text(d.psnr_db, d.colour_identical())),
+           colour(sig_cell(d.rgb_max_abs)), colour(std::to_string(d.over_threshold)),
+           depth(sig_cell(d.normal_angle_deg.p95)),
+           d.channel_set == ChannelSet::full ? std::to_string(d.invalid_mismatches) : "n/a"});
   }
   md << "## Image differences\n\nDepth (abs dZ) and normal angles on the pixels both paths "
         "hit; colour on linear RGB clamped to [0, 1]; a pixel is over threshold when a channel "

@@ -208,6 +208,32 @@ TEST(BenchMatrix, SamplesAreAMatrixDimensionAndEveryRowSaysHowManyRaysAPixelTook
   EXPECT_THROW(run_bench_matrix(spec), Error);
 }
 
+TEST(BenchCsv, FiguresOfAChannelTheSetLacksAreNotApplicableNotZero) {
+  BenchResult result;
+  for (ChannelSet set : {ChannelSet::full, ChannelSet::display, ChannelSet::depth}) {
+    BenchRow row;
+    row.scene = "torus";
+    row.path = "cuda";
+    FrameDiff diff;  // all zero: what an unmeasured channel's figures read
+    diff.channel_set = set;
+    row.diff = diff;
+    result.rows.push_back(row);
+  }
+  const auto csv = csv_rows(bench_csv(result));
+  const auto column = [&](const std::string& name) {
+    return size_t(std::find(csv[0].begin(), csv[0].end(), name) - csv[0].begin());
+  };
+  // full: every figure; display: no hit mask nor Z; depth: no colour.
+  EXPECT_EQ(csv[1][column("hit_mismatches")], "0");
+  EXPECT_EQ(csv[1][column("psnr_db")], "inf");
+  EXPECT_EQ(csv[2][column("hit_mismatches")], "n/a");
+  EXPECT_EQ(csv[2][column("median_abs_dz")], "n/a");
+  EXPECT_EQ(csv[2][column("psnr_db")], "inf");
+  EXPECT_EQ(csv[3][column("hit_mismatches")], "0");
+  EXPECT_EQ(csv[3][column("psnr_db")], "n/a");
+  EXPECT_EQ(csv[3][column("rgb_rmse")], "n/a");
+}
+
 TEST(BenchMatrix, BaselineOutsideThePathListIsRenderedForTheDiffButIsNoRow) {
   const PathRegistry registry = testing::fake_registry({{"twin", {"Fake twin", {}, false}}});
   BenchSpec spec = tiny_matrix(registry);
