@@ -62,7 +62,10 @@ DataTypeRef march_type(Precision precision) {
 
 DataTypeRef light_type(Precision precision) {
   return per_precision(precision, [](Precision p) {
-    return record_type("LightData", {field("position", real3(p)), field("color", real3(p))}, true);
+    return record_type("LightData",
+                       {field("position", real3(p)), field("color", real3(p)),
+                        field("pad", real(p), "unused: no record ends in a vector (scene_data.h)")},
+                       true);
   });
 }
 
@@ -124,15 +127,15 @@ DataValue scene_data_value(const core::SceneData<R>& sd) {
   const core::MarchData<R>& m = sd.march;
   std::vector<DataValue> lights, surfaces;
   for (int i = 0; i < sd.light_count; ++i)
-    lights.push_back(parts_value({vec(sd.lights[i].position), vec(sd.lights[i].color)}));
+    lights.push_back(
+        parts_value({vec(sd.lights[i].position), vec(sd.lights[i].color), num(sd.lights[i].pad)}));
   for (int k = 0; k < sd.surface_count; ++k) {
     const core::SurfaceData<R>& s = sd.surfaces[k];
     const core::MaterialData<R>& mat = s.material;
     surfaces.push_back(parts_value(
         {num(s.kind), num(s.bounds_kind), vec(s.bounds_center), num(s.bounds_radius),
-         vec(s.box_min), vec(s.box_max), vec(s.center), num(s.radius), vec(s.normal),
-         num(s.offset), num(s.lipschitz), vec(s.frame_origin), vec(s.view_origin),
-         num(s.view_t),
+         vec(s.box_min), vec(s.box_max), vec(s.center), num(s.radius), vec(s.normal), num(s.offset),
+         num(s.lipschitz), vec(s.frame_origin), vec(s.view_origin), num(s.view_t),
          parts_value({vec(mat.color), num(mat.diffuse), num(mat.specular), num(mat.shininess)})}));
   }
   return parts_value(

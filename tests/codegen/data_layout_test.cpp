@@ -40,6 +40,7 @@ TEST(DataLayout, TheCLayoutOfSceneDataIsTheCoresStructFieldForField) {
   EXPECT_EQ(at.at("highlight_invalid"), off(&sd.highlight_invalid));
   EXPECT_EQ(at.at("lights[0].position"), off(&sd.lights[0].position));
   EXPECT_EQ(at.at("lights[7].color"), off(&sd.lights[7].color));
+  EXPECT_EQ(at.at("lights[7].pad"), off(&sd.lights[7].pad));
   EXPECT_EQ(at.at("surface_count"), off(&sd.surface_count));
   EXPECT_EQ(at.at("surfaces[0].kind"), off(&sd.surfaces[0].kind));
   EXPECT_EQ(at.at("surfaces[3].box_max"), off(&sd.surfaces[3].box_max));
@@ -47,7 +48,7 @@ TEST(DataLayout, TheCLayoutOfSceneDataIsTheCoresStructFieldForField) {
   EXPECT_EQ(at.at("surfaces[2].frame_origin"), off(&sd.surfaces[2].frame_origin));
   EXPECT_EQ(at.at("surfaces[2].view_t"), off(&sd.surfaces[2].view_t));
   // Every leaf of the description, one per scalar or vector of the struct: nothing left out.
-  EXPECT_EQ(at.size(), 5 + 2 + 7 + 2 + 3 + 2 * core::kMaxLights + 1 + 18 * core::kMaxSurfaces);
+  EXPECT_EQ(at.size(), 5 + 2 + 7 + 2 + 3 + 3 * core::kMaxLights + 1 + 18 * core::kMaxSurfaces);
 }
 
 // --precision double: the same description with f64 and dvec3 leaves is core::SceneData<double>
