@@ -29,8 +29,10 @@ scenes=(scenes/poster/three-spheres.toml scenes/poster/torus.toml scenes/poster/
 bench() {  # $1 name, $2 limit in seconds, then isotrace bench arguments
   local name=$1 limit=$2
   shift 2
-  timeout "$limit" "$iso" bench "${scenes[@]}" --no-accuracy --warmup 5 --frames "$frames" \
-    --quiet -o "$res/$name" "$@" >"$res/$name.log" 2>&1 || tail -n 5 "$res/$name.log"
+  # --baseline cuda: the default baseline is cpu, whose render of every cell at 4K is minutes.
+  timeout "$limit" "$iso" bench "${scenes[@]}" --no-accuracy --baseline cuda --warmup 5 \
+    --frames "$frames" --quiet -o "$res/$name" "$@" >"$res/$name.log" 2>&1 ||
+    tail -n 5 "$res/$name.log"
   tar czf "$out/floors.tgz" -C "$res" .  # what was measured survives a lease that runs out
 }
 bench floors-full "${GPU_FLOORS_FULL_TIMEOUT:-130}" --paths cuda,glsl-compute,glsl \
@@ -43,7 +45,7 @@ bench floors-fast "${GPU_FLOORS_FAST_TIMEOUT:-60}" --paths cuda --cuda-math fast
 # frames): the poster scenes at 1920x1080, 1000 frames each on cuda and glsl-compute.
 timeout "${GPU_FLOORS_COV_TIMEOUT:-60}" "$iso" bench scenes/poster/three-spheres.toml \
   scenes/poster/torus.toml scenes/poster/blobby.toml --paths cuda,glsl-compute --sizes 1920x1080 \
-  --channels display --no-accuracy --warmup 20 --frames "${GPU_FLOORS_COV_FRAMES:-1000}" --quiet \
+  --channels display --no-accuracy --baseline cuda --warmup 20 --frames "${GPU_FLOORS_COV_FRAMES:-1000}" --quiet \
   -o "$res/cov" >"$res/cov.log" 2>&1 || tail -n 5 "$res/cov.log"
 tar czf "$out/floors.tgz" -C "$res" .
 python3 - "$res/cov.csv" <<'PY' | tee "$res/cov.txt"
