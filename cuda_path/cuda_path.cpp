@@ -81,9 +81,7 @@ class FrameBuffersOnDevice {
     if (channels_ == ChannelSet::depth) return one_->download(f.z.data(), n * sizeof(float));
     words_.resize(n);
     one_->download(words_.data(), n * sizeof(uint32_t));
-    for (size_t k = 0; k < n; ++k)
-      for (int c = 0; c < 4; ++c)
-        f.rgba[4 * k + size_t(c)] = unorm8_value(std::uint8_t(words_[k] >> (8 * c)));
+    unpack_rgba8(words_.data(), n, f.rgba.data());
   }
 
  private:

@@ -148,7 +148,7 @@ void GlProgram::bind_data(const codegen::GpuProgram& program) {
                   " in " + std::to_string(driver_size) + " bytes, the host packs " +
                   std::to_string(block.size()));
   }
-  block = relocate(block, layout_);
+  if (!layout_.identity()) block = relocate(block, layout_);  // else the host's bytes as they are
   if (!data_buffer_) {
     ISOTRACE_GL(glCreateBuffers(1, &data_buffer_));
     data_size_ = GLsizeiptr(block.size());

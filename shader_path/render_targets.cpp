@@ -113,13 +113,7 @@ void RenderTargets::read_one(Frame& frame) {
   if (channels_ == ChannelSet::depth) {
     std::memcpy(frame.z.data(), data, bytes);
   } else {
-    // The shader's bytes, R lowest; the Frame holds each as q / 255 (channel_set.h).
-    for (size_t k = 0; k < n; ++k) {
-      uint32_t word;
-      std::memcpy(&word, data + 4 * k, sizeof word);
-      for (int c = 0; c < 4; ++c)
-        frame.rgba[4 * k + size_t(c)] = unorm8_value(std::uint8_t(word >> (8 * c)));
-    }
+    unpack_rgba8(data, n, frame.rgba.data());  // the Frame holds each byte as q / 255
   }
   ISOTRACE_GL(glUnmapNamedBuffer(pack_buffer_));
 }

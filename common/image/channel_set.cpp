@@ -11,14 +11,22 @@ std::string_view name_of(ChannelSet s) {
   return "full";
 }
 
+namespace {
+constexpr ChannelSet kChannelSets[] = {ChannelSet::full, ChannelSet::display, ChannelSet::depth};
+}  // namespace
+
 std::optional<ChannelSet> parse_channel_set(std::string_view name) {
-  for (ChannelSet s : {ChannelSet::full, ChannelSet::display, ChannelSet::depth})
+  for (ChannelSet s : kChannelSets)
     if (name == name_of(s)) return s;
   return std::nullopt;
 }
 
 const std::vector<std::string>& channel_set_names() {
-  static const std::vector<std::string> names{"full", "display", "depth"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (ChannelSet s : kChannelSets) n.emplace_back(name_of(s));
+    return n;
+  }();
   return names;
 }
 

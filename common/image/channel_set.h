@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -44,6 +45,18 @@ inline std::uint8_t quantize_unorm8(float c) {
 // back exactly and every consumer of Frame::rgba reads the display colour unchanged.
 inline float unorm8_value(std::uint8_t q) {
   return float(q) / 255.0f;
+}
+
+// The display set's readback, `pixels` 32-bit words (R in the low byte, as every GPU path
+// writes them), into `rgba` (4 floats a pixel, each q / 255). `words` need not be aligned.
+inline void unpack_rgba8(const void* words, std::size_t pixels, float* rgba) {
+  const auto* bytes = static_cast<const unsigned char*>(words);
+  for (std::size_t k = 0; k < pixels; ++k) {
+    std::uint32_t word;
+    std::memcpy(&word, bytes + 4 * k, sizeof word);
+    for (int c = 0; c < 4; ++c)
+      rgba[4 * k + std::size_t(c)] = unorm8_value(std::uint8_t(word >> (8 * c)));
+  }
 }
 
 }  // namespace isotrace
