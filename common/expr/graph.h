@@ -63,6 +63,7 @@ class Graph {
   NodeId simplify_neg(NodeId a);
   NodeId simplify_pow(NodeId a, NodeId b);
   NodeId integer_power(NodeId a, long n);
+  NodeId power_product(NodeId a, NodeId b);  // a * b in a power's expansion: no reassociation
 
   struct KeyHash {
     std::size_t operator()(const Node& n) const;

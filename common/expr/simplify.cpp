@@ -191,13 +191,28 @@ NodeId Graph::simplify_pow(NodeId a, NodeId b) {
   return make(Op::pow, a, b);
 }
 
+// Squaring multiplies the base's nodes as they are: no constant moves out of the base. Moving
+// them would compute c^n * u^n for (c*u)^n, and u^n overflows where the power does not:
+// (0.58*x)^2106 at x = 1.7 is 1.3e-13, but x^2106 is inf there (found by the expression fuzz
+// target, docs/fuzzing.md). Only the sign moves out, which is exact.
 NodeId Graph::integer_power(NodeId a, long n) {
   if (n == 0) return constant(1.0);
   if (n < 0) return div(constant(1.0), integer_power(a, -n));
   if (n == 1) return a;
-  if (n % 2 == 1) return mul(integer_power(a, n - 1), a);
+  if (node(a).op == Op::neg) {
+    const NodeId magnitude = integer_power(node(a).a, n);
+    return n % 2 == 1 ? neg(magnitude) : magnitude;
+  }
+  if (n % 2 == 1) return power_product(integer_power(a, n - 1), a);
   const NodeId half = integer_power(a, n / 2);
-  return mul(half, half);
+  return power_product(half, half);
+}
+
+NodeId Graph::power_product(NodeId a, NodeId b) {
+  if (is_constant(a) && is_constant(b)) return apply(Op::mul, a, b);
+  // The order apply gives commutative operands, so that u*v and v*u are one node.
+  if (is_constant(b) || (!is_constant(a) && b < a)) std::swap(a, b);
+  return make(Op::mul, a, b);
 }
 
 }  // namespace isotrace::expr

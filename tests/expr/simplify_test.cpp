@@ -145,5 +145,22 @@ TEST(ExprSimplify, CombiningConstantsNeverOverflowsOrUnderflowsWhereTheStepsDoNo
   EXPECT_EQ(simplified("1e300 + (1e300 + x)"), "2e300 + x");
 }
 
+// Found by the expression fuzz target: (0.58*x)^2106 expanded by squaring moved the 0.58 out
+// of every product, so the program computed 0.58^k * x^k, and x^2106 is inf at x = 1.7 where
+// the power is 1.3e-13. A power's products keep their base as it is; only a sign moves out.
+TEST(ExprSimplify, IntegerPowersNeverOverflowWhereThePowerDoesNot) {
+  const double in[kInputCount] = {1.7, 0, 0, 0, 0, 1};
+  const double want = std::pow(0.58 * 1.7, 2106);
+  const SurfaceCode big = compile_surface("(0.58*x + 0)^2106 - 1883", {});
+  EXPECT_NEAR(test::run_double(big.f, in, nullptr), want - 1883, 1e-9);
+  const SurfaceCode inverse = compile_surface("(0.58*x)^-25", {});
+  const double in_big[kInputCount] = {3e12, 0, 0, 0, 0, 1};  // x^25 = 8e311 overflows alone
+  EXPECT_NEAR(test::run_double(inverse.f, in_big, nullptr) / std::pow(0.58 * 3e12, -25), 1.0,
+              1e-12);
+  // The sign still moves out, exactly.
+  EXPECT_EQ(simplified("(-x)^2"), "x^2");
+  EXPECT_EQ(simplified("(-x)^3"), "-(x*x^2)");
+}
+
 }  // namespace
 }  // namespace isotrace::expr
