@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -243,15 +244,28 @@ std::string floor_not_applicable(const BenchRow& row, const DevicePeaksOrWhy& pe
   return row.path + " ran on " + row.device + ", not on " + card + " (whose peaks are known)";
 }
 
+WarpTile warp_tile_of_row(const BenchRow& row) {
+  int group_x = codegen::ProgramOptions{}.group_x;  // the cuda block's width
+  if (row.path == path_name(PathId::glsl_compute) && !row.gl_work_group.empty())
+    group_x = std::atoi(row.gl_work_group.c_str());  // "16x8"
+  // The fragment shader's warps: NVIDIA does not say how it packs pixel quads into a warp;
+  // 8 x 4 (eight 2 x 2 quads) is taken, as for the cpu path, whose rows say what its steps
+  // would cost a warp of the compute paths.
+  return warp_tile_of_block(group_x > 0 ? group_x : 8);
+}
+
 void add_floor(BenchRow& row, const Plan& plan, const Frame& counted, ChannelSet channels,
                const DevicePeaksOrWhy& peaks) {
-  row.work = count_frame_work(plan, counted, channels);
+  row.work = count_frame_work(plan, counted, channels, warp_tile_of_row(row));
   row.floor_na = floor_not_applicable(row, peaks);
   if (!row.floor_na.empty()) return;
   row.peaks = peaks.peaks;
   row.floor = floor_of(*row.work, *peaks.peaks);
-  row.percent_of_floor = row.gpu_time_na.empty() ? percent_of_floor(*row.floor, row.gpu_ms.p50)
-                                                 : std::numeric_limits<double>::quiet_NaN();
+  const bool timed = row.gpu_time_na.empty();
+  row.percent_of_floor = timed ? percent_of_floor(*row.floor, row.gpu_ms.p50)
+                               : std::numeric_limits<double>::quiet_NaN();
+  row.percent_of_lockstep_floor = timed ? percent_of_lockstep_floor(*row.floor, row.gpu_ms.p50)
+                                        : std::numeric_limits<double>::quiet_NaN();
 }
 
 BenchSpec poster_spec(const std::string& scene_dir) {

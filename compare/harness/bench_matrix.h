@@ -113,6 +113,9 @@ struct BenchRow {
   std::optional<WorkFloor> floor;
   std::optional<DevicePeaks> peaks;  // the card the floor is of
   double percent_of_floor = 0;
+  // The share of WorkFloor::lockstep_ms: the floor once the counted frame's divergence in
+  // warps is paid (counted_work.h); what it misses is neither arithmetic nor divergence.
+  double percent_of_lockstep_floor = 0;
   std::string floor_na;
   std::string error;  // non-empty: this cell failed (its figures are empty); the others ran
 
@@ -153,7 +156,10 @@ struct BenchResult {
 std::string floor_not_applicable(const BenchRow& row, const DevicePeaksOrWhy& peaks);
 
 // Fills the row's work, floor and percentage from its frame, which `plan` rendered.
-void add_floor(BenchRow& row, const Plan& plan, const Frame& frame, const DevicePeaksOrWhy& peaks);
+// `frame` carries the counters and Z; the bytes are those of `channels`; the warp tile is the
+// row's block or work group's (warp_tile_of_block).
+void add_floor(BenchRow& row, const Plan& plan, const Frame& frame, ChannelSet channels,
+               const DevicePeaksOrWhy& peaks);
 
 // Every scene is loaded and every configuration planned before anything renders, so a bad
 // scene or option is an isotrace::Error before the first frame. Paths are made once and

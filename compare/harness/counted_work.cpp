@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 #include "common/error.h"
 #include "common/image/frame_channels.h"
@@ -89,12 +91,47 @@ OpTally ops_of(const expr::OpCounts& c) {
   return t;
 }
 
+WarpTile warp_tile_of_block(int block_width) {
+  const int width = std::clamp(block_width, 1, kWarpLanes);
+  return {width, std::max(1, kWarpLanes / width)};
+}
+
+double FrameWork::lane_efficiency() const {
+  if (!(lockstep_evaluations > 0)) return std::numeric_limits<double>::quiet_NaN();
+  return evaluations / lockstep_evaluations;
+}
+
 double frame_bytes_written(const Frame& frame, ChannelSet channels) {
   // What every path writes for the set (channel_set.cpp): 48, 4 or 4 bytes a pixel.
   return double(frame.pixel_count()) * bytes_per_pixel(channels);
 }
 
-FrameWork count_frame_work(const Plan& plan, const Frame& frame, ChannelSet channels) {
+namespace {
+
+// The frame cut into warps of `tile`: per warp its busiest lane's evaluations and whether any
+// lane hit, each counted for all 32 lanes.
+void add_lockstep(FrameWork& w, const Frame& frame, WarpTile tile) {
+  w.tile = tile;
+  for (int y0 = 0; y0 < frame.height; y0 += tile.height)
+    for (int x0 = 0; x0 < frame.width; x0 += tile.width) {
+      std::uint32_t most = 0;
+      bool hit = false;
+      for (int y = y0; y < std::min(y0 + tile.height, frame.height); ++y)
+        for (int x = x0; x < std::min(x0 + tile.width, frame.width); ++x) {
+          const size_t k = size_t(y) * size_t(frame.width) + size_t(x);
+          most = std::max(most, frame.steps[k]);
+          hit = hit || frame.hit(k);
+        }
+      w.warp_lanes += kWarpLanes;
+      w.lockstep_evaluations += double(kWarpLanes) * double(most);
+      if (hit) w.lockstep_hits += kWarpLanes;
+    }
+}
+
+}  // namespace
+
+FrameWork count_frame_work(const Plan& plan, const Frame& frame, ChannelSet channels,
+                           WarpTile tile) {
   if (!frame.has_counts() || !frame.has_depth())
     throw Error("counting a frame's work needs its steps and Z: a frame of --channels " +
                 std::string(name_of(channel_set_of(frame))) +
@@ -138,26 +175,50 @@ FrameWork count_frame_work(const Plan& plan, const Frame& frame, ChannelSet chan
   w.total = scale(w.per_pixel, w.pixels);
   w.total += scale(w.per_evaluation, w.evaluations);
   w.total += scale(w.per_hit, w.hits);
+  add_lockstep(w, frame, tile);
+  w.lockstep_total = scale(w.per_pixel, w.warp_lanes);
+  w.lockstep_total += scale(w.per_evaluation, w.lockstep_evaluations);
+  w.lockstep_total += scale(w.per_hit, w.lockstep_hits);
   w.channels = channels;
   w.bytes_written = frame_bytes_written(frame, channels);
   return w;
 }
+
+namespace {
+
+// The largest of the FP32, SFU and bytes floors of `ops` and `bytes`, and which one it is.
+std::pair<double, std::string> binding_floor(double fp32_ms, double sfu_ms, double bytes_ms) {
+  std::pair<double, std::string> f{bytes_ms, "bytes"};
+  if (fp32_ms > f.first) f = {fp32_ms, "fp32"};
+  if (sfu_ms > f.first) f = {sfu_ms, "sfu"};
+  return f;
+}
+
+double share(double floor_ms, double measured_ms) {
+  if (!(std::isfinite(measured_ms) && measured_ms > 0)) return std::numeric_limits<double>::quiet_NaN();
+  return 100.0 * floor_ms / measured_ms;
+}
+
+}  // namespace
 
 WorkFloor floor_of(const FrameWork& work, const DevicePeaks& peaks) {
   WorkFloor f;
   f.fp32_ms = 1e3 * work.total.fp32 / peaks.fp32_ops_per_s();
   f.sfu_ms = 1e3 * work.total.sfu / peaks.sfu_ops_per_s();
   f.bytes_ms = 1e3 * work.bytes_written / peaks.bytes_per_s();
-  f.floor_ms = f.bytes_ms;
-  f.binds = "bytes";
-  if (f.fp32_ms > f.floor_ms) f.floor_ms = f.fp32_ms, f.binds = "fp32";
-  if (f.sfu_ms > f.floor_ms) f.floor_ms = f.sfu_ms, f.binds = "sfu";
+  std::tie(f.floor_ms, f.binds) = binding_floor(f.fp32_ms, f.sfu_ms, f.bytes_ms);
+  std::tie(f.lockstep_ms, f.lockstep_binds) =
+      binding_floor(1e3 * work.lockstep_total.fp32 / peaks.fp32_ops_per_s(),
+                    1e3 * work.lockstep_total.sfu / peaks.sfu_ops_per_s(), f.bytes_ms);
   return f;
 }
 
 double percent_of_floor(const WorkFloor& floor, double measured_ms) {
-  if (!(std::isfinite(measured_ms) && measured_ms > 0)) return std::numeric_limits<double>::quiet_NaN();
-  return 100.0 * floor.floor_ms / measured_ms;
+  return share(floor.floor_ms, measured_ms);
+}
+
+double percent_of_lockstep_floor(const WorkFloor& floor, double measured_ms) {
+  return share(floor.lockstep_ms, measured_ms);
 }
 
 }  // namespace isotrace

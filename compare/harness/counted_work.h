@@ -29,6 +29,19 @@ OpTally operator*(double n, const OpTally& t);
 // What one evaluation of a program costs under the counting rules of counted_work.cpp.
 OpTally ops_of(const expr::OpCounts& counts);
 
+// The pixels one warp holds. A GPU runs 32 lanes in lockstep, taken row after row (x fastest)
+// from a block or work group `block_width` pixels wide: 8 x 8 blocks give warps of 8 x 4
+// pixels, 16 x 8 work groups warps of 16 x 2. A warp issues a step while any of its lanes
+// still steps, so it spends 32 x its busiest lane's evaluations. For a width that does not
+// divide 32 the tile is the nearest rectangle (width, 32 / width): an approximation, since
+// such a warp wraps onto a shifted row.
+struct WarpTile {
+  int width = 8, height = 4;
+  std::string label() const { return std::to_string(width) + "x" + std::to_string(height); }
+};
+inline constexpr int kWarpLanes = 32;
+WarpTile warp_tile_of_block(int block_width);
+
 struct FrameWork {
   double pixels = 0;
   double evaluations = 0;  // the sum of Frame::steps
@@ -39,6 +52,18 @@ struct FrameWork {
   OpTally total;           // pixels x per_pixel + evaluations x per_evaluation + hits x per_hit
   double bytes_written = 0;  // every channel of the run's channel set, once
   ChannelSet channels = ChannelSet::full;  // the set bytes_written counts
+  // The same frame run in warps of `tile` (lockstep): every lane of a warp spends what its
+  // busiest lane spends, evaluations and shading, and a warp past the image's edge holds idle
+  // lanes. lockstep_total counts the work so, per lane; total / lockstep_total is the share of
+  // issued lanes that do counted work (divergence; docs/design.md "Floors").
+  WarpTile tile;
+  double warp_lanes = 0;            // 32 x the warps the frame's tiles make
+  double lockstep_evaluations = 0;  // sum over warps of 32 x the most evaluations of a lane
+  double lockstep_hits = 0;         // sum over warps with a hit of 32
+  OpTally lockstep_total;
+  // evaluations / lockstep_evaluations: 1 when every lane of each warp steps alike; NaN for a
+  // frame without evaluations.
+  double lane_efficiency() const;
 };
 
 // The counted work of a frame of `plan` written in channel set `channels`. The op counts come
@@ -46,7 +71,7 @@ struct FrameWork {
 // plan: a display or depth frame writes neither, so the bench renders one full frame apart);
 // the bytes are the set's. An isotrace::Error when `counted` lacks steps or Z.
 FrameWork count_frame_work(const Plan& plan, const Frame& counted,
-                           ChannelSet channels = ChannelSet::full);
+                           ChannelSet channels = ChannelSet::full, WarpTile tile = {});
 
 // The bytes a frame of `frame`'s size writes in channel set `channels`, every channel of the
 // set once: 48 a pixel (full), 4 (display: RGBA8), 4 (depth: Z, +inf for a miss).
@@ -56,6 +81,10 @@ struct WorkFloor {
   double fp32_ms = 0, sfu_ms = 0, bytes_ms = 0;
   double floor_ms = 0;  // the largest of the three
   std::string binds;    // "fp32", "sfu" or "bytes": which one floor_ms is
+  // The floor of FrameWork::lockstep_total (and the same bytes): what the frame's arithmetic
+  // costs when its warps diverge as the counted frame says. floor_ms <= lockstep_ms.
+  double lockstep_ms = 0;
+  std::string lockstep_binds;
 };
 
 WorkFloor floor_of(const FrameWork& work, const DevicePeaks& peaks);
@@ -63,5 +92,7 @@ WorkFloor floor_of(const FrameWork& work, const DevicePeaks& peaks);
 // 100 x floor / measured: the share of the floor a frame of `measured_ms` reaches (100 % runs
 // at the floor). NaN when the measure is not a positive finite time.
 double percent_of_floor(const WorkFloor& floor, double measured_ms);
+// The same share of WorkFloor::lockstep_ms.
+double percent_of_lockstep_floor(const WorkFloor& floor, double measured_ms);
 
 }  // namespace isotrace

@@ -145,6 +145,16 @@ FrameWork work(const Reader& r) {
   w.per_hit = tally(r.child("per_hit"));
   w.total = {r.number("fp32_ops"), r.number("sfu_ops")};
   w.bytes_written = r.number("bytes_written");
+  // Files written before the lockstep figures have none: read as no divergence counted.
+  if (r.has("warp_tile")) {
+    const std::string tile = r.text("warp_tile");
+    if (std::sscanf(tile.c_str(), "%dx%d", &w.tile.width, &w.tile.height) != 2)
+      r.fail("warp_tile", "not WIDTHxHEIGHT");
+    w.warp_lanes = r.number("warp_lanes");
+    w.lockstep_evaluations = r.number("lockstep_evaluations");
+    w.lockstep_hits = r.number("lockstep_hits");
+    w.lockstep_total = tally(r.child("lockstep"));
+  }
   return w;
 }
 
@@ -207,6 +217,12 @@ BenchRow row(const Reader& r) {
     row.floor = WorkFloor{f.number("fp32_ms"), f.number("sfu_ms"), f.number("bytes_ms"),
                           f.number("floor_ms"), f.text("binds")};
     row.percent_of_floor = f.number("percent_of_floor");
+    row.percent_of_lockstep_floor = kNaN;
+    if (f.has("lockstep_floor_ms")) {
+      row.floor->lockstep_ms = f.number("lockstep_floor_ms");
+      row.floor->lockstep_binds = f.text("lockstep_binds");
+      row.percent_of_lockstep_floor = f.number("percent_of_lockstep_floor");
+    }
   }
   if (r.has("peaks")) row.peaks = peaks(r.child("peaks"));
   row.floor_na = r.text_or("floor_na", "");

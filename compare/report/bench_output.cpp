@@ -23,8 +23,9 @@ std::string csv_field(const std::string& s) {
 const std::vector<std::string> kFloorColumns = {
     "fp32_ops",        "sfu_ops",     "bytes_written",  "peak_fp32_tops", "peak_sfu_tops",
     "peak_gb_s",       "floor_fp32_ms", "floor_sfu_ms", "floor_bytes_ms", "floor_ms",
-    "floor_binds",     "percent_of_floor", "floor_na", "back_to_back_ms", "empty_kernel_ms",
-    "registers",       "stack_bytes", "spill_bytes",    "occupancy"};
+    "floor_binds",     "percent_of_floor", "warp_tile", "lane_efficiency", "lockstep_floor_ms",
+    "lockstep_binds",  "percent_of_lockstep_floor", "floor_na", "back_to_back_ms",
+    "empty_kernel_ms", "registers",   "stack_bytes", "spill_bytes",    "occupancy"};
 
 std::string kernel_field(const BenchRow& r, const char* key) {
   auto it = r.kernel.find(key);
@@ -57,11 +58,21 @@ std::vector<std::string> floor_cells(const BenchRow& r) {
     cells[10] = r.floor->binds;
     cells[11] = sig(r.percent_of_floor);
   }
-  cells[12] = r.floor_na;
-  cells[13] = sig(r.back_to_back_ms);
-  cells[14] = sig(r.empty_kernel_ms);
+  // The warps' divergence is the frame's, known with or without a card; its floor is not.
+  if (r.work->warp_lanes > 0) {
+    cells[12] = r.work->tile.label();
+    cells[13] = sig(r.work->lane_efficiency());
+  }
+  if (r.floor && r.peaks) {
+    cells[14] = sig(r.floor->lockstep_ms);
+    cells[15] = r.floor->lockstep_binds;
+    cells[16] = sig(r.percent_of_lockstep_floor);
+  }
+  cells[17] = r.floor_na;
+  cells[18] = sig(r.back_to_back_ms);
+  cells[19] = sig(r.empty_kernel_ms);
   for (size_t k = 0; k < std::size(kKernelResourceKeys); ++k)
-    cells[15 + k] = kernel_field(r, kKernelResourceKeys[k]);
+    cells[20 + k] = kernel_field(r, kKernelResourceKeys[k]);
   return cells;
 }
 
@@ -130,13 +141,25 @@ nlohmann::json json_work(const FrameWork& w) {
           {"per_hit", json_tally(w.per_hit)},
           {"fp32_ops", json_number(w.total.fp32)},
           {"sfu_ops", json_number(w.total.sfu)},
-          {"bytes_written", json_number(w.bytes_written)}};
+          {"bytes_written", json_number(w.bytes_written)},
+          {"warp_tile", w.tile.label()},
+          {"warp_lanes", w.warp_lanes},
+          {"lockstep_evaluations", w.lockstep_evaluations},
+          {"lockstep_hits", w.lockstep_hits},
+          {"lockstep", json_tally(w.lockstep_total)},
+          {"lane_efficiency", json_number(w.lane_efficiency())}};
 }
 
-nlohmann::json json_floor(const WorkFloor& f, double percent) {
-  return {{"fp32_ms", json_number(f.fp32_ms)},   {"sfu_ms", json_number(f.sfu_ms)},
-          {"bytes_ms", json_number(f.bytes_ms)}, {"floor_ms", json_number(f.floor_ms)},
-          {"binds", f.binds},                    {"percent_of_floor", json_number(percent)}};
+nlohmann::json json_floor(const WorkFloor& f, double percent, double percent_lockstep) {
+  return {{"fp32_ms", json_number(f.fp32_ms)},
+          {"sfu_ms", json_number(f.sfu_ms)},
+          {"bytes_ms", json_number(f.bytes_ms)},
+          {"floor_ms", json_number(f.floor_ms)},
+          {"binds", f.binds},
+          {"percent_of_floor", json_number(percent)},
+          {"lockstep_floor_ms", json_number(f.lockstep_ms)},
+          {"lockstep_binds", f.lockstep_binds},
+          {"percent_of_lockstep_floor", json_number(percent_lockstep)}};
 }
 
 nlohmann::json json_peaks(const DevicePeaks& p) {
@@ -224,7 +247,7 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
       j["splits_per_pixel"] = json_number(r.splits_per_pixel);
       j["diff"] = r.diff ? json_diff(*r.diff) : nlohmann::json(nullptr);
       if (r.work) j["work"] = json_work(*r.work);
-      j["floor"] = r.floor ? json_floor(*r.floor, r.percent_of_floor) : nlohmann::json(nullptr);
+      j["floor"] = r.floor ? json_floor(*r.floor, r.percent_of_floor, r.percent_of_lockstep_floor) : nlohmann::json(nullptr);
       if (r.peaks) j["peaks"] = json_peaks(*r.peaks);
       if (!r.floor_na.empty()) j["floor_na"] = r.floor_na;
       j["back_to_back_ms"] = json_number(r.back_to_back_ms);

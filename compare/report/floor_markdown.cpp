@@ -30,12 +30,17 @@ std::string floor_markdown(const BenchResult& result) {
         "the frames issued between one pair of events or timestamps, per frame; empty kernel: "
         "an empty kernel (compute shader) over the same grid timed as a frame is, the launch "
         "and event overhead inside every GPU time. Registers and occupancy: ptxas's, for the "
-        "cuda kernel's 8 x 8 block.\n\n";
+        "cuda kernel's 8 x 8 block. Lanes busy: the counted evaluations over those the frame's "
+        "warps issue when each spends what its busiest lane spends (warps of 8 x 4 pixels for "
+        "an 8 x 8 block; the work group's for glsl-compute; 8 x 4 taken for the fragment "
+        "shader); lockstep floor: the floor of the work so issued, which divergence sets and no "
+        "kernel can beat without reordering its rays.\n\n";
   MarkdownTable t({"scene", "configuration", "size", "path", "G FP32 ops", "G SFU ops",
                    "MB written", "FP32 ms", "SFU ms", "bytes ms", "floor ms", "binds",
-                   "GPU p50 ms", "% of floor", "back to back ms", "empty kernel ms", "registers",
+                   "GPU p50 ms", "% of floor", "lanes busy %", "lockstep floor ms",
+                   "% of lockstep floor", "back to back ms", "empty kernel ms", "registers",
                    "occupancy"},
-                  "llllrrrrrrrlrrrrrl");
+                  "llllrrrrrrrlrrrrrrrrl");
   for (const BenchRow& r : result.rows) {
     if (!r.ok() || !r.work) continue;
     const std::string size = r.size_label();
@@ -51,9 +56,11 @@ std::string floor_markdown(const BenchResult& result) {
                    {sig_cell(r.floor->fp32_ms), sig_cell(r.floor->sfu_ms),
                     sig_cell(r.floor->bytes_ms), sig_cell(r.floor->floor_ms), r.floor->binds,
                     r.gpu_time_na.empty() ? fixed(r.gpu_ms.p50, 3) : "n/a",
-                    fixed(r.percent_of_floor, 1)});
+                    fixed(r.percent_of_floor, 1), fixed(100 * r.work->lane_efficiency(), 1),
+                    sig_cell(r.floor->lockstep_ms), fixed(r.percent_of_lockstep_floor, 1)});
     } else {
-      cells.insert(cells.end(), {"n/a", "n/a", "n/a", "n/a", "-", "-", "n/a: " + r.floor_na});
+      cells.insert(cells.end(), {"n/a", "n/a", "n/a", "n/a", "-", "-", "n/a: " + r.floor_na,
+                                 fixed(100 * r.work->lane_efficiency(), 1), "n/a", "-"});
     }
     auto kernel = [&](const char* key) {
       auto it = r.kernel.find(key);

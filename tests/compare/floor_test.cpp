@@ -146,6 +146,57 @@ TEST(CountedWork, ABigFrameOfLittleArithmeticIsBoundByItsBytes) {
   EXPECT_EQ(floor_of(w, h100()).binds, "fp32");
 }
 
+// Warps run their 32 lanes in lockstep: a warp spends what its busiest lane spends.
+TEST(CountedWork, WarpTilesFollowTheBlockWidth) {
+  EXPECT_EQ(warp_tile_of_block(8).label(), "8x4");  // the cuda block and the default work group
+  EXPECT_EQ(warp_tile_of_block(16).label(), "16x2");
+  EXPECT_EQ(warp_tile_of_block(32).label(), "32x1");
+  EXPECT_EQ(warp_tile_of_block(64).label(), "32x1");  // a warp is 32 lanes of one row
+  EXPECT_EQ(warp_tile_of_block(4).label(), "4x8");
+}
+
+TEST(CountedWork, AWarpSpendsWhatItsBusiestLaneSpends) {
+  const Plan plan = make_plan(load_scene("scenes/poster/blobby.toml"));
+  // 10 x 4 pixels in 8 x 4 warps: two warps, the second holding 8 pixels and 24 idle lanes.
+  // First warp: 31 lanes of 10 evaluations and one of 40, no hit; second: 8 lanes of 5, one
+  // of them a hit.
+  Frame f(10, 4);
+  f.steps.assign(40, 10);
+  f.z.assign(40, kMiss);
+  f.steps[3 * 10 + 7] = 40;  // in the first warp (x < 8)
+  for (int y = 0; y < 4; ++y)
+    for (int x = 8; x < 10; ++x) f.steps[size_t(y) * 10 + size_t(x)] = 5;
+  f.z[9] = 1.f;  // x = 9, y = 0: the second warp
+  const FrameWork w = count_frame_work(plan, f, ChannelSet::full, warp_tile_of_block(8));
+  EXPECT_EQ(w.evaluations, 31 * 10 + 40 + 8 * 5);
+  EXPECT_EQ(w.warp_lanes, 64);
+  EXPECT_EQ(w.lockstep_evaluations, 32 * 40 + 32 * 5);
+  EXPECT_EQ(w.lockstep_hits, 32);
+  EXPECT_NEAR(w.lane_efficiency(), 390.0 / 1440.0, 1e-12);
+  // Per lane the work of a pixel, an evaluation and a hit, as in the plain count (21 and 3 an
+  // evaluation, 54 and 5 a pixel, 96 and 10 a hit: BlobbyMatchesTheHandCount).
+  EXPECT_EQ(w.lockstep_total.fp32, 64 * 54 + 1440 * 21 + 32 * 96);
+  EXPECT_EQ(w.lockstep_total.sfu, 64 * 5 + 1440 * 3 + 32 * 10);
+  // The lockstep floor is never below the floor, and equals it where the arithmetic is the
+  // same in every lane of a full warp.
+  const WorkFloor floor = floor_of(w, h100());
+  EXPECT_GT(floor.lockstep_ms, floor.floor_ms);
+  EXPECT_EQ(floor.lockstep_binds, "sfu");
+  EXPECT_NEAR(percent_of_lockstep_floor(floor, 2 * floor.lockstep_ms), 50, 1e-9);
+
+  Frame even(8, 4);
+  even.steps.assign(32, 12);
+  even.z.assign(32, 1.f);
+  const FrameWork e = count_frame_work(plan, even);
+  EXPECT_EQ(e.lane_efficiency(), 1.0);
+  EXPECT_EQ(e.lockstep_total.fp32, e.total.fp32);
+  EXPECT_EQ(e.lockstep_total.sfu, e.total.sfu);
+  // A 16-wide work group's warps are 16 x 2: the same frame is two warps of 16 lanes each.
+  const FrameWork wide = count_frame_work(plan, even, ChannelSet::full, warp_tile_of_block(16));
+  EXPECT_EQ(wide.warp_lanes, 64);
+  EXPECT_NEAR(wide.lane_efficiency(), 0.5, 1e-12);
+}
+
 TEST(DevicePeaks, RatesComeFromTheComputeCapabilityTableAndAnUnlistedOneHasNone) {
   EXPECT_EQ(fp32_and_sfu_per_sm(8, 0)->fp32_lanes, 64);  // A100
   EXPECT_EQ(fp32_and_sfu_per_sm(8, 9)->fp32_lanes, 128);
@@ -178,6 +229,13 @@ TEST(BenchFloor, RowsOnTheCardCarryTheFloorAndOthersSayWhyNot) {
   ASSERT_TRUE(twin.floor);
   EXPECT_EQ(twin.floor->binds, "bytes");  // 32x18 pixels of a few hundred operations each
   EXPECT_NEAR(twin.percent_of_floor, 100 * twin.floor->floor_ms / twin.gpu_ms.p50, 1e-9);
+  // Both rows count the same warps (8 x 4, the cuda block's and the cpu's taken tile), and
+  // only the card's row has a lockstep floor.
+  EXPECT_EQ(cpu.work->lockstep_evaluations, twin.work->lockstep_evaluations);
+  EXPECT_GE(twin.work->lockstep_evaluations, twin.work->evaluations);
+  EXPECT_GE(twin.floor->lockstep_ms, twin.floor->floor_ms);
+  EXPECT_NEAR(twin.percent_of_lockstep_floor, 100 * twin.floor->lockstep_ms / twin.gpu_ms.p50,
+              1e-9);
 
   std::istringstream csv(bench_csv(result));
   std::string header, first, second;
@@ -185,7 +243,9 @@ TEST(BenchFloor, RowsOnTheCardCarryTheFloorAndOthersSayWhyNot) {
   std::getline(csv, first);
   std::getline(csv, second);
   for (const char* column : {"fp32_ops", "sfu_ops", "bytes_written", "peak_fp32_tops",
-                             "peak_gb_s", "floor_ms", "floor_binds", "percent_of_floor", "floor_na"})
+                             "peak_gb_s", "floor_ms", "floor_binds", "percent_of_floor", "warp_tile",
+                             "lane_efficiency", "lockstep_floor_ms", "lockstep_binds",
+                             "percent_of_lockstep_floor", "floor_na"})
     EXPECT_NE(header.find(column), std::string::npos) << column;
   EXPECT_NE(second.find(",bytes,"), std::string::npos) << second;
   EXPECT_NE(second.find(",66.9082,"), std::string::npos) << "the peak in T FP32 ops/s: " << second;
@@ -196,6 +256,8 @@ TEST(BenchFloor, RowsOnTheCardCarryTheFloorAndOthersSayWhyNot) {
   EXPECT_TRUE(j.at("rows")[0].at("floor").is_null());
   EXPECT_EQ(j.at("rows")[1].at("floor").at("binds"), "bytes");
   EXPECT_EQ(j.at("rows")[1].at("work").at("evaluations"), twin.work->evaluations);
+  EXPECT_EQ(j.at("rows")[1].at("work").at("warp_tile"), "8x4");
+  EXPECT_EQ(j.at("rows")[1].at("floor").at("lockstep_floor_ms"), twin.floor->lockstep_ms);
 
   const std::string md = floor_markdown(result);
   EXPECT_NE(md.find("132 SMs at 1.980 GHz"), std::string::npos) << md;
