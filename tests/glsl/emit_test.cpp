@@ -193,7 +193,9 @@ TEST(GlslEmitter, HeaderNamesTheSceneTheExpressionAsWrittenAndWhatIsCompiledIn) 
       // text does not change with the value.
       const bool in = code || constants;
       EXPECT_EQ(contains(text, "//   " + key + " = " + value + "\n"), in) << key;
-      if (!in) EXPECT_TRUE(contains(text.substr(run_time_list), " " + key)) << key;
+      if (!in) {
+        EXPECT_TRUE(contains(text.substr(run_time_list), " " + key)) << key;
+      }
       compiled_in += in;
     }
     EXPECT_GE(compiled_in, constants ? 18 : 5);
