@@ -109,8 +109,24 @@ std::optional<std::string> CudaPath::unavailable_reason() {
   return Driver::unavailable_reason();
 }
 
+namespace {
+
+// The block is checked before a context is made: CUDA refuses more than 1024 threads a block.
+CudaOptions checked(CudaOptions o) {
+  if (o.block_x < 1 || o.block_y < 1 || o.block_x > 1024 || o.block_y > 1024 ||
+      o.block_x * o.block_y > 1024)
+    throw Error("cuda: a thread block of " + std::to_string(o.block_x) + "x" +
+                    std::to_string(o.block_y) + " threads; expected WIDTHxHEIGHT, each at least 1, "
+                    "at most 1024 threads",
+                {}, "--cuda-block");
+  return o;
+}
+
+}  // namespace
+
 CudaPath::CudaPath(CudaOptions options)
-    : options_(std::move(options)), context_(std::make_unique<DeviceContext>(options_.device)) {}
+    : options_(checked(std::move(options))),
+      context_(std::make_unique<DeviceContext>(options_.device)) {}
 
 CudaPath::~CudaPath() {
   // Modules belong to the context: unload them while it is still retained and current.
@@ -145,7 +161,7 @@ const Module& CudaPath::module_for(const codegen::GpuProgram& program) {
   const CompiledKernel compiled = compile_kernel(source, copts);
   auto it = modules_.emplace(key, std::make_unique<Module>(*context_, compiled.cubin)).first;
   std::optional<KernelResources> resources = compiled.resources;
-  if (resources) add_occupancy(*resources, copts.arch, kBlockWidth * kBlockHeight);
+  if (resources) add_occupancy(*resources, copts.arch, options_.block_x * options_.block_y);
   resources_[key] = resources;
   last_compile_ = {copts.arch, compiled.options, key, compiled.from_cache, false,
                    ms_between(t0, Clock::now()), resources};
@@ -163,6 +179,8 @@ const Module& CudaPath::prepare_launch(const Plan& plan) {
   kernel_options.specialize = options_.specialize;
   kernel_options.precision = options_.precision;
   kernel_options.channels = options_.channels;
+  kernel_options.block_x = options_.block_x;
+  kernel_options.block_y = options_.block_y;
   const codegen::GpuProgram program = describe_kernel(plan, kernel_options);
   const Module& module = module_for(program);
 
@@ -190,11 +208,11 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   FrameBuffersOnDevice buffers(*context_, result.frame.pixel_count(), options_.channels);
   void* args[] = {buffers.argument()};
   const CUfunction kernel = module.function(kKernelName);
-  const unsigned grid_x = unsigned((width + kBlockWidth - 1) / kBlockWidth);
-  const unsigned grid_y = unsigned((height + kBlockHeight - 1) / kBlockHeight);
+  const unsigned grid_x = grid_size(width, options_.block_x);
+  const unsigned grid_y = grid_size(height, options_.block_y);
   const auto launch = [&] {
-    ISOTRACE_CU(d, cuLaunchKernel(kernel, grid_x, grid_y, 1, kBlockWidth, kBlockHeight, 1, 0,
-                                  nullptr, args, nullptr));
+    ISOTRACE_CU(d, cuLaunchKernel(kernel, grid_x, grid_y, 1, unsigned(options_.block_x),
+                                  unsigned(options_.block_y), 1, 0, nullptr, args, nullptr));
   };
 
   // A fault inside the kernel (bad address, trap) is reported by the next synchronising
@@ -239,6 +257,8 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   result.frame.metadata["precision"] = std::string(codegen::name_of(options_.precision));
   result.frame.metadata["specialize"] = std::string(codegen::name_of(options_.specialize));
   result.frame.metadata["channels"] = std::string(name_of(options_.channels));
+  result.frame.metadata["cuda.block"] =
+      std::to_string(options_.block_x) + "x" + std::to_string(options_.block_y);
   result.frame.metadata["cuda.nvrtc"] = nvrtc_version();
   result.frame.metadata["cuda.driver"] = std::to_string(d.version());
   if (const auto& r = last_compile_.resources) {
@@ -270,8 +290,8 @@ double CudaPath::time_empty_kernel(unsigned grid_x, unsigned grid_y, int frames)
   std::vector<double> ms;
   for (int f = 0; f < frames; ++f) {
     start.record();
-    ISOTRACE_CU(d, cuLaunchKernel(kernel, grid_x, grid_y, 1, kBlockWidth, kBlockHeight, 1, 0,
-                                  nullptr, nullptr, nullptr));
+    ISOTRACE_CU(d, cuLaunchKernel(kernel, grid_x, grid_y, 1, unsigned(options_.block_x),
+                                  unsigned(options_.block_y), 1, 0, nullptr, nullptr, nullptr));
     stop.record();
     ms.push_back(double(stop.elapsed_since(start)));
   }

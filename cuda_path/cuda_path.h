@@ -30,6 +30,9 @@ struct CudaOptions {
   // --precision: the kernel's march in float or double; the frame is float either way.
   codegen::Precision precision = codegen::Precision::f32;
   ChannelSet channels = ChannelSet::full;  // --channels: what the kernel writes and reads back
+  // --cuda-block: the thread block, width x height threads (one a pixel), at most 1024. Each
+  // warp is 32 threads of consecutive x: 8 x 8 gives warps of 8 x 4 pixels (kernel_source.h).
+  int block_x = 8, block_y = 8;
 };
 
 // What the last render compiled, for reports and tests.
@@ -40,7 +43,7 @@ struct CompileInfo {
   bool from_cache = false;  // the CUBIN came from the disk cache
   bool reused = false;      // the module was already loaded by this path: nothing compiled
   double compile_ms = 0.0;  // generation + NVRTC (or cache read) + module load
-  // ptxas's registers, stack and spills, with the occupancy of the 8 x 8 block on `arch`;
+  // ptxas's registers, stack and spills, with the occupancy of the path's block on `arch`;
   // nullopt when ptxas said nothing (kernel_resources.h).
   std::optional<KernelResources> resources;
 };

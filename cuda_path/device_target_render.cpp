@@ -19,12 +19,13 @@ float CudaPath::render_to_device(const Plan& plan, const DeviceFrame& target) {
 
   DeviceFrame pointers = target;
   void* args[] = {&pointers};
-  const unsigned grid_x = unsigned((width + kBlockWidth - 1) / kBlockWidth);
-  const unsigned grid_y = unsigned((height + kBlockHeight - 1) / kBlockHeight);
+  const unsigned grid_x = grid_size(width, options_.block_x);
+  const unsigned grid_y = grid_size(height, options_.block_y);
   const Event start(*context_), stop(*context_);
   start.record();
-  ISOTRACE_CU(d, cuLaunchKernel(module.function(kKernelName), grid_x, grid_y, 1, kBlockWidth,
-                                kBlockHeight, 1, 0, nullptr, args, nullptr));
+  ISOTRACE_CU(d, cuLaunchKernel(module.function(kKernelName), grid_x, grid_y, 1,
+                                unsigned(options_.block_x), unsigned(options_.block_y), 1, 0,
+                                nullptr, args, nullptr));
   stop.record();
   const float ms = stop.elapsed_since(start);
   // Pins a fault inside the kernel to this frame (see render()).

@@ -6,8 +6,8 @@ codegen::GpuProgram describe_kernel(const Plan& plan, const KernelOptions& optio
   codegen::ProgramOptions o;
   o.target = codegen::Target::cuda_kernel;
   o.specialize = options.specialize;
-  o.group_x = kBlockWidth;
-  o.group_y = kBlockHeight;
+  o.group_x = options.block_x;
+  o.group_y = options.block_y;
   o.highlight_invalid = options.highlight_invalid || plan.shading.highlight_invalid;
   o.precision = options.precision;
   o.channels = options.channels;

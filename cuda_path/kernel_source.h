@@ -18,10 +18,17 @@ inline constexpr const char* kSceneSymbol = codegen::kSceneSymbol;    // SceneDa
 inline constexpr const char* kParamsSymbol = codegen::kParamsSymbol;  // ParamData (of R)
 // The empty kernel whose launch, between the frame's events, is the overhead in every frame time.
 inline constexpr const char* kEmptyKernelName = "isotrace_empty";
-// The thread block: 8 x 8 threads, so that each warp covers an 8 x 4 tile of pixels, whose
-// rays march alike (fewer lanes idle at divergent loop exits than with a 32 x 1 row).
+// The default thread block (--cuda-block): 8 x 8 threads, so that each warp covers an 8 x 4
+// tile of pixels, whose rays march alike (fewer lanes idle at divergent loop exits than with a
+// 32 x 1 row). A larger block launches fewer blocks: the launch of 32 400 blocks of 64 is about
+// 25 us of an H100's 1080p frame (docs/design.md "The floor table").
 inline constexpr int kBlockWidth = 8;
 inline constexpr int kBlockHeight = 8;
+
+// Blocks of `block` threads that cover `pixels` along one axis.
+inline unsigned grid_size(int pixels, int block) {
+  return unsigned((pixels + block - 1) / block);
+}
 
 struct KernelSource {
   std::string text;
@@ -53,9 +60,11 @@ struct KernelOptions {
   // --channels: full writes DeviceFrame's nine buffers; display one uint32 a pixel (RGBA8, R
   // in the low byte), depth one float (Z): the kernel's FrameBuffers is then one pointer.
   ChannelSet channels = ChannelSet::full;
+  // The thread block the kernel is launched with (__launch_bounds__ is their product).
+  int block_x = kBlockWidth, block_y = kBlockHeight;
 };
 
-// The description of the plan's kernel (block kBlockWidth x kBlockHeight).
+// The description of the plan's kernel (block block_x x block_y).
 codegen::GpuProgram describe_kernel(const Plan& plan, const KernelOptions& options = {});
 KernelSource kernel_source_of(const codegen::GpuProgram& program);
 KernelSource generate_kernel_source(const Plan& plan, const KernelOptions& options = {});

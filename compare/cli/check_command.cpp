@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <iomanip>
 #include <iostream>
+#include <tuple>
 
 #include "common/diagnose/findings.h"
 #include "common/march/method_names.h"
@@ -140,10 +141,12 @@ std::string emitted_source(const Plan& plan, const std::string& path, const Path
       return glsl::emit_checked_shader(plan, glsl::Variant::compute, emit).text();
     case codegen::Target::cuda_kernel:
 #ifdef ISOTRACE_HAVE_CUDA
-      return cuda::generate_kernel_source(
-                 plan, cuda::KernelOptions{options.specialize, false, options.precision,
-                                                   options.channels})
-          .text;
+    {
+      cuda::KernelOptions kernel{options.specialize, false, options.precision, options.channels};
+      if (const auto block = parse_cuda_block(options.cuda_block))
+        std::tie(kernel.block_x, kernel.block_y) = *block;
+      return cuda::generate_kernel_source(plan, kernel).text;
+    }
 #else
       break;
 #endif

@@ -80,6 +80,17 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
           },
           "WxH"))
       ->capture_default_str();
+  cmd.add_option("--cuda-block", options.cuda_block,
+                 "cuda: thread block WIDTHxHEIGHT, at most 1024 threads; warps are 32 threads "
+                 "of a row of the block")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            return parse_cuda_block(text)
+                       ? ""
+                       : "expected WIDTHxHEIGHT with at most 1024 threads, got " + text;
+          },
+          "WxH"))
+      ->capture_default_str();
   CLI::Option* math =
       cmd.add_option_function<std::string>(
              "--cuda-math",

@@ -139,7 +139,8 @@ std::string matrix_key_of(const BenchSpec& spec, const std::vector<Cell>& cells,
   const PathOptions& o = spec.path_options;
   text += "baseline " + spec.baseline + "\nframes " + std::to_string(spec.request.warmup) + " " +
           std::to_string(spec.request.frames) + "\ngl " + o.gl + " " + o.gl_workgroup +
-          "\ncuda " + std::string(codegen::name_of(o.cuda_math)) + " " + o.arch + "\nprecision " +
+          "\ncuda " + std::string(codegen::name_of(o.cuda_math)) + " " + o.arch + " " +
+          o.cuda_block + "\nprecision " +
           std::string(codegen::name_of(o.precision)) + "\nframe " + spec.frame + "\nspecialize " +
           std::string(codegen::name_of(o.specialize)) + "\nchannels " +
           std::string(name_of(o.channels)) + "\naccuracy " +
@@ -245,9 +246,11 @@ std::string floor_not_applicable(const BenchRow& row, const DevicePeaksOrWhy& pe
 }
 
 WarpTile warp_tile_of_row(const BenchRow& row) {
-  int group_x = codegen::ProgramOptions{}.group_x;  // the cuda block's width
+  int group_x = codegen::ProgramOptions{}.group_x;  // the default block's and work group's
   if (row.path == path_name(PathId::glsl_compute) && !row.gl_work_group.empty())
     group_x = std::atoi(row.gl_work_group.c_str());  // "16x8"
+  if (row.path == path_name(PathId::cuda) && !row.cuda_block.empty())
+    group_x = std::atoi(row.cuda_block.c_str());
   // The fragment shader's warps: NVIDIA does not say how it packs pixel quads into a warp;
   // 8 x 4 (eight 2 x 2 quads) is taken, as for the cpu path, whose rows say what its steps
   // would cost a warp of the compute paths.
@@ -444,6 +447,8 @@ BenchResult run_one_precision(const BenchSpec& spec) {
           row.precision = p->second;
         if (auto g = r.frame.metadata.find("gl.work_group"); g != r.frame.metadata.end())
           row.gl_work_group = g->second;
+        if (auto b = r.frame.metadata.find("cuda.block"); b != r.frame.metadata.end())
+          row.cuda_block = b->second;
         row.channels = std::string(name_of(channel_set_of(r.frame)));
         row.gpu_ms = stats::summarize(r.times.gpu_ms);
         row.wall_ms = stats::summarize(r.times.wall_ms);

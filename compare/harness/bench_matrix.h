@@ -72,6 +72,7 @@ struct BenchRow {
   std::string scene, scene_path, path, device;
   std::string cuda_math;  // "math precise|fmad|fast" (--cuda-math) for cuda rows, else empty
   std::string gl_work_group;  // "8x8" (--gl-workgroup) for glsl-compute rows, else empty
+  std::string cuda_block;     // "8x8" (--cuda-block) for cuda rows, else empty
   std::string specialize;     // "runtime" or "constants" (--specialize) for GPU rows, else empty
   std::string precision;      // "float" or "double" (--precision): the scalar the path marched in
   std::string frame;          // "local" or "global" (--frame, march.frame)

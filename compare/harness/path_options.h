@@ -2,10 +2,14 @@
 // (compare/paths/path_table.h) reads its part of. The harness passes them through untouched.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "common/codegen/target.h"
 #include "common/image/channel_set.h"
+#include "common/size_text.h"
 
 namespace isotrace {
 
@@ -16,6 +20,7 @@ struct PathOptions {
   bool no_cache = false;    // cuda: bypass the module cache
   std::string arch;         // cuda: override the device's architecture, e.g. sm_90
   std::string gl_workgroup = "8x8";  // glsl-compute: the work-group size, WIDTHxHEIGHT
+  std::string cuda_block = "8x8";    // cuda: the thread block, WIDTHxHEIGHT (--cuda-block)
   // The scalar of the march (--precision): double on the cpu path; the GPU paths refuse it.
   codegen::Precision precision = codegen::Precision::f32;
   // Every GPU path: how the plan's values reach the program (common/codegen/target.h).
@@ -28,5 +33,13 @@ struct PathOptions {
   // One set for every path of a run, so that a comparison compares like with like.
   ChannelSet channels = ChannelSet::full;
 };
+
+// --cuda-block's WIDTHxHEIGHT: {width, height} with at most 1024 threads in all (CUDA's limit
+// for a block), or nullopt.
+inline std::optional<std::pair<int, int>> parse_cuda_block(std::string_view text) {
+  const auto block = parse_width_x_height(text, 1, 1024);
+  if (!block || block->first * block->second > 1024) return std::nullopt;
+  return block;
+}
 
 }  // namespace isotrace

@@ -1,6 +1,7 @@
 #include "compare/paths/path_table.h"
 
 #include <algorithm>
+#include <tuple>
 
 #include "common/cpu/cpu_path.h"
 #include "common/error.h"
@@ -88,6 +89,12 @@ std::unique_ptr<Path> make_cuda([[maybe_unused]] const PathOptions& options) {
   o.precision = options.precision;
   o.channels = options.channels;
   o.device = std::max(options.device, 0);
+  const auto block = parse_cuda_block(options.cuda_block);
+  if (!block)
+    throw Error("--cuda-block: expected WIDTHxHEIGHT with at most 1024 threads, got '" +
+                    options.cuda_block + "'",
+                {}, "--cuda-block");
+  std::tie(o.block_x, o.block_y) = *block;
   return std::make_unique<cuda::CudaPath>(o);
 #else
   throw Error("cuda: unavailable (this build has no CUDA path)", {}, "--path");

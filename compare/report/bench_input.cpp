@@ -182,6 +182,7 @@ BenchRow row(const Reader& r) {
   row.device = r.text("device");
   row.cuda_math = r.text("cuda_math");
   row.gl_work_group = r.text("gl_work_group");
+  row.cuda_block = r.text_or("cuda_block", row.path == "cuda" ? "8x8" : "");
   row.specialize = r.text("specialize");
   row.precision = r.text("precision");
   row.frame = r.text("frame");
@@ -214,8 +215,12 @@ BenchRow row(const Reader& r) {
   if (r.has("work")) row.work = work(r.child("work"));
   if (r.has("floor")) {
     const Reader f = r.child("floor");
-    row.floor = WorkFloor{f.number("fp32_ms"), f.number("sfu_ms"), f.number("bytes_ms"),
-                          f.number("floor_ms"), f.text("binds")};
+    row.floor = WorkFloor{};
+    row.floor->fp32_ms = f.number("fp32_ms");
+    row.floor->sfu_ms = f.number("sfu_ms");
+    row.floor->bytes_ms = f.number("bytes_ms");
+    row.floor->floor_ms = f.number("floor_ms");
+    row.floor->binds = f.text("binds");
     row.percent_of_floor = f.number("percent_of_floor");
     row.percent_of_lockstep_floor = kNaN;
     if (f.has("lockstep_floor_ms")) {
@@ -257,6 +262,8 @@ BenchResult bench_result_from_json(const std::string& text, const std::string& f
     result.path_options.precision = *precision;
     result.path_options.arch = request.text("arch");
     result.path_options.gl_workgroup = request.text("gl_workgroup");
+    // Files written before --cuda-block ran the 8 x 8 block.
+    result.path_options.cuda_block = request.text_or("cuda_block", "8x8");
     result.path_options.device = request.whole<int>("device");
     const auto specialize = codegen::parse_specialization(request.text("specialize"));
     if (!specialize) request.fail("specialize", "not a specialisation policy");

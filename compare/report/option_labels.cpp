@@ -34,6 +34,7 @@ std::string option_label(const std::string& key) {
       {"specialize", "GPU program specialisation (--specialize)"},
       {"channels", "channels every path wrote (--channels)"},
       {"gl_workgroup", "glsl-compute work group (--gl-workgroup)"},
+      {"cuda_block", "cuda thread block (--cuda-block)"},
   };
   if (auto it = labels.find(key); it != labels.end()) return it->second;
   if (key.rfind("params.", 0) == 0) return "parameter " + key.substr(7);

@@ -206,6 +206,7 @@ void options_table(const Comparison& c, std::ostream& md) {
   t.add({option_label("specialize"), std::string(codegen::name_of(c.path_options.specialize))});
   t.add({option_label("channels"), std::string(name_of(c.path_options.channels))});
   t.add({option_label("gl_workgroup"), c.path_options.gl_workgroup});
+  t.add({option_label("cuda_block"), c.path_options.cuda_block});
   md << "## Options\n\n" << t.str();
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <utility>
 #include <ostream>
 
 #include "common/cpu/cpu_path.h"
@@ -313,6 +314,26 @@ INSTANTIATE_TEST_SUITE_P(PosterScenes, CudaDoubleVsCpuDouble, ::testing::ValuesI
                            return name + "_" + std::string(codegen::name_of(info.param.math)) +
                                   "_" + std::string(codegen::name_of(info.param.policy));
                          });
+
+// --cuda-block changes which threads share a warp, not what a pixel computes: every block
+// gives the 8 x 8 block's frame bit for bit (an image that no block divides evenly).
+TEST(CudaPathOnGpu, EveryThreadBlockRendersTheSameFrame) {
+  ISOTRACE_SKIP_WITHOUT_GPU();
+  const Plan plan = poster_plan("blobby.toml", 101, 57);
+  const Frame base = CudaPath(CudaOptions{}).render(plan, {}).frame;
+  for (auto [x, y] : {std::pair{16, 16}, std::pair{32, 8}, std::pair{32, 32}, std::pair{8, 4}}) {
+    SCOPED_TRACE(std::to_string(x) + "x" + std::to_string(y));
+    CudaOptions o;
+    o.block_x = x;
+    o.block_y = y;
+    const Frame f = CudaPath(o).render(plan, {}).frame;
+    EXPECT_EQ(f.metadata.at("cuda.block"), std::to_string(x) + "x" + std::to_string(y));
+    ASSERT_EQ(f.z.size(), base.z.size());
+    EXPECT_EQ(std::memcmp(f.z.data(), base.z.data(), base.z.size() * sizeof(float)), 0);
+    EXPECT_EQ(std::memcmp(f.rgba.data(), base.rgba.data(), base.rgba.size() * sizeof(float)), 0);
+    EXPECT_EQ(f.steps, base.steps);
+  }
+}
 
 }  // namespace
 }  // namespace isotrace::cuda

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <utility>
 
 #include "common/error.h"
 #include "common/device_scene.h"
@@ -140,6 +141,46 @@ TEST_F(FakeDriver, RenderUploadsTheSceneCoversTheImageAndReadsEveryChannelBack) 
   EXPECT_EQ(fake.count("fake_cuda_live_modules"), 0);
   EXPECT_EQ(fake.count("fake_cuda_live_events"), 0);
   EXPECT_EQ(fake.count("fake_cuda_retained_contexts"), 0);
+}
+
+// --cuda-block: the launch takes the block asked for and a grid that covers the image with it,
+// the kernel's __launch_bounds__ is compiled for it, the occupancy is of it, the frame says it;
+// a block CUDA would refuse is refused before a context is made.
+TEST_F(FakeDriver, TheThreadBlockIsTheOneAskedForAndCoversTheImage) {
+  ASSERT_EQ(CudaPath::unavailable_reason(), std::nullopt);
+  Plan plan = cuda_test::plan_of("scenes/poster/torus.toml");
+  plan.image = {37, 23};
+  CudaOptions wide = options;
+  wide.block_x = 32;
+  wide.block_y = 8;
+  CudaPath path(wide);
+  const RenderResult r = path.render(plan, RenderRequest{0, 1});
+  unsigned grid[3], block[3];
+  fake.fn<void(unsigned*, unsigned*)>("fake_cuda_last_launch")(grid, block);
+  EXPECT_EQ(block[0], 32u);
+  EXPECT_EQ(block[1], 8u);
+  EXPECT_EQ(grid[0], 2u);  // ceil(37 / 32)
+  EXPECT_EQ(grid[1], 3u);  // ceil(23 / 8)
+  EXPECT_EQ(r.frame.metadata.at("cuda.block"), "32x8");
+  KernelOptions kernel;
+  kernel.block_x = 32;
+  kernel.block_y = 8;
+  EXPECT_NE(generate_kernel_source(plan, kernel).text.find("kBlockWidth = 32, kBlockHeight = 8"),
+            std::string::npos);
+
+  for (auto [x, y] : {std::pair{0, 8}, std::pair{64, 32}, std::pair{2048, 1}, std::pair{8, -1}}) {
+    CudaOptions bad = options;
+    bad.block_x = x;
+    bad.block_y = y;
+    try {
+      CudaPath refused(bad);
+      ADD_FAILURE() << x << "x" << y << " was taken";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.key(), "--cuda-block") << e.format();
+      EXPECT_NE(e.format().find("at most 1024 threads"), std::string::npos) << e.format();
+    }
+  }
+  EXPECT_EQ(fake.count("fake_cuda_live_allocations"), 0);
 }
 
 TEST_F(FakeDriver, SecondRenderReusesTheLoadedModule) {

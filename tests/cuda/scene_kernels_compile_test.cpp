@@ -196,7 +196,9 @@ TEST_P(DoublePoster, KernelIsDoubleInTextAndInPtx) {
     const bool implicit = std::any_of(plan.surfaces.begin(), plan.surfaces.end(), [](const auto& s) {
       return s.surface.kind == Surface::Kind::implicit;
     });
-    if (implicit) EXPECT_NE(generated.find("double f_"), std::string::npos) << "no double f_k";
+    if (implicit) {
+      EXPECT_NE(generated.find("double f_"), std::string::npos) << "no double f_k";
+    }
     EXPECT_NE(generated.find("double surface_f(int k, Vec3d p)"), std::string::npos);
     static const std::regex float_literal(R"(\b[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?f\b)");
     static const std::regex float_call(
@@ -207,7 +209,9 @@ TEST_P(DoublePoster, KernelIsDoubleInTextAndInPtx) {
     EXPECT_EQ(generated.find("float"), std::string::npos) << "a float type in the generated code";
     // The float kernel of the same scene does have them: the checks above can fail.
     EXPECT_NE(generated_part(single.text).find("float surface_f(int k, Vec3f p)"), std::string::npos);
-    if (implicit) EXPECT_TRUE(std::regex_search(generated_part(single.text), float_literal));
+    if (implicit) {
+      EXPECT_TRUE(std::regex_search(generated_part(single.text), float_literal));
+    }
 
     CompileOptions options;
     options.arch = "sm_90";
