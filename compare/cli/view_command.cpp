@@ -78,7 +78,8 @@ Subcommand add_view_command(CLI::App& app) {
             // Before a window opens or a frame renders: the viewer writes PNG only.
             if (!s->args.screenshot.empty())
               check_image_output(s->args.screenshot, "--screenshot", /*png_only=*/true);
-            return run_view(s->args, std::cout);
+            return run_view(load_with_overrides(s->args.scene, "", s->args.overrides), s->args,
+                            std::cout);
           }};
 }
 

@@ -51,9 +51,10 @@ inline std::vector<std::string> viewer_right_names() {
           path_name(PathId::glsl), path_name(PathId::cpu)};
 }
 
-// Opens the window and runs until it is closed, or until a screenshot run has saved its
-// picture. Prints the frame-time summary of both paths at the end. Throws isotrace::Error (a
-// bad scene, no display, no GL 4.5).
-int run_view(const ViewArgs& args, std::ostream& out);
+// Opens the window on `scene` (the command line loads it and applies args.overrides: the
+// viewer links no command-line code) and runs until it is closed, or until a screenshot run
+// has saved its picture. Prints the frame-time summary of both paths at the end. Throws
+// isotrace::Error (no display, no GL 4.5, a scene the paths refuse).
+int run_view(Scene scene, const ViewArgs& args, std::ostream& out);
 
 }  // namespace isotrace

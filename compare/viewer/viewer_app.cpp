@@ -5,7 +5,6 @@
 #include "common/error.h"
 #include "common/image/png.h"
 #include "common/text/printable_text.h"
-#include "compare/cli/commands.h"
 
 namespace isotrace::viewer {
 namespace {
@@ -157,8 +156,7 @@ PanelInfo Viewer::panel_info() const {
 
 namespace isotrace {
 
-int run_view(const ViewArgs& args, std::ostream& out) {
-  Scene scene = load_with_overrides(args.scene, "", args.overrides);
+int run_view(Scene scene, const ViewArgs& args, std::ostream& out) {
   viewer::Viewer viewer(std::move(scene), args);
   return viewer.run(out);
 }

@@ -5,7 +5,7 @@
 
 namespace isotrace {
 
-int run_view(const ViewArgs&, std::ostream&) {
+int run_view(Scene, const ViewArgs&, std::ostream&) {
   throw Error("this build has no viewer: Dear ImGui (libimgui-dev) was not found at configure time",
               {}, "view");
 }
