@@ -186,7 +186,7 @@ FrameWork count_frame_work(const Plan& plan, const Frame& frame, ChannelSet chan
 
 namespace {
 
-// The largest of the FP32, SFU and bytes floors of `ops` and `bytes`, and which one it is.
+// The largest of the FP32, SFU and bytes floors, and which one it is.
 std::pair<double, std::string> binding_floor(double fp32_ms, double sfu_ms, double bytes_ms) {
   std::pair<double, std::string> f{bytes_ms, "bytes"};
   if (fp32_ms > f.first) f = {fp32_ms, "fp32"};

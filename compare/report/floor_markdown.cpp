@@ -30,11 +30,12 @@ std::string floor_markdown(const BenchResult& result) {
         "the frames issued between one pair of events or timestamps, per frame; empty kernel: "
         "an empty kernel (compute shader) over the same grid timed as a frame is, the launch "
         "and event overhead inside every GPU time. Registers and occupancy: ptxas's, for the "
-        "cuda kernel's 8 x 8 block. Lanes busy: the counted evaluations over those the frame's "
-        "warps issue when each spends what its busiest lane spends (warps of 8 x 4 pixels for "
-        "an 8 x 8 block; the work group's for glsl-compute; 8 x 4 taken for the fragment "
-        "shader); lockstep floor: the floor of the work so issued, which divergence sets and no "
-        "kernel can beat without reordering its rays.\n\n";
+        "cuda kernel's block (--cuda-block, 8 x 8 unless asked). Lanes busy: the counted "
+        "evaluations over those the frame's warps issue when each spends what its busiest lane "
+        "spends (warps of 8 x 4 pixels for an 8 x 8 block; the block's or work group's rows of "
+        "32 threads otherwise; 8 x 4 taken for the fragment shader); lockstep floor: the floor "
+        "of the work so issued, which divergence sets and no kernel can beat without "
+        "reordering its rays.\n\n";
   MarkdownTable t({"scene", "configuration", "size", "path", "G FP32 ops", "G SFU ops",
                    "MB written", "FP32 ms", "SFU ms", "bytes ms", "floor ms", "binds",
                    "GPU p50 ms", "% of floor", "lanes busy %", "lockstep floor ms",

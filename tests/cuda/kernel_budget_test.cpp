@@ -94,5 +94,60 @@ INSTANTIATE_TEST_SUITE_P(Scenes, KernelBudget, ::testing::ValuesIn(cases()),
                            return n;
                          });
 
+// --cuda-block reaches the compiled kernel: __launch_bounds__ is the block's thread count, so
+// ptxas keeps every thread of a block within one SM's 65 536 registers. blobby-75 holds 255
+// registers at 8 x 8; at 32 x 32 (1024 threads) it must fit 64, and spills what does not fit:
+// the price of a large block for a heavy kernel, printed for docs/design.md.
+struct BlockCase {
+  std::string scene;
+  int block_x, block_y;
+};
+
+void PrintTo(const BlockCase& c, std::ostream* os) {
+  *os << c.scene << " " << c.block_x << "x" << c.block_y;
+}
+
+class KernelBudgetPerBlock : public ::testing::TestWithParam<BlockCase> {};
+
+TEST_P(KernelBudgetPerBlock, TheBlockBoundsTheRegistersOfEveryThread) {
+  const BlockCase& c = GetParam();
+  try {
+    const Plan plan = cuda_test::plan_of(c.scene);
+    CompileOptions options;
+    options.arch = "sm_90";
+    options.no_cache = true;
+    KernelOptions kernel;
+    kernel.block_x = c.block_x;
+    kernel.block_y = c.block_y;
+    const CompiledKernel k = compile_kernel(generate_kernel_source(plan, kernel), options);
+    ASSERT_TRUE(k.resources) << "no ptxas report in NVRTC's log:\n" << k.log;
+    KernelResources r = *k.resources;
+    const int threads = c.block_x * c.block_y;
+    ASSERT_TRUE(add_occupancy(r, "sm_90", threads));
+    std::printf("budget per block | %-28s | %2dx%-2d | %3d registers | %d/%d bytes spilled | "
+                "%2d/%d warps (%s)\n",
+                c.scene.c_str(), c.block_x, c.block_y, r.registers, r.spill_store_bytes,
+                r.spill_load_bytes, r.active_warps, r.max_warps, r.limited_by.c_str());
+    EXPECT_LE(r.registers * threads, 65536) << "the block does not fit an SM's registers";
+    EXPECT_GE(r.active_warps, threads / 32) << "not one block an SM";
+  } catch (const Error& e) {
+    FAIL() << e.format();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Blocks, KernelBudgetPerBlock,
+                         ::testing::Values(BlockCase{"scenes/poster/torus.toml", 16, 16},
+                                           BlockCase{"scenes/poster/torus.toml", 32, 32},
+                                           BlockCase{"scenes/heavy/blobby-75.toml", 16, 16},
+                                           BlockCase{"scenes/heavy/blobby-75.toml", 32, 32}),
+                         [](const ::testing::TestParamInfo<BlockCase>& info) {
+                           std::string n = info.param.scene.substr(info.param.scene.rfind('/') + 1);
+                           n = n.substr(0, n.find('.')) + "_" + std::to_string(info.param.block_x) +
+                               "x" + std::to_string(info.param.block_y);
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
 }  // namespace
 }  // namespace isotrace::cuda
