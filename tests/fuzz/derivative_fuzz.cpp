@@ -64,7 +64,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       fuzz::finding("printed derivative does not parse: " + printed + "\n" + e.format());
     }
   }
-  // The whole front end, as make_plan runs it.
-  (void)compile_surface(text, params);
+  // The whole front end, as make_plan runs it. It may refuse what parses (an expression past
+  // the caps of common/expr/limits.h): a refusal is an isotrace::Error, which make_plan reports
+  // with the scene's file and line; anything else escapes and is a finding.
+  try {
+    (void)compile_surface(text, params);
+  } catch (const Error&) {
+  }
   return 0;
 }
