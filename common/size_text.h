@@ -1,5 +1,5 @@
 // "1920x1080" (or "1920X1080") as two integers: the one reading of WIDTHxHEIGHT that --size,
-// --sizes, --window and --gl-workgroup share. Each side is decimal digits only (no sign, no
+// --sizes, --window, --gl-workgroup and --cuda-block share. Each side is decimal digits only (no sign, no
 // space) and must lie in [min_side, max_side]; a number too large for that is refused, never
 // wrapped. Tighter bounds (an image's pixel count, a work group's 1024 invocations) are each
 // caller's to check; common/image/image_limits.h has the image ones.
@@ -45,6 +45,24 @@ inline std::optional<std::pair<int, int>> parse_width_x_height(std::string_view 
     sides[k] = static_cast<int>(value);
   }
   return std::pair{sides[0], sides[1]};
+}
+
+// The most threads of one GPU thread group: what GL guarantees a compute shader's work group
+// (1024 invocations, and 1024 along x and along y) and what CUDA allows a thread block.
+inline constexpr int kMaxGroupThreads = 1024;
+
+// Whether a group of x by y threads can be launched by every GPU path: each side at least 1,
+// at most kMaxGroupThreads in all (the sides are compared first, so the product cannot overflow).
+inline bool group_size_fits(int x, int y) {
+  return x >= 1 && y >= 1 && x <= kMaxGroupThreads && y <= kMaxGroupThreads &&
+         x * y <= kMaxGroupThreads;
+}
+
+// --gl-workgroup's and --cuda-block's WIDTHxHEIGHT: {x, y} where group_size_fits, or nullopt.
+inline std::optional<std::pair<int, int>> parse_group_size(std::string_view text) {
+  const auto size = parse_width_x_height(text);
+  if (!size || !group_size_fits(size->first, size->second)) return std::nullopt;
+  return size;
 }
 
 }  // namespace isotrace

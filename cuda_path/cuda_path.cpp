@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/size_text.h"
 #include "cuda_path/device_context.h"
 #include "cuda_path/kernel_source.h"
 
@@ -113,8 +114,7 @@ namespace {
 
 // The block is checked before a context is made: CUDA refuses more than 1024 threads a block.
 CudaOptions checked(CudaOptions o) {
-  if (o.block_x < 1 || o.block_y < 1 || o.block_x > 1024 || o.block_y > 1024 ||
-      o.block_x * o.block_y > 1024)
+  if (!group_size_fits(o.block_x, o.block_y))
     throw Error("cuda: a thread block of " + std::to_string(o.block_x) + "x" +
                     std::to_string(o.block_y) + " threads; expected WIDTHxHEIGHT, each at least 1, "
                     "at most 1024 threads",

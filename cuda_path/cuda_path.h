@@ -11,6 +11,7 @@
 
 #include "common/codegen/program.h"
 #include "common/path.h"
+#include "cuda_path/kernel_source.h"
 #include "cuda_path/nvrtc_compiler.h"
 
 namespace isotrace::cuda {
@@ -32,7 +33,7 @@ struct CudaOptions {
   ChannelSet channels = ChannelSet::full;  // --channels: what the kernel writes and reads back
   // --cuda-block: the thread block, width x height threads (one a pixel), at most 1024. Each
   // warp is 32 threads of consecutive x: 8 x 8 gives warps of 8 x 4 pixels (kernel_source.h).
-  int block_x = 8, block_y = 8;
+  int block_x = kBlockWidth, block_y = kBlockHeight;
 };
 
 // What the last render compiled, for reports and tests.

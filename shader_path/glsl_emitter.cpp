@@ -28,13 +28,9 @@ Stage stage_of(Variant variant) {
 }
 
 std::optional<ComputeGroup> parse_compute_group(std::string_view text) {
-  const auto size = parse_width_x_height(text);
+  const auto size = parse_group_size(text);
   if (!size) return std::nullopt;
-  const ComputeGroup g{size->first, size->second};
-  // GL guarantees 1024 invocations a group (and 1024 along x and y); checked side by side
-  // first, so that the product cannot overflow.
-  if (g.x < 1 || g.y < 1 || g.x > 1024 || g.y > 1024 || g.x * g.y > 1024) return std::nullopt;
-  return g;
+  return ComputeGroup{size->first, size->second};
 }
 
 codegen::GpuProgram describe_shader(const Plan& plan, Variant variant, const EmitOptions& options) {

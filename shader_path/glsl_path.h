@@ -22,7 +22,7 @@ struct GlslPathOptions {
   gl::Backend backend = gl::Backend::automatic;  // --gl auto|egl|osmesa
   bool highlight_invalid = false;                // paint invalid-first rays magenta
   int timer_depth = 8;                           // frames between a query and its read
-  glsl::ComputeGroup group;                      // glsl-compute: --gl-workgroup WxH
+  glsl::ComputeGroup group{};                    // glsl-compute: --gl-workgroup WxH
   codegen::Specialization specialize = codegen::kDefaultSpecialization;  // --specialize
   int device = -1;  // --device: the GPU by CUDA ordinal (gl_context.h); -1 the first that works
   codegen::Precision precision = codegen::Precision::f32;  // --precision

@@ -36,7 +36,7 @@ struct ReferenceOptions {
   int threads = 0;
   // Called on the caller's thread as rows finish (rows done, rows in all), for a progress
   // bar: the reference is the longest part of a report. May be empty.
-  std::function<void(size_t rows_done, size_t rows)> progress;
+  std::function<void(size_t rows_done, size_t rows)> progress{};
 };
 
 class ReferenceTracer {

@@ -143,8 +143,7 @@ std::string emitted_source(const Plan& plan, const std::string& path, const Path
 #ifdef ISOTRACE_HAVE_CUDA
     {
       cuda::KernelOptions kernel{options.specialize, false, options.precision, options.channels};
-      if (const auto block = parse_cuda_block(options.cuda_block))
-        std::tie(kernel.block_x, kernel.block_y) = *block;
+      std::tie(kernel.block_x, kernel.block_y) = cuda_block_of(options);
       return cuda::generate_kernel_source(plan, kernel).text;
     }
 #else

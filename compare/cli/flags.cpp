@@ -4,6 +4,7 @@
 
 #include "common/codegen/target.h"
 #include "common/march/method_names.h"
+#include "common/size_text.h"
 #include "compare/cli/number_flags.h"
 #include "compare/harness/bench_matrix.h"
 #include "shader_path/glsl_emitter.h"
@@ -85,7 +86,7 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
                  "of a row of the block")
       ->check(CLI::Validator(
           [](std::string& text) -> std::string {
-            return parse_cuda_block(text)
+            return parse_group_size(text)
                        ? ""
                        : "expected WIDTHxHEIGHT with at most 1024 threads, got " + text;
           },

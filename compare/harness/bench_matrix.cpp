@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -246,15 +245,14 @@ std::string floor_not_applicable(const BenchRow& row, const DevicePeaksOrWhy& pe
 }
 
 WarpTile warp_tile_of_row(const BenchRow& row) {
-  int group_x = codegen::ProgramOptions{}.group_x;  // the default block's and work group's
-  if (row.path == path_name(PathId::glsl_compute) && !row.gl_work_group.empty())
-    group_x = std::atoi(row.gl_work_group.c_str());  // "16x8"
-  if (row.path == path_name(PathId::cuda) && !row.cuda_block.empty())
-    group_x = std::atoi(row.cuda_block.c_str());
-  // The fragment shader's warps: NVIDIA does not say how it packs pixel quads into a warp;
-  // 8 x 4 (eight 2 x 2 quads) is taken, as for the cpu path, whose rows say what its steps
-  // would cost a warp of the compute paths.
-  return warp_tile_of_block(group_x > 0 ? group_x : 8);
+  // The group the row's frame says it ran ("16x8"); the fragment shader has none, and NVIDIA
+  // does not say how it packs pixel quads into a warp: 8 x 4 (eight 2 x 2 quads) is taken, as
+  // for the cpu path, whose rows say what its steps would cost a warp of the compute paths.
+  const std::string& group = row.path == path_name(PathId::glsl_compute) ? row.gl_work_group
+                             : row.path == path_name(PathId::cuda)       ? row.cuda_block
+                                                                         : std::string();
+  const auto size = parse_group_size(group);
+  return warp_tile_of_block(size ? size->first : codegen::ProgramOptions{}.group_x);
 }
 
 void add_floor(BenchRow& row, const Plan& plan, const Frame& counted, ChannelSet channels,

@@ -2,12 +2,11 @@
 // (compare/paths/path_table.h) reads its part of. The harness passes them through untouched.
 #pragma once
 
-#include <optional>
 #include <string>
-#include <string_view>
 #include <utility>
 
 #include "common/codegen/target.h"
+#include "common/error.h"
 #include "common/image/channel_set.h"
 #include "common/size_text.h"
 
@@ -34,12 +33,15 @@ struct PathOptions {
   ChannelSet channels = ChannelSet::full;
 };
 
-// --cuda-block's WIDTHxHEIGHT: {width, height} with at most 1024 threads in all (CUDA's limit
-// for a block), or nullopt.
-inline std::optional<std::pair<int, int>> parse_cuda_block(std::string_view text) {
-  const auto block = parse_width_x_height(text, 1, 1024);
-  if (!block || block->first * block->second > 1024) return std::nullopt;
-  return block;
+// The cuda thread block of `options` ({width, height}); an isotrace::Error naming --cuda-block
+// unless it is WIDTHxHEIGHT with at most 1024 threads (parse_group_size).
+inline std::pair<int, int> cuda_block_of(const PathOptions& options) {
+  const auto block = parse_group_size(options.cuda_block);
+  if (!block)
+    throw Error("--cuda-block: expected WIDTHxHEIGHT with at most 1024 threads, got '" +
+                    options.cuda_block + "'",
+                {}, "--cuda-block");
+  return *block;
 }
 
 }  // namespace isotrace

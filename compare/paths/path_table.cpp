@@ -89,12 +89,7 @@ std::unique_ptr<Path> make_cuda([[maybe_unused]] const PathOptions& options) {
   o.precision = options.precision;
   o.channels = options.channels;
   o.device = std::max(options.device, 0);
-  const auto block = parse_cuda_block(options.cuda_block);
-  if (!block)
-    throw Error("--cuda-block: expected WIDTHxHEIGHT with at most 1024 threads, got '" +
-                    options.cuda_block + "'",
-                {}, "--cuda-block");
-  std::tie(o.block_x, o.block_y) = *block;
+  std::tie(o.block_x, o.block_y) = cuda_block_of(options);
   return std::make_unique<cuda::CudaPath>(o);
 #else
   throw Error("cuda: unavailable (this build has no CUDA path)", {}, "--path");

@@ -21,7 +21,7 @@ cuda::CudaOptions cuda_options(const PathOptions& options) {
   o.no_cache = options.no_cache;
   o.arch = options.arch;
   o.specialize = options.specialize;
-  if (const auto block = parse_cuda_block(options.cuda_block)) std::tie(o.block_x, o.block_y) = *block;
+  std::tie(o.block_x, o.block_y) = cuda_block_of(options);
   return o;
 }
 

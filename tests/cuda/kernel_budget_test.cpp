@@ -8,6 +8,7 @@
 
 #include <cctype>
 #include <cstdio>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -41,20 +42,35 @@ void PrintTo(const Case& c, std::ostream* os) {
   *os << c.scene << " " << codegen::name_of(c.math);
 }
 
+// The scene's kernel compiled for sm_90 in `math` for `kernel`'s block, with ptxas's report and
+// the occupancy of that block; nullopt, with the reason in `why`, when ptxas said nothing.
+std::optional<KernelResources> resources_on_sm90(const std::string& scene, codegen::CudaMath math,
+                                                 const KernelOptions& kernel, std::string& why) {
+  CompileOptions options;
+  options.arch = "sm_90";
+  options.math = math;
+  options.no_cache = true;
+  const CompiledKernel k =
+      compile_kernel(generate_kernel_source(cuda_test::plan_of(scene), kernel), options);
+  std::optional<KernelResources> r = k.resources;
+  if (!r) {
+    why = "no ptxas report in NVRTC's log:\n" + k.log;
+  } else if (!add_occupancy(*r, "sm_90", kernel.block_x * kernel.block_y)) {
+    why = "no occupancy for sm_90";
+    r.reset();
+  }
+  return r;
+}
+
 class KernelBudget : public ::testing::TestWithParam<Case> {};
 
 TEST_P(KernelBudget, RegistersAndSpillsForSm90) {
   const Case& c = GetParam();
   try {
-    const Plan plan = cuda_test::plan_of(c.scene);
-    CompileOptions options;
-    options.arch = "sm_90";
-    options.math = c.math;
-    options.no_cache = true;
-    const CompiledKernel k = compile_kernel(generate_kernel_source(plan, {}), options);
-    ASSERT_TRUE(k.resources) << "no ptxas report in NVRTC's log:\n" << k.log;
-    KernelResources r = *k.resources;
-    ASSERT_TRUE(add_occupancy(r, "sm_90", kBlockWidth * kBlockHeight));
+    std::string why;
+    const std::optional<KernelResources> resources = resources_on_sm90(c.scene, c.math, {}, why);
+    ASSERT_TRUE(resources) << why;
+    const KernelResources& r = *resources;
     std::printf("budget | %-28s | %-7s | %3d registers | %4d bytes stack | %d/%d bytes spilled | "
                 "%2d/%d warps (%s)\n",
                 c.scene.c_str(), std::string(codegen::name_of(c.math)).c_str(), r.registers,
@@ -112,18 +128,15 @@ class KernelBudgetPerBlock : public ::testing::TestWithParam<BlockCase> {};
 TEST_P(KernelBudgetPerBlock, TheBlockBoundsTheRegistersOfEveryThread) {
   const BlockCase& c = GetParam();
   try {
-    const Plan plan = cuda_test::plan_of(c.scene);
-    CompileOptions options;
-    options.arch = "sm_90";
-    options.no_cache = true;
     KernelOptions kernel;
     kernel.block_x = c.block_x;
     kernel.block_y = c.block_y;
-    const CompiledKernel k = compile_kernel(generate_kernel_source(plan, kernel), options);
-    ASSERT_TRUE(k.resources) << "no ptxas report in NVRTC's log:\n" << k.log;
-    KernelResources r = *k.resources;
+    std::string why;
+    const std::optional<KernelResources> resources =
+        resources_on_sm90(c.scene, CompileOptions{}.math, kernel, why);
+    ASSERT_TRUE(resources) << why;
+    const KernelResources& r = *resources;
     const int threads = c.block_x * c.block_y;
-    ASSERT_TRUE(add_occupancy(r, "sm_90", threads));
     std::printf("budget per block | %-28s | %2dx%-2d | %3d registers | %d/%d bytes spilled | "
                 "%2d/%d warps (%s)\n",
                 c.scene.c_str(), c.block_x, c.block_y, r.registers, r.spill_store_bytes,

@@ -29,7 +29,7 @@ AccuracyReport measure(Scene scene, SurfaceFrame frame, Variant variant) {
   reference::ReferenceOptions ro;
   ro.threads = 2;
   const ReferenceImage ref = render_reference(plan, ro);
-  GlslPath path(GlslPathOptions{variant, gl::Backend::egl, false, 8, {}});
+  GlslPath path(GlslPathOptions{variant, gl::Backend::egl, false, 8});
   const Frame f = path.render(plan, {}).frame;
   EXPECT_EQ(f.metadata.at("march.frame"), name_of(frame));
   return measure_accuracy(f, ref, accuracy_options_for(plan), reference_probe(plan, ro));

@@ -45,7 +45,7 @@ class ReleaseSharedPaths : public ::testing::Environment {
 
 GlslPath& path_for(Variant variant, gl::Backend backend) {
   auto& p = shared_paths()[{variant, backend}];
-  if (!p) p = std::make_unique<GlslPath>(GlslPathOptions{variant, backend, false, 8, {}});
+  if (!p) p = std::make_unique<GlslPath>(GlslPathOptions{variant, backend, false, 8});
   return *p;
 }
 
@@ -175,7 +175,7 @@ TEST(GlslComputeGroups, AnyWorkGroupShapeCoversTheImageAndAgreesWithTheCpuPath) 
   // path's targets start black, so a missed pixel shows as neither surface nor background).
   const Plan plan = glsl_test::plan_of("scenes/poster/blobby.toml", 320, 180);
   for (glsl::ComputeGroup group : {glsl::ComputeGroup{7, 3}, {32, 4}, {1, 64}}) {
-    GlslPathOptions options{Variant::compute, gl::Backend::egl, false, 8, {}};
+    GlslPathOptions options{Variant::compute, gl::Backend::egl, false, 8};
     options.group = group;
     GlslPath path(options);
     const RenderResult r = path.render(plan, {});

@@ -151,7 +151,7 @@ TEST(UniformBlockOnNvidia, TheDriversStd140OffsetsAreTheHostsForEveryMember) {
   // now, the path copies each member to the driver's offset, and its frame says which it did;
   // GlslDoubleOnNvidia checks the pictures against the cpu path in double.
   const size_t mismatches = glsl_test::driver_std140_mismatches(codegen::Precision::f64);
-  GlslPathOptions options{Variant::compute, gl::Backend::egl, false, 8, {}};
+  GlslPathOptions options{Variant::compute, gl::Backend::egl, false, 8};
   options.precision = codegen::Precision::f64;
   GlslPath doubled(options);
   const RenderResult r = doubled.render(glsl_test::plan_of("scenes/poster/torus.toml", 16, 9), {});
@@ -171,7 +171,7 @@ class GlslDoubleOnNvidia : public ::testing::TestWithParam<Variant> {};
 
 TEST_P(GlslDoubleOnNvidia, AgreesWithTheCpuPathInDouble) {
   ISOTRACE_NVIDIA_PATH_OR_SKIP(probe, GetParam());
-  GlslPathOptions options{GetParam(), gl::Backend::egl, false, 8, {}};
+  GlslPathOptions options{GetParam(), gl::Backend::egl, false, 8};
   options.precision = codegen::Precision::f64;
   GlslPath path(options);
   for (const char* scene : {"torus", "three-spheres"}) {

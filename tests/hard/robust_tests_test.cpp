@@ -54,8 +54,9 @@ TEST_P(NeverMissing, IntervalAffineAndDescartesMissNoRootTheReferenceCertifies) 
       EXPECT_EQ(m.accuracy.invalid_shaded, 0u) << file << " " << name_of(t);
       // In the scene's frame float's f was noise near the roots at x = 1e4 and the check
       // rejected them; in the surface's own frame (docs/design.md "Local frames") none is.
-      if (GetParam().stem().string().rfind("far-", 0) == 0)
+      if (GetParam().stem().string().rfind("far-", 0) == 0) {
         EXPECT_EQ(rejected, 0u) << file << " " << name_of(t) << "+" << name_of(r);
+      }
     }
   }
 }

@@ -52,13 +52,13 @@ TEST(ReferenceAccuracyHook, KeepsTheReferencesOfSeveralSizesUpToItsPixelBudget) 
     return fields.at("reference.ms") > 0;
   };
   // Room for both: a, b, a renders twice.
-  const ReferenceAccuracyHook roomy = reference_accuracy_hook({1e-10, 100000, 2, {}});
+  const ReferenceAccuracyHook roomy = reference_accuracy_hook({1e-10, 100000, 2});
   EXPECT_TRUE(rendered(roomy(a, fa)));
   EXPECT_TRUE(rendered(roomy(b, fb)));
   EXPECT_FALSE(rendered(roomy(a, fa)));
   EXPECT_FALSE(rendered(roomy(b, fb)));
   // Room for the newest only: every change of size renders again, and the figures agree.
-  const ReferenceAccuracyHook tight = reference_accuracy_hook({1e-10, 100000, 2, {}}, 1);
+  const ReferenceAccuracyHook tight = reference_accuracy_hook({1e-10, 100000, 2}, 1);
   const auto first = tight(a, fa);
   EXPECT_TRUE(rendered(tight(b, fb)));
   const auto again = tight(a, fa);
@@ -70,7 +70,7 @@ TEST(ReferenceAccuracyHook, KeepsTheReferencesOfSeveralSizesUpToItsPixelBudget) 
 
 TEST(BenchAccuracy, ReferenceIsRenderedOncePerSceneAndSizeAndServesEveryRowOfIt) {
   BenchSpec spec = two_sizes();
-  spec.accuracy = reference_accuracy_hook({1e-10, 100000, 2, {}});
+  spec.accuracy = reference_accuracy_hook({1e-10, 100000, 2});
   const BenchResult result = run_bench_matrix(spec);
   ASSERT_EQ(result.rows.size(), 8u);
   std::set<int> rendered_for;  // widths whose row rendered the reference
@@ -96,7 +96,7 @@ TEST(BenchAccuracy, ErrorColumnsAreTheReferencesFiguresForTheRowsFrame) {
   spec.sizes = {{48, 27}};
   spec.tests = {"sign"};
   spec.steps = {0.6};
-  spec.accuracy = reference_accuracy_hook({1e-10, 100000, 2, {}});
+  spec.accuracy = reference_accuracy_hook({1e-10, 100000, 2});
   const BenchResult result = run_bench_matrix(spec);
   ASSERT_EQ(result.rows.size(), 1u);
   const BenchRow& row = result.rows[0];
@@ -112,7 +112,7 @@ TEST(BenchAccuracy, ErrorColumnsAreTheReferencesFiguresForTheRowsFrame) {
   CpuRenderOptions cpu;
   cpu.progress = false;
   const Frame frame = render_frame<float>(plan, cpu);
-  const AccuracyReport direct = measure_accuracy(frame, render_reference(plan, {1e-10, 100000, 2, {}}),
+  const AccuracyReport direct = measure_accuracy(frame, render_reference(plan, {1e-10, 100000, 2}),
                                                  accuracy_options_for(plan), reference_probe(plan));
   EXPECT_EQ(row.accuracy.at("missed_roots"), double(direct.missed_roots));
   EXPECT_EQ(row.accuracy.at("wrong_pixels"), double(direct.missed_roots + direct.false_hits +
@@ -162,7 +162,7 @@ TEST(PosterTable, CarriesTheReferencesErrorFiguresWhenTheRowsHaveThem) {
   spec.request = RenderRequest{0, 1};
   spec.registry = testing::fake_registry({});
   const std::string without = poster_markdown(run_bench_matrix(spec));
-  spec.accuracy = reference_accuracy_hook({1e-10, 100000, 2, {}});
+  spec.accuracy = reference_accuracy_hook({1e-10, 100000, 2});
   const std::string with = poster_markdown(run_bench_matrix(spec));
   for (const char* column : {"missed roots", "wrong roots", "\\|dt\\| p99", "invalid shaded"}) {
     EXPECT_EQ(without.find(column), std::string::npos) << column;
