@@ -6,8 +6,11 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
 
 #include "common/error.h"
+#include "common/path_ids.h"
+#include "common/size_text.h"
 
 namespace isotrace {
 namespace {
@@ -147,9 +150,9 @@ FrameWork work(const Reader& r) {
   w.bytes_written = r.number("bytes_written");
   // Files written before the lockstep figures have none: read as no divergence counted.
   if (r.has("warp_tile")) {
-    const std::string tile = r.text("warp_tile");
-    if (std::sscanf(tile.c_str(), "%dx%d", &w.tile.width, &w.tile.height) != 2)
-      r.fail("warp_tile", "not WIDTHxHEIGHT");
+    const auto tile = parse_width_x_height(r.text("warp_tile"), 1, kWarpLanes);
+    if (!tile) r.fail("warp_tile", "not WIDTHxHEIGHT");
+    std::tie(w.tile.width, w.tile.height) = *tile;
     w.warp_lanes = r.number("warp_lanes");
     w.lockstep_evaluations = r.number("lockstep_evaluations");
     w.lockstep_hits = r.number("lockstep_hits");
@@ -182,7 +185,7 @@ BenchRow row(const Reader& r) {
   row.device = r.text("device");
   row.cuda_math = r.text("cuda_math");
   row.gl_work_group = r.text("gl_work_group");
-  row.cuda_block = r.text_or("cuda_block", row.path == "cuda" ? "8x8" : "");
+  row.cuda_block = r.text_or("cuda_block", row.path == path_name(PathId::cuda) ? "8x8" : "");
   row.specialize = r.text("specialize");
   row.precision = r.text("precision");
   row.frame = r.text("frame");
