@@ -55,7 +55,7 @@ struct FrameWork {
   // The same frame run in warps of `tile` (lockstep): every lane of a warp spends what its
   // busiest lane spends, evaluations and shading, and a warp past the image's edge holds idle
   // lanes. lockstep_total counts the work so, per lane; total / lockstep_total is the share of
-  // issued lanes that do counted work (divergence; docs/design.md "Floors").
+  // the issued work that is counted work (divergence; docs/design.md "Floors").
   WarpTile tile;
   double warp_lanes = 0;            // 32 x the warps the frame's tiles make
   double lockstep_evaluations = 0;  // sum over warps of 32 x the most evaluations of a lane
