@@ -289,6 +289,13 @@ inline std::vector<Std140Probe> std140_probes() {
        block({f("l", array_type(two_vectors, 2)), f("s", array_type(scalar_first, 2))}), {}},
       {"an int, then double records starting with an int",
        block({f("n", i32_type()), f("s", array_type(scalar_first, 2)), f("after", i32_type())}), {}},
+      {"double records ending in a dvec3, then a record of doubles",
+       block({f("l", array_type(two_vectors, 2)),
+              f("q", record_type("Q", {f("a", f64_type()), f("b", f64_type())}, false))}), {}},
+      {"double records ending in a dvec3, last in the block",
+       block({f("n", i32_type()), f("l", array_type(two_vectors, 2))}), {}},
+      {"double records ending in a double read, then double records starting with an int",
+       block({f("l", array_type(padded, 2)), f("s", array_type(scalar_first, 2))}), {}},
       {"float records ending in a vec3, then an int",
        block({f("l", array_type(floats, 2)), f("after", i32_type())}), {}},
   };
