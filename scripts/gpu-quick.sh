@@ -16,10 +16,11 @@ export ISOTRACE_CACHE_DIR="$(mktemp -d)"
 limit="${QUICK_TIMEOUT:-150}"
 # The tests that decide the GL double uniform block (issue 14) first, alone, so that they report
 # even when the whole run does not fit.
-timeout 60 bundle/bin/isotrace_glsl_gpu_tests --gtest_filter='UniformBlock*:*GlslDouble*' \
+timeout 60 bundle/bin/isotrace_glsl_gpu_tests --gtest_filter='Std140Probe*:UniformBlock*:*GlslDouble*' \
   >"$res/first.log" 2>&1
-echo "== first: UniformBlock*:*GlslDouble*"
+echo "== first: Std140Probe*:UniformBlock*:*GlslDouble*"
 grep -E '^\[ +(OK|FAILED|SKIPPED) +\]|tests? from .* ran' "$res/first.log" | tail -n 12
+grep -E "^  .*(std140 |block [0-9]+ bytes)" "$res/first.log" | head -n 60
 binaries=(isotrace_cuda_gpu_tests isotrace_glsl_gpu_tests isotrace_viewer_gpu_tests)
 for b in "${binaries[@]}"; do
   timeout "$limit" "bundle/bin/$b" --gtest_also_run_disabled_tests \
