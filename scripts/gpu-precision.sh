@@ -15,7 +15,7 @@
 # Prints one table last: scene, path, cuda math, precision, frame, GPU p50 ms, evaluations per
 # pixel, missed and wrong roots, |dt| median and p99 against the reference. Logs, CSVs and JSON
 # go to $OUT/precision.tgz. About 4 minutes (9 with GPU_PRECISION_FULL=1), most of it the host's
-# reference renders.
+# reference renders. GPU_PRECISION_PARTS picks among 1-3 ("double modes far", the default).
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out="${OUT:-$PWD/gpu-precision-out}"
@@ -23,6 +23,8 @@ res="$(mktemp -d)"
 iso="${ISOTRACE:-bundle/isotrace}"
 frames="${GPU_PRECISION_FRAMES:-20}"
 limit="${GPU_PRECISION_TIMEOUT:-150}"
+parts=" ${GPU_PRECISION_PARTS:-double modes far} "
+want() { [[ "$parts" == *" $1 "* ]]; }
 mkdir -p "$out"
 nvidia-smi --query-gpu=name,driver_version --format=csv,noheader >"$res/device.txt" 2>&1
 poster=(scenes/poster/three-spheres.toml scenes/poster/torus.toml scenes/poster/blobby.toml)
@@ -41,21 +43,21 @@ run() {  # $1 name, then isotrace bench arguments
 # then cuda alone in precise and in fast, float only (fast leaves double arithmetic as fmad's,
 # so its double rows would repeat fmad's; GPU_PRECISION_FULL=1 runs them anyway, and the cpu
 # path in double at this size).
-run poster-double-fmad "${poster[@]}" --paths cuda,glsl-compute,glsl --baseline cuda \
+want double && run poster-double-fmad "${poster[@]}" --paths cuda,glsl-compute,glsl --baseline cuda \
   --cuda-math fmad --precisions float,double --tests taylor --refiners ridders \
   --sizes 1920x1080 --warmup 5 --frames "$frames"
-for math in precise fast; do
+want modes && for math in precise fast; do
   run "poster-cuda-$math" "${poster[@]}" --paths cuda --baseline cuda --cuda-math "$math" \
     --tests taylor --refiners ridders --sizes 1920x1080 --warmup 5 --frames "$frames"
 done
-if [[ "${GPU_PRECISION_FULL:-0}" == 1 ]]; then
+if want modes && [[ "${GPU_PRECISION_FULL:-0}" == 1 ]]; then
   run poster-double-fast "${poster[@]}" --paths cuda --baseline cuda --cuda-math fast \
     --precisions float,double --tests taylor --refiners ridders --sizes 1920x1080 --warmup 5 \
     --frames "$frames"
   run poster-cpu-double "${poster[@]}" --paths cpu --baseline cpu --precision double \
     --tests taylor --refiners ridders --sizes 1920x1080 --warmup 0 --frames 1
 fi
-for frame in local global; do
+want far && for frame in local global; do
   run "far-$frame" "${far[@]}" --paths cuda,glsl-compute --baseline cuda --frame "$frame" \
     --precisions float,double --tests taylor --refiners ridders --sizes 640x360 --warmup 5 \
     --frames "$frames"
