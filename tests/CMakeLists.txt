@@ -8,9 +8,14 @@ include(GoogleTest)
 # entry with its reason; a test that used a suppression prints the table of them. UBSan: any
 # report fails the test, with its stack, rather than scrolling past in a passing test. Other
 # builds set nothing, so their tests run as users run the binaries.
+# intercept_tls_get_addr=0: LSan's tracking of dynamic TLS (blocks of dlopen'ed libraries, here
+# Mesa's and LLVM's) takes some glibc 2.25+ blocks for glibc 2.19's layout when a block happens
+# to start 16 bytes into a page, and its tracer then scans a bogus range and dies ("Tracer caught
+# signal 11", google/sanitizers#1322); seen here on llvmpipe tests whose bodies had passed, once a
+# shader's text changed. Leaks are still checked; only pointers held in dynamic TLS go unseen.
 if(ISOTRACE_SANITIZE)
   set(ISOTRACE_SANITIZER_ENVIRONMENT
-      "ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1"
+      "ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1:intercept_tls_get_addr=0"
       "LSAN_OPTIONS=suppressions='${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp'"
       "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()
