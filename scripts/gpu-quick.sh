@@ -10,29 +10,28 @@ set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out="${OUT:-$PWD/gpu-quick-out}"
 mkdir -p "$out"
-res="$out"
 source bundle/env.sh
 export ISOTRACE_CACHE_DIR="$(mktemp -d)"
 limit="${QUICK_TIMEOUT:-150}"
 # The tests that decide the GL double uniform block (issue 14) first, alone, so that they report
 # even when the whole run does not fit.
 timeout 60 bundle/bin/isotrace_glsl_gpu_tests --gtest_filter='Std140Probe*:UniformBlock*:*GlslDouble*' \
-  >"$res/first.log" 2>&1
+  >"$out/first.log" 2>&1
 echo "== first: Std140Probe*:UniformBlock*:*GlslDouble*"
-grep -E '^\[ +(OK|FAILED|SKIPPED) +\]|tests? from .* ran' "$res/first.log" | tail -n 12
-grep -E "^  .*(std140 |block [0-9]+ bytes)" "$res/first.log" | head -n 60
+grep -E '^\[ +(OK|FAILED|SKIPPED) +\]|tests? from .* ran' "$out/first.log" | tail -n 12
+grep -E "^  .*(std140 |block [0-9]+ bytes)" "$out/first.log" | head -n 60
 binaries=(isotrace_cuda_gpu_tests isotrace_glsl_gpu_tests isotrace_viewer_gpu_tests)
 for b in "${binaries[@]}"; do
   timeout "$limit" "bundle/bin/$b" --gtest_also_run_disabled_tests \
-    >"$res/$b.log" 2>&1 &
+    >"$out/$b.log" 2>&1 &
 done
 wait
 for b in "${binaries[@]}"; do
   echo "== $b"
-  grep -E '^\[  (FAILED|PASSED|SKIPPED) ' "$res/$b.log" | sort | uniq | head -n 20
-  grep -E 'tests? from .* ran|^Failure|exception' "$res/$b.log" | tail -n 3
-  echo "$(grep -c '^\[       OK \]' "$res/$b.log") ok, last started: $(grep '^\[ RUN' "$res/$b.log" | tail -n 1)"
+  grep -E '^\[  (FAILED|PASSED|SKIPPED) ' "$out/$b.log" | sort | uniq | head -n 20
+  grep -E 'tests? from .* ran|^Failure|exception' "$out/$b.log" | tail -n 3
+  echo "$(grep -c '^\[       OK \]' "$out/$b.log") ok, last started: $(grep '^\[ RUN' "$out/$b.log" | tail -n 1)"
 done
 echo "== slowest"
-cat "$res"/isotrace_*.log | grep -E '^\[       OK \] .* \([0-9]+ ms\)$' |
+cat "$out"/isotrace_*.log | grep -E '^\[       OK \] .* \([0-9]+ ms\)$' |
   sed -E 's/^\[       OK \] (.*) \(([0-9]+) ms\)$/\2 \1/' | sort -rn | head -n 6

@@ -5,10 +5,9 @@ isotrace_add_gtest(isotrace_glsl_emit_tests LABEL cpu
   LIBS isotrace_shader isotrace_common)
 isotrace_add_gtest(isotrace_glsl_render_tests LABEL cpu
   SOURCES render_llvmpipe_test.cpp window_test.cpp uniform_block_test.cpp twin_test.cpp
-    std140_probe_llvmpipe_test.cpp
     far_scenes_llvmpipe_test.cpp double_llvmpipe_test.cpp
     extra_rays_llvmpipe_test.cpp channel_sets_llvmpipe_test.cpp
   LIBS isotrace_shader isotrace_compare)
 isotrace_add_gtest(isotrace_glsl_gpu_tests LABEL gpu
-  SOURCES render_nvidia_test.cpp std140_probe_nvidia_test.cpp
+  SOURCES render_nvidia_test.cpp
   LIBS isotrace_shader isotrace_compare)

@@ -12,6 +12,7 @@
 #include "glsl_agreement.h"
 #include "glsl_test_support.h"
 #include "shader_path/glsl_path.h"
+#include "std140_probe_test_cases.h"
 #include "uniform_block_check.h"
 
 namespace isotrace {
@@ -162,6 +163,15 @@ TEST(UniformBlockOnNvidia, TheDriversStd140OffsetsAreTheHostsForEveryMember) {
     EXPECT_EQ(how, "std140");
   else
     EXPECT_EQ(how.rfind("driver offsets (", 0), 0u) << how;
+}
+
+// What the NVIDIA driver's shaders read from std140 blocks of doubles, against what it reports
+// (std140_probe.h; the GPU host's log keeps every member read or reported elsewhere).
+TEST(Std140ProbeOnNvidia, TheDriverReadsAndReportsEveryMemberWhereStd140PutsIt) {
+  ISOTRACE_NVIDIA_PATH_OR_SKIP(path, Variant::compute);
+  // A frame makes the path's context current on this thread.
+  path->render(glsl_test::plan_of("scenes/poster/torus.toml", 16, 9), {});
+  glsl_test::expect_every_probe_std140(path->device());
 }
 
 // --precision double with the NVIDIA driver (fp64 through GL_ARB_gpu_shader_fp64) against the

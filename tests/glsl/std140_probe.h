@@ -31,6 +31,10 @@ struct ProbedLeaf {
   long reported = -1;      // GL_UNIFORM_OFFSET; -1: not reported (inactive)
   long read_from = -1;     // host byte the shader's first component came from; -1: none
   bool components_agree = true;  // every component read from the host's bytes of this leaf
+  bool unread = false;           // declared, never read by the probe's shader
+
+  bool read_elsewhere() const { return !unread && !components_agree; }
+  bool reported_elsewhere() const { return reported != long(host); }
 };
 
 struct ProbeResult {
@@ -47,6 +51,11 @@ inline bool is_double(codegen::DataType::Kind k) {
 
 inline int components(codegen::DataType::Kind k) {
   return k == codegen::DataType::Kind::vec3 || k == codegen::DataType::Kind::dvec3 ? 3 : 1;
+}
+
+// The host's byte of component c of `leaf` (std140: components are packed).
+inline size_t component_at(const codegen::LeafOffset& leaf, int c) {
+  return leaf.offset + size_t(c) * (is_double(leaf.kind) ? 8 : 4);
 }
 
 inline std::string glsl_type(const codegen::DataType& t) {
@@ -162,11 +171,10 @@ inline ProbeResult probe_std140_block(const codegen::DataType& block,
   // Where each distinct value sits in the host's bytes.
   std::map<double, size_t> where;
   for (const codegen::LeafOffset& l : leaves) {
-    const bool dbl = is_double(l.kind);
     for (int c = 0; c < components(l.kind); ++c) {
-      const size_t at = l.offset + c * (dbl ? 8 : 4);
+      const size_t at = component_at(l, c);
       double v = 0;
-      if (dbl) {
+      if (is_double(l.kind)) {
         std::memcpy(&v, bytes.data() + at, 8);
       } else if (l.kind == codegen::DataType::Kind::i32) {
         int i = 0;
@@ -197,6 +205,7 @@ inline ProbeResult probe_std140_block(const codegen::DataType& block,
 
   for (const codegen::LeafOffset& l : leaves) {
     ProbedLeaf p{l.path, l.offset};
+    p.unread = unread.count(l.path) > 0;
     const char* name = l.path.c_str();
     GLuint u = GL_INVALID_INDEX;
     ISOTRACE_GL(glGetUniformIndices(program, 1, &name, &u));
@@ -213,29 +222,25 @@ inline ProbeResult probe_std140_block(const codegen::DataType& block,
     const codegen::LeafOffset& l = leaves[i];
     const auto it = where.find(out[s]);
     const long from = it == where.end() ? -1 : long(it->second);
-    const long expected = long(l.offset + c * (is_double(l.kind) ? 8 : 4));
     if (c == 0) r.leaves[i].read_from = from;
-    if (from != expected) r.leaves[i].components_agree = false;
+    if (from != long(component_at(l, c))) r.leaves[i].components_agree = false;
   }
   return r;
 }
 
 // The leaves the driver reads or reports elsewhere than std140, one line each, for the log.
-inline std::string probe_report(const ProbeResult& r, const std::set<std::string>& unread = {}) {
+inline std::string probe_report(const ProbeResult& r) {
   std::string s = "block " + std::to_string(r.block_size) + " bytes (host " +
                   std::to_string(r.host_size) + ")\n";
   size_t shown = 0;
   for (const ProbedLeaf& l : r.leaves) {
-    const bool read = !unread.count(l.path);
-    const bool off_reported = l.reported != long(l.host);
-    const bool off_read = read && !l.components_agree;
-    if (!off_reported && !off_read) continue;
+    if (!l.reported_elsewhere() && !l.read_elsewhere()) continue;
     if (++shown > 40) continue;
     char line[256];
     std::snprintf(line, sizeof line, "  %-36s std140 %5zu  reported %5ld  read %s%ld\n",
                   l.path.c_str(), l.host, l.reported,
-                  read ? (l.components_agree ? "" : "(mixed) ") : "(unread) ",
-                  read ? l.read_from : -1L);
+                  l.unread ? "(unread) " : (l.components_agree ? "" : "(mixed) "),
+                  l.unread ? -1L : l.read_from);
     s += line;
   }
   if (shown > 40) s += "  ... " + std::to_string(shown - 40) + " more\n";
@@ -243,15 +248,14 @@ inline std::string probe_report(const ProbeResult& r, const std::set<std::string
 }
 
 // Expects the driver to read and report every member where std140 puts it.
-inline void expect_std140(const ProbeResult& r, const std::string& what,
-                          const std::set<std::string>& unread = {}) {
+inline void expect_std140(const ProbeResult& r, const std::string& what) {
   size_t reads = 0, reports = 0;
   for (const ProbedLeaf& l : r.leaves) {
-    reads += !unread.count(l.path) && !l.components_agree;
-    reports += l.reported != long(l.host);
+    reads += l.read_elsewhere();
+    reports += l.reported_elsewhere();
   }
-  EXPECT_EQ(reads, 0u) << what << ": members read off std140\n" << probe_report(r, unread);
-  EXPECT_EQ(reports, 0u) << what << ": members reported off std140\n" << probe_report(r, unread);
+  EXPECT_EQ(reads, 0u) << what << ": members read off std140\n" << probe_report(r);
+  EXPECT_EQ(reports, 0u) << what << ": members reported off std140\n" << probe_report(r);
 }
 
 // Small blocks that take apart what the scene's block has: arrays of double records ending in

@@ -12,8 +12,8 @@ namespace isotrace::glsl_test {
 inline void expect_every_probe_std140(const std::string& driver) {
   for (const Std140Probe& p : std140_probes()) {
     const ProbeResult r = probe_std140_block(*p.block, p.unread);
-    std::printf("  %s, %s: %s", driver.c_str(), p.name.c_str(), probe_report(r, p.unread).c_str());
-    expect_std140(r, driver + ", " + p.name, p.unread);
+    std::printf("  %s, %s: %s", driver.c_str(), p.name.c_str(), probe_report(r).c_str());
+    expect_std140(r, driver + ", " + p.name);
   }
   const Plan plan = plan_of("scenes/poster/torus.toml", 64, 36);
   for (codegen::Precision precision : {codegen::Precision::f32, codegen::Precision::f64}) {

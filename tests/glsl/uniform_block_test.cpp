@@ -1,30 +1,44 @@
-// The uniform block's layout on llvmpipe (uniform_block_check.h; the NVIDIA driver's in
-// render_nvidia_test.cpp).
+// The uniform block's layout on llvmpipe (uniform_block_check.h, std140_probe.h; the NVIDIA
+// driver's in render_nvidia_test.cpp).
 #include "shader_path/gl_context.h"
+#include "std140_probe_test_cases.h"
 #include "uniform_block_check.h"
 
 namespace isotrace::glsl {
 namespace {
 
-TEST(UniformBlock, TheDriversStd140OffsetsAreTheHostsForEveryMember) {
-  std::unique_ptr<gl::Context> context;
+// This machine's EGL context (llvmpipe in CI), current on this thread; null, with the reason in
+// `why`, where there is none.
+std::unique_ptr<gl::Context> egl_context(std::string& why) {
   try {
-    context = gl::create_headless_context(gl::Backend::egl);
+    return gl::create_headless_context(gl::Backend::egl);
   } catch (const Error& e) {
-    GTEST_SKIP() << "no GL 4.5 context through EGL here: " << e.message();
+    why = e.message();
+    return nullptr;
   }
+}
+
+TEST(UniformBlock, TheDriversStd140OffsetsAreTheHostsForEveryMember) {
+  std::string why;
+  const std::unique_ptr<gl::Context> context = egl_context(why);
+  if (!context) GTEST_SKIP() << "no GL 4.5 context through EGL here: " << why;
   glsl_test::expect_driver_std140_offsets_are_the_hosts(context->renderer());
 }
 
 TEST(UniformBlock, InDoubleTheDriversStd140OffsetsAreTheHostsForEveryMember) {
-  std::unique_ptr<gl::Context> context;
-  try {
-    context = gl::create_headless_context(gl::Backend::egl);
-  } catch (const Error& e) {
-    GTEST_SKIP() << "no GL 4.5 context through EGL here: " << e.message();
-  }
+  std::string why;
+  const std::unique_ptr<gl::Context> context = egl_context(why);
+  if (!context) GTEST_SKIP() << "no GL 4.5 context through EGL here: " << why;
   glsl_test::expect_driver_std140_offsets_are_the_hosts(context->renderer(),
                                                         codegen::Precision::f64);
+}
+
+// Mesa's llvmpipe reads and reports every probed std140 block as the host packs it.
+TEST(Std140Probe, LlvmpipeReadsAndReportsEveryMemberWhereStd140PutsIt) {
+  std::string why;
+  const std::unique_ptr<gl::Context> context = egl_context(why);
+  if (!context) GTEST_SKIP() << "no GL 4.5 context through EGL here: " << why;
+  glsl_test::expect_every_probe_std140(context->renderer());
 }
 
 }  // namespace
