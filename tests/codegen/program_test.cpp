@@ -162,6 +162,13 @@ TEST(ProgramDescription, UnderRuntimeNoValueChangesEitherTextUnderConstantsEvery
   }
 }
 
+size_t leaf_offset(const DataType& type, const std::string& path) {
+  for (const LeafOffset& l : leaf_offsets(type, LayoutRule::std140))
+    if (l.path == path) return l.offset;
+  ADD_FAILURE() << "no leaf " << path;
+  return 0;
+}
+
 TEST(ProgramDescription, TheRunTimeBlocksAreTheDescriptionsValuesInEachLayout) {
   const Plan plan = test_support::plan_of("scenes/poster/torus.toml");
   ProgramOptions o;
@@ -177,13 +184,17 @@ TEST(ProgramDescription, TheRunTimeBlocksAreTheDescriptionsValuesInEachLayout) {
   std::memcpy(r, params.data(), sizeof r);
   EXPECT_EQ(r[0], 1.0f);
   EXPECT_EQ(r[1], 0.4f);
-  // std140: SceneData first, then ParamData at the next multiple of 16.
+  // std140: ParamData first (8 bytes, a record: 16), then SceneData, last (scene_data.h).
   const std::vector<std::byte> block = glsl_uniform_block(p);
   const size_t scene_std140 = size_of(*scene_data_type_of_core(), LayoutRule::std140);
-  ASSERT_EQ(block.size(), scene_std140 + 16);
-  std::memcpy(r, block.data() + scene_std140, sizeof r);
+  ASSERT_EQ(block.size(), 16 + scene_std140);
+  std::memcpy(r, block.data(), sizeof r);
   EXPECT_EQ(r[0], 1.0f);
   EXPECT_EQ(r[1], 0.4f);
+  int width = 0;
+  std::memcpy(&width, block.data() + 16 + leaf_offset(*scene_data_type_of_core(), "width"),
+              sizeof width);
+  EXPECT_EQ(width, plan.image.width);
 }
 
 // --precision double: the cuda bytes are core::SceneData<double> made in double (not the float
