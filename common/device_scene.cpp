@@ -160,8 +160,7 @@ core::SceneData<R> make_scene_data(const Plan& plan, const SceneDataOptions& opt
   d.highlight_invalid = plan.shading.highlight_invalid || options.highlight_invalid ? 1 : 0;
   d.light_count = int(plan.lights.size());
   for (int i = 0; i < d.light_count; ++i)
-    d.lights[i] = core::LightData<R>{vec<R>(plan.lights[i].position), vec<R>(plan.lights[i].color),
-                                     R(0)};
+    d.lights[i] = core::LightData<R>{vec<R>(plan.lights[i].position), vec<R>(plan.lights[i].color)};
   d.surface_count = int(plan.surfaces.size());
   for (int k = 0; k < d.surface_count; ++k) d.surfaces[k] = surface_data<R>(plan, plan.surfaces[k]);
   return d;

@@ -243,6 +243,39 @@ std::vector<LeafOffset> leaf_offsets(const DataType& type, LayoutRule rule) {
   return out;
 }
 
+namespace {
+
+bool is_vector(DataType::Kind k) {
+  return k == DataType::Kind::vec3 || k == DataType::Kind::dvec3;
+}
+
+// The kind of the last leaf of `type`, in declaration order.
+DataType::Kind last_leaf_kind(const DataType& type) {
+  if (type.kind == DataType::Kind::record)
+    return type.fields.empty() ? DataType::Kind::record : last_leaf_kind(*type.fields.back().type);
+  if (type.kind == DataType::Kind::array) return last_leaf_kind(*type.element);
+  return type.kind;
+}
+
+// `last`: nothing of the enclosing type follows `type`.
+bool tail_followed(const DataType& type, bool last) {
+  if (type.kind == DataType::Kind::record) {
+    for (size_t i = 0; i < type.fields.size(); ++i)
+      if (tail_followed(*type.fields[i].type, last && i + 1 == type.fields.size())) return true;
+    return false;
+  }
+  if (type.kind != DataType::Kind::array) return false;
+  const DataType& e = *type.element;
+  if (e.kind == DataType::Kind::record && is_vector(last_leaf_kind(e)) && !last) return true;
+  return tail_followed(e, false);  // an element is followed by the next
+}
+
+}  // namespace
+
+bool vector_tail_followed(const DataType& type) {
+  return tail_followed(type, true);
+}
+
 void pack(const DataType& type, const DataValue& value, LayoutRule rule,
           std::vector<std::byte>& out) {
   const size_t at = round_up(out.size(), align_of(type, rule));

@@ -340,9 +340,11 @@ class Printer {
       DataTypeRef type;
       const DataValue* value;
     };
-    std::vector<Global> globals = {{kSceneSymbol, scene, &p_.scene_value}};
+    // The scene last, as glsl_uniform_block_type lays the block out (scene_data.h says why).
+    std::vector<Global> globals;
     if (p_.params_type) globals.push_back({kParamsSymbol, p_.params_type, &p_.params_value});
     if (rays) globals.push_back({kExtraRaysSymbol, rays, &p_.extra_rays_value});
+    globals.push_back({kSceneSymbol, scene, &p_.scene_value});
     if (runtime()) {
       if (!d_.runtime_block_begin.empty()) s += d_.runtime_block_begin + "\n";
       for (const Global& g : globals)

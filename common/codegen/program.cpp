@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "common/codegen/program_data.h"
+#include "common/error.h"
 #include "common/device_scene.h"
 
 namespace isotrace::codegen {
@@ -84,17 +85,24 @@ GpuProgram describe_program(const Plan& plan, const ProgramOptions& options) {
 
 DataTypeRef glsl_uniform_block_type(const GpuProgram& program) {
   const Precision precision = program.options.precision;
-  std::vector<DataField> fields = {{kSceneSymbol, scene_data_type_of_core(precision), ""}};
+  // In the order the program declares them (print_program.cpp), the scene last.
+  std::vector<DataField> fields;
   if (program.params_type) fields.push_back({kParamsSymbol, program.params_type, ""});
   if (program.core.extra_rays)
     fields.push_back({kExtraRaysSymbol, extra_rays_data_type_of_core(precision), ""});
-  return record_type(kUniformBlock, std::move(fields), false);
+  fields.push_back({kSceneSymbol, scene_data_type_of_core(precision), ""});
+  DataTypeRef block = record_type(kUniformBlock, std::move(fields), false);
+  if (vector_tail_followed(*block))
+    throw Error("internal: uniform block " + std::string(kUniformBlock) +
+                " has a member after an array of records that ends in a vector");
+  return block;
 }
 
 std::vector<std::byte> glsl_uniform_block(const GpuProgram& program) {
-  std::vector<DataValue> parts = {program.scene_value};
+  std::vector<DataValue> parts;
   if (program.params_type) parts.push_back(program.params_value);
   if (program.core.extra_rays) parts.push_back(program.extra_rays_value);
+  parts.push_back(program.scene_value);
   std::vector<std::byte> out;
   pack(*glsl_uniform_block_type(program), parts_value(std::move(parts)), LayoutRule::std140, out);
   return out;

@@ -105,8 +105,9 @@ ProgramText print_program(const GpuProgram& program);
 std::optional<std::string> precision_refusal(const Plan& plan, Target target, Precision precision);
 
 // The bytes of the run-time data for a program specialised on `runtime`:
-//   GLSL: the std140 uniform block IsoData { SceneData sc; ParamData params; ExtraRaysData
-//         rays; } (binding 0), params without parameters and rays without extra rays;
+//   GLSL: the std140 uniform block IsoData { ParamData params; ExtraRaysData rays;
+//         SceneData sc; } (binding 0), params without parameters and rays without extra rays;
+//         sc last, since its lights end it (scene_data.h says why);
 //   CUDA: core::SceneData<R> for the __constant__ symbol `sc`, ParamData for `params` and
 //         core::ExtraRaysData<R> for `rays`, R the program's precision.
 std::vector<std::byte> glsl_uniform_block(const GpuProgram& program);

@@ -62,10 +62,7 @@ DataTypeRef march_type(Precision precision) {
 
 DataTypeRef light_type(Precision precision) {
   return per_precision(precision, [](Precision p) {
-    return record_type("LightData",
-                       {field("position", real3(p)), field("color", real3(p)),
-                        field("pad", real(p), "unused: no record ends in a vector (scene_data.h)")},
-                       true);
+    return record_type("LightData", {field("position", real3(p)), field("color", real3(p))}, true);
   });
 }
 
@@ -110,8 +107,8 @@ DataTypeRef scene_data_type(int surfaces, int lights, Precision p) {
        field("shadows", i32_type(), "trace shadow rays"),
        field("highlight_invalid", i32_type(), "paint invalid-first rays magenta"),
        field("light_count", i32_type()), field("surface_count", i32_type()),
-       field("lights", array_type(light_type(p), lights)),
-       field("surfaces", array_type(surface_type(p), surfaces))},
+       field("surfaces", array_type(surface_type(p), surfaces)),
+       field("lights", array_type(light_type(p), lights), "last: scene_data.h says why")},
       true);
 }
 
@@ -127,8 +124,7 @@ DataValue scene_data_value(const core::SceneData<R>& sd) {
   const core::MarchData<R>& m = sd.march;
   std::vector<DataValue> lights, surfaces;
   for (int i = 0; i < sd.light_count; ++i)
-    lights.push_back(
-        parts_value({vec(sd.lights[i].position), vec(sd.lights[i].color), num(sd.lights[i].pad)}));
+    lights.push_back(parts_value({vec(sd.lights[i].position), vec(sd.lights[i].color)}));
   for (int k = 0; k < sd.surface_count; ++k) {
     const core::SurfaceData<R>& s = sd.surfaces[k];
     const core::MaterialData<R>& mat = s.material;
@@ -144,8 +140,8 @@ DataValue scene_data_value(const core::SceneData<R>& sd) {
        parts_value({num(m.step), num(m.tolerance), num(m.validity_shrink), num(m.shadow_bias),
                     num(m.max_refine), num(m.max_steps), num(m.max_split)}),
        vec(sd.background), num(sd.ambient), num(sd.shadows), num(sd.highlight_invalid),
-       num(sd.light_count), num(sd.surface_count), parts_value(std::move(lights)),
-       parts_value(std::move(surfaces))});
+       num(sd.light_count), num(sd.surface_count), parts_value(std::move(surfaces)),
+       parts_value(std::move(lights))});
 }
 
 namespace {

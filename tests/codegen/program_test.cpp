@@ -228,5 +228,37 @@ TEST(ProgramDescription, ADoubleProgramsDataIsSceneDataOfDoubleAndItsParametersW
   EXPECT_EQ(format_literal(1.0 / 3.0, cuda_dialect()), "0.33333334f");
 }
 
+// Every scene's GLSL uniform block, in both precisions, has the scene's data last, so that
+// nothing follows its array of lights (scene_data.h says why): building the block type checks
+// it (an internal error otherwise), and the printed program declares the members in that order.
+TEST(UniformBlockOrder, EveryScenesBlockEndsInTheScenesDataAndDeclaresItsMembersInTheBlocksOrder) {
+  size_t blocks = 0;
+  for (const std::filesystem::path& file : test_support::scene_files()) {
+    const Plan plan = make_plan(load_scene(file.string()));
+    for (Precision precision : {Precision::f32, Precision::f64}) {
+      if (precision_refusal(plan, Target::glsl_compute, precision)) continue;  // GLSL's sin
+      ProgramOptions o;
+      o.target = Target::glsl_compute;
+      o.specialize = Specialization::runtime;
+      o.precision = precision;
+      const GpuProgram program = describe_program(plan, o);
+      const DataTypeRef block = glsl_uniform_block_type(program);
+      ASSERT_FALSE(block->fields.empty());
+      EXPECT_EQ(block->fields.back().name, kSceneSymbol) << file;
+      EXPECT_FALSE(vector_tail_followed(*block)) << file;
+      const std::string text = print_program(program).text();
+      size_t at = text.find(std::string("uniform ") + kUniformBlock);
+      ASSERT_NE(at, std::string::npos) << file;
+      for (const DataField& member : block->fields) {
+        const size_t next = text.find(" " + member.name + ";", at);
+        ASSERT_NE(next, std::string::npos) << file << ": " << member.name << " out of order";
+        at = next;
+      }
+      ++blocks;
+    }
+  }
+  EXPECT_GE(blocks, 40u);  // every scene under scenes/, most in both precisions
+}
+
 }  // namespace
 }  // namespace isotrace::codegen

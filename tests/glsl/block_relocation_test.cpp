@@ -58,7 +58,7 @@ TEST(BlockRelocation, ADriverThatFollowsStd140GetsTheHostsBytesUnmoved) {
       },
       b.bytes.size());
   EXPECT_TRUE(layout.identity());
-  EXPECT_EQ(layout.members.size(), 334u);  // SceneData's 332 leaves and the torus's R and r
+  EXPECT_EQ(layout.members.size(), 326u);  // SceneData's 324 leaves and the torus's R and r
   EXPECT_EQ(relocate(b.bytes, layout), b.bytes);
 }
 
@@ -82,7 +82,7 @@ TEST(BlockRelocation, EveryMemberReachesTheOffsetTheDriverReadsItAt) {
           << leaf.path;
       ++compared;
     }
-    EXPECT_EQ(compared, 334u);
+    EXPECT_EQ(compared, 326u);
     // The count read by the shader is the scene's: one surface.
     int surface_count = 0;
     std::memcpy(&surface_count, moved.data() + driver.at("sc.surface_count"), sizeof(int));
@@ -96,7 +96,7 @@ TEST(BlockRelocation, MembersTheDriverDoesNotReportAreLeftOut) {
   const BlockLayout layout = block_layout(
       *b.type,
       [&](const std::string& path) { return path == "params.p_r" ? -1L : driver.at(path); }, 0);
-  EXPECT_EQ(layout.members.size(), 333u);
+  EXPECT_EQ(layout.members.size(), 325u);
 }
 
 TEST(BlockRelocation, ADriverPlacingTwoMembersOnTheSameBytesIsRefusedNamingBoth) {

@@ -104,11 +104,12 @@ TEST(GlslEmitter, UnderRuntimeParametersCameraAndLightsAreAUniformBlockSoMovingT
   const Plan base = glsl_test::plan_of("scenes/poster/torus.toml");
   const std::string text = emit_shader(base, Variant::fragment, kRuntime).text();
   EXPECT_TRUE(contains(text, "layout(std140, binding = 0) uniform IsoData {\n"
-                             "  SceneData sc;\n  ParamData params;\n};"));
+                             "  ParamData params;\n  SceneData sc;\n};"));
   EXPECT_TRUE(contains(text, "  float p_R;\n  float p_r;\n"));
   EXPECT_TRUE(contains(text, "params.p_R * params.p_R;"));
   EXPECT_TRUE(contains(text, "  CameraData camera;\n"));
-  EXPECT_TRUE(contains(text, "  LightData lights[8];\n"));  // the core's capacity: one layout
+  // The core's capacity (one layout), last (scene_data.h says why).
+  EXPECT_TRUE(contains(text, "  LightData lights[8];  // last: scene_data.h says why\n};\n"));
   Plan moved = base;
   moved.params[0].value += 0.25;
   moved.camera.eye = {1.0, 3.0, 5.0};

@@ -47,7 +47,7 @@ inline void expect_driver_std140_offsets_are_the_hosts(
       EXPECT_EQ(size_t(offset), leaf.offset) << driver << ": " << leaf.path;
       ++checked;
     }
-    EXPECT_EQ(checked, 334u) << driver;  // SceneData's 332 leaves and the torus's R and r
+    EXPECT_EQ(checked, 326u) << driver;  // SceneData's 324 leaves and the torus's R and r
     // The driver may leave off the last record's padding, never need more than the host packs.
     EXPECT_GE(size_t(program.uniform_block_size()) + 16, host_size) << driver;
     EXPECT_LE(size_t(program.uniform_block_size()), host_size) << driver;
