@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# On the GPU host, from the repository root with bundle/ unpacked (docs/gpu-host.md): why the
+# cuda kernel does not reach its floor (issue 16, docs/design.md "Floors"), measured with Nsight
+# Compute (ncu, on the host with the CUDA toolkit) rather than guessed. For each scene one frame
+# of `isotrace render --path cuda` at 1920x1080 in the display set, after two warm-up frames, is
+# profiled for the counters that tell the candidate causes apart:
+#   - the share of the kernel's time the SMs were busy at all (sm__cycles_active / elapsed):
+#     low means ramp-up, tail or too few waves, not the arithmetic;
+#   - issue-slot use and IPC: what share of the SMs' issue bandwidth the kernel used;
+#   - achieved occupancy against the registers' limit;
+#   - the lanes active per issued instruction (32 = no divergence);
+#   - the FMA and XU (SFU) pipes' use, DRAM throughput;
+#   - per issued instruction, the cycles a warp spent stalled, by reason (long scoreboard =
+#     waiting on memory, wait / short scoreboard = dependent arithmetic latency, math pipe
+#     throttle = pipe saturated, no instruction = instruction cache, branch resolving, ...).
+# Prints one table a scene and a stall table; the raw CSVs go to $OUT. PROFILE_SCENES overrides
+# the scenes, PROFILE_MATH the cuda math modes (default fmad), PROFILE_SIZE the size.
+set -uo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+out="${OUT:-$PWD/gpu-profile-out}"
+mkdir -p "$out"
+source bundle/env.sh
+export ISOTRACE_CACHE_DIR="$(mktemp -d)"
+ncu="$(command -v ncu || ls /usr/local/cuda*/bin/ncu 2>/dev/null | head -n 1)"
+[[ -x "$ncu" ]] || { echo "gpu-profile: no ncu on this host"; exit 1; }
+size="${PROFILE_SIZE:-1920x1080}"
+read -r -a scenes <<<"${PROFILE_SCENES:-scenes/poster/three-spheres.toml scenes/poster/torus.toml scenes/poster/blobby.toml scenes/heavy/chmutov-50.toml scenes/heavy/ripples-8.toml}"
+read -r -a maths <<<"${PROFILE_MATH:-fmad}"
+
+stalls=(long_scoreboard short_scoreboard wait math_pipe_throttle mio_throttle lg_throttle
+  not_selected selected barrier no_instruction branch_resolving dispatch_stall drain misc)
+metrics=(gpu__time_duration.sum sm__cycles_active.avg.pct_of_peak_sustained_elapsed
+  smsp__issue_active.avg.pct_of_peak_sustained_active sm__inst_executed.avg.per_cycle_active
+  sm__warps_active.avg.pct_of_peak_sustained_active
+  smsp__thread_inst_executed_per_inst_executed.ratio
+  sm__pipe_fma_cycles_active.avg.pct_of_peak_sustained_active
+  sm__inst_executed_pipe_xu.avg.pct_of_peak_sustained_active
+  dram__throughput.avg.pct_of_peak_sustained_elapsed launch__registers_per_thread
+  launch__occupancy_limit_registers launch__waves_per_multiprocessor
+  smsp__average_warp_latency_per_inst_issued.ratio)
+for s in "${stalls[@]}"; do metrics+=("smsp__average_warps_issue_stalled_${s}_per_issue_active.ratio"); done
+joined="$(IFS=,; echo "${metrics[*]}")"
+
+for scene in "${scenes[@]}"; do
+  for math in "${maths[@]}"; do
+    name="$(basename "$scene" .toml)-$math"
+    timeout 120 "$ncu" --target-processes all -k isotrace_render --launch-skip 2 --launch-count 1 \
+      --metrics "$joined" --csv --page raw \
+      bundle/isotrace render "$scene" --path cuda --cuda-math "$math" --size "$size" \
+      --channels display --warmup 2 --frames 1 -o "$(mktemp -d)/frame.png" \
+      >"$out/$name.csv" 2>"$out/$name.log" ||
+      { echo "$name: ncu failed:"; tail -n 5 "$out/$name.log"; }
+  done
+done
+
+# The CSV of --page raw: a header line of metric names, a line of units, a line of values.
+python3 - "$out" <<'EOF'
+import csv, glob, os, sys
+rows = []
+for path in sorted(glob.glob(os.path.join(sys.argv[1], "*.csv"))):
+    lines = [l for l in open(path) if l.startswith('"')]
+    if len(lines) < 3:
+        continue
+    head, units, vals = list(csv.reader(lines[:3]))
+    r = dict(zip(head, vals))
+    scale = {"nsecond": 1e-3, "usecond": 1.0, "msecond": 1e3}.get(dict(zip(head, units)).get("gpu__time_duration.sum"), float("nan"))
+    r["time_us"] = str(float(r.get("gpu__time_duration.sum", "nan").replace(",", "")) * scale)
+    rows.append((os.path.basename(path)[:-4], r))
+def g(r, k):
+    v = r.get(k, "")
+    try:
+        return float(v.replace(",", ""))
+    except ValueError:
+        return float("nan")
+cols = [("us", "time_us", 1), ("SM busy%", "sm__cycles_active.avg.pct_of_peak_sustained_elapsed", 1),
+        ("issue%", "smsp__issue_active.avg.pct_of_peak_sustained_active", 1), ("IPC", "sm__inst_executed.avg.per_cycle_active", 1),
+        ("occ%", "sm__warps_active.avg.pct_of_peak_sustained_active", 1), ("lanes", "smsp__thread_inst_executed_per_inst_executed.ratio", 1),
+        ("fma%", "sm__pipe_fma_cycles_active.avg.pct_of_peak_sustained_active", 1), ("xu%", "sm__inst_executed_pipe_xu.avg.pct_of_peak_sustained_active", 1),
+        ("dram%", "dram__throughput.avg.pct_of_peak_sustained_elapsed", 1), ("regs", "launch__registers_per_thread", 1),
+        ("waves", "launch__waves_per_multiprocessor", 1), ("cyc/inst", "smsp__average_warp_latency_per_inst_issued.ratio", 1)]
+print("%-22s" % "kernel" + "".join("%10s" % c[0] for c in cols))
+for name, r in rows:
+    print("%-22s" % name + "".join("%10.2f" % (g(r, k) * f) for _, k, f in cols))
+stall_keys = sorted({k for _, r in rows for k in r if "issue_stalled" in k})
+print("\nstall cycles per issued instruction (the largest five)")
+for name, r in rows:
+    s = sorted(((g(r, k), k.split("stalled_")[1].split("_per_issue")[0]) for k in stall_keys), reverse=True)[:5]
+    print("%-22s " % name + "  ".join("%s %.2f" % (n, v) for v, n in s))
+EOF
