@@ -17,17 +17,14 @@ EmptyDispatch::EmptyDispatch(ComputeGroup group) {
   std::string log;
   const GLuint shader = gl::compile_shader(GL_COMPUTE_SHADER, text.c_str(), log);
   if (!shader) throw Error("the empty compute shader does not compile: " + log, {}, "glsl-compute");
-  program_ = ISOTRACE_GL(glCreateProgram());
-  ISOTRACE_GL(glAttachShader(program_, shader));
-  ISOTRACE_GL(glLinkProgram(program_));
-  ISOTRACE_GL(glDeleteShader(shader));
-  GLint linked = GL_FALSE;
-  ISOTRACE_GL(glGetProgramiv(program_, GL_LINK_STATUS, &linked));
-  if (linked != GL_TRUE) {
-    const std::string why = gl::program_log(program_);
-    glDeleteProgram(program_);
-    throw Error("the empty compute shader does not link: " + why, {}, "glsl-compute");
+  try {
+    program_ = gl::link_program({shader}, log);
+  } catch (...) {
+    glDeleteShader(shader);
+    throw;
   }
+  glDeleteShader(shader);
+  if (!program_) throw Error("the empty compute shader does not link: " + log, {}, "glsl-compute");
 }
 
 EmptyDispatch::~EmptyDispatch() {

@@ -62,6 +62,33 @@ GLuint compile_shader(GLenum type, const char* text, std::string& log) {
   return 0;
 }
 
+GLuint link_program(const std::vector<GLuint>& shaders, std::string& log) {
+  const GLuint program = ISOTRACE_GL(glCreateProgram());
+  try {
+    for (GLuint s : shaders) ISOTRACE_GL(glAttachShader(program, s));
+    ISOTRACE_GL(glLinkProgram(program));
+    GLint ok = GL_FALSE;
+    ISOTRACE_GL(glGetProgramiv(program, GL_LINK_STATUS, &ok));
+    for (GLuint s : shaders) ISOTRACE_GL(glDetachShader(program, s));
+    if (ok == GL_TRUE) return program;
+    log = program_log(program);
+  } catch (...) {
+    glDeleteProgram(program);
+    throw;
+  }
+  glDeleteProgram(program);
+  return 0;
+}
+
+GLint uniform_offset(GLuint program, const char* name) {
+  GLuint index = GL_INVALID_INDEX;
+  ISOTRACE_GL(glGetUniformIndices(program, 1, &name, &index));
+  if (index == GL_INVALID_INDEX) return -1;
+  GLint offset = -1;
+  ISOTRACE_GL(glGetActiveUniformsiv(program, 1, &index, GL_UNIFORM_OFFSET, &offset));
+  return offset;
+}
+
 GLuint create_texture_2d(GLenum format, int width, int height, GLenum filter) {
   GLuint texture = 0;
   ISOTRACE_GL(glCreateTextures(GL_TEXTURE_2D, 1, &texture));

@@ -7,6 +7,7 @@
 
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace isotrace::gl {
 
@@ -35,6 +36,16 @@ std::string program_log(GLuint program);
 // Compiles one shader stage from `text`: the shader, or 0 when the driver refused it, with its
 // log in `log` (the failed shader is deleted). GL errors throw, as every checked call does.
 GLuint compile_shader(GLenum type, const char* text, std::string& log);
+
+// Links compiled shader stages into a program: the program, or 0 when the driver refused to
+// link, with its log in `log` (the failed program is deleted). A linked program keeps its code,
+// so the shaders are detached either way and left to the caller to delete. GL errors throw, as
+// every checked call does, and delete the program first.
+GLuint link_program(const std::vector<GLuint>& shaders, std::string& log);
+
+// The byte offset the driver reports for uniform `name` in its block (GL_UNIFORM_OFFSET), or -1
+// where it reports none (no such member, or inactive).
+GLint uniform_offset(GLuint program, const char* name);
 
 // A 2D texture of one level, `format` storage, filtered by `filter` both ways (GL_NEAREST for
 // targets nothing samples and for pictures shown pixel for pixel, GL_LINEAR for scaled ones).

@@ -76,24 +76,14 @@ GlProgram::GlProgram(const Plan& plan, Variant variant, codegen::ProgramText sou
     } else {
       shaders.push_back(compile(GL_COMPUTE_SHADER, source_, plan, variant));
     }
-    program_ = ISOTRACE_GL(glCreateProgram());
-    for (GLuint s : shaders) ISOTRACE_GL(glAttachShader(program_, s));
-    ISOTRACE_GL(glLinkProgram(program_));
-    GLint ok = GL_FALSE;
-    ISOTRACE_GL(glGetProgramiv(program_, GL_LINK_STATUS, &ok));
-    if (ok != GL_TRUE) {
-      throw shader_error(plan, source_, variant, {{0, gl::program_log(program_)}}, "GL linker");
-    }
+    std::string log;
+    program_ = gl::link_program(shaders, log);
+    if (!program_) throw shader_error(plan, source_, variant, {{0, log}}, "GL linker");
   } catch (...) {
     for (GLuint s : shaders) glDeleteShader(s);
-    if (program_) glDeleteProgram(program_);
     throw;
   }
-  // A linked program keeps its code; the shader objects are no longer needed.
-  for (GLuint s : shaders) {
-    glDetachShader(program_, s);
-    glDeleteShader(s);
-  }
+  for (GLuint s : shaders) glDeleteShader(s);
   if (variant == Variant::compute) {
     GLint size[3] = {0, 0, 0};
     ISOTRACE_GL(glGetProgramiv(program_, GL_COMPUTE_WORK_GROUP_SIZE, size));
@@ -115,12 +105,7 @@ GLint GlProgram::uniform_block_size() const {
 }
 
 GLint GlProgram::uniform_offset(const char* name) const {
-  GLuint index = GL_INVALID_INDEX;
-  ISOTRACE_GL(glGetUniformIndices(program_, 1, &name, &index));
-  if (index == GL_INVALID_INDEX) return -1;
-  GLint offset = -1;
-  ISOTRACE_GL(glGetActiveUniformsiv(program_, 1, &index, GL_UNIFORM_OFFSET, &offset));
-  return offset;
+  return gl::uniform_offset(program_, name);
 }
 
 // Every member's offset as this driver laid the block out against the host's std140 packing,

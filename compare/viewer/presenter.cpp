@@ -48,17 +48,17 @@ GLuint compile(GLenum type, const char* text) {
 Presenter::Presenter() {
   const GLuint vertex = compile(GL_VERTEX_SHADER, kVertex);
   const GLuint fragment = compile(GL_FRAGMENT_SHADER, kFragment);
-  program_ = ISOTRACE_GL(glCreateProgram());
-  ISOTRACE_GL(glAttachShader(program_, vertex));
-  ISOTRACE_GL(glAttachShader(program_, fragment));
-  ISOTRACE_GL(glLinkProgram(program_));
+  std::string log;
+  try {
+    program_ = gl::link_program({vertex, fragment}, log);
+  } catch (...) {
+    glDeleteShader(vertex);
+    glDeleteShader(fragment);
+    throw;
+  }
   glDeleteShader(vertex);
   glDeleteShader(fragment);
-  GLint ok = GL_FALSE;
-  ISOTRACE_GL(glGetProgramiv(program_, GL_LINK_STATUS, &ok));
-  if (ok != GL_TRUE)
-    throw Error("viewer: the presenting program does not link: " + gl::program_log(program_), {},
-                "gl");
+  if (!program_) throw Error("viewer: the presenting program does not link: " + log, {}, "gl");
   encode_location_ = ISOTRACE_GL(glGetUniformLocation(program_, "encode_srgb"));
   ISOTRACE_GL(glCreateVertexArrays(1, &vertex_array_));
 }

@@ -111,12 +111,6 @@ inline codegen::DataValue numbered(const codegen::DataType& t, int& leaf) {
   }
 }
 
-inline GLint program_iv(GLuint program, GLenum what) {
-  GLint v = 0;
-  ISOTRACE_GL(glGetProgramiv(program, what, &v));
-  return v;
-}
-
 }  // namespace probe_detail
 
 // Probes `block` (a record: its fields are the block's members) on the context current on this
@@ -148,12 +142,9 @@ inline ProbeResult probe_std140_block(const codegen::DataType& block,
   std::string log;
   const GLuint shader = gl::compile_shader(GL_COMPUTE_SHADER, src.c_str(), log);
   if (!shader) throw Error("std140 probe: the driver refused the shader: " + log);
-  const GLuint program = ISOTRACE_GL(glCreateProgram());
-  ISOTRACE_GL(glAttachShader(program, shader));
-  ISOTRACE_GL(glLinkProgram(program));
+  const GLuint program = gl::link_program({shader}, log);
   ISOTRACE_GL(glDeleteShader(shader));
-  if (!program_iv(program, GL_LINK_STATUS))
-    throw Error("std140 probe: the driver refused to link: " + gl::program_log(program));
+  if (!program) throw Error("std140 probe: the driver refused to link: " + log);
 
   ProbeResult r;
   std::vector<std::byte> bytes;
@@ -206,14 +197,7 @@ inline ProbeResult probe_std140_block(const codegen::DataType& block,
   for (const codegen::LeafOffset& l : leaves) {
     ProbedLeaf p{l.path, l.offset};
     p.unread = unread.count(l.path) > 0;
-    const char* name = l.path.c_str();
-    GLuint u = GL_INVALID_INDEX;
-    ISOTRACE_GL(glGetUniformIndices(program, 1, &name, &u));
-    if (u != GL_INVALID_INDEX) {
-      GLint off = -1;
-      ISOTRACE_GL(glGetActiveUniformsiv(program, 1, &u, GL_UNIFORM_OFFSET, &off));
-      p.reported = off;
-    }
+    p.reported = gl::uniform_offset(program, l.path.c_str());
     r.leaves.push_back(std::move(p));
   }
   ISOTRACE_GL(glDeleteProgram(program));
