@@ -17,13 +17,7 @@ EmptyDispatch::EmptyDispatch(ComputeGroup group) {
   std::string log;
   const GLuint shader = gl::compile_shader(GL_COMPUTE_SHADER, text.c_str(), log);
   if (!shader) throw Error("the empty compute shader does not compile: " + log, {}, "glsl-compute");
-  try {
-    program_ = gl::link_program({shader}, log);
-  } catch (...) {
-    glDeleteShader(shader);
-    throw;
-  }
-  glDeleteShader(shader);
+  program_ = gl::link_program({shader}, log);
   if (!program_) throw Error("the empty compute shader does not link: " + log, {}, "glsl-compute");
 }
 

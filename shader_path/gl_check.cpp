@@ -63,19 +63,22 @@ GLuint compile_shader(GLenum type, const char* text, std::string& log) {
 }
 
 GLuint link_program(const std::vector<GLuint>& shaders, std::string& log) {
-  const GLuint program = ISOTRACE_GL(glCreateProgram());
+  GLuint program = 0;
+  GLint ok = GL_FALSE;
   try {
+    program = ISOTRACE_GL(glCreateProgram());
     for (GLuint s : shaders) ISOTRACE_GL(glAttachShader(program, s));
     ISOTRACE_GL(glLinkProgram(program));
-    GLint ok = GL_FALSE;
     ISOTRACE_GL(glGetProgramiv(program, GL_LINK_STATUS, &ok));
     for (GLuint s : shaders) ISOTRACE_GL(glDetachShader(program, s));
-    if (ok == GL_TRUE) return program;
-    log = program_log(program);
   } catch (...) {
-    glDeleteProgram(program);
+    for (GLuint s : shaders) glDeleteShader(s);
+    if (program) glDeleteProgram(program);
     throw;
   }
+  for (GLuint s : shaders) glDeleteShader(s);
+  if (ok == GL_TRUE) return program;
+  log = program_log(program);
   glDeleteProgram(program);
   return 0;
 }

@@ -38,9 +38,8 @@ std::string program_log(GLuint program);
 GLuint compile_shader(GLenum type, const char* text, std::string& log);
 
 // Links compiled shader stages into a program: the program, or 0 when the driver refused to
-// link, with its log in `log` (the failed program is deleted). A linked program keeps its code,
-// so the shaders are detached either way and left to the caller to delete. GL errors throw, as
-// every checked call does, and delete the program first.
+// link, with its log in `log` (the failed program is deleted). The shaders are deleted in every
+// outcome, a GL error's throw included: a linked program keeps its code.
 GLuint link_program(const std::vector<GLuint>& shaders, std::string& log);
 
 // The byte offset the driver reports for uniform `name` in its block (GL_UNIFORM_OFFSET), or -1

@@ -76,14 +76,13 @@ GlProgram::GlProgram(const Plan& plan, Variant variant, codegen::ProgramText sou
     } else {
       shaders.push_back(compile(GL_COMPUTE_SHADER, source_, plan, variant));
     }
-    std::string log;
-    program_ = gl::link_program(shaders, log);
-    if (!program_) throw shader_error(plan, source_, variant, {{0, log}}, "GL linker");
   } catch (...) {
     for (GLuint s : shaders) glDeleteShader(s);
     throw;
   }
-  for (GLuint s : shaders) glDeleteShader(s);
+  std::string log;
+  program_ = gl::link_program(shaders, log);  // and deletes the shaders
+  if (!program_) throw shader_error(plan, source_, variant, {{0, log}}, "GL linker");
   if (variant == Variant::compute) {
     GLint size[3] = {0, 0, 0};
     ISOTRACE_GL(glGetProgramiv(program_, GL_COMPUTE_WORK_GROUP_SIZE, size));

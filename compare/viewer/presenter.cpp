@@ -49,15 +49,7 @@ Presenter::Presenter() {
   const GLuint vertex = compile(GL_VERTEX_SHADER, kVertex);
   const GLuint fragment = compile(GL_FRAGMENT_SHADER, kFragment);
   std::string log;
-  try {
-    program_ = gl::link_program({vertex, fragment}, log);
-  } catch (...) {
-    glDeleteShader(vertex);
-    glDeleteShader(fragment);
-    throw;
-  }
-  glDeleteShader(vertex);
-  glDeleteShader(fragment);
+  program_ = gl::link_program({vertex, fragment}, log);
   if (!program_) throw Error("viewer: the presenting program does not link: " + log, {}, "gl");
   encode_location_ = ISOTRACE_GL(glGetUniformLocation(program_, "encode_srgb"));
   ISOTRACE_GL(glCreateVertexArrays(1, &vertex_array_));

@@ -143,7 +143,6 @@ inline ProbeResult probe_std140_block(const codegen::DataType& block,
   const GLuint shader = gl::compile_shader(GL_COMPUTE_SHADER, src.c_str(), log);
   if (!shader) throw Error("std140 probe: the driver refused the shader: " + log);
   const GLuint program = gl::link_program({shader}, log);
-  ISOTRACE_GL(glDeleteShader(shader));
   if (!program) throw Error("std140 probe: the driver refused to link: " + log);
 
   ProbeResult r;
