@@ -64,6 +64,7 @@ def main():
     label = sys.argv[2] if len(sys.argv) > 2 else sys.argv[1]
     at = {a: i for i, (a, _, _) in enumerate(ins)}
     print(row(label + " kernel", ins))
+    loops = []
     for i, (a, op, args) in enumerate(ins):
         if not op.startswith("BRA"):
             continue
@@ -71,7 +72,18 @@ def main():
         if m and int(m.group(1), 16) <= a and int(m.group(1), 16) in at:
             s = at[int(m.group(1), 16)]
             if i - s + 1 >= 8:  # a spin of a few instructions (the trap at the end) is no loop
-                print(row("  loop %05x-%05x" % (ins[s][0], a), ins[s:i + 1]))
+                loops.append((s, i))
+    for s, e in loops:
+        print(row("  loop %05x-%05x" % (ins[s][0], ins[e][0]), ins[s:e + 1]))
+        # A loop holding others: its own body, the instructions outside them (some on
+        # branches an iteration may skip).
+        inner = set()
+        for s2, e2 in loops:
+            if (s2, e2) != (s, e) and s <= s2 and e2 <= e:
+                inner.update(range(s2, e2 + 1))
+        if inner:
+            own = [ins[k] for k in range(s, e + 1) if k not in inner]
+            print(row("    its own body", own))
 
 
 if __name__ == "__main__":
