@@ -44,12 +44,22 @@ joined="$(IFS=,; echo "${metrics[*]}")"
 for scene in "${scenes[@]}"; do
   for math in "${maths[@]}"; do
     name="$(basename "$scene" .toml)-$math"
-    timeout 120 "$ncu" --target-processes all -k isotrace_render --launch-skip 2 --launch-count 1 \
-      --metrics "$joined" --csv --page raw \
-      bundle/isotrace render "$scene" --path cuda --cuda-math "$math" --size "$size" \
-      --channels display --warmup 2 --frames 1 -o "$(mktemp -d)/frame.png" \
+    render=(bundle/isotrace render "$scene" --path cuda --cuda-math "$math" --size "$size"
+      --channels display --warmup 2 --frames 1 -o "$(mktemp -d)/frame.png")
+    profile=("$ncu" --target-processes all -k isotrace_render --launch-skip 2 --launch-count 1 --csv)
+    timeout 120 "${profile[@]}" --metrics "$joined" --page raw "${render[@]}" \
       >"$out/$name.csv" 2>"$out/$name.log" ||
       { echo "$name: ncu failed:"; tail -n 5 "$out/$name.log"; }
+    # A metric this ncu does not know fails the whole list: then the standard sections, whose
+    # tables name the same quantities (no stall breakdown), into NAME.details.csv.
+    if (($(grep -c '^"' "$out/$name.csv") < 3)); then
+      timeout 120 "${profile[@]}" --section SpeedOfLight --section Occupancy --section LaunchStats \
+        --section SchedulerStats --section WarpStateStats --page details "${render[@]}" \
+        >"$out/$name.details.csv" 2>>"$out/$name.log" ||
+        { echo "$name: ncu's sections failed too:"; tail -n 5 "$out/$name.log"; }
+      grep -E '"(Duration|Compute \(SM\) Throughput|Memory Throughput|Achieved Occupancy|Registers Per Thread|Waves Per SM|Issue Slots Busy|No Eligible|Eligible Warps Per Scheduler|Warp Cycles Per Issued Instruction)"' \
+        "$out/$name.details.csv" | awk -F'","' -v n="$name" '{print n ": " $(NF-2) " = " $NF " " $(NF-1)}' | tr -d '"'
+    fi
   done
 done
 
@@ -58,6 +68,8 @@ python3 - "$out" <<'EOF'
 import csv, glob, os, sys
 rows = []
 for path in sorted(glob.glob(os.path.join(sys.argv[1], "*.csv"))):
+    if path.endswith(".details.csv"):
+        continue
     lines = [l for l in open(path) if l.startswith('"')]
     if len(lines) < 3:
         continue
@@ -66,6 +78,8 @@ for path in sorted(glob.glob(os.path.join(sys.argv[1], "*.csv"))):
     scale = {"nsecond": 1e-3, "usecond": 1.0, "msecond": 1e3}.get(dict(zip(head, units)).get("gpu__time_duration.sum"), float("nan"))
     r["time_us"] = str(float(r.get("gpu__time_duration.sum", "nan").replace(",", "")) * scale)
     rows.append((os.path.basename(path)[:-4], r))
+if not rows:
+    sys.exit(0)
 def g(r, k):
     v = r.get(k, "")
     try:
