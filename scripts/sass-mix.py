@@ -38,10 +38,11 @@ def op_class(op):
 def read(path):
     out = []
     pattern = re.compile(r"\s*/\*([0-9a-f]{4,})\*/\s+(?:@!?U?P\w+\s+)?([A-Z][A-Z0-9_.]*)\s*([^;]*);")
-    for line in open(path):
-        m = pattern.match(line)
-        if m:
-            out.append((int(m.group(1), 16), m.group(2), m.group(3)))
+    with open(path) as listing:
+        for line in listing:
+            m = pattern.match(line)
+            if m:
+                out.append((int(m.group(1), 16), m.group(2), m.group(3)))
     return out
 
 
