@@ -90,6 +90,42 @@ void append_template(ProgramText& out, const std::string& name,
   if (done < text.size()) out.append(text.substr(done), name);
 }
 
+// A data type's name in `d`. The data's reals are of the dialect's precision (program_data.h),
+// so a double leaf is its scalar, as a float one is in a float program.
+std::string type_name_in(const Dialect& d, const DataType& t) {
+  switch (t.kind) {
+    case DataType::Kind::f32:
+    case DataType::Kind::f64: return d.scalar;
+    case DataType::Kind::i32: return d.integer;
+    case DataType::Kind::vec3:
+    case DataType::Kind::dvec3: return d.vec3;
+    case DataType::Kind::record:
+      return t.core_record ? substitute(d.core_record_type, "name", t.name) : t.name;
+    case DataType::Kind::array: return type_name_in(d, *t.element);
+  }
+  return "?";
+}
+
+// Record declarations in `d`, each after the records it holds; `done` names those declared.
+void declare_records_in(const Dialect& d, const DataType& t, std::set<std::string>& done,
+                        std::string& out) {
+  if (t.kind == DataType::Kind::array) return declare_records_in(d, *t.element, done, out);
+  if (t.kind != DataType::Kind::record || done.count(t.name)) return;
+  if (t.core_record && !d.declares_core_records) return;
+  for (const DataField& f : t.fields) declare_records_in(d, *f.type, done, out);
+  done.insert(t.name);
+  out += "struct " + type_name_in(d, t) + " {\n";
+  for (const DataField& f : t.fields) {
+    out += "  " + type_name_in(d, *f.type) + " " + f.name;
+    if (f.type->kind == DataType::Kind::array)
+      out.append("[").append(std::to_string(f.type->count)).append("]");
+    out += ";";
+    if (!f.comment.empty()) out += "  // " + f.comment;
+    out += "\n";
+  }
+  out += "};\n";
+}
+
 class Printer {
  public:
   explicit Printer(const GpuProgram& p)
@@ -207,39 +243,10 @@ class Printer {
     return extra_rays_data_type(std::max(p_.scene.surface_count, 1), precision);
   }
 
-  std::string type_name(const DataType& t) const {
-    switch (t.kind) {
-      // The data's reals are of the dialect's precision (program_data.h), so a double leaf
-      // is its scalar, as a float one is in a float program.
-      case DataType::Kind::f32:
-      case DataType::Kind::f64: return d_.scalar;
-      case DataType::Kind::i32: return d_.integer;
-      case DataType::Kind::vec3:
-      case DataType::Kind::dvec3: return d_.vec3;
-      case DataType::Kind::record:
-        return t.core_record ? substitute(d_.core_record_type, "name", t.name) : t.name;
-      case DataType::Kind::array: return type_name(*t.element);
-    }
-    return "?";
-  }
+  std::string type_name(const DataType& t) const { return type_name_in(d_, t); }
 
-  // Record declarations, each after the records it holds.
   void declare_records(const DataType& t, std::set<std::string>& done, std::string& out) const {
-    if (t.kind == DataType::Kind::array) return declare_records(*t.element, done, out);
-    if (t.kind != DataType::Kind::record || done.count(t.name)) return;
-    if (t.core_record && !d_.declares_core_records) return;
-    for (const DataField& f : t.fields) declare_records(*f.type, done, out);
-    done.insert(t.name);
-    out += "struct " + type_name(t) + " {\n";
-    for (const DataField& f : t.fields) {
-      out += "  " + type_name(*f.type) + " " + f.name;
-      if (f.type->kind == DataType::Kind::array)
-        out.append("[").append(std::to_string(f.type->count)).append("]");
-      out += ";";
-      if (!f.comment.empty()) out += "  // " + f.comment;
-      out += "\n";
-    }
-    out += "};\n";
+    declare_records_in(d_, t, done, out);
   }
 
   std::string literal(const DataType& t, const DataValue* v, const std::string& indent) const {
@@ -595,6 +602,15 @@ class Printer {
 };
 
 }  // namespace
+
+std::string glsl_type_name(const DataType& t, Precision precision) {
+  return type_name_in(glsl_dialect(precision), t);
+}
+
+void glsl_declare_records(const DataType& t, Precision precision, std::set<std::string>& done,
+                          std::string& out) {
+  declare_records_in(glsl_dialect(precision), t, done, out);
+}
 
 ProgramText print_program(const GpuProgram& program) {
   return Printer(program).print();

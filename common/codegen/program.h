@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,14 @@ GpuProgram describe_program(const Plan& plan, const ProgramOptions& options);
 // The program's source in its target's dialect. Throws isotrace::Error naming the surface
 // (file:line:column of its `f`) when a surface's code cannot be generated.
 ProgramText print_program(const GpuProgram& program);
+
+// The GLSL that print_program writes for data types of `precision` (every real of the type in
+// that precision): a type's name, and the declarations of the records `t` holds (itself
+// included), each after those it holds, skipping those named in `done` and adding the rest. For
+// code that declares blocks of its own in the product's words (tests/glsl/std140_probe.h).
+std::string glsl_type_name(const DataType& t, Precision precision);
+void glsl_declare_records(const DataType& t, Precision precision, std::set<std::string>& done,
+                          std::string& out);
 
 // Why `target` cannot have `plan`'s program in `precision`, in the words a render would throw
 // (GLSL in double: a transcendental function, an interval test its twin has in float only), or

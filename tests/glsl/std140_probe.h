@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "common/codegen/data_layout.h"
+#include "common/codegen/program.h"
 #include "common/error.h"
 #include "shader_path/gl_check.h"
 
@@ -58,34 +59,23 @@ inline size_t component_at(const codegen::LeafOffset& leaf, int c) {
   return leaf.offset + size_t(c) * (is_double(leaf.kind) ? 8 : 4);
 }
 
-inline std::string glsl_type(const codegen::DataType& t) {
-  using K = codegen::DataType::Kind;
-  switch (t.kind) {
-    case K::f32: return "float";
-    case K::i32: return "int";
-    case K::vec3: return "vec3";
-    case K::f64: return "double";
-    case K::dvec3: return "dvec3";
-    case K::record: return t.name;
-    case K::array: return glsl_type(*t.element);
+// The block's precision: the product's printer types every real of a block alike
+// (codegen::glsl_type_name), so a block mixing float and double leaves is not one it prints.
+inline codegen::Precision precision_of(const std::vector<codegen::LeafOffset>& leaves) {
+  bool f32 = false, f64 = false;
+  for (const codegen::LeafOffset& l : leaves) {
+    f64 = f64 || is_double(l.kind);
+    f32 = f32 || l.kind == codegen::DataType::Kind::f32 || l.kind == codegen::DataType::Kind::vec3;
   }
-  return "?";
+  if (f32 && f64) throw Error("std140 probe: a block of float and double leaves together");
+  return f64 ? codegen::Precision::f64 : codegen::Precision::f32;
 }
 
-inline std::string member(const codegen::DataField& f) {
-  std::string s = glsl_type(*f.type) + " " + f.name;
+// A member of the block, declared in the printer's words.
+inline std::string member(const codegen::DataField& f, codegen::Precision precision) {
+  std::string s = codegen::glsl_type_name(*f.type, precision) + " " + f.name;
   if (f.type->kind == codegen::DataType::Kind::array) s += "[" + std::to_string(f.type->count) + "]";
   return s + ";";
-}
-
-inline void declare(const codegen::DataType& t, std::set<std::string>& done, std::string& out) {
-  if (t.kind == codegen::DataType::Kind::array) return declare(*t.element, done, out);
-  if (t.kind != codegen::DataType::Kind::record || done.count(t.name)) return;
-  for (const codegen::DataField& f : t.fields) declare(*f.type, done, out);
-  done.insert(t.name);
-  out += "struct " + t.name + " {";
-  for (const codegen::DataField& f : t.fields) out += " " + member(f);
-  out += " };\n";
 }
 
 // The block's value: leaf i's component c is 1000 + 4 i + c (exact in float and double).
@@ -121,10 +111,14 @@ inline ProbeResult probe_std140_block(const codegen::DataType& block,
   const std::vector<codegen::LeafOffset> leaves =
       codegen::leaf_offsets(block, codegen::LayoutRule::std140);
   std::string src = "#version 450\nlayout(local_size_x = 1) in;\n";
+  // The records as the product's printer declares them, so that the probe reads the very
+  // declarations the GL path's programs carry.
+  const codegen::Precision precision = precision_of(leaves);
   std::set<std::string> done;
-  for (const codegen::DataField& f : block.fields) declare(*f.type, done, src);
+  for (const codegen::DataField& f : block.fields)
+    codegen::glsl_declare_records(*f.type, precision, done, src);
   src += "layout(std140, binding = 0) uniform Probe {";
-  for (const codegen::DataField& f : block.fields) src += " " + member(f);
+  for (const codegen::DataField& f : block.fields) src += " " + member(f, precision);
   src += " };\nlayout(std430, binding = 1) buffer Out { double o[]; };\nvoid main() {\n";
   std::vector<std::pair<size_t, int>> slots;  // (leaf, component) of each output
   for (size_t i = 0; i < leaves.size(); ++i) {
