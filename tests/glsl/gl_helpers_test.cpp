@@ -6,21 +6,13 @@
 #include <memory>
 #include <string>
 
-#include "common/error.h"
+#include "egl_context.h"
 #include "shader_path/gl_check.h"
-#include "shader_path/gl_context.h"
 
 namespace isotrace::gl {
 namespace {
 
-std::unique_ptr<Context> egl_context(std::string& why) {
-  try {
-    return create_headless_context(Backend::egl);
-  } catch (const Error& e) {
-    why = e.message();
-    return nullptr;
-  }
-}
+using glsl_test::egl_context;
 
 constexpr const char* kVertex = R"(#version 450 core
 out vec2 uv;

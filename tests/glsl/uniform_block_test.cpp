@@ -1,22 +1,13 @@
 // The uniform block's layout on llvmpipe (uniform_block_check.h, std140_probe.h; the NVIDIA
 // driver's in render_nvidia_test.cpp).
-#include "shader_path/gl_context.h"
+#include "egl_context.h"
 #include "std140_probe_test_cases.h"
 #include "uniform_block_check.h"
 
 namespace isotrace::glsl {
 namespace {
 
-// This machine's EGL context (llvmpipe in CI), current on this thread; null, with the reason in
-// `why`, where there is none.
-std::unique_ptr<gl::Context> egl_context(std::string& why) {
-  try {
-    return gl::create_headless_context(gl::Backend::egl);
-  } catch (const Error& e) {
-    why = e.message();
-    return nullptr;
-  }
-}
+using glsl_test::egl_context;
 
 TEST(UniformBlock, TheDriversStd140OffsetsAreTheHostsForEveryMember) {
   std::string why;
