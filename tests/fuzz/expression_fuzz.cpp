@@ -33,6 +33,14 @@ const Point kPoints[] = {{{0.37, -1.21, 0.83, 0, 0, 1}, {1.3, 0.45, -0.7}},
 struct Value {
   double value;
   double error;
+  // The largest and smallest magnitudes a reordering of the product this value heads can meet
+  // on its way: the product of its factors' magnitudes clamped below (reach) or above (low) at
+  // 1. The simplifier moves a product's constant factors outward (0.001*((1e308 + z^2)*r) for
+  // 1*(1e308 + z^2 - 1)*0.001*r), which is exact in the reals and only rounds differently in
+  // doubles, unless a partial product overflows or underflows: past reach > DBL_MAX or
+  // 0 < low < DBL_MIN the order decides the value and the two evaluations are not compared.
+  double reach = 1.0;
+  double low = 1.0;
 };
 constexpr double kUnit = 0x1p-53;  // the unit roundoff of double
 constexpr double kSmall = 1e-3;    // the largest relative operand error first order trusts
@@ -130,7 +138,8 @@ double propagate(Op op, const Value& a, const Value& b, double n) {
 // the result beyond first order (propagate), or when a step underflows: a product, quotient,
 // power or exponential of non-zero operands that comes out zero or subnormal. Past an
 // underflow the order of operations decides the result (x^-21610 taken as 1/x^21610 is inf
-// where pow gives 0), and the simplifier promises its values only up to rounding.
+// where pow gives 0), and the simplifier promises its values only up to rounding. Likewise NaN
+// when a reordering of a product could leave the doubles (Value::reach and low).
 Value eval_tree(const Ast& root, const Point& p, double& magnitude) {
   struct Visit {
     const Ast* n;
@@ -144,12 +153,12 @@ Value eval_tree(const Ast& root, const Point& p, double& magnitude) {
     todo.pop_back();
     const Ast& n = *v.n;
     Value value{0.0, 0.0};
-    if (n.op == Op::constant) {
-      value.value = n.value;
-    } else if (n.op == Op::input) {
-      value.value = p.in[n.index];
-    } else if (n.op == Op::param) {
-      value.value = p.params[n.index];
+    if (n.op == Op::constant || n.op == Op::input || n.op == Op::param) {
+      value.value = n.op == Op::constant ? n.value
+                    : n.op == Op::input  ? p.in[n.index]
+                                         : p.params[n.index];
+      value.reach = std::max(1.0, std::fabs(value.value));
+      value.low = std::min(1.0, std::fabs(value.value));
     } else if (!v.done) {
       todo.push_back({&n, true});
       for (std::size_t i = n.args.size(); i-- > 0;) todo.push_back({n.args[i].get(), false});
@@ -161,6 +170,22 @@ Value eval_tree(const Ast& root, const Point& p, double& magnitude) {
       values.pop_back();
       value.value = apply_op<double>(n.op, a.value, b.value);
       value.error = propagate(n.op, a, b, value.value);
+      if (n.op == Op::mul) {
+        value.reach = a.reach * b.reach;
+        value.low = a.low * b.low;
+      } else if (n.op == Op::div) {
+        value.reach = a.reach / b.low;
+        value.low = a.low / b.reach;
+      } else if (n.op == Op::neg) {
+        value.reach = a.reach;
+        value.low = a.low;
+      } else {
+        value.reach = std::max(1.0, std::fabs(value.value));
+        value.low = std::min(1.0, std::fabs(value.value));
+      }
+      if (!(value.reach <= std::numeric_limits<double>::max()) ||
+          (value.low > 0 && value.low < std::numeric_limits<double>::min()))
+        finite = false;
       const bool scales = n.op == Op::mul || n.op == Op::div || n.op == Op::pow || n.op == Op::exp;
       if (scales && std::fabs(value.value) < std::numeric_limits<double>::min() && a.value != 0.0 &&
           (n.op != Op::mul || b.value != 0.0))
