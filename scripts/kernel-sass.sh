@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The issue ceiling of each scene's CUDA kernel, from its SASS (scripts/sass-mix.py says what
-# that is): the poster and heavy scenes, emitted by `isotrace check --emit cuda`, compiled for
-# ARCH by nvcc with NVRTC's options for each math mode (cuda_path/nvrtc_compiler.cpp,
-# nvrtc_options), disassembled by cuobjdump. No GPU needed; cuobjdump and nvdisasm come with the
+# that is): the poster and heavy scenes, compiled for ARCH in each math mode by the cuda path's
+# own NVRTC call (`isotrace check --cubin`, which prints the options it passed), disassembled by
+# cuobjdump. No GPU needed; cuobjdump and nvdisasm come with the
 # CUDA toolkit on the GPU host, and here from PyPI (nvidia-cuda-cuobjdump, nvidia-cuda-nvdisasm:
 # put their nvidia/cu13/bin on PATH) where the toolkit lacks them.
 #   usage: scripts/kernel-sass.sh [ISOTRACE] [ARCH]   (defaults: build/default, sm_90)
@@ -17,14 +17,8 @@ trap 'rm -rf "$tmp"' EXIT
 for scene in scenes/poster/three-spheres.toml scenes/poster/torus.toml scenes/poster/blobby.toml \
   scenes/heavy/chmutov-50.toml scenes/heavy/ripples-8.toml scenes/heavy/blobby-75.toml; do
   name="$(basename "$scene" .toml)"
-  "$iso" check "$scene" --emit cuda >"$tmp/k.cu"
   for math in precise fmad fast; do
-    case $math in
-      precise) flags=(--fmad=false --prec-div=true --prec-sqrt=true --ftz=false) ;;
-      fmad) flags=() ;;
-      fast) flags=(--use_fast_math) ;;
-    esac
-    nvcc -arch="$arch" -cubin -std=c++17 -I. "${flags[@]}" -o "$tmp/k.cubin" "$tmp/k.cu"
+    "$iso" check "$scene" --cubin "$tmp/k.cubin" --arch "$arch" --cuda-math "$math" | sed -n 2p
     cuobjdump -sass "$tmp/k.cubin" >"$tmp/k.sass"
     python3 scripts/sass-mix.py "$tmp/k.sass" "$name $math"
   done

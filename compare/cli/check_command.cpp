@@ -11,8 +11,13 @@
 #include "compare/cli/data_dir.h"
 #include "compare/cli/warnings.h"
 #include "shader_path/glsl_emitter.h"
+#include "common/image/atomic_file.h"
+#include "common/image/output_check.h"
 #ifdef ISOTRACE_HAVE_CUDA
+#include <fstream>
+
 #include "cuda_path/kernel_source.h"
+#include "cuda_path/nvrtc_compiler.h"
 #endif
 
 namespace isotrace {
@@ -153,6 +158,49 @@ std::string emitted_source(const Plan& plan, const std::string& path, const Path
   throw Error("this build cannot emit '" + path + "'", {}, "--emit");
 }
 
+// `check --cubin FILE`: the CUBIN the cuda path would load, compiled by NVRTC for `arch` with
+// the run's math mode and block (the module cache in front, as for a render), written whole
+// or not at all; what NVRTC was given and what ptxas made of it go to `out`. A disassembler
+// (scripts/kernel-sass.sh) then reads the very code the path runs, not a rebuild of it.
+void write_cubin(const Plan& plan, const CheckArgs& args, std::ostream& out) {
+  check_file_output(args.cubin, "--cubin");  // before NVRTC's seconds, not after
+#ifdef ISOTRACE_HAVE_CUDA
+  const PathOptions& options = args.path_options;
+  cuda::KernelOptions kernel{options.specialize, false, options.precision, options.channels};
+  std::tie(kernel.block_x, kernel.block_y) = cuda_block_of(options);
+  cuda::CompileOptions compile;
+  compile.arch = args.arch;
+  compile.math = options.cuda_math;
+  compile.no_cache = options.no_cache;
+  const cuda::CompiledKernel k = cuda::compile_kernel(cuda::generate_kernel_source(plan, kernel), compile);
+  write_atomically(args.cubin, [&k](const std::string& temp) {
+    std::ofstream file(temp, std::ios::binary);
+    file.write(k.cubin.data(), std::streamsize(k.cubin.size()));
+    file.close();
+    if (!file) throw Error("could not write the CUBIN", {}, "--cubin");
+  });
+  out << "cubin: " << args.cubin << " (" << k.cubin.size() << " bytes, " << args.arch << ", NVRTC "
+      << cuda::nvrtc_version() << (k.from_cache ? ", from the module cache" : "") << ")\n";
+  out << "nvrtc options:";
+  for (const std::string& o : k.options) out << " " << o;
+  out << "\n";
+  if (std::optional<cuda::KernelResources> r = k.resources) {
+    const bool occupancy = cuda::add_occupancy(*r, args.arch, kernel.block_x * kernel.block_y);
+    out << "ptxas: " << r->registers << " registers, " << r->stack_bytes << " bytes stack, "
+        << r->spill_store_bytes << " / " << r->spill_load_bytes << " bytes spilled (stores / loads)";
+    if (occupancy)
+      out << "; " << r->active_warps << " of " << r->max_warps << " warps per SM for a " << kernel.block_x
+          << "x" << kernel.block_y << " block (limited by " << r->limited_by << ")";
+    out << "\n";
+  }
+#else
+  (void)plan;
+  (void)out;
+  throw Error("this build has no cuda path (CUDA toolkit and NVRTC missing at configure time)", {},
+              "--cubin");
+#endif
+}
+
 // Under --precision double, what each generated-program path does with this plan: march it in
 // double, or refuse it and why (codegen::precision_refusal: the very words a render throws).
 void print_precision(const Plan& plan, const PathOptions& options, std::ostream& out) {
@@ -175,6 +223,8 @@ int run_check(const CheckArgs& args, std::ostream& out, std::ostream& err) {
   const Plan plan = make_plan(load_with_overrides(args.scene, args.expr, args.overrides));
   if (!args.emit.empty()) {
     out << emitted_source(plan, args.emit, args.path_options);
+  } else if (!args.cubin.empty()) {
+    write_cubin(plan, args, out);
   } else {
     print_plan(plan, out);
     print_precision(plan, args.path_options, out);
@@ -195,8 +245,17 @@ Subcommand add_check_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("check", "validate a scene and print its plan");
   cmd->add_option("scene", s->args.scene, "scene file (TOML)");
   CLI::Option* expr = cmd->add_option("--expr", s->args.expr, "check one expression without a scene file");
-  cmd->add_option("--emit", s->args.emit, "print the generated source of this path instead")
-      ->check(CLI::IsMember(emitting_path_names()));
+  CLI::Option* emit =
+      cmd->add_option("--emit", s->args.emit, "print the generated source of this path instead")
+          ->check(CLI::IsMember(emitting_path_names()));
+  CLI::Option* cubin =
+      cmd->add_option("--cubin", s->args.cubin,
+                      "cuda: compile the kernel with NVRTC (--arch, --cuda-math, --cuda-block) and "
+                      "write its CUBIN to this file, for a disassembler")
+          ->excludes(emit);
+  cmd->add_option("--arch", s->args.arch, "with --cubin: the real architecture to compile for")
+      ->needs(cubin)
+      ->capture_default_str();
   add_march_flags(*cmd, s->march);
   add_path_flags(*cmd, s->args.path_options);
   add_strict_flag(*cmd, s->args.strict);

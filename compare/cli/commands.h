@@ -18,6 +18,8 @@ struct CheckArgs {
   std::string scene;  // a scene file, or empty with `expr`
   std::string expr;   // --expr "x^2+y^2+z^2-1"
   std::string emit;   // --emit glsl|glsl-compute|cuda: print the generated source instead
+  std::string cubin;  // --cubin FILE: write the cuda kernel's CUBIN there instead
+  std::string arch = "sm_90";  // --arch: what --cubin compiles for (no device is asked)
   Overrides overrides;
   PathOptions path_options;  // --specialize and --gl-workgroup decide the emitted source
   bool strict = false;       // --strict: warnings are errors (compare/cli/warnings.h)

@@ -126,5 +126,32 @@ TEST(OutputChecks, TheViewerRefusesAScreenshotThatIsNotAWritablePngBeforeAWindow
                  "does not exist");
 }
 
+// `check --cubin`: the kernel NVRTC compiles for the cuda path, written whole, with the options
+// it was given (what scripts/kernel-sass.sh disassembles); a missing folder is refused first.
+TEST(OutputChecks, CheckWritesTheCubinNvrtcCompilesAndSaysWithWhichOptions) {
+#ifndef ISOTRACE_HAVE_CUDA
+  GTEST_SKIP() << "this build has no cuda path (CUDA toolkit and NVRTC missing at configure time)";
+#else
+  testing::ScratchDir scratch("cubin");
+  const std::string cubin = scratch.file("k.cubin");
+  const std::string torus = std::string(ISOTRACE_SOURCE_DIR) + "/scenes/poster/torus.toml";
+  const Timed t = isotrace({"check", torus, "--cubin", cubin, "--cuda-math", "precise", "--no-cache"});
+  ASSERT_EQ(t.result.exit_code, 0) << t.result.err;
+  EXPECT_NE(t.result.out.find("cubin: " + cubin), std::string::npos) << t.result.out;
+  EXPECT_NE(t.result.out.find("--gpu-architecture=sm_90"), std::string::npos) << t.result.out;
+  EXPECT_NE(t.result.out.find("--fmad=false --prec-div=true --prec-sqrt=true"), std::string::npos)
+      << t.result.out;
+  EXPECT_NE(t.result.out.find(" registers, "), std::string::npos) << t.result.out;
+  std::ifstream file(cubin, std::ios::binary);
+  char magic[4] = {};
+  file.read(magic, 4);
+  EXPECT_EQ(std::string(magic, 4), "\x7f" "ELF") << "a CUBIN is an ELF file";
+  EXPECT_GT(std::filesystem::file_size(cubin), 10000u);
+  EXPECT_EQ(scratch.entries(), 1u) << "no temporary file left beside it";
+  expect_refused(isotrace({"check", torus, "--cubin", scratch.file("nope/k.cubin")}),
+                 scratch.file("nope/k.cubin"), "does not exist");
+#endif
+}
+
 }  // namespace
 }  // namespace isotrace
