@@ -165,13 +165,17 @@ TEST(UniformBlockOnNvidia, TheDriversStd140OffsetsAreTheHostsForEveryMember) {
     EXPECT_EQ(how.rfind("driver offsets (", 0), 0u) << how;
 }
 
-// What the NVIDIA driver's shaders read from std140 blocks of doubles, against what it reports
-// (std140_probe.h; the GPU host's log keeps every member read or reported elsewhere).
-TEST(Std140ProbeOnNvidia, TheDriverReadsAndReportsEveryMemberWhereStd140PutsIt) {
+// What the NVIDIA driver's shaders read from std140 blocks, against what it reports
+// (std140_probe.h). Its blocks of double records are not std140 (driver 580.178.04 on an H200:
+// an array of records holding a dvec3 after an int starts at 16, not 32, and the double torus
+// block has 288 of 326 members elsewhere), so what is asserted is what the GL path relies on:
+// with each member placed at its reported offset, the shader reads every one of them there.
+// The log keeps, per block, how many members the driver reports off std140.
+TEST(Std140ProbeOnNvidia, TheDriverReadsEveryMemberWhereItReportsIt) {
   ISOTRACE_NVIDIA_PATH_OR_SKIP(path, Variant::compute);
   // A frame makes the path's context current on this thread.
   path->render(glsl_test::plan_of("scenes/poster/torus.toml", 16, 9), {});
-  glsl_test::expect_every_probe_std140(path->device());
+  glsl_test::expect_every_probe_read_where_reported(path->device());
 }
 
 // --precision double with the NVIDIA driver (fp64 through GL_ARB_gpu_shader_fp64) against the

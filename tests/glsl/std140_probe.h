@@ -8,6 +8,12 @@
 // it reads into a buffer, and each value read back names the host byte it came from. Used on
 // llvmpipe (CI: both agree with std140) and on the NVIDIA driver (the GPU host's log says which
 // members it reads elsewhere, and where it says they are).
+//
+// Placed at the driver's reported offsets instead (Placement::reported), the same probe asks
+// the question the GL path's fallback rests on (shader_path/uniform_block.h: where the driver
+// reports members off std140, each is copied to its reported offset): does the driver read
+// every member where it says it is? On an H200 with driver 580.178.04 it reports 288 of the
+// double torus block's 326 members off std140 and reads each of them there.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -26,12 +32,15 @@
 
 namespace isotrace::glsl_test {
 
+// Where the probe puts each member's bytes: std140's offsets, or the driver's reported ones.
+enum class Placement { std140, reported };
+
 struct ProbedLeaf {
   std::string path;
   size_t host = 0;         // std140, as the host packs it
   long reported = -1;      // GL_UNIFORM_OFFSET; -1: not reported (inactive)
-  long read_from = -1;     // host byte the shader's first component came from; -1: none
-  bool components_agree = true;  // every component read from the host's bytes of this leaf
+  long read_from = -1;     // byte of the upload the shader's first component came from; -1: none
+  bool components_agree = true;  // every component read from where the probe placed this leaf
   bool unread = false;           // declared, never read by the probe's shader
 
   bool read_elsewhere() const { return !unread && !components_agree; }
@@ -73,9 +82,17 @@ inline codegen::Precision precision_of(const std::vector<codegen::LeafOffset>& l
 
 // A member of the block, declared in the printer's words.
 inline std::string member(const codegen::DataField& f, codegen::Precision precision) {
-  std::string s = codegen::glsl_type_name(*f.type, precision) + " " + f.name;
-  if (f.type->kind == codegen::DataType::Kind::array) s += "[" + std::to_string(f.type->count) + "]";
-  return s + ";";
+  // Appended, not concatenated: GCC 12's -Wrestrict misreads the inlined operator+ here.
+  std::string s = codegen::glsl_type_name(*f.type, precision);
+  s += ' ';
+  s += f.name;
+  if (f.type->kind == codegen::DataType::Kind::array) {
+    s += '[';
+    s += std::to_string(f.type->count);
+    s += ']';
+  }
+  s += ';';
+  return s;
 }
 
 // The block's value: leaf i's component c is 1000 + 4 i + c (exact in float and double).
@@ -104,9 +121,11 @@ inline codegen::DataValue numbered(const codegen::DataType& t, int& leaf) {
 }  // namespace probe_detail
 
 // Probes `block` (a record: its fields are the block's members) on the context current on this
-// thread. Leaves in `unread` are declared but never read by the shader.
+// thread, its members' bytes placed by `placement`. Leaves in `unread` are declared but never
+// read by the shader.
 inline ProbeResult probe_std140_block(const codegen::DataType& block,
-                                      const std::set<std::string>& unread = {}) {
+                                      const std::set<std::string>& unread = {},
+                                      Placement placement = Placement::std140) {
   using namespace probe_detail;
   const std::vector<codegen::LeafOffset> leaves =
       codegen::leaf_offsets(block, codegen::LayoutRule::std140);
@@ -118,7 +137,10 @@ inline ProbeResult probe_std140_block(const codegen::DataType& block,
   for (const codegen::DataField& f : block.fields)
     codegen::glsl_declare_records(*f.type, precision, done, src);
   src += "layout(std140, binding = 0) uniform Probe {";
-  for (const codegen::DataField& f : block.fields) src += " " + member(f, precision);
+  for (const codegen::DataField& f : block.fields) {
+    src += ' ';
+    src += member(f, precision);
+  }
   src += " };\nlayout(std430, binding = 1) buffer Out { double o[]; };\nvoid main() {\n";
   std::vector<std::pair<size_t, int>> slots;  // (leaf, component) of each output
   for (size_t i = 0; i < leaves.size(); ++i) {
@@ -149,14 +171,43 @@ inline ProbeResult probe_std140_block(const codegen::DataType& block,
   GLint size = 0;
   ISOTRACE_GL(glGetActiveUniformBlockiv(program, index, GL_UNIFORM_BLOCK_DATA_SIZE, &size));
   r.block_size = size;
+  for (const codegen::LeafOffset& l : leaves) {
+    ProbedLeaf p{l.path, l.offset};
+    p.unread = unread.count(l.path) > 0;
+    p.reported = gl::uniform_offset(program, l.path.c_str());
+    r.leaves.push_back(std::move(p));
+  }
   // Upload at least the driver's size, zero past the host's packing.
   bytes.resize(std::max(bytes.size(), size_t(size)), std::byte{0});
+  // Where the probe puts component c of leaf i: std140's byte, or as far past the driver's
+  // reported offset as std140 puts it past the leaf's (components are packed either way).
+  const auto placed_at = [&](size_t i, int c) -> long {
+    if (placement == Placement::std140) return long(component_at(leaves[i], c));
+    if (r.leaves[i].reported < 0) return -1;
+    return r.leaves[i].reported + long(component_at(leaves[i], c) - leaves[i].offset);
+  };
+  if (placement == Placement::reported) {
+    std::vector<std::byte> moved(bytes.size(), std::byte{0});
+    for (size_t i = 0; i < leaves.size(); ++i) {
+      const size_t width = is_double(leaves[i].kind) ? 8 : 4;
+      for (int c = 0; c < components(leaves[i].kind); ++c) {
+        const long at = placed_at(i, c);
+        if (at < 0) continue;
+        if (size_t(at) + width > moved.size())
+          throw Error("std140 probe: the driver reports " + leaves[i].path + " past the block's end");
+        std::memcpy(moved.data() + at, bytes.data() + component_at(leaves[i], c), width);
+      }
+    }
+    bytes = std::move(moved);
+  }
 
-  // Where each distinct value sits in the host's bytes.
+  // Where each distinct value sits in the upload.
   std::map<double, size_t> where;
-  for (const codegen::LeafOffset& l : leaves) {
+  for (size_t i = 0; i < leaves.size(); ++i) {
+    const codegen::LeafOffset& l = leaves[i];
     for (int c = 0; c < components(l.kind); ++c) {
-      const size_t at = component_at(l, c);
+      if (placed_at(i, c) < 0) continue;
+      const size_t at = size_t(placed_at(i, c));
       double v = 0;
       if (is_double(l.kind)) {
         std::memcpy(&v, bytes.data() + at, 8);
@@ -187,20 +238,13 @@ inline ProbeResult probe_std140_block(const codegen::DataType& block,
   ISOTRACE_GL(glUseProgram(0));
   ISOTRACE_GL(glDeleteBuffers(2, buffers));
 
-  for (const codegen::LeafOffset& l : leaves) {
-    ProbedLeaf p{l.path, l.offset};
-    p.unread = unread.count(l.path) > 0;
-    p.reported = gl::uniform_offset(program, l.path.c_str());
-    r.leaves.push_back(std::move(p));
-  }
   ISOTRACE_GL(glDeleteProgram(program));
   for (size_t s = 0; s < slots.size(); ++s) {
     const auto [i, c] = slots[s];
-    const codegen::LeafOffset& l = leaves[i];
     const auto it = where.find(out[s]);
     const long from = it == where.end() ? -1 : long(it->second);
     if (c == 0) r.leaves[i].read_from = from;
-    if (from != long(component_at(l, c))) r.leaves[i].components_agree = false;
+    if (from < 0 || from != placed_at(i, c)) r.leaves[i].components_agree = false;
   }
   return r;
 }
@@ -233,6 +277,18 @@ inline void expect_std140(const ProbeResult& r, const std::string& what) {
   }
   EXPECT_EQ(reads, 0u) << what << ": members read off std140\n" << probe_report(r);
   EXPECT_EQ(reports, 0u) << what << ": members reported off std140\n" << probe_report(r);
+}
+
+// Expects the driver to read every member where it reports it (a probe placed at the reported
+// offsets), whatever std140 says; the count reported off std140 is returned for the log.
+inline size_t expect_reads_where_reported(const ProbeResult& r, const std::string& what) {
+  size_t reads = 0, reports = 0;
+  for (const ProbedLeaf& l : r.leaves) {
+    reads += l.read_elsewhere();
+    reports += l.reported_elsewhere();
+  }
+  EXPECT_EQ(reads, 0u) << what << ": members read elsewhere than the driver reports\n" << probe_report(r);
+  return reports;
 }
 
 // Small blocks that take apart what the scene's block has: arrays of double records ending in

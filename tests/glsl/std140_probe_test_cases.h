@@ -25,4 +25,24 @@ inline void expect_every_probe_std140(const std::string& driver) {
   }
 }
 
+// The same blocks placed at the driver's reported offsets: every member must be read where
+// the driver reports it, which is what the GL path relies on where the reports leave std140.
+// Prints, per block, how many members the driver reports off std140.
+inline void expect_every_probe_read_where_reported(const std::string& driver) {
+  const auto one = [&](const codegen::DataType& block, const std::set<std::string>& unread,
+                       const std::string& what) {
+    const ProbeResult r = probe_std140_block(block, unread, Placement::reported);
+    const size_t off = expect_reads_where_reported(r, driver + ", " + what);
+    std::printf("  %s, %s, placed where reported: block %ld bytes (host %zu), %zu of %zu members "
+                "reported off std140, every member read where reported: %s\n",
+                driver.c_str(), what.c_str(), r.block_size, r.host_size, off, r.leaves.size(),
+                ::testing::Test::HasFailure() ? "no" : "yes");
+  };
+  for (const Std140Probe& p : std140_probes()) one(*p.block, p.unread, p.name);
+  const Plan plan = plan_of("scenes/poster/torus.toml", 64, 36);
+  for (codegen::Precision precision : {codegen::Precision::f32, codegen::Precision::f64})
+    one(*torus_block(plan, precision), {},
+        std::string("the torus's block in ") + (precision == codegen::Precision::f64 ? "double" : "float"));
+}
+
 }  // namespace isotrace::glsl_test

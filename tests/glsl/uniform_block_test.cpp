@@ -32,5 +32,14 @@ TEST(Std140Probe, LlvmpipeReadsAndReportsEveryMemberWhereStd140PutsIt) {
   glsl_test::expect_every_probe_std140(context->renderer());
 }
 
+// Placed at llvmpipe's reported offsets (its std140 ones), every member is read there too: the
+// probe's other placement, whose question the NVIDIA driver is asked on the GPU host.
+TEST(Std140Probe, LlvmpipeReadsEveryMemberWhereItReportsIt) {
+  std::string why;
+  const std::unique_ptr<gl::Context> context = egl_context(why);
+  if (!context) GTEST_SKIP() << "no GL 4.5 context through EGL here: " << why;
+  glsl_test::expect_every_probe_read_where_reported(context->renderer());
+}
+
 }  // namespace
 }  // namespace isotrace::glsl
