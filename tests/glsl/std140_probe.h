@@ -268,27 +268,34 @@ inline std::string probe_report(const ProbeResult& r) {
   return s;
 }
 
+// How many members the shader read elsewhere than the probe placed them, and how many the
+// driver reports off std140.
+struct ProbeTally {
+  size_t reads = 0, reports = 0;
+};
+inline ProbeTally tally_of(const ProbeResult& r) {
+  ProbeTally t;
+  for (const ProbedLeaf& l : r.leaves) {
+    t.reads += l.read_elsewhere();
+    t.reports += l.reported_elsewhere();
+  }
+  return t;
+}
+
 // Expects the driver to read and report every member where std140 puts it.
 inline void expect_std140(const ProbeResult& r, const std::string& what) {
-  size_t reads = 0, reports = 0;
-  for (const ProbedLeaf& l : r.leaves) {
-    reads += l.read_elsewhere();
-    reports += l.reported_elsewhere();
-  }
-  EXPECT_EQ(reads, 0u) << what << ": members read off std140\n" << probe_report(r);
-  EXPECT_EQ(reports, 0u) << what << ": members reported off std140\n" << probe_report(r);
+  const ProbeTally t = tally_of(r);
+  EXPECT_EQ(t.reads, 0u) << what << ": members read off std140\n" << probe_report(r);
+  EXPECT_EQ(t.reports, 0u) << what << ": members reported off std140\n" << probe_report(r);
 }
 
 // Expects the driver to read every member where it reports it (a probe placed at the reported
 // offsets), whatever std140 says; the count reported off std140 is returned for the log.
 inline size_t expect_reads_where_reported(const ProbeResult& r, const std::string& what) {
-  size_t reads = 0, reports = 0;
-  for (const ProbedLeaf& l : r.leaves) {
-    reads += l.read_elsewhere();
-    reports += l.reported_elsewhere();
-  }
-  EXPECT_EQ(reads, 0u) << what << ": members read elsewhere than the driver reports\n" << probe_report(r);
-  return reports;
+  const ProbeTally t = tally_of(r);
+  EXPECT_EQ(t.reads, 0u) << what << ": members read elsewhere than the driver reports\n"
+                         << probe_report(r);
+  return t.reports;
 }
 
 // Small blocks that take apart what the scene's block has: arrays of double records ending in
