@@ -14,7 +14,7 @@
 #     waiting on memory, wait / short scoreboard = dependent arithmetic latency, math pipe
 #     throttle = pipe saturated, no instruction = instruction cache, branch resolving, ...).
 # Prints one table a scene and a stall table; the raw CSVs go to $OUT. PROFILE_SCENES overrides
-# the scenes, PROFILE_MATH the cuda math modes (default fmad), PROFILE_SIZE the size.
+# the scenes, PROFILE_MATH the cuda math modes (default fmad fast), PROFILE_SIZE the size.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out="${OUT:-$PWD/gpu-profile-out}"
@@ -24,8 +24,10 @@ export ISOTRACE_CACHE_DIR="$(mktemp -d)"
 ncu="$(command -v ncu || ls /usr/local/cuda*/bin/ncu 2>/dev/null | head -n 1)"
 [[ -x "$ncu" ]] || { echo "gpu-profile: no ncu on this host"; exit 1; }
 size="${PROFILE_SIZE:-1920x1080}"
-read -r -a scenes <<<"${PROFILE_SCENES:-scenes/poster/three-spheres.toml scenes/poster/torus.toml scenes/poster/blobby.toml scenes/heavy/chmutov-50.toml scenes/heavy/ripples-8.toml}"
-read -r -a maths <<<"${PROFILE_MATH:-fmad}"
+read -r -a scenes <<<"${PROFILE_SCENES:-scenes/poster/three-spheres.toml scenes/poster/torus.toml scenes/poster/blobby.toml scenes/heavy/chmutov-50.toml scenes/heavy/ripples-8.toml scenes/heavy/blobby-75.toml}"
+# fast beside fmad: how much of fmad's cost on the transcendental scenes is instruction fetch
+# (the H200's run of 2026-12-24 profiled fmad alone).
+read -r -a maths <<<"${PROFILE_MATH:-fmad fast}"
 
 stalls=(long_scoreboard short_scoreboard wait math_pipe_throttle mio_throttle lg_throttle
   not_selected selected barrier no_instruction branch_resolving dispatch_stall drain misc)
