@@ -4,6 +4,8 @@
 #include <tuple>
 
 #include "common/diagnose/findings.h"
+#include "common/image/atomic_file.h"
+#include "common/image/output_check.h"
 #include "common/march/method_names.h"
 #include "common/scene/scene_loader.h"
 #include "common/text/number_text.h"
@@ -11,8 +13,6 @@
 #include "compare/cli/data_dir.h"
 #include "compare/cli/warnings.h"
 #include "shader_path/glsl_emitter.h"
-#include "common/image/atomic_file.h"
-#include "common/image/output_check.h"
 #ifdef ISOTRACE_HAVE_CUDA
 #include <fstream>
 
