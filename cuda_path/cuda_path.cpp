@@ -106,6 +106,16 @@ CompileOptions compile_options(const CudaOptions& options, const std::string& ar
   return c;
 }
 
+KernelOptions kernel_options(const CudaOptions& options) {
+  KernelOptions k;
+  k.specialize = options.specialize;
+  k.precision = options.precision;
+  k.channels = options.channels;
+  k.block_x = options.block_x;
+  k.block_y = options.block_y;
+  return k;
+}
+
 std::optional<std::string> CudaPath::unavailable_reason() {
   return Driver::unavailable_reason();
 }
@@ -175,13 +185,7 @@ const Module& CudaPath::prepare_launch(const Plan& plan) {
                     " has no pixels",
                 {plan.scene_path, 0, 0}, "image");
   context_->make_current();
-  KernelOptions kernel_options;
-  kernel_options.specialize = options_.specialize;
-  kernel_options.precision = options_.precision;
-  kernel_options.channels = options_.channels;
-  kernel_options.block_x = options_.block_x;
-  kernel_options.block_y = options_.block_y;
-  const codegen::GpuProgram program = describe_kernel(plan, kernel_options);
+  const codegen::GpuProgram program = describe_kernel(plan, kernel_options(options_));
   const Module& module = module_for(program);
 
   // Under the runtime policy the scene and the parameters go to __constant__ memory: moving

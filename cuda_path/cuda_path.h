@@ -92,5 +92,7 @@ class CudaPath : public Path {
 
 // CompileOptions for `options` and architecture `arch`.
 CompileOptions compile_options(const CudaOptions& options, const std::string& arch);
+// The kernel `options` generate (specialisation, precision, channels, block).
+KernelOptions kernel_options(const CudaOptions& options);
 
 }  // namespace isotrace::cuda

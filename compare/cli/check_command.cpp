@@ -1,7 +1,6 @@
 #include <CLI/CLI.hpp>
 #include <iomanip>
 #include <iostream>
-#include <tuple>
 
 #include "common/diagnose/findings.h"
 #include "common/image/atomic_file.h"
@@ -16,6 +15,8 @@
 #ifdef ISOTRACE_HAVE_CUDA
 #include <fstream>
 
+#include "compare/paths/cuda_options.h"
+#include "cuda_path/cuda_path.h"
 #include "cuda_path/kernel_source.h"
 #include "cuda_path/nvrtc_compiler.h"
 #endif
@@ -146,11 +147,8 @@ std::string emitted_source(const Plan& plan, const std::string& path, const Path
       return glsl::emit_checked_shader(plan, glsl::Variant::compute, emit).text();
     case codegen::Target::cuda_kernel:
 #ifdef ISOTRACE_HAVE_CUDA
-    {
-      cuda::KernelOptions kernel{options.specialize, false, options.precision, options.channels};
-      std::tie(kernel.block_x, kernel.block_y) = cuda_block_of(options);
-      return cuda::generate_kernel_source(plan, kernel).text;
-    }
+      return cuda::generate_kernel_source(plan, cuda::kernel_options(cuda_options_of(options)))
+          .text;
 #else
       break;
 #endif
@@ -165,14 +163,10 @@ std::string emitted_source(const Plan& plan, const std::string& path, const Path
 void write_cubin(const Plan& plan, const CheckArgs& args, std::ostream& out) {
   check_file_output(args.cubin, "--cubin");  // before NVRTC's seconds, not after
 #ifdef ISOTRACE_HAVE_CUDA
-  const PathOptions& options = args.path_options;
-  cuda::KernelOptions kernel{options.specialize, false, options.precision, options.channels};
-  std::tie(kernel.block_x, kernel.block_y) = cuda_block_of(options);
-  cuda::CompileOptions compile;
-  compile.arch = args.arch;
-  compile.math = options.cuda_math;
-  compile.no_cache = options.no_cache;
-  const cuda::CompiledKernel k = cuda::compile_kernel(cuda::generate_kernel_source(plan, kernel), compile);
+  const cuda::CudaOptions cuda = cuda_options_of(args.path_options);
+  const cuda::KernelOptions kernel = cuda::kernel_options(cuda);
+  const cuda::CompiledKernel k = cuda::compile_kernel(cuda::generate_kernel_source(plan, kernel),
+                                                      cuda::compile_options(cuda, args.arch));
   write_atomically(args.cubin, [&k](const std::string& temp) {
     std::ofstream file(temp, std::ios::binary);
     file.write(k.cubin.data(), std::streamsize(k.cubin.size()));

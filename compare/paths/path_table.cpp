@@ -1,13 +1,13 @@
 #include "compare/paths/path_table.h"
 
 #include <algorithm>
-#include <tuple>
 
 #include "common/cpu/cpu_path.h"
 #include "common/error.h"
 #include "common/reference/reference_path.h"
 #include "shader_path/glsl_path.h"
 #ifdef ISOTRACE_HAVE_CUDA
+#include "compare/paths/cuda_options.h"
 #include "cuda_path/cuda_path.h"
 #include "cuda_path/device_peaks_query.h"
 #endif
@@ -81,16 +81,7 @@ std::unique_ptr<Path> make_glsl_compute(const PathOptions& options) {
 
 std::unique_ptr<Path> make_cuda([[maybe_unused]] const PathOptions& options) {
 #ifdef ISOTRACE_HAVE_CUDA
-  cuda::CudaOptions o;
-  o.math = options.cuda_math;
-  o.no_cache = options.no_cache;
-  o.arch = options.arch;
-  o.specialize = options.specialize;
-  o.precision = options.precision;
-  o.channels = options.channels;
-  o.device = std::max(options.device, 0);
-  std::tie(o.block_x, o.block_y) = cuda_block_of(options);
-  return std::make_unique<cuda::CudaPath>(o);
+  return std::make_unique<cuda::CudaPath>(cuda_options_of(options));
 #else
   throw Error("cuda: unavailable (this build has no CUDA path)", {}, "--path");
 #endif
