@@ -290,12 +290,12 @@ inline void expect_std140(const ProbeResult& r, const std::string& what) {
 }
 
 // Expects the driver to read every member where it reports it (a probe placed at the reported
-// offsets), whatever std140 says; the count reported off std140 is returned for the log.
-inline size_t expect_reads_where_reported(const ProbeResult& r, const std::string& what) {
+// offsets), whatever std140 says; the tally is returned for the log.
+inline ProbeTally expect_reads_where_reported(const ProbeResult& r, const std::string& what) {
   const ProbeTally t = tally_of(r);
   EXPECT_EQ(t.reads, 0u) << what << ": members read elsewhere than the driver reports\n"
                          << probe_report(r);
-  return t.reports;
+  return t;
 }
 
 // Small blocks that take apart what the scene's block has: arrays of double records ending in
