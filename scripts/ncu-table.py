@@ -14,29 +14,30 @@ for path in sorted(glob.glob(os.path.join(sys.argv[1], "*.csv"))):
     if len(lines) < 3:
         continue
     head, units, vals = list(csv.reader(lines[:3]))
-    r = dict(zip(head, vals))
+    r = {}
+    for k, v in zip(head, vals):
+        try:
+            r[k] = float(v.replace(",", ""))
+        except ValueError:
+            pass
     # ncu 2025 writes "ns"; older ones wrote "nsecond".
     scale = {"ns": 1e-3, "nsecond": 1e-3, "us": 1.0, "usecond": 1.0, "ms": 1e3, "msecond": 1e3}.get(
         dict(zip(head, units)).get("gpu__time_duration.sum"), float("nan"))
-    r["time_us"] = str(float(r.get("gpu__time_duration.sum", "nan").replace(",", "")) * scale)
+    r["time_us"] = r.get("gpu__time_duration.sum", float("nan")) * scale
     rows.append((os.path.basename(path)[:-4], r))
 if not rows:
     sys.exit(0)
 def g(r, k):
-    v = r.get(k, "")
-    try:
-        return float(v.replace(",", ""))
-    except ValueError:
-        return float("nan")
-cols = [("us", "time_us", 1), ("SM busy%", "sm__cycles_active.avg.pct_of_peak_sustained_elapsed", 1),
-        ("issue%", "smsp__issue_active.avg.pct_of_peak_sustained_active", 1), ("IPC", "sm__inst_executed.avg.per_cycle_active", 1),
-        ("occ%", "sm__warps_active.avg.pct_of_peak_sustained_active", 1), ("lanes", "smsp__thread_inst_executed_per_inst_executed.ratio", 1),
-        ("fma%", "sm__pipe_fma_cycles_active.avg.pct_of_peak_sustained_active", 1), ("xu%", "sm__inst_executed_pipe_xu.avg.pct_of_peak_sustained_active", 1),
-        ("dram%", "dram__throughput.avg.pct_of_peak_sustained_elapsed", 1), ("regs", "launch__registers_per_thread", 1),
-        ("waves", "launch__waves_per_multiprocessor", 1), ("cyc/inst", "smsp__average_warp_latency_per_inst_issued.ratio", 1)]
+    return r.get(k, float("nan"))
+cols = [("us", "time_us"), ("SM busy%", "sm__cycles_active.avg.pct_of_peak_sustained_elapsed"),
+        ("issue%", "smsp__issue_active.avg.pct_of_peak_sustained_active"), ("IPC", "sm__inst_executed.avg.per_cycle_active"),
+        ("occ%", "sm__warps_active.avg.pct_of_peak_sustained_active"), ("lanes", "smsp__thread_inst_executed_per_inst_executed.ratio"),
+        ("fma%", "sm__pipe_fma_cycles_active.avg.pct_of_peak_sustained_active"), ("xu%", "sm__inst_executed_pipe_xu.avg.pct_of_peak_sustained_active"),
+        ("dram%", "dram__throughput.avg.pct_of_peak_sustained_elapsed"), ("regs", "launch__registers_per_thread"),
+        ("waves", "launch__waves_per_multiprocessor"), ("cyc/inst", "smsp__average_warp_latency_per_inst_issued.ratio")]
 print("%-22s" % "kernel" + "".join("%10s" % c[0] for c in cols))
 for name, r in rows:
-    print("%-22s" % name + "".join("%10.2f" % (g(r, k) * f) for _, k, f in cols))
+    print("%-22s" % name + "".join("%10.2f" % g(r, k) for _, k in cols))
 stall_keys = sorted({k for _, r in rows for k in r if "issue_stalled" in k})
 print("\nstall cycles per issued instruction (the largest five)")
 for name, r in rows:
