@@ -42,6 +42,12 @@ struct Value {
   double reach = 1.0;
   double low = 1.0;
 };
+
+// reach and low of a value that heads no product: its own magnitude, clamped at 1.
+void own_magnitude(Value& v) {
+  v.reach = std::max(1.0, std::fabs(v.value));
+  v.low = std::min(1.0, std::fabs(v.value));
+}
 constexpr double kUnit = 0x1p-53;  // the unit roundoff of double
 constexpr double kSmall = 1e-3;    // the largest relative operand error first order trusts
 
@@ -157,8 +163,7 @@ Value eval_tree(const Ast& root, const Point& p, double& magnitude) {
       value.value = n.op == Op::constant ? n.value
                     : n.op == Op::input  ? p.in[n.index]
                                          : p.params[n.index];
-      value.reach = std::max(1.0, std::fabs(value.value));
-      value.low = std::min(1.0, std::fabs(value.value));
+      own_magnitude(value);
     } else if (!v.done) {
       todo.push_back({&n, true});
       for (std::size_t i = n.args.size(); i-- > 0;) todo.push_back({n.args[i].get(), false});
@@ -180,8 +185,7 @@ Value eval_tree(const Ast& root, const Point& p, double& magnitude) {
         value.reach = a.reach;
         value.low = a.low;
       } else {
-        value.reach = std::max(1.0, std::fabs(value.value));
-        value.low = std::min(1.0, std::fabs(value.value));
+        own_magnitude(value);
       }
       if (!(value.reach <= std::numeric_limits<double>::max()) ||
           (value.low > 0 && value.low < std::numeric_limits<double>::min()))
