@@ -1,5 +1,6 @@
 // From the DAG to straight-line code. Node ids are already a topological order (a node is
-// interned after its operands), so the program is the reachable nodes in id order.
+// interned after its operands): the reachable nodes in id order are a program, which is then
+// put in an order that needs few registers.
 #include <vector>
 
 #include "common/expr/graph.h"
@@ -36,7 +37,8 @@ Program lower(const Graph& g, const std::vector<NodeId>& outputs,
   }
   for (NodeId out : outputs) p.outputs.push_back(slot[static_cast<std::size_t>(out)]);
   p.output_names = output_names;
-  return p;
+  // Id order computes all of f before its derivatives read it again (schedule.cpp).
+  return schedule_for_registers(p);
 }
 
 }  // namespace isotrace::expr

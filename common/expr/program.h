@@ -46,6 +46,13 @@ struct Program {
   bool reads_direction() const;
 };
 
+// The same program in an order that keeps few values live at once (schedule.cpp): the same
+// instructions, outputs and values; leaves first, then a greedy order that frees registers.
+Program schedule_for_registers(const Program& program);
+// The most values (not constants, inputs or parameters) live at once when `program` runs in
+// its order: what schedule_for_registers lowers. An output is live from its definition on.
+int max_live_values(const Program& program);
+
 // Runs a Program. Holds its scratch space so a hot loop allocates nothing.
 // Instantiated for float (what the GPU paths compute) and double.
 template <class R>

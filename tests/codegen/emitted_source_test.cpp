@@ -4,7 +4,9 @@
 // with `isotrace check SCENE --emit PATH --specialize POLICY`, regenerated since by the changes
 // meant to change every program (local frames; --precision, which spells the float programs'
 // scalar real/real3 in GLSL and Real in CUDA: the same arithmetic, the same tokens once the
-// #defines and aliases are read). The files cover every entry
+// #defines and aliases are read; the order of each function's statements, chosen since for few
+// live values by common/expr/schedule.cpp: the same statements; the elementary functions spelled
+// through the core's overloads in CUDA, core_sin for sinf). The files cover every entry
 // point, both policies, parameters and shadow rays. A change to the marcher that is meant to
 // change the programs regenerates them (scripts/regen-golden.sh), and the diff shows what
 // changed; and a scene that does ask gets code that the plain one lacks.

@@ -120,10 +120,10 @@ TEST(ExprProgram, ListingNamesEveryValueAndOutput) {
   EXPECT_EQ(print_program(sc.f, {"R"}),
             "v0 = param R\n"
             "v1 = input x\n"
-            "v2 = mul v1 v1\n"
-            "v3 = mul v0 v2\n"
-            "v4 = const 1.5\n"
-            "v5 = add v4 v3\n"
+            "v2 = const 1.5\n"  // leaves first (schedule_for_registers)
+            "v3 = mul v1 v1\n"
+            "v4 = mul v0 v3\n"
+            "v5 = add v2 v4\n"
             "f = v5\n");
   EXPECT_EQ(print_op_counts(sc.f.op_counts()),
             "add_mul 3, div 0, sqrt 0, transcendental 0, other 0 (total 3)");
