@@ -100,6 +100,7 @@ CompileOptions compile_options(const CudaOptions& options, const std::string& ar
   CompileOptions c;
   c.arch = arch;
   c.math = options.math;
+  c.libm = options.libm;
   c.line_info = options.line_info;
   c.no_cache = options.no_cache;
   c.cache_dir = options.cache_dir;
@@ -258,6 +259,7 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   result.frame.metadata["device"] = device();
   result.frame.metadata["cuda.arch"] = last_compile_.arch;
   result.frame.metadata["cuda.math"] = std::string(codegen::name_of(options_.math));
+  result.frame.metadata["cuda.libm"] = std::string(codegen::name_of(options_.libm));
   result.frame.metadata["precision"] = std::string(codegen::name_of(options_.precision));
   result.frame.metadata["specialize"] = std::string(codegen::name_of(options_.specialize));
   result.frame.metadata["channels"] = std::string(name_of(options_.channels));

@@ -190,6 +190,9 @@ std::vector<std::string> nvrtc_options(const CompileOptions& options) {
       o.push_back("--use_fast_math");
       break;
   }
+  // Fast math's functions are SFU intrinsics: a call to an out-of-line copy would only cost.
+  if (options.libm == codegen::CudaLibm::outline && options.math != codegen::CudaMath::fast)
+    o.push_back("-DISOTRACE_OUTLINE_LIBM");
   if (options.line_info) o.push_back("-lineinfo");
   // ptxas reports registers, stack frame and spills into the program log: what the bench keeps
   // of every kernel, and what CI checks for sm_90 (kernel_resources.h).

@@ -43,7 +43,7 @@ Dialect cuda_dialect_of(Precision precision) {
           // CUDA's precise sinf and cosf each reduce their argument (Payne-Hanek's slow path
           // for a large one, with its local array); sincosf reduces it once for both. Under
           // --use_fast_math it is __sincosf, the two SFU results of __sinf and __cosf.
-          .sincos = spell("sincos{f}({0}, &{1}, &{2})"),
+          .sincos = "isotrace::core::core_sincos({0}, &{1}, &{2})",
           .missing_op_reason = {},  // CUDA spells every op in both precisions
           .range_type = spell("{G}"),
           .range_ctor = spell("{G}{{0}, {1}}"),
@@ -112,6 +112,9 @@ Dialect cuda_dialect_of(Precision precision) {
           .double_tests = {},  // every interval test; GLSL in double narrows it
           .double_tests_reason = {},
   };
+  // The elementary functions through the core's overloads (common/march/core_math.h), which
+  // pick float or double by the argument and which --cuda-libm outline makes out-of-line calls.
+  const auto libm = [](std::string call) { return "isotrace::core::" + call; };
   // No signf in CUDA; operands are plain names, so repeating {0} evaluates nothing twice.
   const std::string sign =
       "({0} > " + zero + " ? " + one + " : ({0} < " + zero + " ? -" + one + " : " + zero + "))";
@@ -123,16 +126,16 @@ Dialect cuda_dialect_of(Precision precision) {
           {expr::Op::mul, "{0} * {1}"},
           {expr::Op::div, "{0} / {1}"},
           {expr::Op::neg, "-{0}"},
-          {expr::Op::pow, spell("pow{f}({0}, {1})")},
-          {expr::Op::sin, spell("sin{f}({0})")},
-          {expr::Op::cos, spell("cos{f}({0})")},
-          {expr::Op::tan, spell("tan{f}({0})")},
-          {expr::Op::asin, spell("asin{f}({0})")},
-          {expr::Op::acos, spell("acos{f}({0})")},
-          {expr::Op::atan, spell("atan{f}({0})")},
-          {expr::Op::atan2, spell("atan2{f}({0}, {1})")},
-          {expr::Op::exp, spell("exp{f}({0})")},
-          {expr::Op::log, spell("log{f}({0})")},
+          {expr::Op::pow, libm("core_pow({0}, {1})")},
+          {expr::Op::sin, libm("core_sin({0})")},
+          {expr::Op::cos, libm("core_cos({0})")},
+          {expr::Op::tan, libm("core_tan({0})")},
+          {expr::Op::asin, libm("core_asin({0})")},
+          {expr::Op::acos, libm("core_acos({0})")},
+          {expr::Op::atan, libm("core_atan({0})")},
+          {expr::Op::atan2, libm("core_atan2({0}, {1})")},
+          {expr::Op::exp, libm("core_exp({0})")},
+          {expr::Op::log, libm("core_log({0})")},
           {expr::Op::sqrt, spell("sqrt{f}({0})")},
           {expr::Op::abs, spell("fabs{f}({0})")},
           {expr::Op::min, spell("fmin{f}({0}, {1})")},

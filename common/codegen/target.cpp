@@ -42,6 +42,21 @@ const std::vector<std::string>& cuda_math_names() {
   return names;
 }
 
+std::string_view name_of(CudaLibm l) {
+  return l == CudaLibm::outline ? "outline" : "inline";
+}
+
+std::optional<CudaLibm> parse_cuda_libm(std::string_view name) {
+  if (name == "inline") return CudaLibm::inline_calls;
+  if (name == "outline") return CudaLibm::outline;
+  return std::nullopt;
+}
+
+const std::vector<std::string>& cuda_libm_names() {
+  static const std::vector<std::string> names = {"inline", "outline"};
+  return names;
+}
+
 std::string_view name_of(Precision p) {
   return p == Precision::f32 ? "float" : "double";
 }

@@ -23,33 +23,58 @@ namespace isotrace::core {
 // sqrt(x) must still get CUDA's ::sqrt without an ambiguous overload (seen with nvcc, whose
 // math_functions.hpp calls sqrt unqualified).
 #if defined(__CUDA_ARCH__)
+// --cuda-libm (docs/design.md "The instruction stream"): CUDA's precise sinf, cosf, expf, ... are
+// inlined at every call, each with its slow path (Payne-Hanek's reduction for sin and cos), and
+// a scene of many calls makes a kernel larger than the instruction caches (ripples-8: 214 KB at
+// fmad, stalled on instruction fetch on an H200). ISOTRACE_OUTLINE_LIBM, which the cuda path
+// defines for `--cuda-libm outline`, makes each of them one out-of-line copy that every call
+// site calls instead. Fast math needs neither: its functions are a few SFU instructions.
+#if defined(ISOTRACE_OUTLINE_LIBM)
+#define ISOTRACE_LIBM_FN ISOTRACE_HD __noinline__
+#else
+#define ISOTRACE_LIBM_FN ISOTRACE_HD inline
+#endif
 #define ISOTRACE_CORE_FN1(name, f, d)                    \
   ISOTRACE_HD inline float name(float x) { return f(x); } \
   ISOTRACE_HD inline double name(double x) { return d(x); }
+#define ISOTRACE_LIBM_FN1(name, f, d)                         \
+  ISOTRACE_LIBM_FN float name(float x) { return f(x); } \
+  ISOTRACE_LIBM_FN double name(double x) { return d(x); }
 #else
 #define ISOTRACE_CORE_FN1(name, f, d)                                  \
   ISOTRACE_HD inline float name(float x) { return __builtin_##f(x); } \
   ISOTRACE_HD inline double name(double x) { return __builtin_##d(x); }
+#define ISOTRACE_LIBM_FN1 ISOTRACE_CORE_FN1
 #endif
-// The elementary functions the interval arithmetic of range.h needs, in either precision.
+// The elementary functions the interval arithmetic of range.h and the generated cuda programs
+// need, in either precision. floor and ceil are single instructions, never outlined.
 ISOTRACE_CORE_FN1(core_floor, floorf, floor)
 ISOTRACE_CORE_FN1(core_ceil, ceilf, ceil)
-ISOTRACE_CORE_FN1(core_exp, expf, exp)
-ISOTRACE_CORE_FN1(core_log, logf, log)
-ISOTRACE_CORE_FN1(core_sin, sinf, sin)
-ISOTRACE_CORE_FN1(core_cos, cosf, cos)
-ISOTRACE_CORE_FN1(core_tan, tanf, tan)
-ISOTRACE_CORE_FN1(core_asin, asinf, asin)
-ISOTRACE_CORE_FN1(core_acos, acosf, acos)
-ISOTRACE_CORE_FN1(core_atan, atanf, atan)
+ISOTRACE_LIBM_FN1(core_exp, expf, exp)
+ISOTRACE_LIBM_FN1(core_log, logf, log)
+ISOTRACE_LIBM_FN1(core_sin, sinf, sin)
+ISOTRACE_LIBM_FN1(core_cos, cosf, cos)
+ISOTRACE_LIBM_FN1(core_tan, tanf, tan)
+ISOTRACE_LIBM_FN1(core_asin, asinf, asin)
+ISOTRACE_LIBM_FN1(core_acos, acosf, acos)
+ISOTRACE_LIBM_FN1(core_atan, atanf, atan)
 #undef ISOTRACE_CORE_FN1
+#undef ISOTRACE_LIBM_FN1
 
 #if defined(__CUDA_ARCH__)
-ISOTRACE_HD inline float core_atan2(float y, float x) {
+ISOTRACE_LIBM_FN float core_atan2(float y, float x) {
   return atan2f(y, x);
 }
-ISOTRACE_HD inline double core_atan2(double y, double x) {
+ISOTRACE_LIBM_FN double core_atan2(double y, double x) {
   return ::atan2(y, x);
+}
+// sin and cos of one argument, reduced once (the generated cuda programs call it where an
+// expression takes both: expr::sincos_partners).
+ISOTRACE_LIBM_FN void core_sincos(float x, float* s, float* c) {
+  sincosf(x, s, c);
+}
+ISOTRACE_LIBM_FN void core_sincos(double x, double* s, double* c) {
+  ::sincos(x, s, c);
 }
 // A float's bit pattern and back (for stepping a bound by one ulp).
 ISOTRACE_HD inline int float_bits(float x) {
@@ -70,6 +95,15 @@ ISOTRACE_HD inline float core_atan2(float y, float x) {
 }
 ISOTRACE_HD inline double core_atan2(double y, double x) {
   return __builtin_atan2(y, x);
+}
+// The host's sincos: the two calls, which GCC merges into one (the emulated kernel, a test).
+ISOTRACE_HD inline void core_sincos(float x, float* s, float* c) {
+  *s = __builtin_sinf(x);
+  *c = __builtin_cosf(x);
+}
+ISOTRACE_HD inline void core_sincos(double x, double* s, double* c) {
+  *s = __builtin_sin(x);
+  *c = __builtin_cos(x);
 }
 ISOTRACE_HD inline int float_bits(float x) {
   return __builtin_bit_cast(int, x);
@@ -98,10 +132,10 @@ ISOTRACE_HD inline float core_abs(float x) {
 ISOTRACE_HD inline double core_abs(double x) {
   return ::fabs(x);
 }
-ISOTRACE_HD inline float core_pow(float x, float y) {
+ISOTRACE_LIBM_FN float core_pow(float x, float y) {
   return powf(x, y);
 }
-ISOTRACE_HD inline double core_pow(double x, double y) {
+ISOTRACE_LIBM_FN double core_pow(double x, double y) {
   return ::pow(x, y);
 }
 #else

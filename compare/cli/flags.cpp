@@ -100,6 +100,14 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
              "default) or fast (--use_fast_math); default " +
                  std::string(codegen::name_of(options.cuda_math)))
           ->check(CLI::IsMember(codegen::cuda_math_names()));
+  cmd.add_option_function<std::string>(
+         "--cuda-libm",
+         [&options](const std::string& text) { options.cuda_libm = *codegen::parse_cuda_libm(text); },
+         "cuda: precise sin, cos, exp, log, pow, ... inlined at every call (inline) or one "
+         "out-of-line copy each (outline: a smaller kernel, for scenes of many calls); no "
+         "effect under fast math; default " +
+             std::string(codegen::name_of(options.cuda_libm)))
+      ->check(CLI::IsMember(codegen::cuda_libm_names()));
   cmd.add_flag_callback(
          "--fast-math", [&options]() { options.cuda_math = codegen::CudaMath::fast; },
          "cuda: the same as --cuda-math fast")

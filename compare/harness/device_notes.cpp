@@ -87,7 +87,10 @@ std::string specialization_of(const std::map<std::string, std::string>& metadata
 
 std::string cuda_math_mode(const std::map<std::string, std::string>& metadata) {
   const std::string* math = find(metadata, "cuda.math");
-  return math ? "math " + *math : "";
+  if (!math) return "";
+  // The libm placement only where it is not NVRTC's own (frames of older runs lack the key).
+  const std::string* libm = find(metadata, "cuda.libm");
+  return "math " + *math + (libm && *libm == "outline" ? " libm outline" : "");
 }
 
 bool is_glsl_vs_cuda(const std::string& path_a, const std::string& path_b) {

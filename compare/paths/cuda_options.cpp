@@ -10,6 +10,7 @@ namespace isotrace {
 cuda::CudaOptions cuda_options_of(const PathOptions& options) {
   cuda::CudaOptions o;
   o.math = options.cuda_math;
+  o.libm = options.cuda_libm;
   o.no_cache = options.no_cache;
   o.arch = options.arch;
   o.specialize = options.specialize;

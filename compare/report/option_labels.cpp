@@ -31,6 +31,7 @@ std::string option_label(const std::string& key) {
       {"warmup", "warm-up frames dropped (--warmup)"},
       {"gl", "GL context (--gl)"},
       {"cuda_math", "CUDA math mode (--cuda-math)"},
+      {"cuda_libm", "CUDA elementary functions (--cuda-libm)"},
       {"specialize", "GPU program specialisation (--specialize)"},
       {"channels", "channels every path wrote (--channels)"},
       {"gl_workgroup", "glsl-compute work group (--gl-workgroup)"},

@@ -74,6 +74,7 @@ std::string report_json(const Comparison& c, const ReportFiles& files, const std
         {"frames", c.request.frames},
         {"gl", c.path_options.gl},
         {"cuda_math", codegen::name_of(c.path_options.cuda_math)},
+        {"cuda_libm", codegen::name_of(c.path_options.cuda_libm)},
         {"precision", codegen::name_of(c.path_options.precision)},
         {"no_cache", c.path_options.no_cache},
         {"arch", c.path_options.arch},

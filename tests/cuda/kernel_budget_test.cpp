@@ -25,11 +25,16 @@ namespace {
 // 2027-01 with NVRTC 13.0: torus 61 / 60 / 54 (precise / fmad / fast), blobby 48 / 48 / 56,
 // three-spheres 38 / 38 / 32; docs/design.md "Kernel specialisation" has the table.
 constexpr int kPosterRegisterBound = 64;
-// Nothing spilled, except blobby in precise and fmad (68 and 64 bytes stored): the stack beyond
-// the split stack's 96 bytes appears only in kernels with precise sin and cos, whose argument
-// reduction keeps a local array for its slow path, and the spills come with it (not traced to
-// the instructions: there is no SASS disassembler here). A ceiling there, so that more fails.
-constexpr int kBlobbyPreciseSpillCeiling = 72;
+// Nothing spilled, except blobby in precise and fmad (16 bytes stored since the programs' order
+// keeps few values live, common/expr/schedule.cpp; 68 and 64 before): the stack beyond the split
+// stack's 96 bytes appears only in kernels with precise sin and cos, whose argument reduction
+// keeps a local array for its slow path, and the spills come with it. A ceiling there, so that
+// more fails.
+constexpr int kBlobbyPreciseSpillCeiling = 24;
+// blobby-75's f_dfdt and gradient read each of its 75 exponentials twice; in the graph's order
+// every one stayed live across the rest of f and ptxas used all 255 registers (8 of 64 warps) in
+// precise and fmad. Scheduled: 168 (12 warps), held here so that the order cannot quietly regress.
+constexpr int kBlobby75PreciseRegisterCeiling = 176;
 
 struct Case {
   std::string scene;  // relative to the source root
@@ -76,7 +81,9 @@ TEST_P(KernelBudget, RegistersAndSpillsForSm90) {
                 c.scene.c_str(), std::string(codegen::name_of(c.math)).c_str(), r.registers,
                 r.stack_bytes, r.spill_store_bytes, r.spill_load_bytes, r.active_warps,
                 r.max_warps, r.limited_by.c_str());
-    if (!c.poster) return;  // the heavy scenes are measured, not bounded
+    if (c.scene.find("blobby-75") != std::string::npos && c.math != codegen::CudaMath::fast)
+      EXPECT_LE(r.registers, kBlobby75PreciseRegisterCeiling);
+    if (!c.poster) return;  // the other heavy scenes are measured, not bounded
     EXPECT_LE(r.registers, kPosterRegisterBound);
     const bool trig_slow_path =
         c.scene.find("blobby") != std::string::npos && c.math != codegen::CudaMath::fast;
@@ -161,6 +168,48 @@ INSTANTIATE_TEST_SUITE_P(Blocks, KernelBudgetPerBlock,
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return n;
                          });
+
+// --cuda-libm outline: one out-of-line copy of each precise function instead of one a call site
+// (common/march/core_math.h). blobby's programs call expf 36 times; inlined, each call brings
+// its range reduction and special cases, and the CUBIN is 2.4x larger (measured: 374 against
+// 153 KB at fmad, its .text 97 against 39 KB). Under fast math the option does nothing: the
+// functions are SFU instructions, and NVRTC gets the same options.
+TEST(KernelLibm, OutlineKeepsOneCopyOfEachPreciseFunctionAndFastMathIgnoresIt) {
+  try {
+    const KernelSource source =
+        generate_kernel_source(cuda_test::plan_of("scenes/poster/blobby.toml"), {});
+    for (const codegen::CudaMath math :
+         {codegen::CudaMath::precise, codegen::CudaMath::fmad, codegen::CudaMath::fast}) {
+      CompileOptions options;
+      options.arch = "sm_90";
+      options.math = math;
+      options.no_cache = true;
+      const CompiledKernel inlined = compile_kernel(source, options);
+      options.libm = codegen::CudaLibm::outline;
+      const CompiledKernel outlined = compile_kernel(source, options);
+      const auto defines = [](const CompiledKernel& k) {
+        for (const std::string& o : k.options)
+          if (o == "-DISOTRACE_OUTLINE_LIBM") return true;
+        return false;
+      };
+      std::printf("libm | blobby | %-7s | CUBIN %zu bytes inline, %zu outline\n",
+                  std::string(codegen::name_of(math)).c_str(), inlined.cubin.size(),
+                  outlined.cubin.size());
+      EXPECT_FALSE(defines(inlined));
+      if (math == codegen::CudaMath::fast) {
+        EXPECT_FALSE(defines(outlined));
+        EXPECT_EQ(outlined.cubin, inlined.cubin);
+      } else {
+        EXPECT_TRUE(defines(outlined));
+        EXPECT_LT(double(outlined.cubin.size()), 0.6 * double(inlined.cubin.size()));
+        ASSERT_TRUE(outlined.resources);
+        EXPECT_EQ(outlined.resources->spill_store_bytes, 0);
+      }
+    }
+  } catch (const Error& e) {
+    FAIL() << e.format();
+  }
+}
 
 }  // namespace
 }  // namespace isotrace::cuda

@@ -39,7 +39,9 @@ TEST(CodegenEmit, CudaSurfaceFunctionsUseFloatFunctionsAndTheParamsRecord) {
   EXPECT_TRUE(contains(src, "__device__ inline float f_0(Vec3f p) {\n"));
   EXPECT_TRUE(contains(src, "__device__ inline float f_dfdt_0(Vec3f p, Vec3f d, float& df_dt) {\n"));
   EXPECT_TRUE(contains(src, "__device__ inline Vec3f grad_f_0(Vec3f p) {\n"));
-  EXPECT_TRUE(contains(src, " = sinf(p.z);\n")) << src;
+  // The elementary functions through the core's overloads, which take float for a float
+  // (common/march/core_math.h; kernel_ptx tests that no double instruction is left).
+  EXPECT_TRUE(contains(src, " = isotrace::core::core_sin(p.z);\n")) << src;
   EXPECT_TRUE(contains(src, " = fabsf(p.x);\n")) << src;
   EXPECT_TRUE(contains(src, "params.p_R * p.x;\n")) << src;
   EXPECT_TRUE(contains(src, "(p.x > 0.0f ? 1.0f : (p.x < 0.0f ? -1.0f : 0.0f))")) << src;  // sign
@@ -87,7 +89,7 @@ void expect_well_formed(const std::string& src) {
       defined.clear();  // new function
     // A sine and cosine of one value (codegen/emit.cpp): "  float vA, vB;" declares both, the
     // call on the next line defines them from what it reads.
-    if (line.rfind("  sincos", 0) == 0) {
+    if (line.rfind("  sincos", 0) == 0 || line.rfind("  isotrace::core::core_sincos(", 0) == 0) {
       ASSERT_EQ(line.back(), ';') << line;
       // The value read may be an input or a parameter (no name), the last two are written.
       const std::vector<std::string> names = value_names(line);
@@ -127,27 +129,29 @@ TEST(CodegenEmit, EveryFunctionOfTheLanguageIsEmittedWellFormed) {
     EXPECT_TRUE(contains(glsl, std::string(" ") + fn)) << fn;
   EXPECT_TRUE(contains(glsl, "atan(p.y, p.x)"));
   for (const char* fn :
-       {"powf(", "sinf(", "cosf(", "tanf(", "asinf(", "acosf(", "atanf(", "atan2f(", "expf(",
-        "logf(", "sqrtf(", "fabsf(", "fminf(", "fmaxf(", "floorf("})
+       {"core_pow(", "core_sin(", "core_cos(", "core_tan(", "core_asin(", "core_acos(",
+        "core_atan(", "core_atan2(", "core_exp(", "core_log(", "sqrtf(", "fabsf(", "fminf(",
+        "fmaxf(", "floorf("})
     EXPECT_TRUE(contains(cuda, fn)) << fn;
   expect_well_formed(glsl);
   expect_well_formed(cuda);
 }
 
-// sin and cos of one value: one sincosf in CUDA (one argument reduction, where precise sinf and
-// cosf would reduce it twice), two calls in GLSL; counted as a pair by op_counts, which the
+// sin and cos of one value: one sincos in CUDA (core_sincos: sincosf, one argument reduction,
+// where precise sinf and cosf would reduce it twice), two calls in GLSL; counted as a pair by op_counts, which the
 // floors read (compare/harness/counted_work.cpp), and named in the cost comment.
 TEST(CodegenEmit, SinAndCosOfOneValueAreOneSincosInCuda) {
   const auto sc = expr::compile_surface("sin(x + z) + R*cos(x + z) + cos(y) + x*y*z + exp(x*y) - y^3", kParams);
   const std::string cuda = emit_surface_functions(sc, 0, cuda_dialect(), kParams, true);
-  EXPECT_TRUE(contains(cuda, "  sincosf(")) << cuda;
+  EXPECT_TRUE(contains(cuda, "  isotrace::core::core_sincos(")) << cuda;
   const std::string f_only = cuda.substr(0, cuda.find("f_dfdt_0"));
-  EXPECT_FALSE(contains(f_only, "sinf(")) << "a sine left alone beside its cosine:\n" << f_only;
-  EXPECT_TRUE(contains(cuda, "cosf(p.y)")) << "cos(y) has no sine to pair with:\n" << cuda;
+  EXPECT_FALSE(contains(f_only, "core_sin(")) << "a sine left alone beside its cosine:\n" << f_only;
+  EXPECT_TRUE(contains(cuda, "core_cos(p.y)")) << "cos(y) has no sine to pair with:\n" << cuda;
   EXPECT_TRUE(contains(cuda, "pair(s) of one argument")) << cuda;
   const std::string cuda64 =
       emit_surface_functions(sc, 0, cuda_dialect(Precision::f64), kParams, true);
-  EXPECT_TRUE(contains(cuda64, "  sincos(")) << cuda64;
+  EXPECT_TRUE(contains(cuda64, "  isotrace::core::core_sincos(")) << cuda64;
+  EXPECT_TRUE(contains(cuda64, "double v")) << cuda64;
   const std::string glsl = emit_surface_functions(sc, 0, glsl_dialect(), kParams, true);
   EXPECT_FALSE(contains(glsl, "sincos(")) << glsl;
   EXPECT_TRUE(contains(glsl, " = sin(")) << glsl;
