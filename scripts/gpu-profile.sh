@@ -14,7 +14,8 @@
 #     waiting on memory, wait / short scoreboard = dependent arithmetic latency, math pipe
 #     throttle = pipe saturated, no instruction = instruction cache, branch resolving, ...).
 # Prints one table a scene and a stall table; the raw CSVs go to $OUT. PROFILE_SCENES overrides
-# the scenes, PROFILE_MATH the cuda math modes (default fmad fast), PROFILE_SIZE the size.
+# the scenes, PROFILE_MATH the cuda math modes (default fmad fmad-outline fast), PROFILE_SIZE
+# the size.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out="${OUT:-$PWD/gpu-profile-out}"
@@ -26,8 +27,9 @@ ncu="$(command -v ncu || ls /usr/local/cuda*/bin/ncu 2>/dev/null | head -n 1)"
 size="${PROFILE_SIZE:-1920x1080}"
 read -r -a scenes <<<"${PROFILE_SCENES:-scenes/poster/three-spheres.toml scenes/poster/torus.toml scenes/poster/blobby.toml scenes/heavy/chmutov-50.toml scenes/heavy/ripples-8.toml scenes/heavy/blobby-75.toml}"
 # fast beside fmad: how much of fmad's cost on the transcendental scenes is instruction fetch
-# (the H200's run of 2026-12-24 profiled fmad alone).
-read -r -a maths <<<"${PROFILE_MATH:-fmad fast}"
+# (the H200's run of 2026-12-24 profiled fmad alone); MODE-outline is MODE with --cuda-libm
+# outline (docs/design.md "Out-of-line libm").
+read -r -a maths <<<"${PROFILE_MATH:-fmad fmad-outline fast}"
 
 stalls=(long_scoreboard short_scoreboard wait math_pipe_throttle mio_throttle lg_throttle
   not_selected selected barrier no_instruction branch_resolving dispatch_stall drain misc)
@@ -46,7 +48,10 @@ joined="$(IFS=,; echo "${metrics[*]}")"
 for scene in "${scenes[@]}"; do
   for math in "${maths[@]}"; do
     name="$(basename "$scene" .toml)-$math"
-    render=(bundle/isotrace render "$scene" --path cuda --cuda-math "$math" --size "$size"
+    libm=inline
+    [[ "$math" == *-outline ]] && libm=outline
+    render=(bundle/isotrace render "$scene" --path cuda --cuda-math "${math%-outline}"
+      --cuda-libm "$libm" --size "$size"
       --channels display --warmup 2 --frames 1 -o "$(mktemp -d)/frame.png")
     profile=("$ncu" --target-processes all -k isotrace_render --launch-skip 2 --launch-count 1 --csv)
     timeout 120 "${profile[@]}" --metrics "$joined" --page raw "${render[@]}" \

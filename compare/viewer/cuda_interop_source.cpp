@@ -18,6 +18,7 @@ namespace {
 cuda::CudaOptions cuda_options(const PathOptions& options) {
   cuda::CudaOptions o;
   o.math = options.cuda_math;
+  o.libm = options.cuda_libm;
   o.no_cache = options.no_cache;
   o.arch = options.arch;
   o.specialize = options.specialize;

@@ -148,6 +148,11 @@ TEST(OutputChecks, CheckWritesTheCubinNvrtcCompilesAndSaysWithWhichOptions) {
   EXPECT_EQ(std::string(magic, 4), "\x7f" "ELF") << "a CUBIN is an ELF file";
   EXPECT_GT(std::filesystem::file_size(cubin), 10000u);
   EXPECT_EQ(scratch.entries(), 1u) << "no temporary file left beside it";
+  // --cuda-libm outline reaches NVRTC as the core's switch (common/march/core_math.h).
+  const Timed outlined = isotrace({"check", torus, "--cubin", cubin, "--cuda-libm", "outline", "--no-cache"});
+  ASSERT_EQ(outlined.result.exit_code, 0) << outlined.result.err;
+  EXPECT_NE(outlined.result.out.find(" -DISOTRACE_OUTLINE_LIBM "), std::string::npos)
+      << outlined.result.out;
   expect_refused(isotrace({"check", torus, "--cubin", scratch.file("nope/k.cubin")}),
                  scratch.file("nope/k.cubin"), "does not exist");
 #endif
