@@ -77,6 +77,7 @@ const std::map<std::string, std::string>& twin_table() {
       {"core_log", "builtin:log"}, {"core_sin", "builtin:sin"}, {"core_cos", "builtin:cos"},
       {"core_tan", "builtin:tan"}, {"core_asin", "builtin:asin"}, {"core_acos", "builtin:acos"},
       {"core_atan", "builtin:atan"}, {"core_atan2", "builtin:atan"},
+      {"core_sincos", "none: the cuda programs' sincos; GLSL calls sin and cos"},
       {"float_bits", "builtin:floatBitsToInt"}, {"bits_float", "builtin:intBitsToFloat"},
       {"double_bits", "none: double precision, host only"},
       {"bits_double", "none: double precision, host only"},
@@ -109,12 +110,14 @@ std::string read_file(const std::filesystem::path& p) {
   return s.str();
 }
 
-// Functions the core defines: "ISOTRACE_HD [static] [inline] TYPE NAME(" on one line, and those
-// core_math.h stamps out with its ISOTRACE_CORE_FN1 macro (whose own body says "name(").
+// Functions the core defines: "ISOTRACE_HD [static] [inline] TYPE NAME(" on one line (or
+// ISOTRACE_LIBM_FN, core_math.h's elementary functions), and those core_math.h stamps out with
+// its ISOTRACE_CORE_FN1 and ISOTRACE_LIBM_FN1 macros (whose own bodies say "name(").
 std::set<std::string> core_functions() {
   std::set<std::string> out;
-  static const std::regex def(R"(ISOTRACE_HD (?:static )?(?:inline )?(?:long long|[\w:<>&]+) (operator\S+?|\w+)\()");
-  static const std::regex stamped(R"(\nISOTRACE_CORE_FN1\((\w+),)");
+  static const std::regex def(
+      R"((?:ISOTRACE_HD|ISOTRACE_LIBM_FN) (?:static )?(?:inline )?(?:long long|[\w:<>&]+) (operator\S+?|\w+)\()");
+  static const std::regex stamped(R"(\nISOTRACE_(?:CORE|LIBM)_FN1\((\w+),)");
   for (const auto& entry : std::filesystem::directory_iterator(glsl_test::source_root() / "common/march")) {
     if (entry.path().extension() != ".h") continue;
     const std::string text = read_file(entry.path());
