@@ -22,7 +22,7 @@ struct DeviceFrame;
 
 struct CudaOptions {
   codegen::CudaMath math = codegen::CudaMath::fmad;  // --cuda-math (common/codegen/target.h)
-  codegen::CudaLibm libm = codegen::CudaLibm::inline_calls;  // --cuda-libm (the same)
+  codegen::CudaLibm libm = codegen::kDefaultCudaLibm;  // --cuda-libm (the same)
   bool no_cache = false;   // compile afresh, and store nothing
   std::string arch;        // e.g. "sm_90"; empty: the device's own compute capability
   bool line_info = true;   // -lineinfo, for compute-sanitizer and profilers

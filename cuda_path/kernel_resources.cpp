@@ -42,14 +42,35 @@ std::optional<KernelResources> parse_ptxas_log(const std::string& log, const std
   //   ptxas info    : Function properties for march
   //   ptxas         .     96 bytes stack frame, 0 bytes spill stores, 0 bytes spill loads
   //   ptxas info    : Used 22 registers, used 0 barriers, 96 bytes cumulative stack size
+  // and after the entries, for each function they call (--cuda-libm outline's core_pow, ...):
+  //   ptxas info    : Function properties for _ZN8isotrace4core8core_powEff
+  //   ptxas         .     0 bytes stack frame, 0 bytes spill stores, 0 bytes spill loads
+  // The kernel's stack frame is its own; its spills are its own and, where the module holds no
+  // other entry (the cuda path's modules hold one), its callees'.
   std::istringstream in(log);
   std::string line;
-  bool ours = false, found = false;
+  enum class Section { other, kernel, callee } section = Section::other;
+  std::string entry;  // the entry function being compiled
+  int entries = 0, callee_stores = 0, callee_loads = 0;
+  bool found = false;
   KernelResources r;
   while (std::getline(in, line)) {
-    if (line.find("Compiling entry function") != std::string::npos)
-      ours = line.find("'" + kernel + "'") != std::string::npos;
-    if (!ours) continue;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (const size_t at = line.find("Compiling entry function '"); at != std::string::npos) {
+      entry = line.substr(at + 26, line.find('\'', at + 26) - (at + 26));
+      ++entries;
+      section = entry == kernel ? Section::kernel : Section::other;
+    }
+    if (const size_t at = line.find("Function properties for "); at != std::string::npos) {
+      const std::string name = line.substr(at + 24);
+      section = name == kernel ? Section::kernel : name == entry ? Section::other : Section::callee;
+    }
+    if (section == Section::callee) {
+      if (int n = number_in(line, "bytes spill stores"); n >= 0) callee_stores += n;
+      if (int n = number_in(line, "bytes spill loads"); n >= 0) callee_loads += n;
+      continue;
+    }
+    if (section != Section::kernel) continue;
     if (int n = number_in(line, "bytes stack frame"); n >= 0) r.stack_bytes = n;
     if (int n = number_in(line, "bytes spill stores"); n >= 0) r.spill_store_bytes = n;
     if (int n = number_in(line, "bytes spill loads"); n >= 0) r.spill_load_bytes = n;
@@ -57,6 +78,10 @@ std::optional<KernelResources> parse_ptxas_log(const std::string& log, const std
       r.registers = n;
       found = true;
     }
+  }
+  if (found && entries == 1) {
+    r.spill_store_bytes += callee_stores;
+    r.spill_load_bytes += callee_loads;
   }
   if (!found) return std::nullopt;
   return r;

@@ -18,10 +18,9 @@ struct CompileOptions {
   // precise: --fmad=false --prec-div=true --prec-sqrt=true --ftz=false; fmad: NVRTC's default
   // (no option, so its modules keep their cache keys); fast: --use_fast_math.
   codegen::CudaMath math = codegen::CudaMath::fmad;
-  // outline: -DISOTRACE_OUTLINE_LIBM, one out-of-line copy of each elementary function
-  // (common/march/core_math.h), except under fast math; inline: no option (so its modules keep
-  // their cache keys).
-  codegen::CudaLibm libm = codegen::CudaLibm::inline_calls;
+  // outline: -DISOTRACE_OUTLINE_LIBM, one out-of-line copy of each large elementary function
+  // (common/march/core_math.h), except under fast math; inline: no option.
+  codegen::CudaLibm libm = codegen::kDefaultCudaLibm;
   bool line_info = true;       // -lineinfo: source lines in profiles and sanitizer reports
   bool no_cache = false;       // neither read nor write the module cache
   std::filesystem::path cache_dir;  // empty: ModuleCache::default_directory()

@@ -4,11 +4,12 @@
 # (docs/gpu-host.md): the same benches on both, so that what the change did is measured on one
 # card in one lease. The changes (docs/design.md "Instruction order", "Out-of-line libm"):
 #   order   every generated program in an order that keeps few values live (both languages)
-#   libm    --cuda-libm outline: one out-of-line copy of each precise elementary function
-# The scenes whose kernels the changes alter (the others' SASS is the same byte for byte: the
-# static table in design.md), at 1920x1080, display channels, their own test and refiner:
-#   base    fmad, fast and glsl-compute on the base bundle
-#   new     fmad (inline), fmad with --cuda-libm outline, fast and glsl-compute on this one
+#   libm    --cuda-libm outline (now the default): one out-of-line copy of each large precise
+#           elementary function (sin, cos, tan, sincos, pow, atan2)
+# Every poster and heavy scene (GPU_CODEGEN_SCENES), 1920x1080, display channels, their own test
+# and refiner:
+#   base    fmad, fast and glsl-compute on the base bundle (which inlined every function)
+#   new     fmad (outline, the default), fmad with --cuda-libm inline, fast and glsl-compute
 # Prints per scene the median GPU ms of each, the registers and warps of each cuda kernel and
 # the share of the floor; CSVs and logs go to $OUT/codegen.tgz.
 set -uo pipefail
@@ -23,7 +24,7 @@ else
   echo "gpu-codegen: no .carry/bundle-base.tar.xz: the base rows are left out" >&2
 fi
 frames="${GPU_CODEGEN_FRAMES:-20}"
-read -r -a scenes <<<"${GPU_CODEGEN_SCENES:-scenes/poster/blobby.toml scenes/heavy/ripples-8.toml scenes/heavy/blobby-75.toml}"
+read -r -a scenes <<<"${GPU_CODEGEN_SCENES:-scenes/poster/three-spheres.toml scenes/poster/torus.toml scenes/poster/blobby.toml scenes/heavy/chmutov-50.toml scenes/heavy/ripples-8.toml scenes/heavy/blobby-75.toml}"
 export ISOTRACE_CACHE_DIR="$(mktemp -d)"
 bench() {  # $1 name, $2 the isotrace, then bench arguments
   local name=$1 iso=$2
@@ -37,15 +38,15 @@ bench() {  # $1 name, $2 the isotrace, then bench arguments
 base="$base_dir/bundle/isotrace"
 new=bundle/isotrace
 bench new-fmad "$new" --paths cuda,glsl-compute
-bench new-outline "$new" --paths cuda --cuda-libm outline
+bench new-inline "$new" --paths cuda --cuda-libm inline
 bench new-fast "$new" --paths cuda --cuda-math fast
 bench base-fmad "$base" --paths cuda,glsl-compute
 bench base-fast "$base" --paths cuda --cuda-math fast
 python3 - "$res" <<'PY' | tee "$res/table.txt"
 import csv, pathlib, sys
 res = pathlib.Path(sys.argv[1])
-cols = [("base-fmad", "cuda", "base fmad"), ("new-fmad", "cuda", "fmad"),
-        ("new-outline", "cuda", "fmad outline"), ("base-fast", "cuda", "base fast"),
+cols = [("base-fmad", "cuda", "base fmad"), ("new-fmad", "cuda", "fmad (outline)"),
+        ("new-inline", "cuda", "fmad inline"), ("base-fast", "cuda", "base fast"),
         ("new-fast", "cuda", "fast"), ("base-fmad", "glsl-compute", "base gc"),
         ("new-fmad", "glsl-compute", "gc")]
 cells = {}

@@ -46,13 +46,16 @@ std::string_view name_of(CudaMath m);  // "precise", "fmad", "fast"
 std::optional<CudaMath> parse_cuda_math(std::string_view name);
 const std::vector<std::string>& cuda_math_names();
 
-// Where the cuda path's elementary functions (sin, cos, exp, log, pow, ...) live in the kernel
-// (--cuda-libm; common/march/core_math.h):
+// Where the cuda path's large elementary functions (sin, cos, tan, sincos, pow, atan2) live in
+// the kernel (--cuda-libm; common/march/core_math.h):
 //   inline   NVRTC inlines each precise function at every call, slow path and all (its default)
 //   outline  one out-of-line copy of each, called from every site: a kernel of many calls stays
-//            small enough for the instruction caches, at the price of a call and its registers
+//            small enough for the instruction caches, at the price of a call and its registers.
+//            The small ones (exp, log, atan, asin, acos) stay inline.
 // Under --cuda-math fast the functions are SFU intrinsics, the same either way.
 enum class CudaLibm { inline_calls, outline };
+// outline, by measurement on an H100 (docs/design.md "Out-of-line libm").
+inline constexpr CudaLibm kDefaultCudaLibm = CudaLibm::outline;
 
 std::string_view name_of(CudaLibm l);  // "inline", "outline"
 std::optional<CudaLibm> parse_cuda_libm(std::string_view name);

@@ -23,12 +23,15 @@ namespace isotrace::core {
 // sqrt(x) must still get CUDA's ::sqrt without an ambiguous overload (seen with nvcc, whose
 // math_functions.hpp calls sqrt unqualified).
 #if defined(__CUDA_ARCH__)
-// --cuda-libm (docs/design.md "The instruction stream"): CUDA's precise sinf, cosf, expf, ... are
-// inlined at every call, each with its slow path (Payne-Hanek's reduction for sin and cos), and
-// a scene of many calls makes a kernel larger than the instruction caches (ripples-8: 214 KB at
-// fmad, stalled on instruction fetch on an H200). ISOTRACE_OUTLINE_LIBM, which the cuda path
-// defines for `--cuda-libm outline`, makes each of them one out-of-line copy that every call
-// site calls instead. Fast math needs neither: its functions are a few SFU instructions.
+// --cuda-libm (docs/design.md "Out-of-line libm"): CUDA's precise functions are inlined at every
+// call, and sin, cos and tan bring Payne-Hanek's argument reduction each: a scene of many calls
+// makes a kernel larger than the instruction caches (ripples-8: 214 KB at fmad, stalled on
+// instruction fetch on an H200). ISOTRACE_OUTLINE_LIBM, which the cuda path defines for
+// `--cuda-libm outline`, makes each of the large ones (sin, cos, tan, sincos, pow, atan2: 100 to
+// 150 SASS instructions inlined, sm_90) one out-of-line copy that every call site calls. exp,
+// log, atan, asin and acos (10 to 30) stay inline: a call costs more than their body (blobby-75,
+// 75 exponentials an evaluation, ran 1.4x slower with expf called on an H100). Fast math needs
+// neither: its functions are a few SFU instructions.
 #if defined(ISOTRACE_OUTLINE_LIBM)
 #define ISOTRACE_LIBM_FN ISOTRACE_HD __noinline__
 #else
@@ -47,17 +50,17 @@ namespace isotrace::core {
 #define ISOTRACE_LIBM_FN1 ISOTRACE_CORE_FN1
 #endif
 // The elementary functions the interval arithmetic of range.h and the generated cuda programs
-// need, in either precision. floor and ceil are single instructions, never outlined.
+// need, in either precision; ISOTRACE_LIBM_FN1 marks those --cuda-libm outline calls.
 ISOTRACE_CORE_FN1(core_floor, floorf, floor)
 ISOTRACE_CORE_FN1(core_ceil, ceilf, ceil)
-ISOTRACE_LIBM_FN1(core_exp, expf, exp)
-ISOTRACE_LIBM_FN1(core_log, logf, log)
+ISOTRACE_CORE_FN1(core_exp, expf, exp)
+ISOTRACE_CORE_FN1(core_log, logf, log)
 ISOTRACE_LIBM_FN1(core_sin, sinf, sin)
 ISOTRACE_LIBM_FN1(core_cos, cosf, cos)
 ISOTRACE_LIBM_FN1(core_tan, tanf, tan)
-ISOTRACE_LIBM_FN1(core_asin, asinf, asin)
-ISOTRACE_LIBM_FN1(core_acos, acosf, acos)
-ISOTRACE_LIBM_FN1(core_atan, atanf, atan)
+ISOTRACE_CORE_FN1(core_asin, asinf, asin)
+ISOTRACE_CORE_FN1(core_acos, acosf, acos)
+ISOTRACE_CORE_FN1(core_atan, atanf, atan)
 #undef ISOTRACE_CORE_FN1
 #undef ISOTRACE_LIBM_FN1
 

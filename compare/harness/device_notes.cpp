@@ -88,9 +88,11 @@ std::string specialization_of(const std::map<std::string, std::string>& metadata
 std::string cuda_math_mode(const std::map<std::string, std::string>& metadata) {
   const std::string* math = find(metadata, "cuda.math");
   if (!math) return "";
-  // The libm placement only where it is not NVRTC's own (frames of older runs lack the key).
+  // The libm placement where it matters: not under fast math, whose functions are intrinsics,
+  // nor in frames of runs older than --cuda-libm (no key; they inlined every function).
   const std::string* libm = find(metadata, "cuda.libm");
-  return "math " + *math + (libm && *libm == "outline" ? " libm outline" : "");
+  if (!libm || *math == "fast") return "math " + *math;
+  return "math " + *math + " libm " + *libm;
 }
 
 bool is_glsl_vs_cuda(const std::string& path_a, const std::string& path_b) {

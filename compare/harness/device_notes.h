@@ -32,7 +32,8 @@ std::string hopper_note(const std::vector<DeviceRun>& runs);
 std::string driver_of(const std::map<std::string, std::string>& metadata);
 
 // "math precise" / "math fmad" / "math fast" for a frame made by the cuda path ("cuda.math" in
-// its metadata: --cuda-math), else empty.
+// its metadata: --cuda-math), with " libm outline" or " libm inline" (--cuda-libm) after
+// precise and fmad where the frame says; else empty.
 std::string cuda_math_mode(const std::map<std::string, std::string>& metadata);
 
 // "runtime" / "constants" for a frame made by a GPU path (its "specialize" metadata: how the

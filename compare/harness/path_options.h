@@ -17,7 +17,7 @@ struct PathOptions {
   // cuda: how floating point is compiled (--cuda-math; --fast-math is `fast`).
   codegen::CudaMath cuda_math = codegen::CudaMath::fmad;
   // cuda: the elementary functions inlined at every call or called out of line (--cuda-libm).
-  codegen::CudaLibm cuda_libm = codegen::CudaLibm::inline_calls;
+  codegen::CudaLibm cuda_libm = codegen::kDefaultCudaLibm;
   bool no_cache = false;    // cuda: bypass the module cache
   std::string arch;         // cuda: override the device's architecture, e.g. sm_90
   std::string gl_workgroup = "8x8";  // glsl-compute: the work-group size, WIDTHxHEIGHT

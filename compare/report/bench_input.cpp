@@ -260,7 +260,7 @@ BenchResult bench_result_from_json(const std::string& text, const std::string& f
     const auto math = codegen::parse_cuda_math(request.text("cuda_math"));
     if (!math) request.fail("cuda_math", "not a cuda math mode (precise, fmad, fast)");
     result.path_options.cuda_math = *math;
-    // Files written before --cuda-libm inlined every function.
+    // Files written before --cuda-libm inlined every function (now outline is the default).
     const auto libm = codegen::parse_cuda_libm(request.text_or("cuda_libm", "inline"));
     if (!libm) request.fail("cuda_libm", "not a cuda libm placement (inline, outline)");
     result.path_options.cuda_libm = *libm;

@@ -108,10 +108,10 @@ TEST(BenchShard, TheFileFormatReadsBackToTheSameFiles) {
   const PathRegistry registry = testing::fake_registry({{"twin", {"Fake twin", {}, false}}});
   BenchSpec spec = small_matrix(registry);
   spec.scenes = {"scenes/poster/torus.toml"};
-  spec.path_options.cuda_libm = codegen::CudaLibm::outline;
+  spec.path_options.cuda_libm = codegen::CudaLibm::inline_calls;  // not the default
   const BenchResult result = run_bench_matrix(spec);
   const BenchResult read = bench_result_from_json(bench_json(result, "d"), "x.json");
-  EXPECT_EQ(read.path_options.cuda_libm, codegen::CudaLibm::outline);
+  EXPECT_EQ(read.path_options.cuda_libm, codegen::CudaLibm::inline_calls);
   EXPECT_EQ(bench_csv(read), bench_csv(result));
   EXPECT_EQ(bench_json(read, "d"), bench_json(result, "d"));
 }
@@ -157,9 +157,9 @@ TEST(BenchShard, SlicesThatDoNotBelongTogetherAreRefused) {
   const BenchSlice other = slice_of(more_frames, 2, 2);
   EXPECT_NE(merge_error({one, other}).find("slice2.json: matrix: a slice of another matrix"),
             std::string::npos);
-  BenchSpec outlined = spec;
-  outlined.path_options.cuda_libm = codegen::CudaLibm::outline;
-  EXPECT_NE(merge_error({one, slice_of(outlined, 2, 2)}).find("a slice of another matrix"),
+  BenchSpec inlined = spec;
+  inlined.path_options.cuda_libm = codegen::CudaLibm::inline_calls;
+  EXPECT_NE(merge_error({one, slice_of(inlined, 2, 2)}).find("a slice of another matrix"),
             std::string::npos)
       << "--cuda-libm is part of the matrix";
   BenchSlice unsliced{"whole.json", run_bench_matrix(spec)};

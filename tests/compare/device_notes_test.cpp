@@ -52,6 +52,11 @@ TEST(DriverText, ComesFromWhatEachPathWroteIntoItsFrame) {
   EXPECT_EQ(cuda_math_mode({{"cuda.math", "fmad"}}), "math fmad");
   EXPECT_EQ(cuda_math_mode({{"cuda.math", "precise"}}), "math precise");
   EXPECT_EQ(cuda_math_mode({{"gl.version", "4.5"}}), "");
+  // --cuda-libm where it matters: not under fast math, not for frames older than the key.
+  EXPECT_EQ(cuda_math_mode({{"cuda.math", "fmad"}, {"cuda.libm", "outline"}}), "math fmad libm outline");
+  EXPECT_EQ(cuda_math_mode({{"cuda.math", "precise"}, {"cuda.libm", "inline"}}),
+            "math precise libm inline");
+  EXPECT_EQ(cuda_math_mode({{"cuda.math", "fast"}, {"cuda.libm", "outline"}}), "math fast");
 }
 
 // A comparison "on an H100", the GPU paths played by the cpu path under their names.

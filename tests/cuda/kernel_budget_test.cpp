@@ -25,11 +25,11 @@ namespace {
 // 2027-01 with NVRTC 13.0: torus 61 / 60 / 54 (precise / fmad / fast), blobby 48 / 48 / 56,
 // three-spheres 38 / 38 / 32; docs/design.md "Kernel specialisation" has the table.
 constexpr int kPosterRegisterBound = 64;
-// Nothing spilled, except blobby in precise and fmad (16 bytes stored since the programs' order
-// keeps few values live, common/expr/schedule.cpp; 68 and 64 before): the stack beyond the split
-// stack's 96 bytes appears only in kernels with precise sin and cos, whose argument reduction
-// keeps a local array for its slow path, and the spills come with it. A ceiling there, so that
-// more fails.
+// Nothing spilled, except blobby in precise and fmad (at most 16 bytes stored, counting the
+// out-of-line functions', since the programs' order keeps few values live,
+// common/expr/schedule.cpp; 68 and 64 before): the stack beyond the split stack's 96 bytes
+// appears only in kernels with precise sin and cos, whose argument reduction keeps a local array
+// for its slow path, and the spills come with it. A ceiling there, so that more fails.
 constexpr int kBlobbyPreciseSpillCeiling = 24;
 // blobby-75's f_dfdt and gradient read each of its 75 exponentials twice; in the graph's order
 // every one stayed live across the rest of f and ptxas used all 255 registers (8 of 64 warps) in
@@ -169,11 +169,12 @@ INSTANTIATE_TEST_SUITE_P(Blocks, KernelBudgetPerBlock,
                            return n;
                          });
 
-// --cuda-libm outline: one out-of-line copy of each precise function instead of one a call site
-// (common/march/core_math.h). blobby's programs call expf 36 times; inlined, each call brings
-// its range reduction and special cases, and the CUBIN is 2.4x larger (measured: 374 against
-// 153 KB at fmad, its .text 97 against 39 KB). Under fast math the option does nothing: the
-// functions are SFU instructions, and NVRTC gets the same options.
+// --cuda-libm outline: one out-of-line copy of each large precise function instead of one a call
+// site (common/march/core_math.h). blobby's programs call sinf, cosf and sincosf 9 times and its
+// range arithmetic more; inlined, each call brings Payne-Hanek's argument reduction, and the
+// CUBIN is 2.4x larger (measured: 374 against 153 KB at fmad, its .text 97 against 39 KB). Under
+// fast math the option does nothing: the functions are SFU instructions, and NVRTC gets the same
+// options.
 TEST(KernelLibm, OutlineKeepsOneCopyOfEachPreciseFunctionAndFastMathIgnoresIt) {
   try {
     const KernelSource source =
@@ -184,6 +185,7 @@ TEST(KernelLibm, OutlineKeepsOneCopyOfEachPreciseFunctionAndFastMathIgnoresIt) {
       options.arch = "sm_90";
       options.math = math;
       options.no_cache = true;
+      options.libm = codegen::CudaLibm::inline_calls;
       const CompiledKernel inlined = compile_kernel(source, options);
       options.libm = codegen::CudaLibm::outline;
       const CompiledKernel outlined = compile_kernel(source, options);
@@ -202,10 +204,36 @@ TEST(KernelLibm, OutlineKeepsOneCopyOfEachPreciseFunctionAndFastMathIgnoresIt) {
       } else {
         EXPECT_TRUE(defines(outlined));
         EXPECT_LT(double(outlined.cubin.size()), 0.6 * double(inlined.cubin.size()));
-        ASSERT_TRUE(outlined.resources);
-        EXPECT_EQ(outlined.resources->spill_store_bytes, 0);
+        ASSERT_TRUE(outlined.resources && inlined.resources);
+        // The spills of the called copies count as the kernel's (kernel_resources.h): no more
+        // than inline's (16 bytes stored either way at fmad, NVRTC 13).
+        EXPECT_LE(outlined.resources->spill_store_bytes, inlined.resources->spill_store_bytes);
       }
     }
+  } catch (const Error& e) {
+    FAIL() << e.format();
+  }
+}
+
+// The small functions stay inline under outline: blobby-75's programs call only expf (75 an
+// evaluation), whose call would cost more than its body, so its kernel stays the inline one but
+// for the shading's one powf (measured: CUBIN 1 500 208 bytes inline, 1 500 848 outline; with
+// expf called out of line too it was 1 029 040, and 1.4x slower on an H100).
+TEST(KernelLibm, OutlineLeavesExpInline) {
+  try {
+    const KernelSource source =
+        generate_kernel_source(cuda_test::plan_of("scenes/heavy/blobby-75.toml"), {});
+    CompileOptions options;
+    options.arch = "sm_90";
+    options.no_cache = true;
+    options.libm = codegen::CudaLibm::inline_calls;
+    const CompiledKernel inlined = compile_kernel(source, options);
+    options.libm = codegen::CudaLibm::outline;
+    const CompiledKernel outlined = compile_kernel(source, options);
+    EXPECT_NE(outlined.options, inlined.options);
+    const double ratio = double(outlined.cubin.size()) / double(inlined.cubin.size());
+    EXPECT_GT(ratio, 0.98) << "the exponentials were called out of line";
+    EXPECT_LT(ratio, 1.02);
   } catch (const Error& e) {
     FAIL() << e.format();
   }

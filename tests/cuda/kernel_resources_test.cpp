@@ -32,6 +32,36 @@ TEST(KernelResources, TheNamedEntryFunctionsLinesAreRead) {
   EXPECT_FALSE(parse_ptxas_log("", "isotrace_render"));
 }
 
+// With --cuda-libm outline the module holds functions the kernel calls; ptxas reports each after
+// the entry (as NVRTC 13.0 printed for torus). Their frames are their own: the kernel keeps its
+// 96 bytes; their spills happen while the kernel runs, so they count as its.
+TEST(KernelResources, CalledFunctionsAddTheirSpillsButNotTheirFrames) {
+  const std::string log =
+      "ptxas info    : 0 bytes gmem\n"
+      "ptxas info    : Compiling entry function 'isotrace_render' for 'sm_90'\n"
+      "ptxas info    : Function properties for isotrace_render\n"
+      "ptxas         .     96 bytes stack frame, 4 bytes spill stores, 4 bytes spill loads\n"
+      "ptxas info    : Used 60 registers, used 0 barriers, 96 bytes cumulative stack size\n"
+      "ptxas info    : Compile time = 56.571 ms\n"
+      "ptxas info    : Function properties for _ZN8isotrace4core8core_powEff\n"
+      "ptxas         .     0 bytes stack frame, 8 bytes spill stores, 12 bytes spill loads\n"
+      "ptxas info    : Function properties for _ZN8isotrace4core8core_sinEf\n"
+      "ptxas         .     40 bytes stack frame, 0 bytes spill stores, 0 bytes spill loads\n";
+  const auto r = parse_ptxas_log(log, "isotrace_render");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->registers, 60);
+  EXPECT_EQ(r->stack_bytes, 96);
+  EXPECT_EQ(r->spill_store_bytes, 12);
+  EXPECT_EQ(r->spill_load_bytes, 16);
+  // Two entries: a function after them is not known to be the kernel's, and is left out.
+  const auto two = parse_ptxas_log(std::string(kLog) + "ptxas info    : Function properties for f\n"
+                                   "ptxas         .     0 bytes stack frame, 8 bytes spill stores, 8 bytes spill loads\n",
+                                   "isotrace_render");
+  ASSERT_TRUE(two);
+  EXPECT_EQ(two->spill_store_bytes, 32);
+  EXPECT_EQ(two->stack_bytes, 96);
+}
+
 TEST(KernelResources, OccupancyOfAnEightByEightBlockOnSm90MatchesTheHandCount) {
   // 80 registers: 2560 a warp, 5120 a block of two warps, 65536 / 5120 = 12 blocks: 24 warps
   // (the figure for the generated kernels).

@@ -41,7 +41,7 @@ TEST(ReadableTables, ReportMarkdownHoldsNoInternalKeyAndReportJsonKeepsThemAll) 
   EXPECT_NE(md.find("| frame surfaces are evaluated in (--frame) | local |"), std::string::npos);
   EXPECT_NE(md.find("| scalar of the march (--precision) | float |"), std::string::npos);
   EXPECT_NE(md.find("| CUDA math mode (--cuda-math) | fmad |"), std::string::npos);
-  EXPECT_NE(md.find("| CUDA elementary functions (--cuda-libm) | inline |"), std::string::npos);
+  EXPECT_NE(md.find("| CUDA elementary functions (--cuda-libm) | outline |"), std::string::npos);
   EXPECT_NE(md.find("A hit is correct within max(0.001, 0.0001 t)"), std::string::npos);
 
   const nlohmann::json j =
