@@ -5,10 +5,10 @@
 # the ones a short `quick` stage cuts off. The log goes to $OUT.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-out="${OUT:-$PWD/gpu-glsl-times-out}"
+out="${OUT:-$PWD/gpu-frametimes-out}"
 mkdir -p "$out"
 source bundle/env.sh
 export ISOTRACE_CACHE_DIR="$(mktemp -d)"
-timeout "${GLSL_TIMES_TIMEOUT:-150}" bundle/bin/isotrace_glsl_gpu_tests \
-  --gtest_filter="${GLSL_TIMES_FILTER:-*GlslFrameTimes*}" >"$out/glsl-times.log" 2>&1
-grep -E '^FRAME-TIME|^\[  (FAILED|PASSED) |tests? from .* ran' "$out/glsl-times.log"
+timeout "${FRAMETIMES_TIMEOUT:-150}" bundle/bin/isotrace_glsl_gpu_tests \
+  --gtest_filter="${FRAMETIMES_FILTER:-*GlslFrameTimes*}" >"$out/frametimes.log" 2>&1
+grep -E '^FRAME-TIME|^\[  (FAILED|PASSED) |tests? from .* ran' "$out/frametimes.log"
