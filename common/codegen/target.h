@@ -48,7 +48,8 @@ const std::vector<std::string>& cuda_math_names();
 
 // Where the cuda path's large elementary functions (sin, cos, tan, sincos, pow, atan2) live in
 // the kernel (--cuda-libm; common/march/core_math.h):
-//   inline   NVRTC inlines each precise function at every call, slow path and all (its default)
+//   inline   NVRTC inlines each precise function at every call, slow path and all (NVRTC's own
+//            placement)
 //   outline  one out-of-line copy of each, called from every site: a kernel of many calls stays
 //            small enough for the instruction caches, at the price of a call and its registers.
 //            The small ones (exp, log, atan, asin, acos) stay inline.

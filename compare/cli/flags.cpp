@@ -103,9 +103,10 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
   cmd.add_option_function<std::string>(
          "--cuda-libm",
          [&options](const std::string& text) { options.cuda_libm = *codegen::parse_cuda_libm(text); },
-         "cuda: precise sin, cos, exp, log, pow, ... inlined at every call (inline) or one "
-         "out-of-line copy each (outline: a smaller kernel, for scenes of many calls); no "
-         "effect under fast math; default " +
+         "cuda: the large precise functions (sin, cos, tan, pow, atan2) as one out-of-line copy "
+         "each (outline: a smaller kernel) or inlined at every call as NVRTC does (inline); "
+         "exp, log, atan, asin, acos are inlined either way; no effect under fast math; "
+         "default " +
              std::string(codegen::name_of(options.cuda_libm)))
       ->check(CLI::IsMember(codegen::cuda_libm_names()));
   cmd.add_flag_callback(
