@@ -30,10 +30,10 @@ bool is_leaf(const Instr& in) {
 }
 
 // The distinct operands of an instruction (v * v reads v once).
-std::vector<int> operands_of(const Instr& in) {
-  std::vector<int> ops;
-  if (in.a >= 0) ops.push_back(in.a);
-  if (in.b >= 0 && in.b != in.a) ops.push_back(in.b);
+std::vector<std::size_t> operands_of(const Instr& in) {
+  std::vector<std::size_t> ops;
+  if (in.a >= 0) ops.push_back(std::size_t(in.a));
+  if (in.b >= 0 && in.b != in.a) ops.push_back(std::size_t(in.b));
   return ops;
 }
 
@@ -41,77 +41,74 @@ std::vector<int> operands_of(const Instr& in) {
 
 Program schedule_for_registers(const Program& program) {
   const std::vector<Instr>& code = program.code;
-  const int n = static_cast<int>(code.size());
-  // users[j]: the instructions that read j (each once); remaining[j]: those not yet placed.
-  std::vector<std::vector<int>> users(static_cast<std::size_t>(n));
-  std::vector<int> waiting(static_cast<std::size_t>(n), 0);  // operands not yet placed
-  for (int i = 0; i < n; ++i)
-    for (int j : operands_of(code[static_cast<std::size_t>(i)])) {
-      users[static_cast<std::size_t>(j)].push_back(i);
-      ++waiting[static_cast<std::size_t>(i)];
+  const std::size_t n = code.size();
+  // users[j]: the instructions that read j (each once); remaining[j]: how many of them are not
+  // placed yet; waiting[i]: how many of i's operands are not placed yet.
+  std::vector<std::vector<std::size_t>> users(n);
+  std::vector<int> waiting(n, 0), remaining(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j : operands_of(code[i])) {
+      users[j].push_back(i);
+      ++waiting[i];
+      ++remaining[j];
     }
-  std::vector<int> remaining(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) remaining[static_cast<std::size_t>(j)] = static_cast<int>(users[static_cast<std::size_t>(j)].size());
-  std::vector<char> is_output(static_cast<std::size_t>(n), 0);
-  for (int o : program.outputs) is_output[static_cast<std::size_t>(o)] = 1;
+  std::vector<char> is_output(n, 0), placed(n, 0);
+  for (int o : program.outputs) is_output[std::size_t(o)] = 1;
 
-  // Operands whose last unplaced use instruction i is: the registers placing it frees.
-  const auto kills = [&](int i) {
+  // Operands whose last unplaced reader instruction i is: the registers placing it frees.
+  const auto kills = [&](std::size_t i) {
     int k = 0;
-    for (int j : operands_of(code[static_cast<std::size_t>(i)]))
-      k += !is_leaf(code[static_cast<std::size_t>(j)]) && !is_output[static_cast<std::size_t>(j)] &&
-           remaining[static_cast<std::size_t>(j)] == 1;
+    for (std::size_t j : operands_of(code[i]))
+      k += !is_leaf(code[j]) && !is_output[j] && remaining[j] == 1;
     return k;
   };
   // Largest kills first, then the latest made ready, then the lowest index.
-  using Entry = std::tuple<int, int, int>;  // kills, ready stamp, -index
+  using Entry = std::tuple<int, int, long>;  // kills, ready stamp, -index
   std::priority_queue<Entry> ready;
+  const auto enqueue = [&](std::size_t i, int stamp) { ready.emplace(kills(i), stamp, -long(i)); };
   int stamp = 0;
-  std::vector<int> order;
-  order.reserve(static_cast<std::size_t>(n));
-  std::vector<char> placed(static_cast<std::size_t>(n), 0);
-  // Places i; `push` puts the users it makes ready on the queue (the leaves' users are queued
-  // together afterwards, so that the source's order breaks their ties).
-  const auto place = [&](int i, bool push) {
-    placed[static_cast<std::size_t>(i)] = 1;
+  std::vector<std::size_t> order;
+  order.reserve(n);
+  // Places i; `push` queues the users it makes ready (the leaves' users are queued together
+  // afterwards, so that the source's order breaks their ties).
+  const auto place = [&](std::size_t i, bool push) {
+    placed[i] = 1;
     order.push_back(i);
-    for (int j : operands_of(code[static_cast<std::size_t>(i)])) {
-      // The one use left of j now frees it: that user's priority rises, if it is ready.
-      if (--remaining[static_cast<std::size_t>(j)] == 1)
-        for (int u : users[static_cast<std::size_t>(j)])
-          if (!placed[static_cast<std::size_t>(u)] && waiting[static_cast<std::size_t>(u)] == 0)
-            ready.emplace(kills(u), ++stamp, -u);
+    for (std::size_t j : operands_of(code[i])) {
+      // The one reader left of j now frees it: that reader's priority rises, if it is ready.
+      if (--remaining[j] == 1)
+        for (std::size_t u : users[j])
+          if (!placed[u] && waiting[u] == 0) enqueue(u, ++stamp);
     }
     ++stamp;
-    for (int u : users[static_cast<std::size_t>(i)])
-      if (--waiting[static_cast<std::size_t>(u)] == 0 && push) ready.emplace(kills(u), stamp, -u);
+    for (std::size_t u : users[i])
+      if (--waiting[u] == 0 && push) enqueue(u, stamp);
   };
-  for (int i = 0; i < n; ++i)
-    if (is_leaf(code[static_cast<std::size_t>(i)])) place(i, false);
-  for (int i = 0; i < n; ++i)
-    if (!placed[static_cast<std::size_t>(i)] && waiting[static_cast<std::size_t>(i)] == 0)
-      ready.emplace(kills(i), 0, -i);
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_leaf(code[i])) place(i, false);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!placed[i] && waiting[i] == 0) enqueue(i, 0);
   while (!ready.empty()) {
     const auto [k, s, neg_i] = ready.top();
     ready.pop();
-    const int i = -neg_i;
-    // A stale entry: placed already, or pushed again since with a higher priority.
-    if (placed[static_cast<std::size_t>(i)] || k != kills(i)) continue;
+    const std::size_t i = std::size_t(-neg_i);
+    // A stale entry: placed already, or queued again since with a higher priority.
+    if (placed[i] || k != kills(i)) continue;
     place(i, true);
   }
 
   // The program in that order, operands and outputs renumbered.
-  std::vector<int> slot(static_cast<std::size_t>(n), -1);
+  std::vector<int> slot(n, -1);
   Program out;
-  out.code.reserve(code.size());
-  for (int i : order) {
-    Instr in = code[static_cast<std::size_t>(i)];
-    if (in.a >= 0) in.a = slot[static_cast<std::size_t>(in.a)];
-    if (in.b >= 0) in.b = slot[static_cast<std::size_t>(in.b)];
-    slot[static_cast<std::size_t>(i)] = static_cast<int>(out.code.size());
+  out.code.reserve(n);
+  for (std::size_t i : order) {
+    Instr in = code[i];
+    if (in.a >= 0) in.a = slot[std::size_t(in.a)];
+    if (in.b >= 0) in.b = slot[std::size_t(in.b)];
+    slot[i] = int(out.code.size());
     out.code.push_back(in);
   }
-  for (int o : program.outputs) out.outputs.push_back(slot[static_cast<std::size_t>(o)]);
+  for (int o : program.outputs) out.outputs.push_back(slot[std::size_t(o)]);
   out.output_names = program.output_names;
   return out;
 }
@@ -121,8 +118,8 @@ int max_live_values(const Program& program) {
   const std::size_t n = code.size();
   std::vector<std::size_t> last_use(n, 0);
   for (std::size_t i = 0; i < n; ++i)
-    for (int j : operands_of(code[i])) last_use[static_cast<std::size_t>(j)] = i;
-  for (int o : program.outputs) last_use[static_cast<std::size_t>(o)] = n;
+    for (std::size_t j : operands_of(code[i])) last_use[j] = i;
+  for (int o : program.outputs) last_use[std::size_t(o)] = n;
   // ends[i]: values whose last use is instruction i (they die once it has read them).
   std::vector<int> ends(n + 1, 0);
   int live = 0, most = 0;
