@@ -106,6 +106,21 @@ std::string type_name_in(const Dialect& d, const DataType& t) {
   return "?";
 }
 
+// One member's declaration in `d`: "TYPE NAME;" or "TYPE NAME[N];" for an array.
+std::string member_in(const Dialect& d, const DataField& f) {
+  // Appended, not concatenated: GCC 12's -Wrestrict misreads an inlined operator+ chain here.
+  std::string s = type_name_in(d, *f.type);
+  s += ' ';
+  s += f.name;
+  if (f.type->kind == DataType::Kind::array) {
+    s += '[';
+    s += std::to_string(f.type->count);
+    s += ']';
+  }
+  s += ';';
+  return s;
+}
+
 // Record declarations in `d`, each after the records it holds; `done` names those declared.
 void declare_records_in(const Dialect& d, const DataType& t, std::set<std::string>& done,
                         std::string& out) {
@@ -116,10 +131,7 @@ void declare_records_in(const Dialect& d, const DataType& t, std::set<std::strin
   done.insert(t.name);
   out += "struct " + type_name_in(d, t) + " {\n";
   for (const DataField& f : t.fields) {
-    out += "  " + type_name_in(d, *f.type) + " " + f.name;
-    if (f.type->kind == DataType::Kind::array)
-      out.append("[").append(std::to_string(f.type->count)).append("]");
-    out += ";";
+    out += "  " + member_in(d, f);
     if (!f.comment.empty()) out += "  // " + f.comment;
     out += "\n";
   }
@@ -605,6 +617,10 @@ class Printer {
 
 std::string glsl_type_name(const DataType& t, Precision precision) {
   return type_name_in(glsl_dialect(precision), t);
+}
+
+std::string glsl_member(const DataField& f, Precision precision) {
+  return member_in(glsl_dialect(precision), f);
 }
 
 void glsl_declare_records(const DataType& t, Precision precision, std::set<std::string>& done,

@@ -100,10 +100,12 @@ GpuProgram describe_program(const Plan& plan, const ProgramOptions& options);
 ProgramText print_program(const GpuProgram& program);
 
 // The GLSL that print_program writes for data types of `precision` (every real of the type in
-// that precision): a type's name, and the declarations of the records `t` holds (itself
-// included), each after those it holds, skipping those named in `done` and adding the rest. For
-// code that declares blocks of its own in the product's words (tests/glsl/std140_probe.h).
+// that precision): a type's name, a member's declaration ("TYPE NAME[N];"), and the
+// declarations of the records `t` holds (itself included), each after those it holds, skipping
+// those named in `done` and adding the rest. For code that declares blocks of its own in the
+// product's words (tests/glsl/std140_probe.h).
 std::string glsl_type_name(const DataType& t, Precision precision);
+std::string glsl_member(const DataField& f, Precision precision);
 void glsl_declare_records(const DataType& t, Precision precision, std::set<std::string>& done,
                           std::string& out);
 

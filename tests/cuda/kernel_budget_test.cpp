@@ -81,8 +81,9 @@ TEST_P(KernelBudget, RegistersAndSpillsForSm90) {
                 c.scene.c_str(), std::string(codegen::name_of(c.math)).c_str(), r.registers,
                 r.stack_bytes, r.spill_store_bytes, r.spill_load_bytes, r.active_warps,
                 r.max_warps, r.limited_by.c_str());
-    if (c.scene.find("blobby-75") != std::string::npos && c.math != codegen::CudaMath::fast)
+    if (c.scene.find("blobby-75") != std::string::npos && c.math != codegen::CudaMath::fast) {
       EXPECT_LE(r.registers, kBlobby75PreciseRegisterCeiling);
+    }
     if (!c.poster) return;  // the other heavy scenes are measured, not bounded
     EXPECT_LE(r.registers, kPosterRegisterBound);
     const bool trig_slow_path =

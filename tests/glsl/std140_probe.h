@@ -80,21 +80,6 @@ inline codegen::Precision precision_of(const std::vector<codegen::LeafOffset>& l
   return f64 ? codegen::Precision::f64 : codegen::Precision::f32;
 }
 
-// A member of the block, declared in the printer's words.
-inline std::string member(const codegen::DataField& f, codegen::Precision precision) {
-  // Appended, not concatenated: GCC 12's -Wrestrict misreads the inlined operator+ here.
-  std::string s = codegen::glsl_type_name(*f.type, precision);
-  s += ' ';
-  s += f.name;
-  if (f.type->kind == codegen::DataType::Kind::array) {
-    s += '[';
-    s += std::to_string(f.type->count);
-    s += ']';
-  }
-  s += ';';
-  return s;
-}
-
 // The block's value: leaf i's component c is 1000 + 4 i + c (exact in float and double).
 inline codegen::DataValue numbered(const codegen::DataType& t, int& leaf) {
   using K = codegen::DataType::Kind;
@@ -139,7 +124,7 @@ inline ProbeResult probe_std140_block(const codegen::DataType& block,
   src += "layout(std140, binding = 0) uniform Probe {";
   for (const codegen::DataField& f : block.fields) {
     src += ' ';
-    src += member(f, precision);
+    src += codegen::glsl_member(f, precision);
   }
   src += " };\nlayout(std430, binding = 1) buffer Out { double o[]; };\nvoid main() {\n";
   std::vector<std::pair<size_t, int>> slots;  // (leaf, component) of each output
