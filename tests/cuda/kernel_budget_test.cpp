@@ -47,16 +47,23 @@ void PrintTo(const Case& c, std::ostream* os) {
   *os << c.scene << " " << codegen::name_of(c.math);
 }
 
+// NVRTC's options for sm_90 in `math` and `libm`, never from or into the module cache.
+CompileOptions sm90_options(codegen::CudaMath math,
+                            codegen::CudaLibm libm = codegen::kDefaultCudaLibm) {
+  CompileOptions options;
+  options.arch = "sm_90";
+  options.math = math;
+  options.libm = libm;
+  options.no_cache = true;
+  return options;
+}
+
 // The scene's kernel compiled for sm_90 in `math` for `kernel`'s block, with ptxas's report and
 // the occupancy of that block; nullopt, with the reason in `why`, when ptxas said nothing.
 std::optional<KernelResources> resources_on_sm90(const std::string& scene, codegen::CudaMath math,
                                                  const KernelOptions& kernel, std::string& why) {
-  CompileOptions options;
-  options.arch = "sm_90";
-  options.math = math;
-  options.no_cache = true;
   const CompiledKernel k =
-      compile_kernel(generate_kernel_source(cuda_test::plan_of(scene), kernel), options);
+      compile_kernel(generate_kernel_source(cuda_test::plan_of(scene), kernel), sm90_options(math));
   std::optional<KernelResources> r = k.resources;
   if (!r) {
     why = "no ptxas report in NVRTC's log:\n" + k.log;
@@ -182,14 +189,10 @@ TEST(KernelLibm, OutlineKeepsOneCopyOfEachPreciseFunctionAndFastMathIgnoresIt) {
         generate_kernel_source(cuda_test::plan_of("scenes/poster/blobby.toml"), {});
     for (const codegen::CudaMath math :
          {codegen::CudaMath::precise, codegen::CudaMath::fmad, codegen::CudaMath::fast}) {
-      CompileOptions options;
-      options.arch = "sm_90";
-      options.math = math;
-      options.no_cache = true;
-      options.libm = codegen::CudaLibm::inline_calls;
-      const CompiledKernel inlined = compile_kernel(source, options);
-      options.libm = codegen::CudaLibm::outline;
-      const CompiledKernel outlined = compile_kernel(source, options);
+      const CompiledKernel inlined =
+          compile_kernel(source, sm90_options(math, codegen::CudaLibm::inline_calls));
+      const CompiledKernel outlined =
+          compile_kernel(source, sm90_options(math, codegen::CudaLibm::outline));
       const auto defines = [](const CompiledKernel& k) {
         for (const std::string& o : k.options)
           if (o == "-DISOTRACE_OUTLINE_LIBM") return true;
@@ -224,13 +227,11 @@ TEST(KernelLibm, OutlineLeavesExpInline) {
   try {
     const KernelSource source =
         generate_kernel_source(cuda_test::plan_of("scenes/heavy/blobby-75.toml"), {});
-    CompileOptions options;
-    options.arch = "sm_90";
-    options.no_cache = true;
-    options.libm = codegen::CudaLibm::inline_calls;
-    const CompiledKernel inlined = compile_kernel(source, options);
-    options.libm = codegen::CudaLibm::outline;
-    const CompiledKernel outlined = compile_kernel(source, options);
+    const codegen::CudaMath fmad = codegen::CudaMath::fmad;
+    const CompiledKernel inlined =
+        compile_kernel(source, sm90_options(fmad, codegen::CudaLibm::inline_calls));
+    const CompiledKernel outlined =
+        compile_kernel(source, sm90_options(fmad, codegen::CudaLibm::outline));
     EXPECT_NE(outlined.options, inlined.options);
     const double ratio = double(outlined.cubin.size()) / double(inlined.cubin.size());
     EXPECT_GT(ratio, 0.98) << "the exponentials were called out of line";
