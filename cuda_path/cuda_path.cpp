@@ -101,10 +101,18 @@ CompileOptions compile_options(const CudaOptions& options, const std::string& ar
   c.arch = arch;
   c.math = options.math;
   c.libm = options.libm;
+  c.min_blocks = min_blocks_for(options.occupancy_warps, options.block_x, options.block_y);
   c.line_info = options.line_info;
   c.no_cache = options.no_cache;
   c.cache_dir = options.cache_dir;
   return c;
+}
+
+int min_blocks_for(int warps, int block_x, int block_y) {
+  if (warps <= 0) return 0;
+  const int threads = std::max(1, block_x * block_y);
+  const int block_warps = (threads + 31) / 32;
+  return (warps + block_warps - 1) / block_warps;
 }
 
 KernelOptions kernel_options(const CudaOptions& options) {
@@ -130,6 +138,11 @@ CudaOptions checked(CudaOptions o) {
                     std::to_string(o.block_y) + " threads; expected WIDTHxHEIGHT, each at least 1, "
                     "at most 1024 threads",
                 {}, "--cuda-block");
+  if (o.occupancy_warps < 0 || o.occupancy_warps > codegen::kMaxCudaOccupancyWarps)
+    throw Error("cuda: an occupancy of " + std::to_string(o.occupancy_warps) +
+                    " warps an SM; expected 0 (ptxas decides) to " +
+                    std::to_string(codegen::kMaxCudaOccupancyWarps),
+                {}, "--cuda-occupancy");
   return o;
 }
 
@@ -260,6 +273,7 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   result.frame.metadata["cuda.arch"] = last_compile_.arch;
   result.frame.metadata["cuda.math"] = std::string(codegen::name_of(options_.math));
   result.frame.metadata["cuda.libm"] = std::string(codegen::name_of(options_.libm));
+  result.frame.metadata["cuda.occupancy"] = std::to_string(options_.occupancy_warps);
   result.frame.metadata["precision"] = std::string(codegen::name_of(options_.precision));
   result.frame.metadata["specialize"] = std::string(codegen::name_of(options_.specialize));
   result.frame.metadata["channels"] = std::string(name_of(options_.channels));

@@ -23,6 +23,10 @@ struct DeviceFrame;
 struct CudaOptions {
   codegen::CudaMath math = codegen::CudaMath::fmad;  // --cuda-math (common/codegen/target.h)
   codegen::CudaLibm libm = codegen::kDefaultCudaLibm;  // --cuda-libm (the same)
+  // --cuda-occupancy: the warps an SM should hold at least. The kernel asks ptxas for enough
+  // resident blocks of its block (min_blocks_for) and ptxas caps its registers to fit; 0 leaves
+  // the registers to ptxas. At most codegen::kMaxCudaOccupancyWarps.
+  int occupancy_warps = 0;
   bool no_cache = false;   // compile afresh, and store nothing
   std::string arch;        // e.g. "sm_90"; empty: the device's own compute capability
   bool line_info = true;   // -lineinfo, for compute-sanitizer and profilers
@@ -93,6 +97,10 @@ class CudaPath : public Path {
 
 // CompileOptions for `options` and architecture `arch`.
 CompileOptions compile_options(const CudaOptions& options, const std::string& arch);
+
+// The resident blocks of a block_x x block_y block that hold `warps` warps, rounded up to whole
+// blocks: the second argument of the kernel's __launch_bounds__; 0 for warps 0.
+int min_blocks_for(int warps, int block_x, int block_y);
 // The kernel `options` generate (specialisation, precision, channels, block).
 KernelOptions kernel_options(const CudaOptions& options);
 

@@ -10,6 +10,8 @@
 # and refiner:
 #   base    fmad, fast and glsl-compute on the base bundle (which inlined every function)
 #   new     fmad (outline, the default), fmad with --cuda-libm inline, fast and glsl-compute
+#   occ     --cuda-occupancy (docs/design.md "Occupancy"): blobby-75 at 16 and 24 warps an SM
+#           (168 registers hold 12), every scene at 48, in fmad and fast
 # Prints per scene the median GPU ms of each, the registers and warps of each cuda kernel and
 # the share of the floor; CSVs and logs go to $OUT/codegen.tgz.
 set -uo pipefail
@@ -26,20 +28,27 @@ fi
 frames="${GPU_CODEGEN_FRAMES:-20}"
 read -r -a scenes <<<"${GPU_CODEGEN_SCENES:-scenes/poster/three-spheres.toml scenes/poster/torus.toml scenes/poster/blobby.toml scenes/heavy/chmutov-50.toml scenes/heavy/ripples-8.toml scenes/heavy/blobby-75.toml}"
 export ISOTRACE_CACHE_DIR="$(mktemp -d)"
-bench() {  # $1 name, $2 the isotrace, then bench arguments
+bench() {  # $1 name, $2 the isotrace, then bench arguments; the scenes are bench_scenes'
   local name=$1 iso=$2
   shift 2
   [[ -x "$iso" ]] || { echo "$name: no $iso" >"$res/$name.log"; return; }
-  timeout "${GPU_CODEGEN_TIMEOUT:-90}" "$iso" bench "${scenes[@]}" --no-accuracy --baseline cuda \
+  timeout "${GPU_CODEGEN_TIMEOUT:-90}" "$iso" bench "${bench_scenes[@]}" --no-accuracy --baseline cuda \
     --warmup 5 --frames "$frames" --quiet --sizes 1920x1080 --channels display \
     -o "$res/$name" "$@" >"$res/$name.log" 2>&1 || tail -n 5 "$res/$name.log"
   tar czf "$out/codegen.tgz" -C "$res" .  # what was measured survives a lease that runs out
 }
 base="$base_dir/bundle/isotrace"
 new=bundle/isotrace
+bench_scenes=("${scenes[@]}")
 bench new-fmad "$new" --paths cuda,glsl-compute
 bench new-inline "$new" --paths cuda --cuda-libm inline
 bench new-fast "$new" --paths cuda --cuda-math fast
+for math in fmad fast; do
+  bench_scenes=(scenes/heavy/blobby-75.toml)
+  for warps in 16 24; do bench "occ$warps-$math" "$new" --paths cuda --cuda-math $math --cuda-occupancy $warps; done
+  bench_scenes=("${scenes[@]}")
+  bench "occ48-$math" "$new" --paths cuda --cuda-math $math --cuda-occupancy 48
+done
 bench base-fmad "$base" --paths cuda,glsl-compute
 bench base-fast "$base" --paths cuda --cuda-math fast
 python3 - "$res" <<'PY' | tee "$res/table.txt"
@@ -49,8 +58,9 @@ cols = [("base-fmad", "cuda", "base fmad"), ("new-fmad", "cuda", "fmad (outline)
         ("new-inline", "cuda", "fmad inline"), ("base-fast", "cuda", "base fast"),
         ("new-fast", "cuda", "fast"), ("base-fmad", "glsl-compute", "base gc"),
         ("new-fmad", "glsl-compute", "gc")]
+occupancy = [(f"occ{w}-{m}", "cuda", f"{m} occ {w}") for m in ("fmad", "fast") for w in (16, 24, 48)]
 cells = {}
-for name, path, label in cols:
+for name, path, label in cols + occupancy:
     try:
         for r in csv.DictReader(open(res / f"{name}.csv")):
             if r["path"] == path:
@@ -60,23 +70,29 @@ for name, path, label in cols:
 scenes = sorted({s for s, _ in cells})
 if not scenes:
     sys.exit("no codegen CSV: no bench finished (see the logs)")
+def table(columns):
+    print("| scene | floor ms | " + " | ".join(l for _, _, l in columns) + " |")
+    print("| --- | ---: | " + " | ".join("---:" for _ in columns) + " |")
+    for s in scenes:
+        floor = next((r.get("floor_ms", "") for (sc, _), r in cells.items() if sc == s), "")
+        out = []
+        for _, path, label in columns:
+            r = cells.get((s, label))
+            if not r or not r.get("gpu_p50_ms"):
+                out.append("-" if not r else "err")
+                continue
+            text = f'{float(r["gpu_p50_ms"]):.4g}'
+            if r.get("registers"):
+                text += f' ({r["registers"]} / {r.get("occupancy", "?")})'
+            if r.get("spill_bytes", "0") not in ("", "0"):
+                text += f' spills {r["spill_bytes"]}'
+            if r.get("percent_of_floor"):
+                text += f'; {float(r["percent_of_floor"]):.0f} %'
+            out.append(text)
+        print(f"| {s} | {floor} | " + " | ".join(out) + " |")
 print("GPU p50 ms (registers / warps of 64; % of floor), 1920x1080 display")
-print("| scene | floor ms | " + " | ".join(l for _, _, l in cols) + " |")
-print("| --- | ---: | " + " | ".join("---:" for _ in cols) + " |")
-for s in scenes:
-    floor = next((r.get("floor_ms", "") for (sc, _), r in cells.items() if sc == s), "")
-    out = []
-    for _, path, label in cols:
-        r = cells.get((s, label))
-        if not r or not r.get("gpu_p50_ms"):
-            out.append("-" if not r else "err")
-            continue
-        text = f'{float(r["gpu_p50_ms"]):.4g}'
-        if r.get("registers"):
-            text += f' ({r["registers"]} / {r.get("occupancy", "?")})'
-        if r.get("percent_of_floor"):
-            text += f'; {float(r["percent_of_floor"]):.0f} %'
-        out.append(text)
-    print(f"| {s} | {floor} | " + " | ".join(out) + " |")
+table(cols)
+print("\n--cuda-occupancy: the same, each kernel asked for that many warps an SM")
+table([c for c in cols if c[2] in ("fmad (outline)", "fast")] + occupancy)
 PY
 tar czf "$out/codegen.tgz" -C "$res" .

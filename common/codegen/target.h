@@ -62,6 +62,11 @@ std::string_view name_of(CudaLibm l);  // "inline", "outline"
 std::optional<CudaLibm> parse_cuda_libm(std::string_view name);
 const std::vector<std::string>& cuda_libm_names();
 
+// --cuda-occupancy's bound: the most warps an SM holds on any architecture the cuda path
+// targets (sm_80, sm_90: 64); the resident blocks the kernel asks for are rounded up from it
+// (cuda_path.h, min_blocks_for).
+inline constexpr int kMaxCudaOccupancyWarps = 64;
+
 // The scalar a path marches in (--precision): float, or double. The cpu path has both (the
 // core is a template over the scalar); the cuda dialect prints either, with the core
 // instantiated in it; the GLSL dialect prints either, with what GLSL lacks in double (its

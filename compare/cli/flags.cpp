@@ -109,6 +109,14 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
          "default " +
              std::string(codegen::name_of(options.cuda_libm)))
       ->check(CLI::IsMember(codegen::cuda_libm_names()));
+  cmd.add_option("--cuda-occupancy", options.cuda_occupancy,
+                 "cuda: the warps an SM should hold at least (1 to " +
+                     std::to_string(codegen::kMaxCudaOccupancyWarps) +
+                     "): the kernel asks for "
+                 "enough resident blocks and ptxas caps its registers to fit, spilling if it "
+                 "must; 0 leaves the registers to ptxas; default " +
+                     std::to_string(options.cuda_occupancy))
+      ->check(CLI::Range(0, codegen::kMaxCudaOccupancyWarps));
   cmd.add_flag_callback(
          "--fast-math", [&options]() { options.cuda_math = codegen::CudaMath::fast; },
          "cuda: the same as --cuda-math fast")

@@ -139,7 +139,10 @@ std::string matrix_key_of(const BenchSpec& spec, const std::vector<Cell>& cells,
   text += "baseline " + spec.baseline + "\nframes " + std::to_string(spec.request.warmup) + " " +
           std::to_string(spec.request.frames) + "\ngl " + o.gl + " " + o.gl_workgroup +
           "\ncuda " + std::string(codegen::name_of(o.cuda_math)) + " " + o.arch + " " +
-          o.cuda_block + " libm " + std::string(codegen::name_of(o.cuda_libm)) + "\nprecision " +
+          o.cuda_block + " libm " + std::string(codegen::name_of(o.cuda_libm)) +
+          // Only when asked for, so that the keys of runs without it stay what they were.
+          (o.cuda_occupancy > 0 ? " occupancy " + std::to_string(o.cuda_occupancy) : "") +
+          "\nprecision " +
           std::string(codegen::name_of(o.precision)) + "\nframe " + spec.frame + "\nspecialize " +
           std::string(codegen::name_of(o.specialize)) + "\nchannels " +
           std::string(name_of(o.channels)) + "\naccuracy " +

@@ -91,8 +91,12 @@ std::string cuda_math_mode(const std::map<std::string, std::string>& metadata) {
   // The libm placement where it matters: not under fast math, whose functions are intrinsics,
   // nor in frames of runs older than --cuda-libm (no key; they inlined every function).
   const std::string* libm = find(metadata, "cuda.libm");
-  if (!libm || *math == "fast") return "math " + *math;
-  return "math " + *math + " libm " + *libm;
+  std::string mode = "math " + *math;
+  if (libm && *math != "fast") mode += " libm " + *libm;
+  // The occupancy asked for, where one was (--cuda-occupancy; "0" leaves ptxas to choose).
+  const std::string* occupancy = find(metadata, "cuda.occupancy");
+  if (occupancy && *occupancy != "0") mode += " occupancy " + *occupancy;
+  return mode;
 }
 
 bool is_glsl_vs_cuda(const std::string& path_a, const std::string& path_b) {

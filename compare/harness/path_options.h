@@ -18,6 +18,9 @@ struct PathOptions {
   codegen::CudaMath cuda_math = codegen::CudaMath::fmad;
   // cuda: the elementary functions inlined at every call or called out of line (--cuda-libm).
   codegen::CudaLibm cuda_libm = codegen::kDefaultCudaLibm;
+  // cuda: the warps an SM should hold at least, ptxas capping the registers to fit
+  // (--cuda-occupancy); 0: ptxas decides.
+  int cuda_occupancy = 0;
   bool no_cache = false;    // cuda: bypass the module cache
   std::string arch;         // cuda: override the device's architecture, e.g. sm_90
   std::string gl_workgroup = "8x8";  // glsl-compute: the work-group size, WIDTHxHEIGHT
@@ -34,6 +37,11 @@ struct PathOptions {
   // One set for every path of a run, so that a comparison compares like with like.
   ChannelSet channels = ChannelSet::full;
 };
+
+// --cuda-occupancy as a report says it: "16 warps an SM", or "ptxas's choice" for 0.
+inline std::string cuda_occupancy_text(int warps) {
+  return warps > 0 ? std::to_string(warps) + " warps an SM" : "ptxas's choice";
+}
 
 // The cuda thread block of `options` ({width, height}); an isotrace::Error naming --cuda-block
 // unless it is WIDTHxHEIGHT with at most 1024 threads (parse_group_size).

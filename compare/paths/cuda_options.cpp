@@ -11,6 +11,7 @@ cuda::CudaOptions cuda_options_of(const PathOptions& options) {
   cuda::CudaOptions o;
   o.math = options.cuda_math;
   o.libm = options.cuda_libm;
+  o.occupancy_warps = options.cuda_occupancy;
   o.no_cache = options.no_cache;
   o.arch = options.arch;
   o.specialize = options.specialize;

@@ -264,6 +264,13 @@ BenchResult bench_result_from_json(const std::string& text, const std::string& f
     const auto libm = codegen::parse_cuda_libm(request.text_or("cuda_libm", "inline"));
     if (!libm) request.fail("cuda_libm", "not a cuda libm placement (inline, outline)");
     result.path_options.cuda_libm = *libm;
+    // Files written before --cuda-occupancy left the registers to ptxas.
+    result.path_options.cuda_occupancy =
+        request.has("cuda_occupancy") ? request.whole<int>("cuda_occupancy") : 0;
+    if (result.path_options.cuda_occupancy < 0 ||
+        result.path_options.cuda_occupancy > codegen::kMaxCudaOccupancyWarps)
+      request.fail("cuda_occupancy", "not a number of warps from 0 to " +
+                                         std::to_string(codegen::kMaxCudaOccupancyWarps));
     const auto precision = codegen::parse_precision(request.text("precision"));
     if (!precision) request.fail("precision", "not a precision (float, double)");
     result.path_options.precision = *precision;

@@ -273,6 +273,7 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
         {"gl", result.path_options.gl},
         {"cuda_math", codegen::name_of(result.path_options.cuda_math)},
         {"cuda_libm", codegen::name_of(result.path_options.cuda_libm)},
+        {"cuda_occupancy", result.path_options.cuda_occupancy},
         {"precision", codegen::name_of(result.path_options.precision)},
         {"arch", result.path_options.arch},
         {"gl_workgroup", result.path_options.gl_workgroup},

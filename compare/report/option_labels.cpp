@@ -32,6 +32,7 @@ std::string option_label(const std::string& key) {
       {"gl", "GL context (--gl)"},
       {"cuda_math", "CUDA math mode (--cuda-math)"},
       {"cuda_libm", "CUDA elementary functions (--cuda-libm)"},
+      {"cuda_occupancy", "CUDA warps an SM at least (--cuda-occupancy)"},
       {"specialize", "GPU program specialisation (--specialize)"},
       {"channels", "channels every path wrote (--channels)"},
       {"gl_workgroup", "glsl-compute work group (--gl-workgroup)"},

@@ -75,6 +75,7 @@ std::string report_json(const Comparison& c, const ReportFiles& files, const std
         {"gl", c.path_options.gl},
         {"cuda_math", codegen::name_of(c.path_options.cuda_math)},
         {"cuda_libm", codegen::name_of(c.path_options.cuda_libm)},
+        {"cuda_occupancy", c.path_options.cuda_occupancy},
         {"precision", codegen::name_of(c.path_options.precision)},
         {"no_cache", c.path_options.no_cache},
         {"arch", c.path_options.arch},

@@ -203,6 +203,7 @@ void options_table(const Comparison& c, std::ostream& md) {
   t.add({option_label("gl"), c.path_options.gl});
   t.add({option_label("cuda_math"), std::string(codegen::name_of(c.path_options.cuda_math))});
   t.add({option_label("cuda_libm"), std::string(codegen::name_of(c.path_options.cuda_libm))});
+  t.add({option_label("cuda_occupancy"), cuda_occupancy_text(c.path_options.cuda_occupancy)});
   t.add({option_label("precision"), std::string(codegen::name_of(c.path_options.precision))});
   t.add({option_label("specialize"), std::string(codegen::name_of(c.path_options.specialize))});
   t.add({option_label("channels"), std::string(name_of(c.path_options.channels))});

@@ -2,11 +2,11 @@
 
 #ifdef ISOTRACE_HAVE_CUDA
 
-#include <tuple>
 #include <utility>
 
 #include "common/error.h"
 #include "common/path_ids.h"
+#include "compare/paths/cuda_options.h"
 #include "cuda_path/cuda_path.h"
 #include "cuda_path/gl_interop.h"
 #include "cuda_path/packed_frame.h"
@@ -15,14 +15,14 @@
 namespace isotrace::viewer {
 namespace {
 
+// The run's cuda options (compare/paths/cuda_options.h), less three the window decides: the
+// device is 0, the one the window's GL runs on (interop maps a GL buffer of that context; the
+// viewer has no --device), the march float and the channels full, whose colour the window shows.
 cuda::CudaOptions cuda_options(const PathOptions& options) {
-  cuda::CudaOptions o;
-  o.math = options.cuda_math;
-  o.libm = options.cuda_libm;
-  o.no_cache = options.no_cache;
-  o.arch = options.arch;
-  o.specialize = options.specialize;
-  std::tie(o.block_x, o.block_y) = cuda_block_of(options);
+  cuda::CudaOptions o = cuda_options_of(options);
+  o.device = 0;
+  o.precision = codegen::Precision::f32;
+  o.channels = ChannelSet::full;
   return o;
 }
 

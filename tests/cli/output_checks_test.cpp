@@ -153,6 +153,16 @@ TEST(OutputChecks, CheckWritesTheCubinNvrtcCompilesAndSaysWithWhichOptions) {
   ASSERT_EQ(outlined.result.exit_code, 0) << outlined.result.err;
   EXPECT_NE(outlined.result.out.find(" -DISOTRACE_OUTLINE_LIBM "), std::string::npos)
       << outlined.result.out;
+  // --cuda-occupancy reaches NVRTC as the kernel's minimum of resident blocks (2 warps a block).
+  const Timed occupied = isotrace({"check", torus, "--cubin", cubin, "--cuda-occupancy", "48", "--no-cache"});
+  ASSERT_EQ(occupied.result.exit_code, 0) << occupied.result.err;
+  EXPECT_NE(occupied.result.out.find(" -DISOTRACE_MIN_BLOCKS=24 "), std::string::npos)
+      << occupied.result.out;
+  const Timed too_many = isotrace({"check", torus, "--cubin", cubin, "--cuda-occupancy", "65"});
+  EXPECT_NE(too_many.result.exit_code, 0);
+  EXPECT_NE(too_many.result.err.find("--cuda-occupancy: Value 65 not in range 0 to 64"),
+            std::string::npos)
+      << too_many.result.err;
   expect_refused(isotrace({"check", torus, "--cubin", scratch.file("nope/k.cubin")}),
                  scratch.file("nope/k.cubin"), "does not exist");
 #endif

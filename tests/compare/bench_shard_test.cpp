@@ -109,9 +109,11 @@ TEST(BenchShard, TheFileFormatReadsBackToTheSameFiles) {
   BenchSpec spec = small_matrix(registry);
   spec.scenes = {"scenes/poster/torus.toml"};
   spec.path_options.cuda_libm = codegen::CudaLibm::inline_calls;  // not the default
+  spec.path_options.cuda_occupancy = 24;                          // nor this
   const BenchResult result = run_bench_matrix(spec);
   const BenchResult read = bench_result_from_json(bench_json(result, "d"), "x.json");
   EXPECT_EQ(read.path_options.cuda_libm, codegen::CudaLibm::inline_calls);
+  EXPECT_EQ(read.path_options.cuda_occupancy, 24);
   EXPECT_EQ(bench_csv(read), bench_csv(result));
   EXPECT_EQ(bench_json(read, "d"), bench_json(result, "d"));
 }
@@ -162,6 +164,11 @@ TEST(BenchShard, SlicesThatDoNotBelongTogetherAreRefused) {
   EXPECT_NE(merge_error({one, slice_of(inlined, 2, 2)}).find("a slice of another matrix"),
             std::string::npos)
       << "--cuda-libm is part of the matrix";
+  BenchSpec occupied = spec;
+  occupied.path_options.cuda_occupancy = 16;
+  EXPECT_NE(merge_error({one, slice_of(occupied, 2, 2)}).find("a slice of another matrix"),
+            std::string::npos)
+      << "--cuda-occupancy is part of the matrix";
   BenchSlice unsliced{"whole.json", run_bench_matrix(spec)};
   EXPECT_EQ(merge_error({unsliced}),
             "whole.json: shard: not a slice: this bench ran unsharded (no --shard)");

@@ -57,6 +57,11 @@ TEST(DriverText, ComesFromWhatEachPathWroteIntoItsFrame) {
   EXPECT_EQ(cuda_math_mode({{"cuda.math", "precise"}, {"cuda.libm", "inline"}}),
             "math precise libm inline");
   EXPECT_EQ(cuda_math_mode({{"cuda.math", "fast"}, {"cuda.libm", "outline"}}), "math fast");
+  // --cuda-occupancy where one was asked for, in every math mode.
+  EXPECT_EQ(cuda_math_mode({{"cuda.math", "fmad"}, {"cuda.libm", "outline"}, {"cuda.occupancy", "0"}}),
+            "math fmad libm outline");
+  EXPECT_EQ(cuda_math_mode({{"cuda.math", "fast"}, {"cuda.libm", "outline"}, {"cuda.occupancy", "16"}}),
+            "math fast occupancy 16");
 }
 
 // A comparison "on an H100", the GPU paths played by the cpu path under their names.

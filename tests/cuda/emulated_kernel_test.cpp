@@ -30,7 +30,7 @@ constexpr const char* kShim = R"(#include <cctype>
 #define __device__
 #define __global__
 #define __constant__
-#define __launch_bounds__(n)
+#define __launch_bounds__(...)
 struct float4 { float x, y, z, w; };
 inline float4 make_float4(float x, float y, float z, float w) { return float4{x, y, z, w}; }
 inline float __int_as_float(int i) { float f; std::memcpy(&f, &i, sizeof f); return f; }

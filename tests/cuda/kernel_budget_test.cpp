@@ -6,6 +6,7 @@
 // with nothing spilled. One test per scene and mode, so ctest -j spreads the compiles.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <optional>
@@ -13,6 +14,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "cuda_path/cuda_path.h"
 #include "cuda_path/kernel_source.h"
 #include "cuda_path/nvrtc_compiler.h"
 #include "cuda_test_support.h"
@@ -238,6 +240,60 @@ TEST(KernelLibm, OutlineLeavesExpInline) {
     EXPECT_LT(ratio, 1.02);
   } catch (const Error& e) {
     FAIL() << e.format();
+  }
+}
+
+// --cuda-occupancy: the warps an SM should hold become __launch_bounds__'s minimum of resident
+// blocks (min_blocks_for), and ptxas caps the registers to fit them, spilling what does not fit.
+// torus at fmad keeps 60 registers (32 of 64 warps); asked for 48 warps, the 8 x 8 block's 2
+// warps make 24 blocks, 40 registers, 50 warps. (blobby-75, docs/design.md "Occupancy": 168 ->
+// 128 registers for 16 warps, 80 for 24, with 100 and 494 bytes spilled.)
+TEST(KernelOccupancy, TheWarpsAskedForCapTheRegisters) {
+  EXPECT_EQ(min_blocks_for(0, 8, 8), 0);
+  EXPECT_EQ(min_blocks_for(48, 8, 8), 24);
+  EXPECT_EQ(min_blocks_for(17, 8, 8), 9) << "rounded up to whole blocks";
+  EXPECT_EQ(min_blocks_for(3, 4, 4), 3) << "a block of 16 threads is one warp";
+  EXPECT_EQ(min_blocks_for(64, 16, 16), 8);
+  try {
+    const KernelSource source =
+        generate_kernel_source(cuda_test::plan_of("scenes/poster/torus.toml"), {});
+    CompileOptions asked = sm90_options(codegen::CudaMath::fmad);
+    asked.min_blocks = min_blocks_for(48, kBlockWidth, kBlockHeight);
+    const CompiledKernel k = compile_kernel(source, asked);
+    EXPECT_NE(std::find(k.options.begin(), k.options.end(), "-DISOTRACE_MIN_BLOCKS=24"),
+              k.options.end());
+    ASSERT_TRUE(k.resources) << k.log;
+    KernelResources r = *k.resources;
+    ASSERT_TRUE(add_occupancy(r, "sm_90", kBlockWidth * kBlockHeight));
+    std::printf("occupancy | torus | fmad | 48 warps asked | %d registers | %d/%d bytes spilled | "
+                "%d/%d warps\n",
+                r.registers, r.spill_store_bytes, r.spill_load_bytes, r.active_warps, r.max_warps);
+    EXPECT_LE(r.registers, 65536 / (24 * kBlockWidth * kBlockHeight));
+    EXPECT_GE(r.active_warps, 48);
+    EXPECT_NE(cache_key(source, asked), cache_key(source, sm90_options(codegen::CudaMath::fmad)));
+  } catch (const Error& e) {
+    FAIL() << e.format();
+  }
+}
+
+// ptxas ignores a minimum of blocks an SM cannot hold (sm_90: 32 blocks, 2048 threads) with a
+// warning; the path refuses it instead, naming the option, so that no run reports an occupancy
+// it never asked ptxas for in vain.
+TEST(KernelOccupancy, MoreBlocksThanAnSmHoldsIsRefused) {
+  KernelOptions one_warp;
+  one_warp.block_x = 8;
+  one_warp.block_y = 4;
+  const KernelSource source =
+      generate_kernel_source(cuda_test::plan_of("scenes/poster/three-spheres.toml"), one_warp);
+  CompileOptions asked = sm90_options(codegen::CudaMath::fmad);
+  asked.min_blocks = min_blocks_for(64, one_warp.block_x, one_warp.block_y);  // 64 blocks
+  try {
+    compile_kernel(source, asked);
+    FAIL() << "64 resident blocks of one warp compiled for sm_90";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "--cuda-occupancy") << e.format();
+    EXPECT_NE(e.format().find("64 resident blocks"), std::string::npos) << e.format();
+    EXPECT_NE(e.format().find("minnctapersm"), std::string::npos) << e.format();
   }
 }
 

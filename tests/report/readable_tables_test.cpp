@@ -42,6 +42,8 @@ TEST(ReadableTables, ReportMarkdownHoldsNoInternalKeyAndReportJsonKeepsThemAll) 
   EXPECT_NE(md.find("| scalar of the march (--precision) | float |"), std::string::npos);
   EXPECT_NE(md.find("| CUDA math mode (--cuda-math) | fmad |"), std::string::npos);
   EXPECT_NE(md.find("| CUDA elementary functions (--cuda-libm) | outline |"), std::string::npos);
+  EXPECT_NE(md.find("| CUDA warps an SM at least (--cuda-occupancy) | ptxas's choice |"),
+            std::string::npos);
   EXPECT_NE(md.find("A hit is correct within max(0.001, 0.0001 t)"), std::string::npos);
 
   const nlohmann::json j =

@@ -24,8 +24,16 @@ struct FrameBuffers {
 static_assert(sizeof(FrameBuffers) == 72, "host and device disagree on FrameBuffers' layout");
 // @splice-end frame_buffers
 
-extern "C" __global__ void __launch_bounds__(kBlockWidth * kBlockHeight)
-    isotrace_render(FrameBuffers out) {
+// The block's thread count bounds the registers ptxas may give a thread; --cuda-occupancy adds
+// the blocks an SM should hold (ISOTRACE_MIN_BLOCKS, nvrtc_compiler.cpp), which bounds them
+// further: fewer registers, more warps to hide latency, perhaps spills (docs/design.md
+// "Occupancy").
+#ifdef ISOTRACE_MIN_BLOCKS
+#define ISOTRACE_KERNEL_BOUNDS __launch_bounds__(kBlockWidth * kBlockHeight, ISOTRACE_MIN_BLOCKS)
+#else
+#define ISOTRACE_KERNEL_BOUNDS __launch_bounds__(kBlockWidth * kBlockHeight)
+#endif
+extern "C" __global__ void ISOTRACE_KERNEL_BOUNDS isotrace_render(FrameBuffers out) {
   const int i = int(blockIdx.x * blockDim.x + threadIdx.x);
   const int j = int(blockIdx.y * blockDim.y + threadIdx.y);
   if (i >= sc.width || j >= sc.height) return;
