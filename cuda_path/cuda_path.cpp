@@ -273,7 +273,7 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   result.frame.metadata["cuda.arch"] = last_compile_.arch;
   result.frame.metadata["cuda.math"] = std::string(codegen::name_of(options_.math));
   result.frame.metadata["cuda.libm"] = std::string(codegen::name_of(options_.libm));
-  result.frame.metadata["cuda.occupancy"] = std::to_string(options_.occupancy_warps);
+  result.frame.metadata["cuda.occupancy_asked"] = std::to_string(options_.occupancy_warps);
   result.frame.metadata["precision"] = std::string(codegen::name_of(options_.precision));
   result.frame.metadata["specialize"] = std::string(codegen::name_of(options_.specialize));
   result.frame.metadata["channels"] = std::string(name_of(options_.channels));

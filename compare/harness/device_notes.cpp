@@ -94,7 +94,7 @@ std::string cuda_math_mode(const std::map<std::string, std::string>& metadata) {
   std::string mode = "math " + *math;
   if (libm && *math != "fast") mode += " libm " + *libm;
   // The occupancy asked for, where one was (--cuda-occupancy; "0" leaves ptxas to choose).
-  const std::string* occupancy = find(metadata, "cuda.occupancy");
+  const std::string* occupancy = find(metadata, "cuda.occupancy_asked");
   if (occupancy && *occupancy != "0") mode += " occupancy " + *occupancy;
   return mode;
 }

@@ -5,6 +5,8 @@
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdlib>
 #include <utility>
@@ -181,6 +183,32 @@ TEST_F(FakeDriver, TheThreadBlockIsTheOneAskedForAndCoversTheImage) {
     }
   }
   EXPECT_EQ(fake.count("fake_cuda_live_allocations"), 0);
+}
+
+// --cuda-occupancy: NVRTC gets the kernel's minimum of resident blocks for the path's block, the
+// frame says what was asked (beside the occupancy ptxas's registers give, "cuda.occupancy");
+// a number of warps no SM holds is refused before a context is made.
+TEST_F(FakeDriver, TheOccupancyAskedForReachesNvrtcAndTheFrame) {
+  Plan plan = cuda_test::plan_of("scenes/poster/torus.toml");
+  plan.image = {16, 8};
+  CudaOptions asked = options;
+  asked.occupancy_warps = 16;  // 8 blocks of the 8 x 8 block's 2 warps
+  CudaPath path(asked);
+  const RenderResult r = path.render(plan, RenderRequest{0, 1});
+  const std::vector<std::string>& o = path.last_compile().options;
+  EXPECT_NE(std::find(o.begin(), o.end(), "-DISOTRACE_MIN_BLOCKS=8"), o.end());
+  EXPECT_EQ(r.frame.metadata.at("cuda.occupancy_asked"), "16");
+  EXPECT_NE(r.frame.metadata.at("cuda.occupancy").find("/64 warps"), std::string::npos);
+  for (int bad : {-1, 65}) {
+    CudaOptions refused_options = options;
+    refused_options.occupancy_warps = bad;
+    try {
+      CudaPath refused(refused_options);
+      ADD_FAILURE() << bad << " warps were taken";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.key(), "--cuda-occupancy") << e.format();
+    }
+  }
 }
 
 TEST_F(FakeDriver, SecondRenderReusesTheLoadedModule) {
