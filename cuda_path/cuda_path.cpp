@@ -239,12 +239,20 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
     launch();
     ISOTRACE_CU(d, cuCtxSynchronize());
   }
+  timing_module();  // compiled (or read from the cache) before any frame is timed
   const Event start(*context_), stop(*context_);
   const int frames = request.frames > 0 ? request.frames : 1;
   result.times.gpu_ms.reserve(size_t(frames));
   result.times.wall_ms.reserve(size_t(frames));
+  // The start event runs when the GPU reaches it. On an idle GPU that is at once, before the
+  // host has queued the frame's launch, and the time the host takes to queue it (a few to tens
+  // of microseconds, by the host's speed and scheduling) would count as the frame's. The hold
+  // kernel keeps the stream busy until the event, the launch and the stop event are all
+  // queued, so the pair brackets the frame alone, as a GL timestamp pair submitted with the
+  // frame's commands does (docs/design.md "Frame times").
   for (int f = 0; f < frames; ++f) {
     const Clock::time_point t0 = Clock::now();
+    hold_stream();
     start.record();
     launch();
     stop.record();
@@ -295,20 +303,44 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   return result;
 }
 
+const Module& CudaPath::timing_module() {
+  if (!timing_module_) {
+    KernelSource timing;
+    // The hold's loop ends when the clock has moved on by `ns`, and after 2^24 reads of it
+    // whatever the clock does (every GPU loop is bounded).
+    timing.text = std::string("extern \"C\" __global__ void ") + kEmptyKernelName + "() {}\n" +
+                  "extern \"C\" __global__ void " + kHoldKernelName +
+                  "(unsigned long long ns) {\n"
+                  "  unsigned long long start, now;\n"
+                  "  asm volatile(\"mov.u64 %0, %%globaltimer;\" : \"=l\"(start));\n"
+                  "  for (unsigned i = 0; i < (1u << 24); ++i) {\n"
+                  "    asm volatile(\"mov.u64 %0, %%globaltimer;\" : \"=l\"(now));\n"
+                  "    if (now - start >= ns) break;\n"
+                  "  }\n"
+                  "}\n";
+    timing.file_name = "timing.cu";
+    timing.scene_name = "(timing kernels)";
+    timing_module_ = std::make_unique<Module>(
+        *context_, compile_kernel(timing, compile_options(options_, arch())).cubin);
+  }
+  return *timing_module_;
+}
+
+void CudaPath::hold_stream() {
+  const Driver& d = context_->driver();
+  unsigned long long ns = kHoldNanoseconds;
+  void* args[] = {&ns};
+  ISOTRACE_CU(d, cuLaunchKernel(timing_module().function(kHoldKernelName), 1, 1, 1, 1, 1, 1, 0,
+                                nullptr, args, nullptr));
+}
+
 double CudaPath::time_empty_kernel(unsigned grid_x, unsigned grid_y, int frames) {
   const Driver& d = context_->driver();
-  if (!empty_module_) {
-    KernelSource empty;
-    empty.text = std::string("extern \"C\" __global__ void ") + kEmptyKernelName + "() {}\n";
-    empty.file_name = "empty.cu";
-    empty.scene_name = "(empty kernel)";
-    empty_module_ = std::make_unique<Module>(
-        *context_, compile_kernel(empty, compile_options(options_, arch())).cubin);
-  }
-  const CUfunction kernel = empty_module_->function(kEmptyKernelName);
+  const CUfunction kernel = timing_module().function(kEmptyKernelName);
   const Event start(*context_), stop(*context_);
   std::vector<double> ms;
   for (int f = 0; f < frames; ++f) {
+    hold_stream();
     start.record();
     ISOTRACE_CU(d, cuLaunchKernel(kernel, grid_x, grid_y, 1, unsigned(options_.block_x),
                                   unsigned(options_.block_y), 1, 0, nullptr, nullptr, nullptr));

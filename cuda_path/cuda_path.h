@@ -86,12 +86,16 @@ class CudaPath : public Path {
 
   // An empty kernel over the plan's grid, timed as a frame is: median ms of `frames` launches.
   double time_empty_kernel(unsigned grid_x, unsigned grid_y, int frames);
+  // The empty and the hold kernel's module, compiled on first use.
+  const Module& timing_module();
+  // Launches the hold kernel (kHoldKernelName): the stream waits kHoldNanoseconds on the GPU.
+  void hold_stream();
 
   CudaOptions options_;
   std::unique_ptr<DeviceContext> context_;
   std::map<std::string, std::unique_ptr<Module>> modules_;  // by cache key: loaded once
   std::map<std::string, std::optional<KernelResources>> resources_;  // the same keys
-  std::unique_ptr<Module> empty_module_;  // the empty kernel, compiled on first use
+  std::unique_ptr<Module> timing_module_;  // see timing_module()
   CompileInfo last_compile_;
 };
 

@@ -18,6 +18,13 @@ inline constexpr const char* kSceneSymbol = codegen::kSceneSymbol;    // SceneDa
 inline constexpr const char* kParamsSymbol = codegen::kParamsSymbol;  // ParamData (of R)
 // The empty kernel whose launch, between the frame's events, is the overhead in every frame time.
 inline constexpr const char* kEmptyKernelName = "isotrace_empty";
+// One thread that spins on the GPU's clock for a given time, launched ahead of a timed frame's
+// start event so that the event and the frame's launch are both queued when it runs
+// (CudaPath::render says why).
+inline constexpr const char* kHoldKernelName = "isotrace_hold";
+// How long the hold kernel holds the stream: more than the host needs to queue an event and a
+// launch (a few microseconds each), little beside the frame's wall time.
+inline constexpr unsigned long long kHoldNanoseconds = 50000;
 // The default thread block (--cuda-block): 8 x 8 threads, so that each warp covers an 8 x 4
 // tile of pixels, whose rays march alike (fewer lanes idle at divergent loop exits than with a
 // 32 x 1 row). A larger block launches fewer blocks: the launch of 32 400 blocks of 64 is about

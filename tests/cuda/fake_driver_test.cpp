@@ -92,6 +92,7 @@ TEST_F(FakeDriver, RenderUploadsTheSceneCoversTheImageAndReadsEveryChannelBack) 
   plan.image = {37, 23};  // not a multiple of the 8 x 8 block
   plan.params[0].value = 1.25;
   const int launches = fake.count("fake_cuda_launches");
+  const int holds = fake.count("fake_cuda_holds");
   RenderResult r;
   {
     CudaOptions runtime = options;
@@ -104,6 +105,9 @@ TEST_F(FakeDriver, RenderUploadsTheSceneCoversTheImageAndReadsEveryChannelBack) 
     EXPECT_EQ(fake.count("fake_cuda_retained_contexts"), 1);
   }
   EXPECT_EQ(fake.count("fake_cuda_launches"), launches + 5) << "2 warm-up + 3 timed frames";
+  // Each timed frame's events wait behind the hold kernel (cuda_path.cpp says why).
+  EXPECT_EQ(fake.count("fake_cuda_holds"), holds + 3) << "one hold a timed frame";
+  EXPECT_EQ(fake.fn<unsigned long long()>("fake_cuda_last_hold_ns")(), kHoldNanoseconds);
   unsigned grid[3], block[3];
   fake.fn<void(unsigned*, unsigned*)>("fake_cuda_last_launch")(grid, block);
   EXPECT_EQ(grid[0], 5u);  // ceil(37 / 8)
@@ -224,7 +228,8 @@ TEST_F(FakeDriver, SecondRenderReusesTheLoadedModule) {
   path.render(small, {});
   EXPECT_TRUE(path.last_compile().reused);
   EXPECT_EQ(nvrtc_compile_count(), compiles);
-  EXPECT_EQ(fake.count("fake_cuda_module_loads"), loads + 1);
+  // The scene's module, and the timing kernels' (the hold and the empty kernel) once a path.
+  EXPECT_EQ(fake.count("fake_cuda_module_loads"), loads + 2);
 
   // A second path finds the module in the disk cache.
   CudaPath other(options);
@@ -242,7 +247,7 @@ TEST_F(FakeDriver, NoCachePathCompilesOncePerKernelNotPerRender) {
   const int compiles = nvrtc_compile_count();
   path.render(plan, {});
   path.render(plan, {});
-  EXPECT_EQ(nvrtc_compile_count(), compiles + 1);
+  EXPECT_EQ(nvrtc_compile_count(), compiles + 2) << "the scene's kernel and the timing kernels";
   EXPECT_FALSE(std::filesystem::exists(cache.path() / (path.last_compile().cache_key + ".cubin")));
 }
 
@@ -303,11 +308,14 @@ TEST_F(FakeDriver, OverheadsAreTimedOnRequestAndPtxasResourcesReachTheMetadata) 
   const RenderResult plain = path.render(plan, RenderRequest{0, 2});
   EXPECT_TRUE(std::isnan(plain.times.back_to_back_ms)) << "not asked for";
   const int launches = fake.count("fake_cuda_launches");
+  const int holds = fake.count("fake_cuda_holds");
   RenderRequest request{1, 4};
   request.overheads = true;
   const RenderResult r = path.render(plan, request);
   EXPECT_EQ(fake.count("fake_cuda_launches"), launches + 1 + 4 + 4 + 4)
       << "warm-up, timed frames, back-to-back frames, empty kernels";
+  EXPECT_EQ(fake.count("fake_cuda_holds"), holds + 4 + 4)
+      << "a hold before each timed frame and each empty kernel, none in the back-to-back run";
   EXPECT_EQ(r.times.back_to_back_frames, 4);
   EXPECT_FLOAT_EQ(r.times.back_to_back_ms, 0.75f / 4);  // the fake's events are 0.75 ms apart
   EXPECT_FLOAT_EQ(r.times.empty_kernel_ms, 0.75f);

@@ -19,7 +19,8 @@ namespace {
 struct State {
   std::map<uintptr_t, size_t> allocations;           // device pointer -> bytes
   std::map<std::string, std::vector<char>> globals;  // module globals the test declared
-  int modules = 0, module_loads = 0, contexts = 0, launches = 0, events = 0;
+  int modules = 0, module_loads = 0, contexts = 0, launches = 0, events = 0, holds = 0;
+  unsigned long long hold_ns = 0;  // the last hold kernel's argument
   unsigned grid[3] = {}, block[3] = {};
   std::string fail_call;
 };
@@ -40,7 +41,7 @@ CUresult fail_if(const char* call) {
   return std::strcmp(call, "cuMemAlloc") == 0 ? CUDA_ERROR_OUT_OF_MEMORY : CUDA_ERROR_LAUNCH_FAILED;
 }
 
-int module_token, function_token, empty_function_token, context_token;
+int module_token, function_token, empty_function_token, hold_function_token, context_token;
 
 }  // namespace
 
@@ -161,6 +162,11 @@ CUresult CUDAAPI cuModuleGetFunction(CUfunction* f, CUmodule, const char* name) 
     *f = reinterpret_cast<CUfunction>(&empty_function_token);
     return CUDA_SUCCESS;
   }
+  // The hold kernel launched ahead of each timed frame (counted apart from the frames).
+  if (std::strcmp(name, "isotrace_hold") == 0) {
+    *f = reinterpret_cast<CUfunction>(&hold_function_token);
+    return CUDA_SUCCESS;
+  }
   if (std::strcmp(name, "isotrace_render") != 0) return CUDA_ERROR_NOT_FOUND;
   *f = reinterpret_cast<CUfunction>(&function_token);
   return CUDA_SUCCESS;
@@ -199,11 +205,18 @@ CUresult CUDAAPI cuMemsetD8(CUdeviceptr dst, unsigned char v, size_t n) {
 }
 // params[0] is the kernel's FrameBuffers: nine device pointers. Buffer b, element e holds
 // b * 1000000 + e, as float in the float channels (0..4) and as unsigned in the others.
-CUresult CUDAAPI cuLaunchKernel(CUfunction, unsigned gx, unsigned gy, unsigned gz, unsigned bx,
+CUresult CUDAAPI cuLaunchKernel(CUfunction function, unsigned gx, unsigned gy, unsigned gz, unsigned bx,
                                 unsigned by, unsigned bz, unsigned, CUstream, void** params,
                                 void**) {
   if (CUresult r = fail_if("cuLaunchKernel"); r != CUDA_SUCCESS) return r;
   State& s = state();
+  if (function == reinterpret_cast<CUfunction>(&hold_function_token)) {
+    // One thread, one argument: the nanoseconds it holds the stream.
+    if (gx * gy * gz * bx * by * bz != 1 || !params) return CUDA_ERROR_INVALID_VALUE;
+    s.hold_ns = *static_cast<const unsigned long long*>(params[0]);
+    ++s.holds;
+    return CUDA_SUCCESS;
+  }
   ++s.launches;
   const unsigned dims[6] = {gx, gy, gz, bx, by, bz};
   for (int i = 0; i < 3; ++i) s.grid[i] = dims[i], s.block[i] = dims[3 + i];
@@ -280,6 +293,12 @@ int fake_cuda_live_events() {
 }
 int fake_cuda_launches() {
   return state().launches;
+}
+int fake_cuda_holds() {
+  return state().holds;
+}
+unsigned long long fake_cuda_last_hold_ns() {
+  return state().hold_ns;
 }
 void fake_cuda_last_launch(unsigned* grid, unsigned* block) {
   for (int i = 0; i < 3; ++i) grid[i] = state().grid[i], block[i] = state().block[i];
