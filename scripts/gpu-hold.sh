@@ -33,6 +33,17 @@ for side in new base; do
   bench "$side-cov" "$iso" 1000 "${poster[@]}" --paths cuda,glsl-compute
   bench "$side-frames" "$iso" 20 "${poster[@]}" "${heavy[@]}" --paths cuda
 done
+# Rows of some runs came back without ptxas's registers (session 10's floors): what the host's
+# NVRTC writes, fresh and from the cache, for one kernel, and the logs the cache kept.
+for pass in fresh cached; do
+  bundle/isotrace check scenes/poster/torus.toml --cubin "$res/torus.cubin" \
+    >"$res/check-$pass.txt" 2>&1
+  grep -E "^(ptxas|cubin)" "$res/check-$pass.txt"
+done
+rm -f "$res/torus.cubin"
+mkdir -p "$res/ptxas-logs"
+cp "$ISOTRACE_CACHE_DIR"/*.ptxas.txt "$res/ptxas-logs/" 2>/dev/null
+ls "$ISOTRACE_CACHE_DIR" | sed -n '1,40p' >"$res/cache-listing.txt"
 python3 - "$res" <<'PY' | tee "$res/table.txt"
 import csv, pathlib, sys
 res = pathlib.Path(sys.argv[1])
