@@ -35,9 +35,10 @@ for side in new base; do
 done
 # Rows of some runs came back without ptxas's registers (session 10's floors): what the host's
 # NVRTC writes, fresh and from the cache, for one kernel, and the logs the cache kept.
+check_cache="$(mktemp -d)"
 for pass in fresh cached; do
-  bundle/isotrace check scenes/poster/torus.toml --cubin "$res/torus.cubin" \
-    >"$res/check-$pass.txt" 2>&1
+  ISOTRACE_CACHE_DIR="$check_cache" bundle/isotrace check scenes/poster/torus.toml \
+    --cubin "$res/torus.cubin" >"$res/check-$pass.txt" 2>&1
   grep -E "^(ptxas|cubin)" "$res/check-$pass.txt"
 done
 rm -f "$res/torus.cubin"
