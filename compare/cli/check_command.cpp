@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <CLI/CLI.hpp>
 #include <iomanip>
 #include <iostream>
@@ -186,6 +187,16 @@ void write_cubin(const Plan& plan, const CheckArgs& args, std::ostream& out) {
       out << "; " << r->active_warps << " of " << r->max_warps << " warps per SM for a " << kernel.block_x
           << "x" << kernel.block_y << " block (limited by " << r->limited_by << ")";
     out << "\n";
+  } else {
+    // Rows of GPU-host runs have come back without registers (notes, session 10): say so, and
+    // what NVRTC's log held, so that the next run shows why.
+    out << "ptxas: no report of " << cuda::kKernelName << " read from NVRTC's log ("
+        << k.log.size() << " bytes" << (k.from_cache ? "; the module cache's copy" : "") << ")\n";
+    for (size_t at = 0; at < k.log.size();) {
+      const size_t end = std::min(k.log.find('\n', at), k.log.size());
+      out << "  | " << k.log.substr(at, end - at) << "\n";
+      at = end + 1;
+    }
   }
 #else
   (void)plan;
