@@ -193,7 +193,8 @@ std::vector<std::string> nvrtc_options(const CompileOptions& options) {
   // Fast math's functions are SFU intrinsics: a call to an out-of-line copy would only cost.
   if (options.libm == codegen::CudaLibm::outline && options.math != codegen::CudaMath::fast)
     o.push_back("-DISOTRACE_OUTLINE_LIBM");
-  if (options.min_blocks > 0) o.push_back("-DISOTRACE_MIN_BLOCKS=" + std::to_string(options.min_blocks));
+  if (options.min_blocks > 0)
+    o.push_back("-DISOTRACE_MIN_BLOCKS=" + std::to_string(options.min_blocks));
   if (options.line_info) o.push_back("-lineinfo");
   // ptxas reports registers, stack frame and spills into the program log: what the bench keeps
   // of every kernel, and what CI checks for sm_90 (kernel_resources.h).
@@ -266,10 +267,11 @@ CompiledKernel compile_kernel(const KernelSource& source, const CompileOptions& 
       const size_t begin = result.log.rfind('\n', at);
       const size_t end = result.log.find('\n', at);
       const size_t from = begin == std::string::npos ? 0 : begin + 1;
+      const size_t count = end == std::string::npos ? std::string::npos : end - from;
       throw Error("--cuda-occupancy asks for " + std::to_string(options.min_blocks) +
                       " resident blocks an SM, more than " + options.arch +
                       " holds (fewer warps, or a larger --cuda-block); ptxas: " +
-                      trimmed(result.log.substr(from, end == std::string::npos ? std::string::npos : end - from)),
+                      trimmed(result.log.substr(from, count)),
                   {}, "--cuda-occupancy");
     }
   }

@@ -154,7 +154,8 @@ TEST(OutputChecks, CheckWritesTheCubinNvrtcCompilesAndSaysWithWhichOptions) {
   EXPECT_NE(outlined.result.out.find(" -DISOTRACE_OUTLINE_LIBM "), std::string::npos)
       << outlined.result.out;
   // --cuda-occupancy reaches NVRTC as the kernel's minimum of resident blocks (2 warps a block).
-  const Timed occupied = isotrace({"check", torus, "--cubin", cubin, "--cuda-occupancy", "48", "--no-cache"});
+  const Timed occupied =
+      isotrace({"check", torus, "--cubin", cubin, "--cuda-occupancy", "48", "--no-cache"});
   ASSERT_EQ(occupied.result.exit_code, 0) << occupied.result.err;
   EXPECT_NE(occupied.result.out.find(" -DISOTRACE_MIN_BLOCKS=24 "), std::string::npos)
       << occupied.result.out;

@@ -58,9 +58,11 @@ TEST(DriverText, ComesFromWhatEachPathWroteIntoItsFrame) {
             "math precise libm inline");
   EXPECT_EQ(cuda_math_mode({{"cuda.math", "fast"}, {"cuda.libm", "outline"}}), "math fast");
   // --cuda-occupancy where one was asked for, in every math mode.
-  EXPECT_EQ(cuda_math_mode({{"cuda.math", "fmad"}, {"cuda.libm", "outline"}, {"cuda.occupancy_asked", "0"}}),
+  EXPECT_EQ(cuda_math_mode(
+                {{"cuda.math", "fmad"}, {"cuda.libm", "outline"}, {"cuda.occupancy_asked", "0"}}),
             "math fmad libm outline");
-  EXPECT_EQ(cuda_math_mode({{"cuda.math", "fast"}, {"cuda.libm", "outline"}, {"cuda.occupancy_asked", "16"}}),
+  EXPECT_EQ(cuda_math_mode(
+                {{"cuda.math", "fast"}, {"cuda.libm", "outline"}, {"cuda.occupancy_asked", "16"}}),
             "math fast occupancy 16");
 }
 
