@@ -110,8 +110,7 @@ CompileOptions compile_options(const CudaOptions& options, const std::string& ar
 
 int min_blocks_for(int warps, int block_x, int block_y) {
   if (warps <= 0) return 0;
-  const int threads = std::max(1, block_x * block_y);
-  const int block_warps = (threads + 31) / 32;
+  const int block_warps = warps_of_block(std::max(1, block_x * block_y));
   return (warps + block_warps - 1) / block_warps;
 }
 
@@ -159,6 +158,7 @@ CudaPath::~CudaPath() {
   } catch (const Error&) {  // nothing useful to do in a destructor
   }
   modules_.clear();
+  timing_.reset();
 }
 
 std::string CudaPath::device() const {
@@ -239,7 +239,7 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
     launch();
     ISOTRACE_CU(d, cuCtxSynchronize());
   }
-  timing_module();  // compiled (or read from the cache) before any frame is timed
+  timing_kernels();  // compiled (or read from the cache) before any frame is timed
   const Event start(*context_), stop(*context_);
   const int frames = request.frames > 0 ? request.frames : 1;
   result.times.gpu_ms.reserve(size_t(frames));
@@ -303,8 +303,13 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   return result;
 }
 
-const Module& CudaPath::timing_module() {
-  if (!timing_module_) {
+struct CudaPath::TimingKernels {
+  std::unique_ptr<Module> module;
+  CUfunction empty = nullptr, hold = nullptr;
+};
+
+const CudaPath::TimingKernels& CudaPath::timing_kernels() {
+  if (!timing_) {
     KernelSource timing;
     // The hold's loop ends when the clock has moved on by `ns`, and after 2^24 reads of it
     // whatever the clock does (every GPU loop is bounded).
@@ -320,23 +325,27 @@ const Module& CudaPath::timing_module() {
                   "}\n";
     timing.file_name = "timing.cu";
     timing.scene_name = "(timing kernels)";
-    timing_module_ = std::make_unique<Module>(
+    auto kernels = std::make_unique<TimingKernels>();
+    kernels->module = std::make_unique<Module>(
         *context_, compile_kernel(timing, compile_options(options_, arch())).cubin);
+    kernels->empty = kernels->module->function(kEmptyKernelName);
+    kernels->hold = kernels->module->function(kHoldKernelName);
+    timing_ = std::move(kernels);
   }
-  return *timing_module_;
+  return *timing_;
 }
 
 void CudaPath::hold_stream() {
   const Driver& d = context_->driver();
   unsigned long long ns = kHoldNanoseconds;
   void* args[] = {&ns};
-  ISOTRACE_CU(d, cuLaunchKernel(timing_module().function(kHoldKernelName), 1, 1, 1, 1, 1, 1, 0,
-                                nullptr, args, nullptr));
+  ISOTRACE_CU(d, cuLaunchKernel(timing_kernels().hold, 1, 1, 1, 1, 1, 1, 0, nullptr, args,
+                                nullptr));
 }
 
 double CudaPath::time_empty_kernel(unsigned grid_x, unsigned grid_y, int frames) {
   const Driver& d = context_->driver();
-  const CUfunction kernel = timing_module().function(kEmptyKernelName);
+  const CUfunction kernel = timing_kernels().empty;
   const Event start(*context_), stop(*context_);
   std::vector<double> ms;
   for (int f = 0; f < frames; ++f) {

@@ -86,8 +86,10 @@ class CudaPath : public Path {
 
   // An empty kernel over the plan's grid, timed as a frame is: median ms of `frames` launches.
   double time_empty_kernel(unsigned grid_x, unsigned grid_y, int frames);
-  // The empty and the hold kernel's module, compiled on first use.
-  const Module& timing_module();
+  // The empty and the hold kernel (kEmptyKernelName, kHoldKernelName): their module, compiled
+  // on first use, and the two functions, looked up once (defined in cuda_path.cpp).
+  struct TimingKernels;
+  const TimingKernels& timing_kernels();
   // Launches the hold kernel (kHoldKernelName): the stream waits kHoldNanoseconds on the GPU.
   void hold_stream();
 
@@ -95,7 +97,7 @@ class CudaPath : public Path {
   std::unique_ptr<DeviceContext> context_;
   std::map<std::string, std::unique_ptr<Module>> modules_;  // by cache key: loaded once
   std::map<std::string, std::optional<KernelResources>> resources_;  // the same keys
-  std::unique_ptr<Module> timing_module_;  // see timing_module()
+  std::unique_ptr<TimingKernels> timing_;  // see timing_kernels()
   CompileInfo last_compile_;
 };
 

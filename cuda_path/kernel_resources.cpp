@@ -92,7 +92,7 @@ bool add_occupancy(KernelResources& r, const std::string& arch, int block_thread
   for (const SmLimits& l : kLimits)
     if (arch == l.arch) limits = &l;
   if (!limits || block_threads <= 0 || r.registers <= 0) return false;
-  const int warps_per_block = (block_threads + 31) / 32;
+  const int warps_per_block = warps_of_block(block_threads);
   const int per_warp = (r.registers * 32 + kRegisterUnit - 1) / kRegisterUnit * kRegisterUnit;
   const int by_registers = kRegistersPerSm / (per_warp * warps_per_block);
   const int by_threads = limits->max_warps / warps_per_block;

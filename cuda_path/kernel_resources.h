@@ -27,6 +27,12 @@ struct KernelResources {
 // module compiled before this was kept, or NVRTC without ptxas output).
 std::optional<KernelResources> parse_ptxas_log(const std::string& log, const std::string& kernel);
 
+// The warps a block of `block_threads` threads takes (32 threads a warp, the last one partly
+// filled).
+inline int warps_of_block(int block_threads) {
+  return (block_threads + 31) / 32;
+}
+
 // Fills active_warps, max_warps and limited_by for `arch` ("sm_90") and a block of
 // `block_threads`; false when the architecture is not in the table (kernel_resources.cpp).
 bool add_occupancy(KernelResources& r, const std::string& arch, int block_threads);
