@@ -199,6 +199,10 @@ std::vector<std::string> nvrtc_options(const CompileOptions& options) {
   // ptxas reports registers, stack frame and spills into the program log: what the bench keeps
   // of every kernel, and what CI checks for sm_90 (kernel_resources.h).
   o.push_back("-Xptxas=-v");
+  // NVRTC 12.9+ keeps its own cache in the driver's compute cache where a driver is loaded (the
+  // GPU host, not a machine without one), and a hit there returns the CUBIN with an empty log:
+  // no ptxas report, so rows without registers. ModuleCache is the one cache of this path.
+  o.push_back("--no-cache");
   return o;
 }
 

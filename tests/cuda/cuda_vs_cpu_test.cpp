@@ -262,6 +262,27 @@ TEST(CudaPathOnGpu, FrameMetadataNamesTheDeviceAndTheMathMode) {
   EXPECT_EQ(r.frame.metadata.at("cuda.arch"), cuda.arch());
 }
 
+// NVRTC 12.9+ caches compiles in the driver's compute cache once a driver is loaded, and a hit
+// there returns the CUBIN with an empty log: the second compile of a kernel had no ptxas report
+// and its bench rows no registers (seen on the GPU host only; a machine without a driver has no
+// such cache). Two paths, the module cache off, compile the same kernel: both report ptxas's.
+TEST(CudaPathOnGpu, EveryCompileOfAKernelReportsItsRegisters) {
+  ISOTRACE_SKIP_WITHOUT_GPU();
+  CudaOptions options;
+  options.no_cache = true;
+  const Plan plan = poster_plan("three-spheres.toml", 64, 36);
+  std::string registers[2];
+  for (std::string& r : registers) {
+    const int compiles = nvrtc_compile_count();
+    const RenderResult result = CudaPath(options).render(plan, {});
+    ASSERT_GT(nvrtc_compile_count(), compiles) << "the kernel was not compiled again";
+    const auto it = result.frame.metadata.find("cuda.registers");
+    ASSERT_NE(it, result.frame.metadata.end()) << "no ptxas report in NVRTC's log";
+    r = it->second;
+  }
+  EXPECT_EQ(registers[0], registers[1]);
+}
+
 // --precision double: the kernel in double against the cpu path in double, on every poster
 // scene (blobby's sin and cos included: CUDA has them in double), in every math mode. Both march
 // the same core with R = double and store float channels, so they should agree at least as
