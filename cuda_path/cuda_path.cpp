@@ -121,6 +121,7 @@ KernelOptions kernel_options(const CudaOptions& options) {
   k.channels = options.channels;
   k.block_x = options.block_x;
   k.block_y = options.block_y;
+  k.count_samples_only = options.count_samples_only;
   return k;
 }
 
@@ -285,6 +286,7 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   result.frame.metadata["precision"] = std::string(codegen::name_of(options_.precision));
   result.frame.metadata["specialize"] = std::string(codegen::name_of(options_.specialize));
   result.frame.metadata["channels"] = std::string(name_of(options_.channels));
+  if (options_.count_samples_only) result.frame.metadata[kStepsKey] = kStepsOfSamples;
   result.frame.metadata["cuda.block"] =
       std::to_string(options_.block_x) + "x" + std::to_string(options_.block_y);
   result.frame.metadata["cuda.nvrtc"] = nvrtc_version();

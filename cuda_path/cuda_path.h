@@ -39,6 +39,9 @@ struct CudaOptions {
   // --cuda-block: the thread block, width x height threads (one a pixel), at most 1024. Each
   // warp is 32 threads of consecutive x: 8 x 8 gives warps of 8 x 4 pixels (kernel_source.h).
   int block_x = kBlockWidth, block_y = kBlockHeight;
+  // The steps channel counts the march's samples alone (Frame's kStepsOfSamples): a counting
+  // frame of the floor, a kernel of its own.
+  bool count_samples_only = false;
 };
 
 // What the last render compiled, for reports and tests.

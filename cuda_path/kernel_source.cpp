@@ -11,6 +11,7 @@ codegen::GpuProgram describe_kernel(const Plan& plan, const KernelOptions& optio
   o.highlight_invalid = options.highlight_invalid || plan.shading.highlight_invalid;
   o.precision = options.precision;
   o.channels = options.channels;
+  o.count_samples_only = options.count_samples_only;
   return codegen::describe_program(plan, o);
 }
 

@@ -69,6 +69,8 @@ struct KernelOptions {
   ChannelSet channels = ChannelSet::full;
   // The thread block the kernel is launched with (__launch_bounds__ is their product).
   int block_x = kBlockWidth, block_y = kBlockHeight;
+  // The steps buffer counts the march's samples alone (codegen::ProgramOptions).
+  bool count_samples_only = false;
 };
 
 // The description of the plan's kernel (block block_x x block_y).

@@ -42,6 +42,7 @@ codegen::GpuProgram describe_shader(const Plan& plan, Variant variant, const Emi
   o.group_y = options.group.y;
   o.highlight_invalid = options.highlight_invalid;
   o.channels = options.channels;
+  o.count_samples_only = options.count_samples_only;
   return codegen::describe_program(plan, o);
 }
 

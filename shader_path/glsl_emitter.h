@@ -42,6 +42,8 @@ struct EmitOptions {
   codegen::Precision precision = codegen::Precision::f32;
   // --channels: the targets the program writes (RenderTargets makes the same set's).
   ChannelSet channels = ChannelSet::full;
+  // The steps target counts the march's samples alone (codegen::ProgramOptions).
+  bool count_samples_only = false;
 };
 
 // The description of the plan's program for this variant. Throws isotrace::Error against the

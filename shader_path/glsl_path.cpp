@@ -45,6 +45,7 @@ RenderResult GlslPath::render(const Plan& plan, const RenderRequest& request) {
     o.emit.specialize = options_.specialize;
     o.emit.precision = options_.precision;
     o.emit.channels = options_.channels;
+    o.emit.count_samples_only = options_.count_samples_only;
     o.emit.highlight_invalid = options_.highlight_invalid;
     o.timer_depth = options_.timer_depth;
     renderer_ = std::make_unique<glsl::GlslRenderer>(o, *context_);

@@ -27,6 +27,7 @@ struct GlslPathOptions {
   int device = -1;  // --device: the GPU by CUDA ordinal (gl_context.h); -1 the first that works
   codegen::Precision precision = codegen::Precision::f32;  // --precision
   ChannelSet channels = ChannelSet::full;                  // --channels
+  bool count_samples_only = false;  // steps count the samples alone (Frame's kStepsOfSamples)
 };
 
 class GlslPath : public Path {

@@ -189,6 +189,11 @@ class Printer {
     if (p_.options.channels != ChannelSet::full)
       h += "// Channels: " + std::string(isotrace::name_of(p_.options.channels)) +
            " (--channels; common/image/channel_set.h): the entry point writes those alone.\n";
+    if (p_.options.count_samples_only)
+      h += "// Counting: the steps output counts the interval test's samples alone, not the\n"
+           "// refiner's or the test's other evaluations (the floor's counting frame,\n"
+           "// compare/harness/counted_work.h).\n"
+           "#define ISOTRACE_COUNT_SAMPLES_ONLY 1\n";
     if (p_.options.precision == Precision::f64)
       h += "// Precision: double (--precision double): the data, the surfaces' functions, their\n"
            "// literals and the march are in double; the frame's channels are stored as float.\n"

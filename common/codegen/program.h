@@ -43,6 +43,9 @@ struct ProgramOptions {
   // The channels the entry point writes (--channels; common/image/channel_set.h): `full`
   // prints the entry templates as they are, another set its own outputs (channel_outputs.h).
   ChannelSet channels = ChannelSet::full;
+  // The steps output counts the march's samples alone (ISOTRACE_COUNT_SAMPLES_ONLY; Frame's
+  // kStepsOfSamples): the counting frame of the floor. Off, the program is what it always was.
+  bool count_samples_only = false;
 };
 
 // The parts of the marching core the program needs.

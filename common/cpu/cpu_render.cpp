@@ -28,13 +28,13 @@ int thread_count(const CpuRenderOptions& options, int rows) {
 
 // Writes one core result into the frame's channels.
 template <class R>
-void store(Frame& frame, size_t k, const core::PixelResult<R>& px) {
+void store(Frame& frame, size_t k, const core::PixelResult<R>& px, bool samples_only) {
   for (int c = 0; c < 4; ++c) frame.rgba[4 * k + c] = float(px.rgba[c]);
   frame.z[k] = float(px.t);
   frame.nx[k] = float(px.normal.x);
   frame.ny[k] = float(px.normal.y);
   frame.nz[k] = float(px.normal.z);
-  frame.steps[k] = px.evals;
+  frame.steps[k] = samples_only ? px.samples : px.evals;
   frame.invalid[k] = px.invalid;
   frame.uncertain[k] = px.uncertain;
   frame.splits[k] = px.splits;
@@ -98,6 +98,7 @@ Frame render_frame(const Plan& plan, const CpuRenderOptions& options) {
   frame.metadata["path"] = path_name(PathId::cpu);
   frame.metadata["precision"] = sizeof(R) == sizeof(float) ? "float" : "double";
   frame.metadata["highlight_invalid"] = scene.highlight_invalid ? "true" : "false";
+  if (options.count_samples_only) frame.metadata[kStepsKey] = kStepsOfSamples;
 
   // The evaluators are built here, before any thread starts, so that an error is thrown on the
   // caller's thread; each worker then owns one set and allocates nothing per pixel.
@@ -114,7 +115,8 @@ Frame render_frame(const Plan& plan, const CpuRenderOptions& options) {
         for (int i = 0; i < width; ++i)
           store(frame, frame.index(i, j),
                 extra_rays ? core::render_pixel_rays<T, F>(scene, rays, s, i, j)
-                           : core::render_pixel<T, F>(scene, s, i, j));
+                           : core::render_pixel<T, F>(scene, s, i, j),
+                options.count_samples_only);
         rows_done.row_finished();
       }
     };

@@ -14,6 +14,8 @@ struct CpuRenderOptions {
   // The channels the path keeps (--channels): every one is computed, then the set's are kept,
   // the display colour quantised by the GPU paths' rule (common/image/frame_channels.h).
   ChannelSet channels = ChannelSet::full;
+  // The steps channel counts the march's samples alone (Frame's kStepsOfSamples).
+  bool count_samples_only = false;
 };
 
 // One frame of the plan's image size. R = float is the cpu path (the GPU's arithmetic);

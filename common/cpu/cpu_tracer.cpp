@@ -28,7 +28,8 @@ core::PixelResult<R> CpuTracer<R>::render_ray(const core::Ray<R>& ray) const {
 template <class R>
 core::Hit<R> CpuTracer<R>::trace_ray(const core::Ray<R>& ray, R t_max, unsigned& evals) const {
   return with_methods(plan_.march.test, plan_.march.refine, [&]<IntervalTest T, Refiner F>() {
-    core::Tally tally{evals, 0u, 0u};
+    core::Tally tally{};
+    tally.evals = evals;
     const core::Hit<R> hit = core::trace_ray<T, F>(scene_, surfaces_, ray, t_max, tally);
     evals = tally.evals;
     return hit;

@@ -82,7 +82,7 @@ ProbeCounts probe_march(const Plan& plan, int grid) {
       const WatchedSurfaces watched{&surfaces, &entries, &tracks};
       const core::Hit<float> hit =
           with_methods(plan.march.test, plan.march.refine, [&]<IntervalTest T, Refiner F>() {
-            core::Tally tally{0u, 0u, 0u};
+            core::Tally tally{};
             return core::trace_ray<T, F>(scene, watched, ray, core::infinity<float>(), tally);
           });
       ++counts.rays;

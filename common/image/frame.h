@@ -15,6 +15,13 @@
 
 namespace isotrace {
 
+// A frame whose metadata holds kStepsKey = kStepsOfSamples counts in its steps channel the
+// interval test's samples alone (f, or f with df/dt, at one point of a ray), not every
+// evaluation: the counting frame the floor prices samples by (compare/harness/counted_work.h).
+// Every path renders one when asked (PathOptions::count_samples_only); the march is the same.
+inline constexpr const char* kStepsKey = "steps";
+inline constexpr const char* kStepsOfSamples = "samples";
+
 struct Frame {
   int width = 0;
   int height = 0;

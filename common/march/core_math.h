@@ -11,9 +11,12 @@
 // Unrolls a loop whose bound is a compile-time constant (the scene's surfaces: march_core.h,
 // SceneShape); the host compiler decides for itself.
 #define ISOTRACE_UNROLL _Pragma("unroll")
+// A kernel's tally holds what it writes, nothing more (interval_tests.h, Tally).
+#define ISOTRACE_HOST_TALLY 0
 #else
 #define ISOTRACE_HD
 #define ISOTRACE_UNROLL
+#define ISOTRACE_HOST_TALLY 1
 #endif
 
 namespace isotrace::core {

@@ -52,7 +52,35 @@ struct Tally {
   unsigned evals;
   unsigned splits;
   unsigned uncertain;
+#if ISOTRACE_HOST_TALLY
+  // Of evals, the samples alone (count_sample): on the host only, where the cpu path keeps both
+  // in one pass; a kernel counts them by a variant of its own (ISOTRACE_COUNT_SAMPLES_ONLY).
+  unsigned samples;
+#endif
 };
+
+// One sample of the march: f, or f with df/dt, at one point of the ray (march_core.h,
+// sample_at). The floor prices it at the program the test samples with
+// (compare/harness/counted_work.h), so it is counted apart where the frame asks.
+ISOTRACE_HD inline void count_sample(Tally& tally) {
+  ++tally.evals;
+#if ISOTRACE_HOST_TALLY
+  ++tally.samples;
+#endif
+}
+
+// Evaluations that are not samples: a refiner's, a test's extension of f over a segment, the
+// coefficients of the ray's polynomial. A kernel compiled to count the samples alone (the
+// counting frame of the floor, ISOTRACE_COUNT_SAMPLES_ONLY) leaves them out; the march itself
+// is the same, since no decision reads the tally.
+ISOTRACE_HD inline void count_evaluations(Tally& tally, unsigned n) {
+#ifdef ISOTRACE_COUNT_SAMPLES_ONLY
+  (void)tally;
+  (void)n;
+#else
+  tally.evals += n;
+#endif
+}
 
 // What a test that keeps nothing keeps.
 template <class R>
@@ -146,7 +174,7 @@ struct IntervalTestRule<IntervalTest::interval> : FixedStep {
   ISOTRACE_HD static bool fires(const S& s, int k, const Ray<R>& ray, const Sample<R>& a,
                                 const Sample<R>& b, State<R>&, Tally& tally) {
     if (sign_change(a.f, b.f)) return true;
-    ++tally.evals;
+    count_evaluations(tally, 1u);
     return r_contains_zero(s.f_range(k, ray.origin, ray.dir, a.t, b.t));
   }
 };
@@ -163,7 +191,7 @@ struct IntervalTestRule<IntervalTest::affine> : FixedStep {
   ISOTRACE_HD static bool fires(const S& s, int k, const Ray<R>& ray, const Sample<R>& a,
                                 const Sample<R>& b, State<R>&, Tally& tally) {
     if (sign_change(a.f, b.f)) return true;
-    ++tally.evals;
+    count_evaluations(tally, 1u);
     return a_contains_zero(s.f_affine(k, ray.origin, ray.dir, a.t, b.t));
   }
 };
@@ -228,7 +256,7 @@ struct IntervalTestRule<IntervalTest::lipschitz> : FixedStep {
     const R bound = sc.surfaces[k].lipschitz;
     if (bound > R(0)) return core_max(distance / bound, floor_step);
     const R segment = core_min(st.delta, t_end - a.t);
-    ++tally.evals;
+    count_evaluations(tally, 1u);
     const Range<R> slope = s.f_slope_range(k, ray.origin, ray.dir, a.t, a.t + segment);
     const R lambda = core_max(core_abs(slope.lo), core_abs(slope.hi));
     if (is_nan(slope.lo) || is_nan(slope.hi) || lambda == infinity<R>()) {
@@ -337,14 +365,14 @@ struct IntervalTestRule<IntervalTest::descartes> : FixedStep {
     // Coefficients in t - a.t, from the entry point: t and the shifts stay small.
     s.ray_poly(k, ray.origin + a.t * ray.dir, ray.dir, st);
     st.t0 = a.t;
-    ++tally.evals;
+    count_evaluations(tally, 1u);
   }
 
   template <class R, class S>
   ISOTRACE_HD static bool fires(const S&, int, const Ray<R>&, const Sample<R>& a,
                                 const Sample<R>& b, State<R>& st, Tally& tally) {
     if (sign_change(a.f, b.f)) return true;
-    ++tally.evals;
+    count_evaluations(tally, 1u);
     return descartes_may_have_root(st, a.t - st.t0, b.t - st.t0);
   }
 };

@@ -90,13 +90,13 @@ struct RayFunction {
   Ray<R> ray;
   Tally* tally;
   ISOTRACE_HD R operator()(R t) const {
-    ++tally->evals;
+    count_evaluations(*tally, 1u);
     return surfaces->f(k, along(ray.origin, ray.dir, t));
   }
   // f and df/dt at t, for a refiner that reads the slope (newton): two evaluations in the
   // tally, f's and its derivative's (refiners.h, RefinerRule<Refiner::newton>, says why).
   ISOTRACE_HD R with_slope(R t, R& df_dt) const {
-    tally->evals += 2u;
+    count_evaluations(*tally, 2u);
     return surfaces->f_dfdt(k, along(ray.origin, ray.dir, t), ray.dir, df_dt);
   }
 };
@@ -104,7 +104,7 @@ struct RayFunction {
 // One sample at t: f alone, or f and df/dt when the interval test reads the derivative.
 template <IntervalTest TEST, class R, class S>
 ISOTRACE_HD inline Sample<R> sample_at(const S& s, int k, Ray<R> ray, R t, Tally& tally) {
-  ++tally.evals;
+  count_sample(tally);
   const Vec3<R> p = along(ray.origin, ray.dir, t);
   if constexpr (IntervalTestRule<TEST>::kUsesDerivative) {
     R df = R(0);
@@ -559,6 +559,9 @@ struct PixelResult {
   R t;             // +inf: no hit
   Vec3<R> normal;  // unit, unflipped; 0 where no hit
   unsigned evals;      // evaluations of f, f_dfdt or f_range, shadow rays included
+#if ISOTRACE_HOST_TALLY
+  unsigned samples;    // of evals, the march's samples (Tally::samples)
+#endif
   unsigned invalid;    // invalid roots met
   unsigned uncertain;  // leaves kept on the suspicion of a tangent root (never-missing tests)
   unsigned splits;     // bracket-search splits
@@ -568,7 +571,7 @@ struct PixelResult {
 template <IntervalTest TEST, Refiner REFINE, class R, class S>
 ISOTRACE_HD inline PixelResult<R> render_ray(const SceneData<R>& sc, const S& s, Ray<R> ray) {
   PixelResult<R> out;
-  Tally tally{0u, 0u, 0u};
+  Tally tally{};
   const Hit<R> hit = trace_ray<TEST, REFINE>(sc, s, ray, infinity<R>(), tally);
   out.t = hit.t;
   out.invalid = hit.invalid;
@@ -582,6 +585,9 @@ ISOTRACE_HD inline PixelResult<R> render_ray(const SceneData<R>& sc, const S& s,
     color = shade_hit<TEST, REFINE>(sc, s, hit.surface, p, n, ray.dir, tally);
   }
   out.evals = tally.evals;
+#if ISOTRACE_HOST_TALLY
+  out.samples = tally.samples;
+#endif
   out.uncertain = tally.uncertain;
   out.splits = tally.splits;
   if (sc.highlight_invalid && hit.first_invalid_t < hit.t) color = invalid_highlight<R>();

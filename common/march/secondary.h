@@ -75,7 +75,7 @@ ISOTRACE_HD inline PixelResult<R> render_ray_bounced(const SceneData<R>& sc,
                                                      const ExtraRaysData<R>& xr, const S& s,
                                                      Ray<R> primary, bool shade) {
   PixelResult<R> out;
-  Tally tally{0u, 0u, 0u};
+  Tally tally{};
   out.t = infinity<R>();
   out.invalid = 0u;
   out.normal = Vec3<R>{R(0), R(0), R(0)};
@@ -143,6 +143,9 @@ ISOTRACE_HD inline PixelResult<R> render_ray_bounced(const SceneData<R>& sc,
                                    pr.weight * w_reflect, pr.depth + 1};
   }
   out.evals = tally.evals;
+#if ISOTRACE_HOST_TALLY
+  out.samples = tally.samples;
+#endif
   out.uncertain = tally.uncertain;
   out.splits = tally.splits;
   if (highlight) color = invalid_highlight<R>();

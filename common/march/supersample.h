@@ -52,6 +52,9 @@ ISOTRACE_HD inline PixelResult<R> render_pixel_rays(const SceneData<R>& sc,
   out.normal = Vec3<R>{R(0), R(0), R(0)};
   out.invalid = 0u;
   out.evals = 0u;
+#if ISOTRACE_HOST_TALLY
+  out.samples = 0u;
+#endif
   out.uncertain = 0u;
   out.splits = 0u;
   Vec3<R> sum{R(0), R(0), R(0)};
@@ -64,6 +67,9 @@ ISOTRACE_HD inline PixelResult<R> render_pixel_rays(const SceneData<R>& sc,
     const PixelResult<R> px = render_ray_bounced<TEST, REFINE>(sc, xr, s, ray, shaded);
     if (shaded) sum += Vec3<R>{px.rgba[0], px.rgba[1], px.rgba[2]};
     out.evals += px.evals;
+#if ISOTRACE_HOST_TALLY
+    out.samples += px.samples;
+#endif
     out.uncertain += px.uncertain;
     out.splits += px.splits;
     if (k == centre || !shaded) {

@@ -169,6 +169,15 @@ class LivePaths {
     return get(name + " (full channels, for the counts)", name, full);
   }
 
+  // The same path counting the interval test's samples alone in its steps
+  // (PathOptions::count_samples_only): the floor's count of samples (counted_work.h).
+  Path* get_sample_counter(const std::string& name) {
+    PathOptions counting = spec_.path_options;
+    counting.channels = ChannelSet::full;
+    counting.count_samples_only = true;
+    return get(name + " (counting samples, for the floor)", name, counting);
+  }
+
  private:
   Path* get(const std::string& key, const std::string& name, const PathOptions& options) {
     auto it = paths_.find(key);
@@ -259,8 +268,8 @@ WarpTile warp_tile_of_row(const BenchRow& row) {
 }
 
 void add_floor(BenchRow& row, const Plan& plan, const Frame& counted, ChannelSet channels,
-               const DevicePeaksOrWhy& peaks) {
-  row.work = count_frame_work(plan, counted, channels, warp_tile_of_row(row));
+               const DevicePeaksOrWhy& peaks, const Frame* samples) {
+  row.work = count_frame_work(plan, counted, channels, warp_tile_of_row(row), samples);
   row.floor_na = floor_not_applicable(row, peaks);
   if (!row.floor_na.empty()) return;
   row.peaks = peaks.peaks;
@@ -462,10 +471,20 @@ BenchResult run_one_precision(const BenchSpec& spec) {
           if (Path* counter = live.get_full(name))
             full_frame = counter->render(cell.plan, RenderRequest{0, 1}).frame;
         const Frame& counted = full_frame ? *full_frame : r.frame;
+        // Where the test samples with f and df/dt, a sample costs more than the other
+        // evaluations: one more frame, counting the samples alone, says how many there were.
+        // (Elsewhere every evaluation is priced at f either way.) The reference marches no
+        // test of the plan's.
+        std::optional<Frame> sample_frame;
+        if (counted.has_counts() && cell.plan.samples_df_dt() &&
+            name != path_name(PathId::reference))
+          if (Path* counter = live.get_sample_counter(name))
+            sample_frame = counter->render(cell.plan, RenderRequest{0, 1}).frame;
         if (counted.has_counts()) {
           row.evals_per_pixel = evaluations_per_pixel(counted);
           row.splits_per_pixel = splits_per_pixel(counted);
-          add_floor(row, cell.plan, counted, set, result.peaks);
+          add_floor(row, cell.plan, counted, set, result.peaks,
+                    sample_frame ? &*sample_frame : nullptr);
         }
         if (name == result.baseline) baseline_frame = r.frame;
         if (baseline_frame) row.diff = diff_frames(r.frame, *baseline_frame);

@@ -158,9 +158,10 @@ std::string floor_not_applicable(const BenchRow& row, const DevicePeaksOrWhy& pe
 
 // Fills the row's work, floor and percentage from its frame, which `plan` rendered.
 // `frame` carries the counters and Z; the bytes are those of `channels`; the warp tile is the
-// row's block or work group's (warp_tile_of_block).
+// row's block or work group's (warp_tile_of_block); `samples`, when given, is the same path's
+// counting frame of the plan (count_frame_work).
 void add_floor(BenchRow& row, const Plan& plan, const Frame& frame, ChannelSet channels,
-               const DevicePeaksOrWhy& peaks);
+               const DevicePeaksOrWhy& peaks, const Frame* samples = nullptr);
 
 // Every scene is loaded and every configuration planned before anything renders, so a bad
 // scene or option is an isotrace::Error before the first frame. Paths are made once and

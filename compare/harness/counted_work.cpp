@@ -108,48 +108,87 @@ double frame_bytes_written(const Frame& frame, ChannelSet channels) {
 
 namespace {
 
-// The frame cut into warps of `tile`: per warp its busiest lane's evaluations and whether any
-// lane hit, each counted for all 32 lanes.
-void add_lockstep(FrameWork& w, const Frame& frame, WarpTile tile) {
+// The frame cut into warps of `tile`: per warp its busiest lane's evaluations (and, with a
+// counting frame, its busiest lane's samples and other evaluations, each apart: a warp issues
+// the samples of its lanes together and their refinements together) and whether any lane hit,
+// each counted for all 32 lanes.
+void add_lockstep(FrameWork& w, const Frame& frame, const Frame* samples, WarpTile tile) {
   w.tile = tile;
   for (int y0 = 0; y0 < frame.height; y0 += tile.height)
     for (int x0 = 0; x0 < frame.width; x0 += tile.width) {
-      std::uint32_t most = 0;
+      std::uint32_t most = 0, most_samples = 0, most_others = 0;
       bool hit = false;
       for (int y = y0; y < std::min(y0 + tile.height, frame.height); ++y)
         for (int x = x0; x < std::min(x0 + tile.width, frame.width); ++x) {
           const size_t k = size_t(y) * size_t(frame.width) + size_t(x);
           most = std::max(most, frame.steps[k]);
+          if (samples) {
+            most_samples = std::max(most_samples, samples->steps[k]);
+            most_others = std::max(most_others, frame.steps[k] - samples->steps[k]);
+          }
           hit = hit || frame.hit(k);
         }
       w.warp_lanes += kWarpLanes;
       w.lockstep_evaluations += double(kWarpLanes) * double(most);
+      w.lockstep_samples += double(kWarpLanes) * double(most_samples);
+      w.lockstep_others += double(kWarpLanes) * double(samples ? most_others : most);
       if (hit) w.lockstep_hits += kWarpLanes;
     }
+}
+
+// Whether `samples` is a counting frame of `counted`: its size, its steps the samples, none
+// more than the evaluations of its pixel. An isotrace::Error saying what does not match.
+void check_counting_frame(const Frame& counted, const Frame& samples) {
+  auto steps = samples.metadata.find(kStepsKey);
+  if (steps == samples.metadata.end() || steps->second != kStepsOfSamples)
+    throw Error("the counting frame's steps are not its samples (metadata " +
+                std::string(kStepsKey) + " = " + kStepsOfSamples + " expected)");
+  if (samples.width != counted.width || samples.height != counted.height || !samples.has_counts())
+    throw Error("the counting frame is " + std::to_string(samples.width) + "x" +
+                std::to_string(samples.height) + (samples.has_counts() ? "" : " without steps") +
+                ", the counted one " + std::to_string(counted.width) + "x" +
+                std::to_string(counted.height));
+  for (size_t k = 0; k < counted.pixel_count(); ++k)
+    if (samples.steps[k] > counted.steps[k])
+      throw Error("the counting frame has " + std::to_string(samples.steps[k]) +
+                  " samples at pixel (" + std::to_string(k % size_t(counted.width)) + ", " +
+                  std::to_string(k / size_t(counted.width)) + "), where the counted frame has " +
+                  std::to_string(counted.steps[k]) +
+                  " evaluations: not a frame of the same path and plan");
 }
 
 }  // namespace
 
 FrameWork count_frame_work(const Plan& plan, const Frame& frame, ChannelSet channels,
-                           WarpTile tile) {
+                           WarpTile tile, const Frame* samples) {
   if (!frame.has_counts() || !frame.has_depth())
     throw Error("counting a frame's work needs its steps and Z: a frame of --channels " +
                 std::string(name_of(channel_set_of(frame))) +
                 " has not both (count from a full frame of the same path)");
+  if (samples) check_counting_frame(frame, *samples);
   FrameWork w;
   w.pixels = double(frame.pixel_count());
   for (std::uint32_t s : frame.steps) w.evaluations += double(s);
+  if (samples) {
+    w.samples = 0;
+    for (std::uint32_t s : samples->steps) w.samples += double(s);
+  }
   for (size_t k = 0; k < frame.pixel_count(); ++k) w.hits += frame.hit(k) ? 1 : 0;
 
   // Evaluations are not told apart by surface: each is counted at the cheapest implicit
-  // surface's f (an f_dfdt or interval evaluation costs more, so this stays a floor).
-  Cheapest evaluation, normal;
+  // surface's program. A sample runs the program the test samples with (f_dfdt for a test
+  // that reads the slope); every other evaluation is counted at f (a refiner's f_dfdt, an
+  // interval or affine extension costs more, so this stays a floor).
+  const bool samples_df_dt = plan.samples_df_dt();
+  Cheapest evaluation, sample, normal;
   w.per_pixel = kPrimaryRay;
   for (const PlannedSurface& s : plan.surfaces) {
     switch (s.surface.kind) {
       case Surface::Kind::implicit: {
         const OpTally f = ops_of(s.code.f.op_counts());
         evaluation.offer(OpTally{kPointOnRay.fp32 + f.fp32, kPointOnRay.sfu + f.sfu});
+        const OpTally g = samples_df_dt ? ops_of(s.code.f_dfdt.op_counts()) : f;
+        sample.offer(OpTally{kPointOnRay.fp32 + g.fp32, kPointOnRay.sfu + g.sfu});
         OpTally n = ops_of(s.code.grad.op_counts());
         n += kNormalizeVector;
         normal.offer(n);
@@ -167,17 +206,21 @@ FrameWork count_frame_work(const Plan& plan, const Frame& frame, ChannelSet chan
     }
   }
   w.per_evaluation = evaluation.best;
+  w.per_sample = samples ? sample.best : evaluation.best;
   w.per_hit = kPointOnRay;
   w.per_hit += normal.best;
   w.per_hit += kShadeStart;
   w.per_hit += scale(kLitLight, double(plan.lights.size()));
 
+  const double counted_samples = samples ? w.samples : 0.0;
   w.total = scale(w.per_pixel, w.pixels);
-  w.total += scale(w.per_evaluation, w.evaluations);
+  w.total += scale(w.per_sample, counted_samples);
+  w.total += scale(w.per_evaluation, w.evaluations - counted_samples);
   w.total += scale(w.per_hit, w.hits);
-  add_lockstep(w, frame, tile);
+  add_lockstep(w, frame, samples, tile);
   w.lockstep_total = scale(w.per_pixel, w.warp_lanes);
-  w.lockstep_total += scale(w.per_evaluation, w.lockstep_evaluations);
+  w.lockstep_total += scale(w.per_sample, w.lockstep_samples);
+  w.lockstep_total += scale(w.per_evaluation, w.lockstep_others);
   w.lockstep_total += scale(w.per_hit, w.lockstep_hits);
   w.channels = channels;
   w.bytes_written = frame_bytes_written(frame, channels);

@@ -36,6 +36,11 @@ struct PathOptions {
   // Every path: the channels a frame writes (--channels full|display|depth; channel_set.h).
   // One set for every path of a run, so that a comparison compares like with like.
   ChannelSet channels = ChannelSet::full;
+  // Every path: the steps channel counts the interval test's samples alone, not every
+  // evaluation (Frame's kStepsOfSamples). Not a user's option: the bench renders such a frame
+  // beside the counted one, so that the floor prices samples at the program they run
+  // (counted_work.h). The march and every other channel are the same.
+  bool count_samples_only = false;
 };
 
 // --cuda-occupancy as a report says it: "16 warps an SM", or "ptxas's choice" for 0.

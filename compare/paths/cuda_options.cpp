@@ -17,6 +17,7 @@ cuda::CudaOptions cuda_options_of(const PathOptions& options) {
   o.specialize = options.specialize;
   o.precision = options.precision;
   o.channels = options.channels;
+  o.count_samples_only = options.count_samples_only;
   o.device = std::max(options.device, 0);
   std::tie(o.block_x, o.block_y) = cuda_block_of(options);
   return o;

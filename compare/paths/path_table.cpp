@@ -47,6 +47,7 @@ std::unique_ptr<Path> make_cpu(const PathOptions& options) {
   CpuRenderOptions o;
   o.double_precision = options.precision == codegen::Precision::f64;
   o.channels = options.channels;
+  o.count_samples_only = options.count_samples_only;
   return std::make_unique<CpuPath>(o);
 }
 
@@ -62,6 +63,7 @@ GlslPathOptions glsl_options(glsl::Variant variant, const PathOptions& options) 
   o.precision = options.precision;
   o.device = options.device;
   o.channels = options.channels;
+  o.count_samples_only = options.count_samples_only;
   const auto group = glsl::parse_compute_group(options.gl_workgroup);
   if (!group)
     throw Error("--gl-workgroup: expected WIDTHxHEIGHT with at most 1024 invocations, got '" +

@@ -145,6 +145,9 @@ FrameWork work(const Reader& r) {
   w.hits = r.number("hits");
   w.per_pixel = tally(r.child("per_pixel"));
   w.per_evaluation = tally(r.child("per_evaluation"));
+  // Files written before the samples were counted apart price every evaluation at f.
+  w.per_sample = r.has("per_sample") ? tally(r.child("per_sample")) : w.per_evaluation;
+  if (r.has("samples")) w.samples = r.number("samples");
   w.per_hit = tally(r.child("per_hit"));
   w.total = {r.number("fp32_ops"), r.number("sfu_ops")};
   w.bytes_written = r.number("bytes_written");
@@ -155,6 +158,9 @@ FrameWork work(const Reader& r) {
     std::tie(w.tile.width, w.tile.height) = *tile;
     w.warp_lanes = r.number("warp_lanes");
     w.lockstep_evaluations = r.number("lockstep_evaluations");
+    w.lockstep_others =
+        r.has("lockstep_others") ? r.number("lockstep_others") : w.lockstep_evaluations;
+    if (r.has("lockstep_samples")) w.lockstep_samples = r.number("lockstep_samples");
     w.lockstep_hits = r.number("lockstep_hits");
     w.lockstep_total = tally(r.child("lockstep"));
   }

@@ -136,9 +136,11 @@ nlohmann::json json_tally(const OpTally& t) {
 nlohmann::json json_work(const FrameWork& w) {
   return {{"pixels", w.pixels},
           {"evaluations", w.evaluations},
+          {"samples", json_number(w.samples)},
           {"hits", w.hits},
           {"per_pixel", json_tally(w.per_pixel)},
           {"per_evaluation", json_tally(w.per_evaluation)},
+          {"per_sample", json_tally(w.per_sample)},
           {"per_hit", json_tally(w.per_hit)},
           {"fp32_ops", json_number(w.total.fp32)},
           {"sfu_ops", json_number(w.total.sfu)},
@@ -146,6 +148,8 @@ nlohmann::json json_work(const FrameWork& w) {
           {"warp_tile", w.tile.label()},
           {"warp_lanes", w.warp_lanes},
           {"lockstep_evaluations", w.lockstep_evaluations},
+          {"lockstep_samples", w.lockstep_samples},
+          {"lockstep_others", w.lockstep_others},
           {"lockstep_hits", w.lockstep_hits},
           {"lockstep", json_tally(w.lockstep_total)},
           {"lane_efficiency", json_number(w.lane_efficiency())}};

@@ -146,6 +146,15 @@ struct Tally {
   uint uncertain;
 };
 
+// Evaluations that are not samples (a refiner's, a test's extension over a segment, the ray's
+// polynomial): left out by a program that counts the samples alone (interval_tests.h,
+// count_evaluations; the floor's counting frame).
+void count_evaluations(inout Tally tally, uint n) {
+#ifndef ISOTRACE_COUNT_SAMPLES_ONLY
+  tally.evals += n;
+#endif
+}
+
 // f at one point of the ray, and its slope along the ray when the interval test reads it
 // (0 otherwise).
 struct Sample {

@@ -2,6 +2,6 @@
 // search; counts every evaluation (march_core.h, RayFunction).
 
 real ray_f(int k, Ray ray, real t, inout Tally tally) {
-  ++tally.evals;
+  count_evaluations(tally, 1u);
   return surface_f(k, along(ray.origin, ray.dir, t));
 }

@@ -7,7 +7,7 @@
 // f and df/dt at t (march_core.h, RayFunction::with_slope): two evaluations in the tally, f's
 // and its derivative's.
 real ray_f_dfdt(int k, Ray ray, real t, out real df_dt, inout Tally tally) {
-  tally.evals += 2u;
+  count_evaluations(tally, 2u);
   return surface_f_dfdt(k, along(ray.origin, ray.dir, t), ray.dir, df_dt);
 }
 

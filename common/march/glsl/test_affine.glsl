@@ -7,6 +7,6 @@ const bool kNeverMisses = true;
 
 bool test_fires(int k, Ray ray, Sample a, Sample b, inout TestState st, inout Tally tally) {
   if (sign_change(a.f, b.f)) return true;
-  ++tally.evals;
+  count_evaluations(tally, 1u);
   return a_contains_zero(surface_f_affine(k, ray.origin, ray.dir, a.t, b.t));
 }

@@ -12,7 +12,7 @@ struct TestState {
 void test_begin(int k, Ray ray, Sample a, inout TestState st, inout Tally tally) {
   surface_ray_poly(k, ray.origin + a.t * ray.dir, ray.dir, st.poly);
   st.poly.t0 = a.t;
-  ++tally.evals;
+  count_evaluations(tally, 1u);
 }
 
 float test_step(int k, Ray ray, Sample a, float t_end, inout TestState st, inout Tally tally) {
@@ -27,6 +27,6 @@ Bracket test_widen(TestState st, Bracket br) {
 
 bool test_fires(int k, Ray ray, Sample a, Sample b, inout TestState st, inout Tally tally) {
   if (sign_change(a.f, b.f)) return true;
-  ++tally.evals;
+  count_evaluations(tally, 1u);
   return descartes_may_have_root(st.poly, a.t - st.poly.t0, b.t - st.poly.t0);
 }

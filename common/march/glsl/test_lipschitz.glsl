@@ -27,7 +27,7 @@ float distance_step(int k, Ray ray, Sample a, float t_end, inout TestState st, i
   float bound = sc.surfaces[k].lipschitz;
   if (bound > 0.0) return max(distance / bound, floor_step);
   float segment = min(st.delta, t_end - a.t);
-  ++tally.evals;
+  count_evaluations(tally, 1u);
   Range slope = surface_f_slope_range(k, ray.origin, ray.dir, a.t, a.t + segment);
   float lambda = max(abs(slope.lo), abs(slope.hi));
   if (is_nan(slope.lo) || is_nan(slope.hi) || lambda == infinity()) {
