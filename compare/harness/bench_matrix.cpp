@@ -478,8 +478,14 @@ BenchResult run_one_precision(const BenchSpec& spec) {
         std::optional<Frame> sample_frame;
         if (counted.has_counts() && cell.plan.samples_df_dt() &&
             name != path_name(PathId::reference))
-          if (Path* counter = live.get_sample_counter(name))
+          if (Path* counter = live.get_sample_counter(name)) {
             sample_frame = counter->render(cell.plan, RenderRequest{0, 1}).frame;
+            // A path that does not say its steps are samples did not count them: its row
+            // prices every evaluation at f, as before, and its samples read null.
+            auto said = sample_frame->metadata.find(kStepsKey);
+            if (said == sample_frame->metadata.end() || said->second != kStepsOfSamples)
+              sample_frame.reset();
+          }
         if (counted.has_counts()) {
           row.evals_per_pixel = evaluations_per_pixel(counted);
           row.splits_per_pixel = splits_per_pixel(counted);

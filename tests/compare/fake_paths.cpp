@@ -8,14 +8,23 @@
 namespace isotrace::testing {
 namespace {
 
+// The cpu path's options for a run of `options`: the counting frame's, as the real paths
+// honour it (the bench prices samples by it); every other option is the real paths' business.
+CpuRenderOptions cpu_options(const PathOptions& options) {
+  CpuRenderOptions o{0, false, false};
+  o.count_samples_only = options.count_samples_only;
+  return o;
+}
+
 class FakePath : public Path {
  public:
-  FakePath(std::string name, FakePathSpec spec) : name_(std::move(name)), spec_(std::move(spec)) {}
+  FakePath(std::string name, FakePathSpec spec, const PathOptions& options)
+      : name_(std::move(name)), spec_(std::move(spec)), options_(cpu_options(options)) {}
   std::string name() const override { return name_; }
   std::string device() const override { return spec_.device; }
   RenderResult render(const Plan& plan, const RenderRequest& request) override {
     if (spec_.fails) throw Error("simulated failure while rendering", {}, name_);
-    RenderResult r = CpuPath(CpuRenderOptions{0, false, false}).render(plan, request);
+    RenderResult r = CpuPath(options_).render(plan, request);
     for (const auto& [k, v] : spec_.metadata) r.frame.metadata[k] = v;
     return r;
   }
@@ -23,6 +32,7 @@ class FakePath : public Path {
  private:
   std::string name_;
   FakePathSpec spec_;
+  CpuRenderOptions options_;
 };
 
 }  // namespace
@@ -43,11 +53,12 @@ PathRegistry fake_registry(const std::map<std::string, FakePathSpec>& fakes) {
     if (name == "broken") return "no such device (simulated)";
     return "unknown path '" + name + "'";
   };
-  registry.make = [all](const std::string& name, const PathOptions&) -> std::unique_ptr<Path> {
-    if (name == "cpu") return std::make_unique<CpuPath>(CpuRenderOptions{0, false, false});
+  registry.make = [all](const std::string& name,
+                        const PathOptions& options) -> std::unique_ptr<Path> {
+    if (name == "cpu") return std::make_unique<CpuPath>(cpu_options(options));
     auto it = all.find(name);
     if (it == all.end()) throw Error(name + ": unavailable", {}, "--paths");
-    return std::make_unique<FakePath>(name, it->second);
+    return std::make_unique<FakePath>(name, it->second, options);
   };
   return registry;
 }

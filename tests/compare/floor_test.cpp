@@ -69,6 +69,62 @@ TEST(CountedWork, BlobbyMatchesTheHandCount) {
   EXPECT_EQ(w.bytes_written, 4 * 48);
 }
 
+// With a counting frame (Frame's kStepsOfSamples), blobby's taylor samples are priced at f with
+// df/dt. By hand (isotrace check scenes/poster/blobby.toml prints "ops f+df/dt: 32 (add/mul 26,
+// transcendental 6)"): df/dt = (2x + 4 cos 4x) dx + (2y + 4 sin 4y) dy + (2z + 4 cos 4z) dz adds
+// to f's 12 add/mul 2x, 2y, 2z, the three scalings by 4, three sums, three products with d and
+// two adds (14: 26 in all), and cos 4x, sin 4y, cos 4z, each the partner of f's sin 4x, cos 4y,
+// sin 4z (three sincos pairs sharing their scale): FP32 26 + 6 - 3 = 29, SFU 6; with the point
+// on the ray 35 FP32, 6 SFU a sample. Of the 60 evaluations 41 are samples:
+//   FP32 4 x 54 + 41 x 35 + 19 x 21 + 2 x 96 = 2242, SFU 4 x 5 + 41 x 6 + 19 x 3 + 2 x 10 = 343.
+// One 8 x 4 warp holds the four pixels: its busiest lane takes 20 samples and 10 other
+// evaluations, each lane of the 32 priced so: 32 x (54 + 20 x 35 + 10 x 21 + 96) = 33920 FP32.
+TEST(CountedWork, ACountingFramePricesBlobbysSamplesAtFWithDfDt) {
+  const Plan plan = make_plan(load_scene("scenes/poster/blobby.toml"));
+  const Frame counted = frame_of({10, 20, 0, 30}, {1.f, 2.f, kMiss, kMiss});
+  Frame samples = frame_of({6, 15, 0, 20}, {1.f, 2.f, kMiss, kMiss});
+  samples.metadata[kStepsKey] = kStepsOfSamples;
+  const FrameWork w = count_frame_work(plan, counted, ChannelSet::full, {}, &samples);
+  EXPECT_TRUE(w.samples_counted());
+  EXPECT_EQ(w.samples, 41);
+  EXPECT_EQ(w.per_sample.fp32, 35);
+  EXPECT_EQ(w.per_sample.sfu, 6);
+  EXPECT_EQ(w.per_evaluation.fp32, 21);
+  EXPECT_EQ(w.total.fp32, 2242);
+  EXPECT_EQ(w.total.sfu, 343);
+  EXPECT_EQ(w.lockstep_samples, 32 * 20);
+  EXPECT_EQ(w.lockstep_others, 32 * 10);
+  EXPECT_EQ(w.lockstep_total.fp32, 33920);
+  // Without it every evaluation is f's, as before (BlobbyMatchesTheHandCount).
+  const FrameWork plain = count_frame_work(plan, counted);
+  EXPECT_FALSE(plain.samples_counted());
+  EXPECT_EQ(plain.total.fp32, 1668);
+  EXPECT_EQ(plain.per_sample.fp32, plain.per_evaluation.fp32);
+}
+
+// A frame that is not the counting frame of the counted one is refused, saying why.
+TEST(CountedWork, ACountingFrameThatDoesNotMatchIsRefused) {
+  const Plan plan = make_plan(load_scene("scenes/poster/blobby.toml"));
+  const Frame counted = frame_of({10, 20, 0, 30}, {1.f, 2.f, kMiss, kMiss});
+  auto refusal = [&](const Frame& samples) {
+    try {
+      count_frame_work(plan, counted, ChannelSet::full, {}, &samples);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  Frame unmarked = frame_of({6, 15, 0, 20}, {1.f, 2.f, kMiss, kMiss});
+  EXPECT_NE(refusal(unmarked).find("not its samples"), std::string::npos) << refusal(unmarked);
+  Frame more = unmarked;
+  more.metadata[kStepsKey] = kStepsOfSamples;
+  more.steps[3] = 31;
+  EXPECT_NE(refusal(more).find("31 samples at pixel (3, 0)"), std::string::npos) << refusal(more);
+  Frame smaller(2, 1);
+  smaller.metadata[kStepsKey] = kStepsOfSamples;
+  EXPECT_NE(refusal(smaller).find("is 2x1"), std::string::npos) << refusal(smaller);
+}
+
 // The bytes follow the run's channel set (common/image/channel_set.h); the op counts do not,
 // since every set marches and shades the same rays: display is one RGBA8 word a pixel, depth
 // one float (Z, +inf for a miss, so the hit mask costs nothing more).
@@ -223,6 +279,13 @@ TEST(BenchFloor, RowsOnTheCardCarryTheFloorAndOthersSayWhyNot) {
   // The same algorithm counts the same work on every path.
   EXPECT_EQ(cpu.work->total.fp32, twin.work->total.fp32);
   EXPECT_GT(twin.work->evaluations, 0);
+  // The torus's test is taylor: each path's counting frame says which evaluations were its
+  // samples, priced at f with df/dt (31 operations against f's 14), the rest at f.
+  ASSERT_TRUE(cpu.work->samples_counted() && twin.work->samples_counted());
+  EXPECT_EQ(cpu.work->samples, twin.work->samples);
+  EXPECT_GT(twin.work->samples, 0);
+  EXPECT_LT(twin.work->samples, twin.work->evaluations);
+  EXPECT_GT(twin.work->per_sample.fp32, twin.work->per_evaluation.fp32);
   EXPECT_FALSE(cpu.floor);
   EXPECT_EQ(cpu.floor_na,
             "cpu ran on " + cpu.device + ", not on NVIDIA H100 80GB HBM3 (whose peaks are known)");
@@ -256,6 +319,7 @@ TEST(BenchFloor, RowsOnTheCardCarryTheFloorAndOthersSayWhyNot) {
   EXPECT_TRUE(j.at("rows")[0].at("floor").is_null());
   EXPECT_EQ(j.at("rows")[1].at("floor").at("binds"), "bytes");
   EXPECT_EQ(j.at("rows")[1].at("work").at("evaluations"), twin.work->evaluations);
+  EXPECT_EQ(j.at("rows")[1].at("work").at("samples"), twin.work->samples);
   EXPECT_EQ(j.at("rows")[1].at("work").at("warp_tile"), "8x4");
   EXPECT_EQ(j.at("rows")[1].at("floor").at("lockstep_floor_ms"), twin.floor->lockstep_ms);
 

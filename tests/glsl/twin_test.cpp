@@ -52,6 +52,7 @@ const std::map<std::string, std::string>& twin_table() {
       {"fires", "test_fires"}, {"begin", "test_begin"}, {"step", "test_step"},
       {"check", "test_check"}, {"widen", "test_widen"}, {"distance_step", "distance_step"},
       {"taylor_fires", "taylor_fires"}, {"narrow", "narrow"},
+      {"count_sample", "count_sample"}, {"count_evaluations", "count_evaluations"},
       // ray_poly.h, twinned by glsl/ray_poly.glsl
       {"descartes_slack", "descartes_slack"}, {"descartes_may_have_root", "descartes_may_have_root"},
       {"refine", "refine"},

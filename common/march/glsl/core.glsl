@@ -146,6 +146,11 @@ struct Tally {
   uint uncertain;
 };
 
+// One sample of the march (interval_tests.h, count_sample): counted by every program.
+void count_sample(inout Tally tally) {
+  ++tally.evals;
+}
+
 // Evaluations that are not samples (a refiner's, a test's extension over a segment, the ray's
 // polynomial): left out by a program that counts the samples alone (interval_tests.h,
 // count_evaluations; the floor's counting frame).

@@ -2,7 +2,7 @@
 // carry no slope (a refiner that reads one, newton, evaluates its own).
 
 Sample sample_at(int k, Ray ray, real t, inout Tally tally) {
-  ++tally.evals;
+  count_sample(tally);
   real3 p = along(ray.origin, ray.dir, t);
   return Sample(t, surface_f(k, p), 0.0);
 }

@@ -3,7 +3,7 @@
 // taylor_fires), which every such test applies.
 
 Sample sample_at(int k, Ray ray, real t, inout Tally tally) {
-  ++tally.evals;
+  count_sample(tally);
   real3 p = along(ray.origin, ray.dir, t);
   real df = 0.0;
   real f = surface_f_dfdt(k, p, ray.dir, df);
