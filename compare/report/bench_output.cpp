@@ -25,7 +25,8 @@ const std::vector<std::string> kFloorColumns = {
     "peak_gb_s",       "floor_fp32_ms", "floor_sfu_ms", "floor_bytes_ms", "floor_ms",
     "floor_binds",     "percent_of_floor", "warp_tile", "lane_efficiency", "lockstep_floor_ms",
     "lockstep_binds",  "percent_of_lockstep_floor", "floor_na", "back_to_back_ms",
-    "empty_kernel_ms", "registers",   "stack_bytes", "spill_bytes",    "occupancy"};
+    "empty_kernel_ms", "registers",   "stack_bytes", "spill_bytes",    "occupancy",
+    "sample_share"};
 
 std::string kernel_field(const BenchRow& r, const char* key) {
   auto it = r.kernel.find(key);
@@ -73,6 +74,9 @@ std::vector<std::string> floor_cells(const BenchRow& r) {
   cells[19] = sig(r.empty_kernel_ms);
   for (size_t k = 0; k < std::size(kKernelResourceKeys); ++k)
     cells[20 + k] = kernel_field(r, kKernelResourceKeys[k]);
+  // The samples' share of the evaluations, where a counting frame told them apart.
+  if (r.work->samples_counted() && r.work->evaluations > 0)
+    cells[24] = sig(r.work->samples / r.work->evaluations);
   return cells;
 }
 

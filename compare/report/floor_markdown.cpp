@@ -24,7 +24,9 @@ std::string floor_markdown(const BenchResult& result) {
     md << "No card's peaks: " << result.peaks.why_not << ". The floors read n/a.\n\n";
   }
   md << "Work is counted from the generated code's operations times the evaluations each path "
-        "reports (Frame steps), shading included, each evaluation at the cost of f alone; bytes "
+        "reports (Frame steps), shading included: the interval test's samples at the program "
+        "they run (f with df/dt for a test that reads the slope; a counting frame of the same "
+        "path says how many they were: samples %), every other evaluation at f alone; bytes "
         "are every channel the frame writes. A floor is that work at the card's peak rate; the "
         "largest binds. % of floor = 100 x floor / GPU p50 (100 % runs at the floor). Back to back: "
         "the frames issued between one pair of events or timestamps, per frame; empty kernel: "
@@ -37,11 +39,11 @@ std::string floor_markdown(const BenchResult& result) {
         "of the work so issued, which divergence sets and no kernel can beat without "
         "reordering its rays.\n\n";
   MarkdownTable t({"scene", "configuration", "size", "path", "G FP32 ops", "G SFU ops",
-                   "MB written", "FP32 ms", "SFU ms", "bytes ms", "floor ms", "binds",
+                   "samples %", "MB written", "FP32 ms", "SFU ms", "bytes ms", "floor ms", "binds",
                    "GPU p50 ms", "% of floor", "lanes busy %", "lockstep floor ms",
                    "% of lockstep floor", "back to back ms", "empty kernel ms", "registers",
                    "occupancy"},
-                  "llllrrrrrrrlrrrrrrrrl");
+                  "llllrrrrrrrrlrrrrrrrrl");
   for (const BenchRow& r : result.rows) {
     if (!r.ok() || !r.work) continue;
     const std::string size = r.size_label();
@@ -51,6 +53,9 @@ std::string floor_markdown(const BenchResult& result) {
                                       r.path,
                                       sig_cell(r.work->total.fp32 / 1e9),
                                       sig_cell(r.work->total.sfu / 1e9),
+                                      r.work->samples_counted() && r.work->evaluations > 0
+                                          ? fixed(100 * r.work->samples / r.work->evaluations, 1)
+                                          : "-",
                                       sig_cell(r.work->bytes_written / 1e6)};
     if (r.floor) {
       cells.insert(cells.end(),

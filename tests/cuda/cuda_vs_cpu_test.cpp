@@ -283,6 +283,34 @@ TEST(CudaPathOnGpu, EveryCompileOfAKernelReportsItsRegisters) {
   EXPECT_EQ(registers[0], registers[1]);
 }
 
+// The counting kernel on the device (the floor's counting frame): the cpu path's samples within
+// 1 % in total, never more than the plain kernel's evaluations at a pixel, and the same hits.
+TEST(CudaPathOnGpu, TheCountingKernelCountsTheCpuPathsSamples) {
+  ISOTRACE_SKIP_WITHOUT_GPU();
+  const Plan plan = poster_plan("torus.toml", 160, 90);
+  CudaOptions options;
+  const Frame plain = CudaPath(options).render(plan, {}).frame;
+  options.count_samples_only = true;
+  const Frame counting = CudaPath(options).render(plan, {}).frame;
+  EXPECT_EQ(counting.metadata.at(kStepsKey), kStepsOfSamples);
+  CpuRenderOptions cpu_options;
+  cpu_options.progress = false;
+  cpu_options.count_samples_only = true;
+  const Frame cpu = CpuPath(cpu_options).render(plan, {}).frame;
+  double samples_gpu = 0, samples_cpu = 0;
+  size_t more = 0, hits_differ = 0;
+  for (size_t k = 0; k < plain.pixel_count(); ++k) {
+    samples_gpu += counting.steps[k];
+    samples_cpu += cpu.steps[k];
+    more += counting.steps[k] > plain.steps[k];
+    hits_differ += counting.hit(k) != plain.hit(k);
+  }
+  EXPECT_EQ(more, 0u);
+  EXPECT_EQ(hits_differ, 0u) << "the counting kernel marched otherwise";
+  EXPECT_GT(samples_cpu, 0);
+  EXPECT_NEAR(samples_gpu / samples_cpu, 1.0, 0.01);
+}
+
 // --precision double: the kernel in double against the cpu path in double, on every poster
 // scene (blobby's sin and cos included: CUDA has them in double), in every math mode. Both march
 // the same core with R = double and store float channels, so they should agree at least as

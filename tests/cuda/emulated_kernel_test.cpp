@@ -15,6 +15,7 @@
 
 #include "common/cpu/cpu_path.h"
 #include "common/device_scene.h"
+#include "common/march/method_names.h"
 #include "common/march/scene_data.h"
 #include "cuda_path/kernel_source.h"
 #include "cuda_test_support.h"
@@ -208,6 +209,72 @@ INSTANTIATE_TEST_SUITE_P(Scenes, EmulatedKernel, ::testing::ValuesIn(all_cases()
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
+
+// The counting kernel (ISOTRACE_COUNT_SAMPLES_ONLY, the floor's counting frame): its steps are
+// the cpu path's counting frame's, pixel for pixel, and the rest of its frame the plain
+// kernel's: the march is the same, only what the tally counts differs. A sign test, taylor
+// samples (with a refiner that reads the slope on blobby), shadows, and secondary rays.
+struct CountingCase {
+  std::string scene;
+  IntervalTest test;
+  Refiner refine;
+};
+
+class EmulatedCountingKernel : public ::testing::TestWithParam<CountingCase> {};
+
+TEST_P(EmulatedCountingKernel, CountsTheCpuPathsSamples) {
+  if (std::system((std::string(ISOTRACE_HOST_CXX) + " --version > /dev/null 2>&1").c_str()) != 0)
+    GTEST_SKIP() << "no host compiler at " << ISOTRACE_HOST_CXX;
+  const CountingCase& c = GetParam();
+  Scene scene = load_scene((cuda_test::source_root() / ("scenes/" + c.scene + ".toml")).string());
+  scene.image = {37, 21};
+  scene.march.test = c.test;
+  scene.march.refine = c.refine;
+  const Plan plan = make_plan(scene);
+  KernelOptions options;
+  options.count_samples_only = true;
+  const codegen::GpuProgram program = describe_kernel(plan, options);
+  const KernelSource source = kernel_source_of(program);
+  ASSERT_NE(source.text.find("#define ISOTRACE_COUNT_SAMPLES_ONLY 1"), std::string::npos);
+  cuda_test::ScratchDir dir;
+  HostKernel k;
+  const std::string failure = build(source, dir.path(), k);
+  ASSERT_TRUE(failure.empty()) << failure;
+  const Frame kernel = run(plan, program, k);
+
+  CpuRenderOptions cpu_options;
+  cpu_options.progress = false;
+  const Frame plain = CpuPath(cpu_options).render(plan, {}).frame;
+  cpu_options.count_samples_only = true;
+  const Frame counting = CpuPath(cpu_options).render(plan, {}).frame;
+  size_t hits = 0, fewer = 0;
+  for (size_t p = 0; p < plain.pixel_count(); ++p) {
+    EXPECT_EQ(kernel.steps[p], counting.steps[p]) << "pixel " << p;
+    EXPECT_EQ(kernel.hit(p), plain.hit(p)) << "pixel " << p;
+    EXPECT_EQ(kernel.splits[p], plain.splits[p]) << "pixel " << p;
+    hits += plain.hit(p);
+    fewer += kernel.steps[p] < plain.steps[p];
+  }
+  EXPECT_GT(hits, 0u);
+  EXPECT_GT(fewer, 0u) << "no pixel evaluated anything but samples";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, EmulatedCountingKernel,
+    ::testing::Values(CountingCase{"poster/torus", IntervalTest::sign, Refiner::bisection},
+                      CountingCase{"poster/torus", IntervalTest::taylor, Refiner::ridders},
+                      CountingCase{"poster/blobby", IntervalTest::taylor, Refiner::newton},
+                      CountingCase{"examples/rounded-cube-shadows", IntervalTest::taylor,
+                                   Refiner::ridders},
+                      CountingCase{"examples/mirror-torus", IntervalTest::taylor,
+                                   Refiner::ridders}),
+    [](const ::testing::TestParamInfo<CountingCase>& info) {
+      std::string n = info.param.scene + "_" + std::string(name_of(info.param.test)) + "_" +
+                      std::string(name_of(info.param.refine));
+      for (char& c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return n;
+    });
 
 }  // namespace
 }  // namespace isotrace::cuda

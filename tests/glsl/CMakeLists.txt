@@ -6,7 +6,8 @@ isotrace_add_gtest(isotrace_glsl_emit_tests LABEL cpu
 isotrace_add_gtest(isotrace_glsl_render_tests LABEL cpu
   SOURCES render_llvmpipe_test.cpp window_test.cpp uniform_block_test.cpp twin_test.cpp
     far_scenes_llvmpipe_test.cpp double_llvmpipe_test.cpp
-    extra_rays_llvmpipe_test.cpp channel_sets_llvmpipe_test.cpp gl_helpers_test.cpp
+    extra_rays_llvmpipe_test.cpp channel_sets_llvmpipe_test.cpp sample_count_llvmpipe_test.cpp
+    gl_helpers_test.cpp
   LIBS isotrace_shader isotrace_compare)
 isotrace_add_gtest(isotrace_glsl_gpu_tests LABEL gpu
   SOURCES render_nvidia_test.cpp
