@@ -11,7 +11,8 @@
 #      display, cuda and glsl-compute).
 # Prints, per scene, size and channel set: the floor and which peak binds it (FP32, SFU or
 # bytes; the card's peaks read from the device), the lanes busy in the cuda block's warps and
-# the lockstep floor (counted_work.h), each path's median GPU ms and the share of the
+# the lockstep floor (counted_work.h), the share of the evaluations that were the test's
+# samples (priced at f with df/dt under taylor), each path's median GPU ms and the share of the
 # floor it reaches, the share of the lockstep floor (cuda, glsl-compute), cuda over glsl-compute in both math modes, the back-to-back per-frame time,
 # the empty-kernel overhead, and the cuda kernel's registers and occupancy from ptxas.
 # CSV, JSON, Markdown and logs go to $OUT/floors.tgz.
@@ -92,13 +93,13 @@ for r, suffix in every:
     key = (r["scene"], r["width"] + "x" + r["height"], r.get("channels", "full"))
     table.setdefault(key, {})[r["path"] + suffix] = r
 paths = ["cuda", "cuda-fast", "glsl-compute", "glsl"]
-print(f'{"scene":14} {"size":10} {"set":8} {"floor ms":>9} {"binds":5} {"busy%":>5} {"lockstep":>9} ' +
+print(f'{"scene":14} {"size":10} {"set":8} {"floor ms":>9} {"binds":5} {"samp%":>5} {"busy%":>5} {"lockstep":>9} ' +
       " ".join(f'{p + " ms":>15} {"%":>5}' for p in paths) +
       f' {"%lk cu":>6} {"%lk gc":>6} {"cuda/gc":>7} {"fast/gc":>7} {"b2b cuda":>8} {"b2b gc":>8} {"empty cu":>8} {"empty gc":>8} {"regs":>4} {"occupancy":18}')
 for (scene, size, channels), by_path in sorted(table.items()):
     ref = by_path.get("cuda") or next(iter(by_path.values()))
     line = f'{scene:14} {size:10} {channels:8} {num(ref, "floor_ms"):9.4f} {ref.get("floor_binds", "-") or "-":5} '
-    line += f'{100 * num(ref, "lane_efficiency"):5.1f} {num(ref, "lockstep_floor_ms"):9.4f} '
+    line += f'{100 * num(ref, "sample_share"):5.1f} {100 * num(ref, "lane_efficiency"):5.1f} {num(ref, "lockstep_floor_ms"):9.4f} '
     for p in paths:
         r = by_path.get(p, {})
         line += f'{num(r, "gpu_p50_ms"):15.4f} {num(r, "percent_of_floor"):5.1f} '
