@@ -7,7 +7,8 @@
 #      heavy-scene times);
 #   2. --channels display at 1920x1080 and 3840x2160 on cuda and glsl-compute;
 #   3. the same on cuda under --cuda-math fast;
-#   4. the frame-time coefficient of variation over 1000 frames (poster scenes, 1920x1080,
+#   4. --channels full at 3840x2160 on cuda and glsl-compute;
+#   5. the frame-time coefficient of variation over 1000 frames (every scene, 1920x1080,
 #      display, cuda and glsl-compute).
 # Prints, per scene, size and channel set: the floor and which peak binds it (FP32, SFU or
 # bytes; the card's peaks read from the device), the lanes busy in the cuda block's warps and
@@ -37,18 +38,24 @@ bench() {  # $1 name, $2 limit in seconds, then isotrace bench arguments
     tail -n 5 "$res/$name.log"
   tar czf "$out/floors.tgz" -C "$res" .  # what was measured survives a lease that runs out
 }
-bench floors-full "${GPU_FLOORS_FULL_TIMEOUT:-130}" --paths cuda,glsl-compute,glsl \
+# GPU_FLOORS_PARTS chooses the benches (default: all, in this order).
+want() { [[ " ${GPU_FLOORS_PARTS:-full display fast full4k cov} " == *" $1 "* ]]; }
+want full && bench floors-full "${GPU_FLOORS_FULL_TIMEOUT:-130}" --paths cuda,glsl-compute,glsl \
   --sizes 1920x1080 --channels full
-bench floors-display "${GPU_FLOORS_TIMEOUT:-120}" --paths cuda,glsl-compute --sizes "$sizes" \
-  --channels display
-bench floors-fast "${GPU_FLOORS_FAST_TIMEOUT:-60}" --paths cuda --cuda-math fast --sizes "$sizes" \
-  --channels display
+want display && bench floors-display "${GPU_FLOORS_TIMEOUT:-120}" --paths cuda,glsl-compute \
+  --sizes "$sizes" --channels display
+want fast && bench floors-fast "${GPU_FLOORS_FAST_TIMEOUT:-60}" --paths cuda --cuda-math fast \
+  --sizes "$sizes" --channels display
+# The full set at 4K on the compute paths (the fragment path's 4K frames of blobby-75 are half
+# a second each: left out).
+want full4k && bench floors-full-4k "${GPU_FLOORS_FULL4K_TIMEOUT:-90}" --paths cuda,glsl-compute \
+  --sizes 3840x2160 --channels full
 # Frame-time stability (issue 16's target: coefficient of variation at most 2 % over 1000
-# frames): the poster scenes at 1920x1080, 1000 frames each on cuda and glsl-compute.
-timeout "${GPU_FLOORS_COV_TIMEOUT:-60}" "$iso" bench scenes/poster/three-spheres.toml \
-  scenes/poster/torus.toml scenes/poster/blobby.toml --paths cuda,glsl-compute --sizes 1920x1080 \
-  --channels display --no-accuracy --baseline cuda --warmup 20 --frames "${GPU_FLOORS_COV_FRAMES:-1000}" --quiet \
-  -o "$res/cov" >"$res/cov.log" 2>&1 || tail -n 5 "$res/cov.log"
+# frames): every scene at 1920x1080, 1000 frames each on cuda and glsl-compute.
+want cov && { timeout "${GPU_FLOORS_COV_TIMEOUT:-90}" "$iso" bench "${scenes[@]}" \
+  --paths cuda,glsl-compute --sizes 1920x1080 --channels display --no-accuracy --baseline cuda \
+  --warmup 20 --frames "${GPU_FLOORS_COV_FRAMES:-1000}" --quiet -o "$res/cov" >"$res/cov.log" 2>&1 ||
+  tail -n 5 "$res/cov.log"; }
 tar czf "$out/floors.tgz" -C "$res" .
 python3 - "$res/cov.csv" <<'PY' | tee "$res/cov.txt"
 import csv, sys
@@ -75,7 +82,8 @@ def rows(name):
         return list(csv.DictReader(open(res / name)))
     except OSError:
         return []
-runs = {"floors-full.csv": "", "floors-display.csv": "", "floors-fast.csv": "-fast"}
+runs = {"floors-full.csv": "", "floors-full-4k.csv": "", "floors-display.csv": "",
+        "floors-fast.csv": "-fast"}
 every = [(r, suffix) for name, suffix in runs.items() for r in rows(name)]
 if not every:
     sys.exit("no floors CSV: no bench finished (see the logs)")
