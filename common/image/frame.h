@@ -63,6 +63,11 @@ struct Frame {
   bool has_depth() const { return !z.empty(); }  // Z, and with it the hit mask
   bool has_normals() const { return !nx.empty() && !ny.empty() && !nz.empty(); }
   bool has_counts() const { return !steps.empty(); }
+  // Whether the steps count the samples alone (kStepsOfSamples): a counting frame.
+  bool counts_samples() const {
+    const auto it = metadata.find(kStepsKey);
+    return it != metadata.end() && it->second == kStepsOfSamples;
+  }
 
   size_t pixel_count() const { return size_t(width) * size_t(height); }
   size_t index(int i, int j) const { return size_t(j) * size_t(width) + size_t(i); }

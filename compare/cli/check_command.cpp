@@ -188,8 +188,8 @@ void write_cubin(const Plan& plan, const CheckArgs& args, std::ostream& out) {
           << "x" << kernel.block_y << " block (limited by " << r->limited_by << ")";
     out << "\n";
   } else {
-    // Rows of GPU-host runs have come back without registers (notes, session 10): say so, and
-    // what NVRTC's log held, so that the next run shows why.
+    // No report (a module cached before the logs were kept, or an NVRTC that wrote none, as
+    // its own cache did before --no-cache: nvrtc_compiler.cpp): say so, with what the log held.
     out << "ptxas: no report of " << cuda::kKernelName << " read from NVRTC's log ("
         << k.log.size() << " bytes" << (k.from_cache ? "; the module cache's copy" : "") << ")\n";
     for (size_t at = 0; at < k.log.size();) {

@@ -482,9 +482,7 @@ BenchResult run_one_precision(const BenchSpec& spec) {
             sample_frame = counter->render(cell.plan, RenderRequest{0, 1}).frame;
             // A path that does not say its steps are samples did not count them: its row
             // prices every evaluation at f, as before, and its samples read null.
-            auto said = sample_frame->metadata.find(kStepsKey);
-            if (said == sample_frame->metadata.end() || said->second != kStepsOfSamples)
-              sample_frame.reset();
+            if (!sample_frame->counts_samples()) sample_frame.reset();
           }
         if (counted.has_counts()) {
           row.evals_per_pixel = evaluations_per_pixel(counted);

@@ -139,8 +139,7 @@ void add_lockstep(FrameWork& w, const Frame& frame, const Frame* samples, WarpTi
 // Whether `samples` is a counting frame of `counted`: its size, its steps the samples, none
 // more than the evaluations of its pixel. An isotrace::Error saying what does not match.
 void check_counting_frame(const Frame& counted, const Frame& samples) {
-  auto steps = samples.metadata.find(kStepsKey);
-  if (steps == samples.metadata.end() || steps->second != kStepsOfSamples)
+  if (!samples.counts_samples())
     throw Error("the counting frame's steps are not its samples (metadata " +
                 std::string(kStepsKey) + " = " + kStepsOfSamples + " expected)");
   if (samples.width != counted.width || samples.height != counted.height || !samples.has_counts())

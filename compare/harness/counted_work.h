@@ -82,6 +82,11 @@ struct FrameWork {
   // frame without evaluations.
   double lane_efficiency() const;
   bool samples_counted() const { return std::isfinite(samples); }
+  // samples / evaluations; NaN when the samples were not counted or nothing was evaluated.
+  double sample_share() const {
+    return samples_counted() && evaluations > 0 ? samples / evaluations
+                                                : std::numeric_limits<double>::quiet_NaN();
+  }
 };
 
 // The counted work of a frame of `plan` written in channel set `channels`. The op counts come

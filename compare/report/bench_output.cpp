@@ -1,5 +1,6 @@
 #include "compare/report/bench_output.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include <set>
@@ -75,8 +76,7 @@ std::vector<std::string> floor_cells(const BenchRow& r) {
   for (size_t k = 0; k < std::size(kKernelResourceKeys); ++k)
     cells[20 + k] = kernel_field(r, kKernelResourceKeys[k]);
   // The samples' share of the evaluations, where a counting frame told them apart.
-  if (r.work->samples_counted() && r.work->evaluations > 0)
-    cells[24] = sig(r.work->samples / r.work->evaluations);
+  if (std::isfinite(r.work->sample_share())) cells[24] = sig(r.work->sample_share());
   return cells;
 }
 

@@ -1,5 +1,6 @@
 #include "compare/report/floor_markdown.h"
 
+#include <cmath>
 #include <sstream>
 
 #include "compare/report/bench_output.h"
@@ -53,8 +54,8 @@ std::string floor_markdown(const BenchResult& result) {
                                       r.path,
                                       sig_cell(r.work->total.fp32 / 1e9),
                                       sig_cell(r.work->total.sfu / 1e9),
-                                      r.work->samples_counted() && r.work->evaluations > 0
-                                          ? fixed(100 * r.work->samples / r.work->evaluations, 1)
+                                      std::isfinite(r.work->sample_share())
+                                          ? fixed(100 * r.work->sample_share(), 1)
                                           : "-",
                                       sig_cell(r.work->bytes_written / 1e6)};
     if (r.floor) {

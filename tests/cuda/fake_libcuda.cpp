@@ -205,9 +205,9 @@ CUresult CUDAAPI cuMemsetD8(CUdeviceptr dst, unsigned char v, size_t n) {
 }
 // params[0] is the kernel's FrameBuffers: nine device pointers. Buffer b, element e holds
 // b * 1000000 + e, as float in the float channels (0..4) and as unsigned in the others.
-CUresult CUDAAPI cuLaunchKernel(CUfunction function, unsigned gx, unsigned gy, unsigned gz, unsigned bx,
-                                unsigned by, unsigned bz, unsigned, CUstream, void** params,
-                                void**) {
+CUresult CUDAAPI cuLaunchKernel(CUfunction function, unsigned gx, unsigned gy, unsigned gz,
+                                unsigned bx, unsigned by, unsigned bz, unsigned, CUstream,
+                                void** params, void**) {
   if (CUresult r = fail_if("cuLaunchKernel"); r != CUDA_SUCCESS) return r;
   State& s = state();
   if (function == reinterpret_cast<CUfunction>(&hold_function_token)) {
