@@ -45,8 +45,8 @@ struct RenderResult {
 class Path {
  public:
   virtual ~Path() = default;
-  virtual std::string name() const = 0;        // "cpu", "glsl", ...
-  virtual std::string device() const = 0;      // e.g. "NVIDIA H100 80GB HBM3", "llvmpipe (LLVM 15)"
+  virtual std::string name() const = 0;    // "cpu", "glsl", ...
+  virtual std::string device() const = 0;  // e.g. "NVIDIA H100 80GB HBM3", "llvmpipe (LLVM 15)"
   // Builds whatever the plan needs (programs, kernels) and renders. Throws isotrace::Error.
   virtual RenderResult render(const Plan& plan, const RenderRequest& request) = 0;
 };

@@ -53,18 +53,24 @@ std::string path_name_list() {
 
 std::string_view name_of(PathFamily family) {
   switch (family) {
-    case PathFamily::host: return "host";
-    case PathFamily::gl: return "GL";
-    case PathFamily::cuda: return "CUDA";
+    case PathFamily::host:
+      return "host";
+    case PathFamily::gl:
+      return "GL";
+    case PathFamily::cuda:
+      return "CUDA";
   }
   return "?";
 }
 
 std::string_view name_of(PathClock clock) {
   switch (clock) {
-    case PathClock::host_timer: return "host timer";
-    case PathClock::gl_timestamps: return "GL timestamp queries";
-    case PathClock::cuda_events: return "CUDA events";
+    case PathClock::host_timer:
+      return "host timer";
+    case PathClock::gl_timestamps:
+      return "GL timestamp queries";
+    case PathClock::cuda_events:
+      return "CUDA events";
   }
   return "?";
 }

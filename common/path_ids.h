@@ -17,11 +17,11 @@
 // X(id, name, family, clock, emitter, in_all)
 //   in_all: part of `--paths all`. The certified reference is not: it takes seconds a frame and
 //   exists to give the error figures, so it runs only when named.
-#define ISOTRACE_PATHS(X)                                                    \
-  X(cpu, "cpu", host, host_timer, none, true)                                \
-  X(glsl, "glsl", gl, gl_timestamps, glsl_fragment, true)                    \
-  X(glsl_compute, "glsl-compute", gl, gl_timestamps, glsl_compute, true)     \
-  X(cuda, "cuda", cuda, cuda_events, cuda_kernel, true)                      \
+#define ISOTRACE_PATHS(X)                                                \
+  X(cpu, "cpu", host, host_timer, none, true)                            \
+  X(glsl, "glsl", gl, gl_timestamps, glsl_fragment, true)                \
+  X(glsl_compute, "glsl-compute", gl, gl_timestamps, glsl_compute, true) \
+  X(cuda, "cuda", cuda, cuda_events, cuda_kernel, true)                  \
   X(reference, "reference", host, host_timer, none, false)
 
 namespace isotrace {

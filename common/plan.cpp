@@ -95,7 +95,9 @@ std::map<std::string, std::string> Plan::options() const {
     const Surface& s = surfaces[i].surface;
     const std::string key = "surface[" + std::to_string(i) + "]";
     switch (s.kind) {
-      case Surface::Kind::implicit: o[key] = "f = " + s.f; break;
+      case Surface::Kind::implicit:
+        o[key] = "f = " + s.f;
+        break;
       case Surface::Kind::sphere:
         o[key] = "sphere center " + vec3(s.center) + " radius " + number(s.radius);
         break;
@@ -123,9 +125,10 @@ std::string test_refusal(IntervalTest test, const PlannedSurface& s) {
       if (s.surface.lipschitz > 0) return "";
       for (const expr::Instr& in : code.f.code)
         if (in.op == expr::Op::floor || in.op == expr::Op::sign)
-          return std::string("without a stated bound (lipschitz = ... in the surface) it bounds "
-                             "the slope by the interval extension of df/dt, which cannot see "
-                             "the jumps of ") +
+          return std::string(
+                     "without a stated bound (lipschitz = ... in the surface) it bounds "
+                     "the slope by the interval extension of df/dt, which cannot see "
+                     "the jumps of ") +
                  std::string(expr::op_info(in.op).name) + " in f";
       return "";
     default:
@@ -191,7 +194,8 @@ Plan make_plan(const Scene& scene) {
   for (const Surface& s : scene.surfaces) {
     PlannedSurface planned{s, {}};
     if (s.kind == Surface::Kind::implicit) {
-      if (plan.march.frame == SurfaceFrame::local) planned.frame_origin = local_frame_origin(s.bounds);
+      if (plan.march.frame == SurfaceFrame::local)
+        planned.frame_origin = local_frame_origin(s.bounds);
       try {
         planned.code = expr::compile_surface(s.f, names, s.f_where, planned.frame_origin);
       } catch (const Error& e) {
@@ -224,26 +228,26 @@ void apply_overrides(Scene& scene, const Overrides& o) {
   if (o.tolerance != 0) scene.march.tolerance = positive_override(o.tolerance, "--tolerance");
   if (!o.test.empty()) {
     auto t = parse_interval_test(o.test);
-    if (!t) throw Error("unknown interval test '" + o.test + "' (expected one of: " +
-                            joined(interval_test_names()) + ")",
-                        {}, "--test");
+    if (!t)
+      throw Error("unknown interval test '" + o.test +
+                      "' (expected one of: " + joined(interval_test_names()) + ")",
+                  {}, "--test");
     scene.march.test = *t;
   }
   if (!o.frame.empty()) {
     auto f = parse_surface_frame(o.frame);
     if (!f)
-      throw Error("unknown frame '" + o.frame + "' (expected one of: " +
-                      joined(surface_frame_names()) + ")",
+      throw Error("unknown frame '" + o.frame +
+                      "' (expected one of: " + joined(surface_frame_names()) + ")",
                   {}, "--frame");
     scene.march.frame = *f;
   }
   if (!o.refine.empty()) {
     auto r = parse_refiner(o.refine);
     if (!r)
-      throw Error("unknown refiner '" + o.refine + "' (expected one of: " +
-                    joined(refiner_names()) + ")",
-                {},
-                  "--refine");
+      throw Error(
+          "unknown refiner '" + o.refine + "' (expected one of: " + joined(refiner_names()) + ")",
+          {}, "--refine");
     scene.march.refine = *r;
   }
 }

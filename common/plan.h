@@ -43,9 +43,7 @@ struct Plan {
   // Only a test or refiner that reads df/dt (taylor, newton) needs the derivative along the
   // ray, and only a test that reads the interval extension (interval) needs f_range: a plan
   // generates nothing else. The march's samples carry df/dt only where the test reads it.
-  bool needs_df_dt() const {
-    return samples_df_dt() || refiner_uses_derivative(march.refine);
-  }
+  bool needs_df_dt() const { return samples_df_dt() || refiner_uses_derivative(march.refine); }
   bool samples_df_dt() const { return traits_of(march.test).uses_derivative; }
   bool needs_range() const { return traits_of(march.test).uses_range; }
   bool needs_affine() const { return traits_of(march.test).uses_affine; }
@@ -78,8 +76,8 @@ std::optional<Error> test_refusal_error(IntervalTest test, const Plan& plan);
 bool test_applies(IntervalTest test, const Plan& plan);
 
 // Compiles every implicit surface's expression, and refuses a test that does not apply to one
-// of them (test_refusal), naming the surface, the test and why. Expression errors are reported against the
-// scene: file, line and column of the offending character inside the `f` string.
+// of them (test_refusal), naming the surface, the test and why. Expression errors are reported
+// against the scene: file, line and column of the offending character inside the `f` string.
 Plan make_plan(const Scene& scene);
 
 // Flags from the command line that override [march] and [image].
@@ -87,8 +85,8 @@ struct Overrides {
   int width = 0, height = 0;  // 0: keep
   int samples = 0;            // 0: keep
   double step = 0, tolerance = 0;
-  std::string test, refine;   // empty: keep
-  std::string frame;          // --frame local|global; empty: keep
+  std::string test, refine;  // empty: keep
+  std::string frame;         // --frame local|global; empty: keep
 };
 void apply_overrides(Scene& scene, const Overrides& o);
 

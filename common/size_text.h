@@ -1,7 +1,7 @@
 // "1920x1080" (or "1920X1080") as two integers: the one reading of WIDTHxHEIGHT that --size,
-// --sizes, --window, --gl-workgroup and --cuda-block share. Each side is decimal digits only (no sign, no
-// space) and must lie in [min_side, max_side]; a number too large for that is refused, never
-// wrapped. Tighter bounds (an image's pixel count, a work group's 1024 invocations) are each
+// --sizes, --window, --gl-workgroup and --cuda-block share. Each side is decimal digits only (no
+// sign, no space) and must lie in [min_side, max_side]; a number too large for that is refused,
+// never wrapped. Tighter bounds (an image's pixel count, a work group's 1024 invocations) are each
 // caller's to check; common/image/image_limits.h has the image ones.
 #pragma once
 

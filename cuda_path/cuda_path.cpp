@@ -40,7 +40,7 @@ struct FullFrameBuffers {
         splits(ctx, n * sizeof(uint32_t)) {}
 
   DeviceFrame pointers() const {
-    return {rgba.ptr(),  z.ptr(),     nx.ptr(),        ny.ptr(),    nz.ptr(),
+    return {rgba.ptr(),  z.ptr(),       nx.ptr(),        ny.ptr(),    nz.ptr(),
             steps.ptr(), invalid.ptr(), uncertain.ptr(), splits.ptr()};
   }
 
@@ -135,7 +135,8 @@ namespace {
 CudaOptions checked(CudaOptions o) {
   if (!group_size_fits(o.block_x, o.block_y))
     throw Error("cuda: a thread block of " + std::to_string(o.block_x) + "x" +
-                    std::to_string(o.block_y) + " threads; expected WIDTHxHEIGHT, each at least 1, "
+                    std::to_string(o.block_y) +
+                    " threads; expected WIDTHxHEIGHT, each at least 1, "
                     "at most 1024 threads",
                 {}, "--cuda-block");
   if (o.occupancy_warps < 0 || o.occupancy_warps > codegen::kMaxCudaOccupancyWarps)
@@ -179,8 +180,9 @@ const Module& CudaPath::module_for(const codegen::GpuProgram& program) {
   // with no_cache: that option is about the disk cache, not about compiling every frame.
   const std::string key = cache_key(source, copts);
   if (auto it = modules_.find(key); it != modules_.end()) {
-    last_compile_ = {copts.arch, nvrtc_options(copts),        key, false,
-                     true,       ms_between(t0, Clock::now()), resources_[key]};
+    last_compile_ = {
+        copts.arch,     nvrtc_options(copts), key, false, true, ms_between(t0, Clock::now()),
+        resources_[key]};
     return *it->second;
   }
   const CompiledKernel compiled = compile_kernel(source, copts);
@@ -188,8 +190,9 @@ const Module& CudaPath::module_for(const codegen::GpuProgram& program) {
   std::optional<KernelResources> resources = compiled.resources;
   if (resources) add_occupancy(*resources, copts.arch, options_.block_x * options_.block_y);
   resources_[key] = resources;
-  last_compile_ = {copts.arch, compiled.options, key, compiled.from_cache, false,
-                   ms_between(t0, Clock::now()), resources};
+  last_compile_ = {
+      copts.arch, compiled.options, key, compiled.from_cache, false, ms_between(t0, Clock::now()),
+      resources};
   return *it->second;
 }
 
@@ -294,9 +297,8 @@ RenderResult CudaPath::render(const Plan& plan, const RenderRequest& request) {
   if (const auto& r = last_compile_.resources) {
     result.frame.metadata["cuda.registers"] = std::to_string(r->registers);
     result.frame.metadata["cuda.stack_bytes"] = std::to_string(r->stack_bytes);
-    result.frame.metadata["cuda.spill_bytes"] =
-        std::to_string(r->spill_store_bytes) + " stored, " + std::to_string(r->spill_load_bytes) +
-        " loaded";
+    result.frame.metadata["cuda.spill_bytes"] = std::to_string(r->spill_store_bytes) + " stored, " +
+                                                std::to_string(r->spill_load_bytes) + " loaded";
     if (r->max_warps > 0)
       result.frame.metadata["cuda.occupancy"] = std::to_string(r->active_warps) + "/" +
                                                 std::to_string(r->max_warps) + " warps (" +
@@ -341,8 +343,8 @@ void CudaPath::hold_stream() {
   const Driver& d = context_->driver();
   unsigned long long ns = kHoldNanoseconds;
   void* args[] = {&ns};
-  ISOTRACE_CU(d, cuLaunchKernel(timing_kernels().hold, 1, 1, 1, 1, 1, 1, 0, nullptr, args,
-                                nullptr));
+  ISOTRACE_CU(d,
+              cuLaunchKernel(timing_kernels().hold, 1, 1, 1, 1, 1, 1, 0, nullptr, args, nullptr));
 }
 
 double CudaPath::time_empty_kernel(unsigned grid_x, unsigned grid_y, int frames) {

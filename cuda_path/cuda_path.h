@@ -21,16 +21,16 @@ class Module;
 struct DeviceFrame;
 
 struct CudaOptions {
-  codegen::CudaMath math = codegen::CudaMath::fmad;  // --cuda-math (common/codegen/target.h)
+  codegen::CudaMath math = codegen::CudaMath::fmad;    // --cuda-math (common/codegen/target.h)
   codegen::CudaLibm libm = codegen::kDefaultCudaLibm;  // --cuda-libm (the same)
   // --cuda-occupancy: the warps an SM should hold at least. The kernel asks ptxas for enough
   // resident blocks of its block (min_blocks_for) and ptxas caps its registers to fit; 0 leaves
   // the registers to ptxas. At most codegen::kMaxCudaOccupancyWarps.
   int occupancy_warps = 0;
-  bool no_cache = false;   // compile afresh, and store nothing
-  std::string arch;        // e.g. "sm_90"; empty: the device's own compute capability
-  bool line_info = true;   // -lineinfo, for compute-sanitizer and profilers
-  int device = 0;          // device ordinal
+  bool no_cache = false;            // compile afresh, and store nothing
+  std::string arch;                 // e.g. "sm_90"; empty: the device's own compute capability
+  bool line_info = true;            // -lineinfo, for compute-sanitizer and profilers
+  int device = 0;                   // device ordinal
   std::filesystem::path cache_dir;  // empty: ModuleCache::default_directory()
   codegen::Specialization specialize = codegen::kDefaultSpecialization;  // --specialize
   // --precision: the kernel's march in float or double; the frame is float either way.
@@ -98,9 +98,9 @@ class CudaPath : public Path {
 
   CudaOptions options_;
   std::unique_ptr<DeviceContext> context_;
-  std::map<std::string, std::unique_ptr<Module>> modules_;  // by cache key: loaded once
+  std::map<std::string, std::unique_ptr<Module>> modules_;           // by cache key: loaded once
   std::map<std::string, std::optional<KernelResources>> resources_;  // the same keys
-  std::unique_ptr<TimingKernels> timing_;  // see timing_kernels()
+  std::unique_ptr<TimingKernels> timing_;                            // see timing_kernels()
   CompileInfo last_compile_;
 };
 

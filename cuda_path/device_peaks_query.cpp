@@ -57,7 +57,8 @@ DevicePeaksOrWhy read_device_peaks(int ordinal) {
       return out;
     }
     p.per_sm = *rates;
-    if (p.sm_count <= 0 || p.sm_clock_khz <= 0 || p.memory_clock_khz <= 0 || p.memory_bus_bits <= 0) {
+    if (p.sm_count <= 0 || p.sm_clock_khz <= 0 || p.memory_clock_khz <= 0 ||
+        p.memory_bus_bits <= 0) {
       out.why_not = p.name + ": the driver reports no SM count, clock or memory bus";
       return out;
     }

@@ -23,9 +23,9 @@ float CudaPath::render_to_device(const Plan& plan, const DeviceFrame& target) {
   const unsigned grid_y = grid_size(height, options_.block_y);
   const Event start(*context_), stop(*context_);
   start.record();
-  ISOTRACE_CU(d, cuLaunchKernel(module.function(kKernelName), grid_x, grid_y, 1,
-                                unsigned(options_.block_x), unsigned(options_.block_y), 1, 0,
-                                nullptr, args, nullptr));
+  ISOTRACE_CU(
+      d, cuLaunchKernel(module.function(kKernelName), grid_x, grid_y, 1, unsigned(options_.block_x),
+                        unsigned(options_.block_y), 1, 0, nullptr, args, nullptr));
   stop.record();
   const float ms = stop.elapsed_since(start);
   // Pins a fault inside the kernel to this frame (see render()).

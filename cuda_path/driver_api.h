@@ -48,12 +48,12 @@ namespace isotrace::cuda {
   X(cuEventElapsedTime)                   \
   X(cuEventDestroy)
 
-// CUDA-GL interop, for the viewer (docs/platform-notes.md "CUDA-GL interop"). A second table, resolved apart and optionally:
-// a driver without these entry points (or the tests' stand-in, which has none) still runs every
-// other part of the path, and gl_interop_missing() says what is lacking. cudaGL.h is not
-// included: it pulls in <GL/gl.h>, which must not meet glad's gl.h in the viewer, so the two
-// functions it declares get their types here (GLuint is unsigned int, CUGLDeviceList an int-sized
-// enum). cuGLGetDevices is named by its current ABI, _v2, as cudaGL.h #defines it.
+// CUDA-GL interop, for the viewer (docs/platform-notes.md "CUDA-GL interop"). A second table,
+// resolved apart and optionally: a driver without these entry points (or the tests' stand-in, which
+// has none) still runs every other part of the path, and gl_interop_missing() says what is lacking.
+// cudaGL.h is not included: it pulls in <GL/gl.h>, which must not meet glad's gl.h in the viewer,
+// so the two functions it declares get their types here (GLuint is unsigned int, CUGLDeviceList an
+// int-sized enum). cuGLGetDevices is named by its current ABI, _v2, as cudaGL.h #defines it.
 namespace gl_interop_types {
 using cuGraphicsGLRegisterBuffer = CUresult (*)(CUgraphicsResource*, unsigned int, unsigned int);
 using cuGLGetDevices_v2 = CUresult (*)(unsigned int*, CUdevice*, unsigned int, int);

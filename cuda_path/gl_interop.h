@@ -1,8 +1,8 @@
-// CUDA-GL interop through the driver API (docs/platform-notes.md "CUDA-GL interop", after pbrt-v4's CUDAOutputBuffer): a GL
-// buffer object is registered with CUDA once, then mapped around each launch, so a kernel writes
-// straight into memory that GL then copies into a texture on the GPU: no frame crosses to the
-// host. GL object names are passed as plain unsigned ints (a GLuint), so this layer needs no GL
-// headers and keeps cuda_path/ free of GL.
+// CUDA-GL interop through the driver API (docs/platform-notes.md "CUDA-GL interop", after pbrt-v4's
+// CUDAOutputBuffer): a GL buffer object is registered with CUDA once, then mapped around each
+// launch, so a kernel writes straight into memory that GL then copies into a texture on the GPU: no
+// frame crosses to the host. GL object names are passed as plain unsigned ints (a GLuint), so this
+// layer needs no GL headers and keeps cuda_path/ free of GL.
 //
 // Interop works only when the GL context runs on the CUDA device (NVIDIA's GL, the same GPU):
 // not with Mesa, not under VirtualGL-style remoting. Callers ask first and fall back to a host

@@ -10,8 +10,8 @@
 namespace isotrace::cuda {
 
 struct KernelResources {
-  int registers = 0;          // per thread
-  int stack_bytes = 0;        // the kernel's own stack frame (the split stack, spills, arrays)
+  int registers = 0;    // per thread
+  int stack_bytes = 0;  // the kernel's own stack frame (the split stack, spills, arrays)
   // Spilled bytes of the kernel and of the functions it calls (--cuda-libm outline's copies).
   int spill_store_bytes = 0;
   int spill_load_bytes = 0;

@@ -54,7 +54,7 @@ struct DeviceFrame {
   unsigned long long rgba;  // float4 per pixel
   unsigned long long z;     // float
   unsigned long long nx, ny, nz;
-  unsigned long long steps;    // unsigned
+  unsigned long long steps;      // unsigned
   unsigned long long invalid;    // unsigned
   unsigned long long uncertain;  // unsigned
   unsigned long long splits;     // unsigned
@@ -62,7 +62,7 @@ struct DeviceFrame {
 
 struct KernelOptions {
   codegen::Specialization specialize = codegen::kDefaultSpecialization;
-  bool highlight_invalid = false;  // or the plan's own
+  bool highlight_invalid = false;                          // or the plan's own
   codegen::Precision precision = codegen::Precision::f32;  // --precision
   // --channels: full writes DeviceFrame's nine buffers; display one uint32 a pixel (RGBA8, R
   // in the low byte), depth one float (Z): the kernel's FrameBuffers is then one pointer.

@@ -29,9 +29,9 @@ void check_nvrtc(nvrtcResult result, const char* call) {
 #define ISOTRACE_NVRTC(call) check_nvrtc((call), #call)
 
 // libnvrtc dlopens libnvrtc-builtins by its soname, searching neither our RUNPATH nor its own
-// folder (docs/platform-notes.md "NVRTC"). Loading it first from libnvrtc's own folder makes that dlopen find
-// the library already in the process, wherever the bundle or toolkit lives. If this fails,
-// NVRTC's own search (LD_LIBRARY_PATH, ld.so.cache) still gets its chance.
+// folder (docs/platform-notes.md "NVRTC"). Loading it first from libnvrtc's own folder makes that
+// dlopen find the library already in the process, wherever the bundle or toolkit lives. If this
+// fails, NVRTC's own search (LD_LIBRARY_PATH, ld.so.cache) still gets its chance.
 void preload_nvrtc_builtins() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -215,7 +215,8 @@ std::string cache_key(const KernelSource& source, const CompileOptions& options)
   for (const std::string& o : opts) parts.push_back(o);
   // The precision, though the text says it too, so that no two precisions can ever share a
   // module; a part of a double module's key only, so a float key is what it was for its text.
-  if (source.precision != codegen::Precision::f32) parts.push_back(codegen::name_of(source.precision));
+  if (source.precision != codegen::Precision::f32)
+    parts.push_back(codegen::name_of(source.precision));
   parts.push_back(source.file_name);
   parts.push_back(source.text);
   for (const EmbeddedFile& f : core_source_files()) {

@@ -24,8 +24,8 @@ struct CompileOptions {
   // -DISOTRACE_MIN_BLOCKS=N when above 0: the kernel's __launch_bounds__ asks for N resident
   // blocks an SM, so ptxas caps its registers to fit them (--cuda-occupancy, cuda_path.h).
   int min_blocks = 0;
-  bool line_info = true;       // -lineinfo: source lines in profiles and sanitizer reports
-  bool no_cache = false;       // neither read nor write the module cache
+  bool line_info = true;            // -lineinfo: source lines in profiles and sanitizer reports
+  bool no_cache = false;            // neither read nor write the module cache
   std::filesystem::path cache_dir;  // empty: ModuleCache::default_directory()
 };
 

@@ -33,7 +33,8 @@ BlockLayout block_layout(const codegen::DataType& block,
                          size_t driver_block_size) {
   BlockLayout layout;
   layout.driver_size = driver_block_size;
-  for (const codegen::LeafOffset& leaf : codegen::leaf_offsets(block, codegen::LayoutRule::std140)) {
+  for (const codegen::LeafOffset& leaf :
+       codegen::leaf_offsets(block, codegen::LayoutRule::std140)) {
     const long at = driver_offset(leaf.path);
     if (at < 0) continue;
     BlockMove m{leaf.path, leaf.offset, size_t(at), leaf_bytes(leaf.kind)};

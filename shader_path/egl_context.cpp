@@ -1,6 +1,6 @@
-// Headless GL through EGL's device platform (docs/platform-notes.md "EGL, headless"). On a GPU host the NVIDIA device
-// comes first, lowest CUDA ordinal first, so that GL and CUDA land on the same card (interop
-// fails otherwise); elsewhere Mesa's software device gives llvmpipe.
+// Headless GL through EGL's device platform (docs/platform-notes.md "EGL, headless"). On a GPU host
+// the NVIDIA device comes first, lowest CUDA ordinal first, so that GL and CUDA land on the same
+// card (interop fails otherwise); elsewhere Mesa's software device gives llvmpipe.
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <dlfcn.h>
@@ -181,10 +181,17 @@ class EglContext final : public Context {
     EGLConfig config = EGL_NO_CONFIG_KHR;
     if (!surfaceless || !has_extension(extensions, "EGL_KHR_no_config_context")) {
       // 8 bits a channel: the offscreen viewer's screenshot reads this framebuffer back.
-      const EGLint wanted[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
-                               EGL_OPENGL_BIT,   EGL_RED_SIZE,    8,
-                               EGL_GREEN_SIZE,   8,               EGL_BLUE_SIZE,
-                               8,                EGL_NONE};
+      const EGLint wanted[] = {EGL_SURFACE_TYPE,
+                               EGL_PBUFFER_BIT,
+                               EGL_RENDERABLE_TYPE,
+                               EGL_OPENGL_BIT,
+                               EGL_RED_SIZE,
+                               8,
+                               EGL_GREEN_SIZE,
+                               8,
+                               EGL_BLUE_SIZE,
+                               8,
+                               EGL_NONE};
       EGLint count = 0;
       egl_check(eglChooseConfig(display_, wanted, &config, 1, &count), "eglChooseConfig");
       if (count < 1) throw EglFailure{"no EGL config renders OpenGL into a pbuffer"};

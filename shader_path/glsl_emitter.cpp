@@ -52,7 +52,8 @@ codegen::ProgramText emit_shader(const Plan& plan, Variant variant, const EmitOp
 
 codegen::ProgramText emit_fullscreen_vertex_shader() {
   codegen::ProgramText out;
-  out.append(codegen::template_text("glsl/fullscreen_triangle.glsl"), "glsl/fullscreen_triangle.glsl");
+  out.append(codegen::template_text("glsl/fullscreen_triangle.glsl"),
+             "glsl/fullscreen_triangle.glsl");
   return out;
 }
 

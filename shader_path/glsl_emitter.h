@@ -48,11 +48,13 @@ struct EmitOptions {
 
 // The description of the plan's program for this variant. Throws isotrace::Error against the
 // scene when the plan exceeds the core's limits.
-codegen::GpuProgram describe_shader(const Plan& plan, Variant variant, const EmitOptions& options = {});
+codegen::GpuProgram describe_shader(const Plan& plan, Variant variant,
+                                    const EmitOptions& options = {});
 
 // The marcher for `plan`. Throws isotrace::Error against the scene when a surface's code cannot
 // be generated (the surface is named, its expression quoted). Does not validate.
-codegen::ProgramText emit_shader(const Plan& plan, Variant variant, const EmitOptions& options = {});
+codegen::ProgramText emit_shader(const Plan& plan, Variant variant,
+                                 const EmitOptions& options = {});
 
 // The vertex stage of the fragment variant: a full-screen triangle from gl_VertexID.
 codegen::ProgramText emit_fullscreen_vertex_shader();

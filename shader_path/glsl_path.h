@@ -1,5 +1,5 @@
-// The `glsl` and `glsl-compute` paths (docs/design.md "Paths"): the scene's generated GLSL marcher as
-// a fragment shader over a full-screen triangle (Singh style) or as a compute shader, headless
+// The `glsl` and `glsl-compute` paths (docs/design.md "Paths"): the scene's generated GLSL marcher
+// as a fragment shader over a full-screen triangle (Singh style) or as a compute shader, headless
 // through EGL (the NVIDIA GPU, or Mesa's llvmpipe) or OSMesa. Both fill the same Frame as the
 // cpu path, and time every frame on the GPU (timestamp queries) and on the host (wall time with
 // readback).

@@ -163,7 +163,8 @@ RenderResult GlslRenderer::render(const Plan& plan, const RenderRequest& request
   ISOTRACE_GL(glUseProgram(0));
   ISOTRACE_GL(glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0));
   result.frame.metadata = metadata(plan);
-  result.frame.metadata["highlight_invalid"] = description.scene.highlight_invalid ? "true" : "false";
+  result.frame.metadata["highlight_invalid"] =
+      description.scene.highlight_invalid ? "true" : "false";
   if (options_.emit.count_samples_only) result.frame.metadata[kStepsKey] = kStepsOfSamples;
   return result;
 }

@@ -25,8 +25,8 @@ class EmptyDispatch;
 
 struct RendererOptions {
   Variant variant = Variant::compute;
-  EmitOptions emit;       // work group, specialisation, invalid-root highlight
-  int timer_depth = 8;    // frames between a timestamp query and its read
+  EmitOptions emit;     // work group, specialisation, invalid-root highlight
+  int timer_depth = 8;  // frames between a timestamp query and its read
 };
 
 class GlslRenderer {
@@ -82,9 +82,9 @@ class GlslRenderer {
   std::string source_;
   std::unique_ptr<GlProgram> program_;
   std::unique_ptr<RenderTargets> targets_;
-  std::unique_ptr<GpuTimerRing> timer_;  // draw()'s frames
+  std::unique_ptr<GpuTimerRing> timer_;   // draw()'s frames
   std::unique_ptr<EmptyDispatch> empty_;  // the overhead's empty shader, made on first use
-  GLuint vertex_array_ = 0;  // empty: the full-screen triangle comes from gl_VertexID
+  GLuint vertex_array_ = 0;               // empty: the full-screen triangle comes from gl_VertexID
   int programs_built_ = 0;
   bool fp64_checked_ = false;  // a double program's context has GL_ARB_gpu_shader_fp64
 };

@@ -1,6 +1,7 @@
-// glslang checks every generated shader before the driver sees it (docs/platform-notes.md "glslang"): a driver's
-// log differs from vendor to vendor, glslang's does not, so an error can always be traced back
-// to a line of the generated source and from there to the surface that produced it.
+// glslang checks every generated shader before the driver sees it (docs/platform-notes.md
+// "glslang"): a driver's log differs from vendor to vendor, glslang's does not, so an error can
+// always be traced back to a line of the generated source and from there to the surface that
+// produced it.
 #pragma once
 
 #include <string>

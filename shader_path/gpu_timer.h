@@ -1,7 +1,8 @@
-// Per-frame GPU time from a ring of GL timestamp queries (docs/platform-notes.md "GL timing"). Each frame is bracketed
-// by two glQueryCounter(GL_TIMESTAMP) calls; a query pair is read only when its slot comes round
-// again, `depth` frames later, by which time the GPU has long finished it, so timing never
-// stalls the pipeline. Timestamps rather than GL_TIME_ELAPSED because they nest with anything.
+// Per-frame GPU time from a ring of GL timestamp queries (docs/platform-notes.md "GL timing"). Each
+// frame is bracketed by two glQueryCounter(GL_TIMESTAMP) calls; a query pair is read only when its
+// slot comes round again, `depth` frames later, by which time the GPU has long finished it, so
+// timing never stalls the pipeline. Timestamps rather than GL_TIME_ELAPSED because they nest with
+// anything.
 #pragma once
 
 #include <glad/gl.h>

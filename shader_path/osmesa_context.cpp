@@ -1,6 +1,6 @@
-// Headless GL on the CPU through OSMesa (docs/platform-notes.md "OSMesa"). libOSMesa is opened at run time
-// rather than linked: it exports every gl* symbol, as glvnd's libOpenGL does, and keeping it out
-// of the link keeps the two from resolving each other's symbols. It also means a GPU host
+// Headless GL on the CPU through OSMesa (docs/platform-notes.md "OSMesa"). libOSMesa is opened at
+// run time rather than linked: it exports every gl* symbol, as glvnd's libOpenGL does, and keeping
+// it out of the link keeps the two from resolving each other's symbols. It also means a GPU host
 // without Mesa runs the same binary and simply reports this back end as unavailable.
 #include <GL/osmesa.h>
 #include <dlfcn.h>

@@ -47,8 +47,7 @@ RenderTargets::RenderTargets(int width, int height, ChannelSet channels)
       ISOTRACE_GL(glCheckNamedFramebufferStatus(framebuffer_, GL_DRAW_FRAMEBUFFER));
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     throw Error("the render targets of --channels " + std::string(name_of(channels)) +
-                    " are not a complete framebuffer (status 0x" +
-                    std::to_string(status) + ")",
+                    " are not a complete framebuffer (status 0x" + std::to_string(status) + ")",
                 {}, "gl");
   }
   const size_t pixels = size_t(width) * size_t(height);
@@ -71,8 +70,8 @@ void RenderTargets::bind_for_draw() const {
 
 void RenderTargets::bind_as_images() const {
   if (channels_ != ChannelSet::full) {
-    ISOTRACE_GL(glBindImageTexture(0, colour_, 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                                   single_format(channels_)));
+    ISOTRACE_GL(
+        glBindImageTexture(0, colour_, 0, GL_FALSE, 0, GL_WRITE_ONLY, single_format(channels_)));
     return;
   }
   ISOTRACE_GL(glBindImageTexture(0, colour_, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F));
@@ -107,8 +106,8 @@ void RenderTargets::read_one(Frame& frame) {
     ISOTRACE_GL(glGetTextureImage(colour_, 0, GL_RED, GL_FLOAT, GLsizei(bytes),
                                   reinterpret_cast<void*>(0)));
   ISOTRACE_GL(glBindBuffer(GL_PIXEL_PACK_BUFFER, 0));
-  const auto* data = static_cast<const unsigned char*>(ISOTRACE_GL(
-      glMapNamedBufferRange(pack_buffer_, 0, GLsizeiptr(bytes), GL_MAP_READ_BIT)));
+  const auto* data = static_cast<const unsigned char*>(
+      ISOTRACE_GL(glMapNamedBufferRange(pack_buffer_, 0, GLsizeiptr(bytes), GL_MAP_READ_BIT)));
   if (!data) throw Error("glMapNamedBufferRange gave no pointer for the readback", {}, "gl");
   if (channels_ == ChannelSet::depth) {
     std::memcpy(frame.z.data(), data, bytes);

@@ -46,15 +46,15 @@ std::vector<ChannelOutputText> channel_output_texts(ChannelSet channels, Target 
       if (cuda)
         return {{"frame_buffers", std::string(kCudaDisplayBuffers)},
                 {"frame_writes", std::string(kCudaDisplayWrites)}};
-      return {{"frame_outputs",
-               std::string(fragment
-                               ? "layout(location = 0) out uint o_rgba8;  // --channels display: "
-                                 "RGBA8, R in the low byte\n"
-                               : "layout(binding = 0, r32ui) uniform writeonly uimage2D o_rgba8;  "
-                                 "// --channels display\n") +
-                   std::string(kGlslPack)},
-              {"frame_writes", fragment ? "  o_rgba8 = pack_rgba8(r.rgba);\n"
-                                        : "  imageStore(o_rgba8, px, uvec4(pack_rgba8(r.rgba)));\n"}};
+      return {
+          {"frame_outputs",
+           std::string(fragment ? "layout(location = 0) out uint o_rgba8;  // --channels display: "
+                                  "RGBA8, R in the low byte\n"
+                                : "layout(binding = 0, r32ui) uniform writeonly uimage2D o_rgba8;  "
+                                  "// --channels display\n") +
+               std::string(kGlslPack)},
+          {"frame_writes", fragment ? "  o_rgba8 = pack_rgba8(r.rgba);\n"
+                                    : "  imageStore(o_rgba8, px, uvec4(pack_rgba8(r.rgba)));\n"}};
     case ChannelSet::depth:
       if (cuda)
         return {{"frame_buffers", std::string(kCudaDepthBuffers)},
@@ -64,8 +64,8 @@ std::vector<ChannelOutputText> channel_output_texts(ChannelSet channels, Target 
                           "where none\n"
                         : "layout(binding = 0, r32f) uniform writeonly image2D o_z;  // "
                           "--channels depth\n"},
-              {"frame_writes", fragment ? "  o_z = float(r.t);\n"
-                                        : "  imageStore(o_z, px, vec4(float(r.t)));\n"}};
+              {"frame_writes",
+               fragment ? "  o_z = float(r.t);\n" : "  imageStore(o_z, px, vec4(float(r.t)));\n"}};
   }
   return {};
 }

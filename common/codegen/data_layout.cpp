@@ -54,10 +54,12 @@ void pack_at(const DataType& type, const DataValue* value, LayoutRule rule,
       put_scalar(out, at, type.kind, value ? value->number : 0.0);
       return;
     case Kind::vec3:
-      for (int c = 0; c < 3; ++c) put_scalar(out, at + 4 * size_t(c), Kind::f32, value ? value->vec[c] : 0.0);
+      for (int c = 0; c < 3; ++c)
+        put_scalar(out, at + 4 * size_t(c), Kind::f32, value ? value->vec[c] : 0.0);
       return;
     case Kind::dvec3:
-      for (int c = 0; c < 3; ++c) put_scalar(out, at + 8 * size_t(c), Kind::f64, value ? value->vec[c] : 0.0);
+      for (int c = 0; c < 3; ++c)
+        put_scalar(out, at + 8 * size_t(c), Kind::f64, value ? value->vec[c] : 0.0);
       return;
     case Kind::record: {
       if (value && value->parts.size() != type.fields.size())
@@ -78,7 +80,8 @@ void pack_at(const DataType& type, const DataValue* value, LayoutRule rule,
         throw std::logic_error("an array value has more elements than its type holds");
       const size_t stride = array_stride(*type.element, rule);
       for (int i = 0; i < type.count; ++i) {
-        const DataValue* v = value && size_t(i) < value->parts.size() ? &value->parts[size_t(i)] : nullptr;
+        const DataValue* v =
+            value && size_t(i) < value->parts.size() ? &value->parts[size_t(i)] : nullptr;
         pack_at(*type.element, v, rule, out, at + size_t(i) * stride);
       }
       return;
@@ -101,7 +104,8 @@ void collect_leaves(const DataType& type, LayoutRule rule, const std::string& pa
       size_t end = 0;
       for (const DataField& f : type.fields) {
         const size_t offset = field_offset_after(end, *f.type, rule);
-        collect_leaves(*f.type, rule, path.empty() ? f.name : path + "." + f.name, at + offset, out);
+        collect_leaves(*f.type, rule, path.empty() ? f.name : path + "." + f.name, at + offset,
+                       out);
         end = offset + size_of(*f.type, rule);
       }
       return;

@@ -45,8 +45,8 @@ DataTypeRef dvec3_type();
 DataTypeRef record_type(std::string name, std::vector<DataField> fields, bool core_record);
 DataTypeRef array_type(DataTypeRef element, int count);
 
-// A value of a DataType: a number (f32, f64, i32), three numbers (vec3, dvec3), or its parts in order
-// (record fields, array elements). An array value may hold fewer elements than the type's
+// A value of a DataType: a number (f32, f64, i32), three numbers (vec3, dvec3), or its parts in
+// order (record fields, array elements). An array value may hold fewer elements than the type's
 // count: the rest are zero.
 struct DataValue {
   double number = 0;
@@ -86,6 +86,7 @@ bool vector_tail_followed(const DataType& type);
 
 // `value` as bytes laid out by `rule`; padding and absent array elements are zero. Appends at
 // the end of `out`, after aligning it to the type's alignment.
-void pack(const DataType& type, const DataValue& value, LayoutRule rule, std::vector<std::byte>& out);
+void pack(const DataType& type, const DataValue& value, LayoutRule rule,
+          std::vector<std::byte>& out);
 
 }  // namespace isotrace::codegen

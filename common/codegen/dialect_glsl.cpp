@@ -54,9 +54,8 @@ Dialect glsl_float_dialect() {
           .vec3_literal = "vec3({0}, {1}, {2})",
           .core_before_surfaces = {"glsl/core.glsl"},
           .core_after_dispatch = {"glsl/ray_function.glsl", "glsl/sample_{sample}.glsl",
-                                  "glsl/test_{test}.glsl",
-                                  "glsl/refine_{refine}.glsl", "glsl/march.glsl",
-                                  "glsl/shade.glsl"},
+                                  "glsl/test_{test}.glsl", "glsl/refine_{refine}.glsl",
+                                  "glsl/march.glsl", "glsl/shade.glsl"},
           .range_template = "glsl/range.glsl",
           .affine_template = "glsl/affine.glsl",
           .fixed_step_template = "glsl/fixed_step.glsl",
@@ -64,8 +63,7 @@ Dialect glsl_float_dialect() {
           .fragment_entry = "glsl/main_fragment.glsl",
           .compute_entry = "glsl/main_compute.glsl",
           .kernel_entry = "",
-          .work_group =
-              "layout(local_size_x = {x}, local_size_y = {y}, local_size_z = 1) in;",
+          .work_group = "layout(local_size_x = {x}, local_size_y = {y}, local_size_z = 1) in;",
           .extra_rays_preamble = "",
           .extra_rays_templates = {"glsl/secondary.glsl", "glsl/supersample.glsl"},
           .pixel_rays_call = "  return render_pixel_rays(i, j);\n",
@@ -119,8 +117,9 @@ Dialect glsl_double_dialect() {
       "#version 450 core\n#extension GL_ARB_gpu_shader_fp64 : enable\n"
       "#define real double\n#define real3 dvec3\n";
   d.vec3_literal = "dvec3({0}, {1}, {2})";
-  for (expr::Op op : {expr::Op::pow, expr::Op::sin, expr::Op::cos, expr::Op::tan, expr::Op::asin,
-                      expr::Op::acos, expr::Op::atan, expr::Op::atan2, expr::Op::exp, expr::Op::log})
+  for (expr::Op op :
+       {expr::Op::pow, expr::Op::sin, expr::Op::cos, expr::Op::tan, expr::Op::asin, expr::Op::acos,
+        expr::Op::atan, expr::Op::atan2, expr::Op::exp, expr::Op::log})
     d.ops[static_cast<int>(op)].clear();
   d.missing_op_reason =
       "GLSL has no double-precision {op} (GL_ARB_gpu_shader_fp64 has no transcendental "

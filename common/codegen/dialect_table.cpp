@@ -40,8 +40,7 @@ std::string format_literal(double v, const Dialect& d) {
   // 9 digits round-trip any float, 17 any double; the shortest that does is printed.
   for (int precision = 1; precision <= (f64 ? 17 : 9); ++precision) {
     std::snprintf(buf, sizeof buf, "%.*g", precision, f);
-    if (f64 ? std::strtod(buf, nullptr) == f
-            : std::strtof(buf, nullptr) == static_cast<float>(f))
+    if (f64 ? std::strtod(buf, nullptr) == f : std::strtof(buf, nullptr) == static_cast<float>(f))
       break;
   }
   std::string s(buf);

@@ -83,8 +83,7 @@ std::string emit_function(const expr::Program& p, const Dialect& d, const Functi
     }
     std::string rhs = d.ops[static_cast<int>(in.op)];
     if (rhs.empty())
-      throw Error(substitute(d.missing_op_reason, "op",
-                             std::string(expr::op_info(in.op).name)));
+      throw Error(substitute(d.missing_op_reason, "op", std::string(expr::op_info(in.op).name)));
     rhs = substitute(rhs, "0", operand(p, in.a, d, params));
     if (in.b >= 0) rhs = substitute(rhs, "1", operand(p, in.b, d, params));
     out += expr::cat(

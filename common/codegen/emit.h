@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "common/codegen/target.h"
 #include "common/expr/ops.h"
 #include "common/expr/program.h"
 #include "common/expr/surface_code.h"
-#include "common/codegen/target.h"
 
 namespace isotrace::codegen {
 
@@ -24,18 +24,18 @@ inline constexpr int kOpCount = 0
 // the SSA emitter below read nothing else about a target. Patterns use {0}, {1}, {2} for
 // operands, {name}, {type}, {value}, {parts} as each row says.
 struct Dialect {
-  std::string name;                // "glsl", "cuda"
-  std::string language;            // for messages: "GLSL", "CUDA C++"
+  std::string name;                      // "glsl", "cuda"
+  std::string language;                  // for messages: "GLSL", "CUDA C++"
   Precision precision = Precision::f32;  // of the scalar, the vectors and the literals
-  std::string scalar;              // "float", "double"
-  std::string integer;             // "int"
-  std::string vec3;                // "vec3", "Vec3f"
-  std::string function_qualifier;  // "" or "__device__ inline" (followed by a space when set)
-  std::string out_param;           // "out float {name}", "float& {name}"
-  std::string vec3_ctor;           // "vec3({0}, {1}, {2})", "Vec3f{{0}, {1}, {2}}"
-  std::string literal_suffix;      // "", "f"
-  std::string infinity;            // an expression for +inf (neither language has a literal)
-  std::string nan;                 // an expression for a quiet NaN
+  std::string scalar;                    // "float", "double"
+  std::string integer;                   // "int"
+  std::string vec3;                      // "vec3", "Vec3f"
+  std::string function_qualifier;        // "" or "__device__ inline" (followed by a space when set)
+  std::string out_param;                 // "out float {name}", "float& {name}"
+  std::string vec3_ctor;                 // "vec3({0}, {1}, {2})", "Vec3f{{0}, {1}, {2}}"
+  std::string literal_suffix;            // "", "f"
+  std::string infinity;                  // an expression for +inf (neither language has a literal)
+  std::string nan;                       // an expression for a quiet NaN
   std::array<std::string, expr::kInputCount> inputs;  // "p.x" ... "d.z"
   std::string param;                                  // a parameter's value: "params.{field}"
   std::array<std::string, kOpCount> ops;  // per Op: "{0} + {1}", "sinf({0})"; leaves unused
@@ -70,8 +70,8 @@ struct Dialect {
   // twin's trace_ray and shade_hit read the same names): a count, {name} and {value}, and the
   // kind of surface k, {body} an expression of k. CUDA's are members of SceneSurfaces, GLSL's
   // globals printed with the data.
-  std::string shape_count;   // "const int {name} = {value};"
-  std::string shape_kind;    // "int surface_kind(int k) { return {body}; }"
+  std::string shape_count;  // "const int {name} = {value};"
+  std::string shape_kind;   // "int surface_kind(int k) { return {body}; }"
   // Run-time data: a block around its members (GLSL) or one global per member (CUDA).
   std::string runtime_block_begin, runtime_member, runtime_block_end;
   // Compiled-in data: one global per member, {value} a literal of the whole record.
@@ -156,6 +156,5 @@ std::string emit_ray_poly_function(const expr::SurfaceCode& surface, int k, cons
 
 // The function an op becomes in an extension: "r_add", "a_sin".
 std::string extension_function_of(expr::Op op, Extension extension);
-
 
 }  // namespace isotrace::codegen

@@ -52,8 +52,8 @@ std::string extension_function_of(Op op, Extension e) {
 }
 
 std::string emit_extension_function(const expr::Program& p, const Dialect& d,
-                                    const std::string& name,
-                                    const std::vector<std::string>& params, Extension e) {
+                                    const std::string& name, const std::vector<std::string>& params,
+                                    Extension e) {
   if (p.outputs.size() != 1)
     throw Error("emit_extension_function: " + name + " needs a program of one output");
   const std::string q = d.function_qualifier.empty() ? "" : d.function_qualifier + " ";
@@ -68,7 +68,8 @@ std::string emit_extension_function(const expr::Program& p, const Dialect& d,
   for (std::size_t i = 0; i < p.code.size(); ++i) {
     const Instr& in = p.code[i];
     if (in.op == Op::constant || in.op == Op::input || in.op == Op::param) continue;
-    std::string rhs = extension_function_of(in.op, e) + "(" + extension_operand(p, in.a, d, params, e);
+    std::string rhs =
+        extension_function_of(in.op, e) + "(" + extension_operand(p, in.a, d, params, e);
     if (in.b >= 0) rhs += ", " + extension_operand(p, in.b, d, params, e);
     out += expr::cat({"  ", T, " v", std::to_string(i), " = ", rhs, ");\n"});
   }

@@ -77,8 +77,8 @@ void append_template(ProgramText& out, const std::string& name,
     if (open_block.empty()) out.append(text.substr(done, line_start - done), name);
     if (end) {
       if (marker != open_block && !open_block.empty())
-        throw std::logic_error(name + ": splice block " + std::string(open_block) +
-                               " ends with " + std::string(marker));
+        throw std::logic_error(name + ": splice block " + std::string(open_block) + " ends with " +
+                               std::string(marker));
       open_block = {};
     } else if (begin) {
       if (spliced()) open_block = marker;
@@ -95,13 +95,17 @@ void append_template(ProgramText& out, const std::string& name,
 std::string type_name_in(const Dialect& d, const DataType& t) {
   switch (t.kind) {
     case DataType::Kind::f32:
-    case DataType::Kind::f64: return d.scalar;
-    case DataType::Kind::i32: return d.integer;
+    case DataType::Kind::f64:
+      return d.scalar;
+    case DataType::Kind::i32:
+      return d.integer;
     case DataType::Kind::vec3:
-    case DataType::Kind::dvec3: return d.vec3;
+    case DataType::Kind::dvec3:
+      return d.vec3;
     case DataType::Kind::record:
       return t.core_record ? substitute(d.core_record_type, "name", t.name) : t.name;
-    case DataType::Kind::array: return type_name_in(d, *t.element);
+    case DataType::Kind::array:
+      return type_name_in(d, *t.element);
   }
   return "?";
 }
@@ -148,9 +152,9 @@ class Printer {
     header();
     if (!d_.core_preamble.empty()) out_.append(std::string("\n").append(core_preamble()), "core");
     if (p_.core.extra_rays && !d_.extra_rays_preamble.empty())
-      out_.append(substitute(d_.extra_rays_preamble, "bounce_depth",
-                             std::to_string(p_.core.bounce_depth)),
-                  "extra rays");
+      out_.append(
+          substitute(d_.extra_rays_preamble, "bounce_depth", std::to_string(p_.core.bounce_depth)),
+          "extra rays");
     data();
     core_before_surfaces();
     surfaces();
@@ -170,8 +174,8 @@ class Printer {
     const std::string test(isotrace::name_of(p_.core.test));
     if (std::find(d_.double_tests.begin(), d_.double_tests.end(), test) != d_.double_tests.end())
       return;
-    throw Error("test " + test + " under --precision double on " + what_target_is(p_.options.target) +
-                    ": " + d_.double_tests_reason,
+    throw Error("test " + test + " under --precision double on " +
+                    what_target_is(p_.options.target) + ": " + d_.double_tests_reason,
                 {p_.scene_path, 0, 0}, "march.test");
   }
 
@@ -207,13 +211,15 @@ class Printer {
                    : "Every value of the scene is a literal below, so the compiler\n"
                      "// folds it; any change recompiles.\n";
     h += "//\n// Compiled in:\n";
-    for (const auto& [key, value] : p_.compiled_in) h += "//   " + key + " = " + one_line(value) + "\n";
+    for (const auto& [key, value] : p_.compiled_in)
+      h += "//   " + key + " = " + one_line(value) + "\n";
     if (!p_.at_run_time.empty()) {
       // Names only: their values are this frame's, and the text must not change with them.
       h += "// Read at run time:";
       size_t column = 19;
       for (size_t i = 0; i < p_.at_run_time.size(); ++i) {
-        const std::string item = " " + p_.at_run_time[i].first + (i + 1 < p_.at_run_time.size() ? "," : "");
+        const std::string item =
+            " " + p_.at_run_time[i].first + (i + 1 < p_.at_run_time.size() ? "," : "");
         if (column + item.size() > 96) {
           h += "\n//  ";
           column = 4;
@@ -336,8 +342,7 @@ class Printer {
         constants.emplace_back("kMaxSamplesPerSide", core::kMaxSamplesPerSide);
       }
       for (const auto& [name, value] : constants)
-        s += substitute(substitute(d_.int_constant, "name", name), "value",
-                        std::to_string(value)) +
+        s += substitute(substitute(d_.int_constant, "name", name), "value", std::to_string(value)) +
              "\n";
       s += shape_text();
     }
@@ -350,12 +355,12 @@ class Printer {
     if (!d_.declares_core_records) {
       // The host copies its own bytes into these; a layout the two compilers disagree on would
       // scramble the scene silently, so it is a compile error instead (size from the host).
-      s += "static_assert(sizeof(" + type_name(*scene) + ") == " +
-           std::to_string(size_of(*scene, LayoutRule::c)) +
+      s += "static_assert(sizeof(" + type_name(*scene) +
+           ") == " + std::to_string(size_of(*scene, LayoutRule::c)) +
            ",\n              \"host and device disagree on SceneData's layout\");\n";
       if (rays)
-        s += "static_assert(sizeof(" + type_name(*rays) + ") == " +
-             std::to_string(size_of(*rays, LayoutRule::c)) +
+        s += "static_assert(sizeof(" + type_name(*rays) +
+             ") == " + std::to_string(size_of(*rays, LayoutRule::c)) +
              ",\n              \"host and device disagree on ExtraRaysData's layout\");\n";
     }
 
@@ -397,8 +402,8 @@ class Printer {
         kind = "k == " + std::to_string(k) + " ? " + std::to_string(p_.scene.surfaces[k].kind) +
                " : " + kind;
     const auto count = [this](const char* name, int value) {
-      return substitute(substitute(d_.shape_count, "name", name), "value",
-                        std::to_string(value)) + "\n";
+      return substitute(substitute(d_.shape_count, "name", name), "value", std::to_string(value)) +
+             "\n";
     };
     return "// The scene's structure, compiled in (march_core.h, SceneShape): the loops over\n"
            "// surfaces and lights run to these bounds, and each surface's kind is a constant.\n" +
@@ -413,29 +418,34 @@ class Printer {
       const Surface& s = sf.surface->surface;
       std::string code;
       try {
-        code = emit_surface_functions(sf.surface->code, sf.index, d_, p_.param_names, p_.core.df_dt);
+        code =
+            emit_surface_functions(sf.surface->code, sf.index, d_, p_.param_names, p_.core.df_dt);
       } catch (const Error& e) {
-        throw Error("surface '" + s.name + "' (f = \"" + one_line(s.f) + "\"): no " +
-                        d_.language + " can be generated: " + e.message(),
+        throw Error("surface '" + s.name + "' (f = \"" + one_line(s.f) + "\"): no " + d_.language +
+                        " can be generated: " + e.message(),
                     s.f_where, s.name + ".f");
       }
       const std::string n = std::to_string(sf.index);
       if (p_.core.range)
-        code += "\n// Surface " + n + ": f over the ray segment o + [t0, t1] d, in interval "
+        code += "\n// Surface " + n +
+                ": f over the ray segment o + [t0, t1] d, in interval "
                 "arithmetic.\n" +
                 emit_extension_function(sf.surface->code.f, d_, "f_range_" + n, p_.param_names,
                                         Extension::range);
       if (p_.core.affine)
-        code += "\n// Surface " + n + ": f over the ray segment o + [t0, t1] d, in reduced "
+        code += "\n// Surface " + n +
+                ": f over the ray segment o + [t0, t1] d, in reduced "
                 "affine arithmetic.\n" +
                 emit_extension_function(sf.surface->code.f, d_, "f_affine_" + n, p_.param_names,
                                         Extension::affine);
       if (p_.core.slope_range)
-        code += "\n// Surface " + n + ": df/dt over the ray segment o + [t0, t1] d, in interval "
+        code += "\n// Surface " + n +
+                ": df/dt over the ray segment o + [t0, t1] d, in interval "
                 "arithmetic.\n" +
-                emit_extension_function(expr::slope_program(sf.surface->code), d_, "f_slope_range_" + n,
-                                        p_.param_names, Extension::range);
-      if (p_.core.ray_poly) code += "\n" + emit_ray_poly_function(sf.surface->code, sf.index, d_, p_.param_names);
+                emit_extension_function(expr::slope_program(sf.surface->code), d_,
+                                        "f_slope_range_" + n, p_.param_names, Extension::range);
+      if (p_.core.ray_poly)
+        code += "\n" + emit_ray_poly_function(sf.surface->code, sf.index, d_, p_.param_names);
       out_.append("\n" + code, "surface " + s.name, sf.index);
     }
   }
@@ -444,20 +454,20 @@ class Printer {
     const std::string q = d_.function_qualifier.empty() ? "" : d_.function_qualifier + " ";
     std::string f = q + d_.scalar + " surface_f(int k, " + d_.vec3 + " p) {\n";
     std::string fd = q + d_.scalar + " surface_f_dfdt(int k, " + d_.vec3 + " p, " + d_.vec3 +
-                     " d, " + substitute(d_.out_param, "name", "df_dt") + ") {\n  df_dt = " +
-                     format_literal(0.0, d_) + ";\n";
+                     " d, " + substitute(d_.out_param, "name", "df_dt") +
+                     ") {\n  df_dt = " + format_literal(0.0, d_) + ";\n";
     std::string g = q + d_.vec3 + " surface_grad(int k, " + d_.vec3 + " p) {\n";
     std::string r = q + d_.range_type + " surface_f_range(int k, " + d_.vec3 + " o, " + d_.vec3 +
                     " d, " + d_.scalar + " t0, " + d_.scalar + " t1) {\n";
-    std::string a = q + d_.affine_type + " surface_f_affine(int k, " + d_.vec3 + " o, " +
-                    d_.vec3 + " d, " + d_.scalar + " t0, " + d_.scalar + " t1) {\n";
+    std::string a = q + d_.affine_type + " surface_f_affine(int k, " + d_.vec3 + " o, " + d_.vec3 +
+                    " d, " + d_.scalar + " t0, " + d_.scalar + " t1) {\n";
     std::string sr = q + d_.range_type + " surface_f_slope_range(int k, " + d_.vec3 + " o, " +
                      d_.vec3 + " d, " + d_.scalar + " t0, " + d_.scalar + " t1) {\n";
     // The polynomial's coefficients go into the record the core keeps per ray (its
     // TestState); an index without a polynomial gets degree 0 and a NaN coefficient.
-    std::string rp = q + "void surface_ray_poly(int k, " + d_.vec3 + " o, " + d_.vec3 + " d, " +
-                     substitute(substitute(d_.inout_param, "type", d_.ray_poly_type), "name", "poly") +
-                     ") {\n";
+    std::string rp =
+        q + "void surface_ray_poly(int k, " + d_.vec3 + " o, " + d_.vec3 + " d, " +
+        substitute(substitute(d_.inout_param, "type", d_.ray_poly_type), "name", "poly") + ") {\n";
     std::string cases_f, cases_fd, cases_g, cases_r, cases_a, cases_sr, cases_rp;
     for (const SurfaceFunctions& sf : p_.surfaces) {
       const std::string n = std::to_string(sf.index);
@@ -495,12 +505,14 @@ class Printer {
     sr += "  return " + substitute(substitute(d_.range_ctor, "0", d_.nan), "1", d_.nan) + ";\n}\n";
     rp += "  poly.n = 0;\n  poly.c[0] = " + d_.nan + ";\n}\n";
     std::string out =
-        "\n// ---- The surfaces by index, as the marching core asks for them. Closed-form surfaces\n"
+        "\n// ---- The surfaces by index, as the marching core asks for them. Closed-form "
+        "surfaces\n"
         "// never reach these; an index without an implicit surface gets f = NaN (an invalid\n"
         "// root, were one ever asked for), a zero gradient and a NaN range, the same in every\n"
         "// dialect.\n";
     out_.append(out + f + (p_.core.df_dt ? fd : "") + g + (p_.core.range ? r : "") +
-                    (p_.core.affine ? a : "") + (p_.core.slope_range ? sr : "") + (p_.core.ray_poly ? rp : ""),
+                    (p_.core.affine ? a : "") + (p_.core.slope_range ? sr : "") +
+                    (p_.core.ray_poly ? rp : ""),
                 "dispatch");
   }
 
@@ -528,20 +540,22 @@ class Printer {
       return substitute(text, "P", d_.ray_poly_type);
     };
     if (p_.core.df_dt)
-      splices.push_back({"f_dfdt",
-                         adaptor("  __device__ {R} f_dfdt(int k, {V} p, {V} d, {R}& df_dt) const {\n"
-                                 "    return surface_f_dfdt(k, p, d, df_dt);\n  }"),
-                         "cuda/surfaces.cu"});
+      splices.push_back(
+          {"f_dfdt",
+           adaptor("  __device__ {R} f_dfdt(int k, {V} p, {V} d, {R}& df_dt) const {\n"
+                   "    return surface_f_dfdt(k, p, d, df_dt);\n  }"),
+           "cuda/surfaces.cu"});
     if (p_.core.affine)
       splices.push_back({"f_affine",
                          adaptor("  __device__ {A} f_affine(int k, {V} o, {V} d, {R} t0, {R} t1) "
                                  "const {\n    return surface_f_affine(k, o, d, t0, t1);\n  }"),
                          "cuda/surfaces.cu"});
     if (p_.core.slope_range)
-      splices.push_back({"f_slope_range",
-                         adaptor("  __device__ {G} f_slope_range(int k, {V} o, {V} d, {R} t0, "
-                                 "{R} t1) const {\n    return surface_f_slope_range(k, o, d, t0, t1);\n  }"),
-                         "cuda/surfaces.cu"});
+      splices.push_back(
+          {"f_slope_range",
+           adaptor("  __device__ {G} f_slope_range(int k, {V} o, {V} d, {R} t0, "
+                   "{R} t1) const {\n    return surface_f_slope_range(k, o, d, t0, t1);\n  }"),
+           "cuda/surfaces.cu"});
     if (p_.core.ray_poly)
       splices.push_back({"ray_poly",
                          adaptor("  __device__ void ray_poly(int k, {V} o, {V} d, {P}& poly) const "
@@ -597,9 +611,15 @@ class Printer {
     const ProgramOptions& o = p_.options;
     std::string name;
     switch (o.target) {
-      case Target::glsl_fragment: name = d_.fragment_entry; break;
-      case Target::glsl_compute: name = d_.compute_entry; break;
-      case Target::cuda_kernel: name = d_.kernel_entry; break;
+      case Target::glsl_fragment:
+        name = d_.fragment_entry;
+        break;
+      case Target::glsl_compute:
+        name = d_.compute_entry;
+        break;
+      case Target::cuda_kernel:
+        name = d_.kernel_entry;
+        break;
     }
     std::string group = substitute(d_.work_group, "x", std::to_string(o.group_x));
     group = substitute(group, "y", std::to_string(o.group_y));
@@ -642,7 +662,8 @@ std::optional<std::string> precision_refusal(const Plan& plan, Target target, Pr
   const Dialect& d = dialect_of(target, precision);
   // Only a dialect that lacks something in this precision can refuse for it.
   bool lacks = !d.double_tests.empty();
-  for (const std::string& spelling : d.ops) lacks |= spelling.empty() && !d.missing_op_reason.empty();
+  for (const std::string& spelling : d.ops)
+    lacks |= spelling.empty() && !d.missing_op_reason.empty();
   if (!lacks) return std::nullopt;
   ProgramOptions options;
   options.target = target;

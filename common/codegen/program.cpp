@@ -4,8 +4,8 @@
 #include <algorithm>
 
 #include "common/codegen/program_data.h"
-#include "common/error.h"
 #include "common/device_scene.h"
+#include "common/error.h"
 
 namespace isotrace::codegen {
 namespace {

@@ -52,15 +52,15 @@ struct ProgramOptions {
 struct CoreSelection {
   IntervalTest test = IntervalTest::taylor;
   Refiner refine = Refiner::ridders;
-  bool df_dt = false;    // the test or the refiner reads the derivative along the ray
+  bool df_dt = false;          // the test or the refiner reads the derivative along the ray
   bool samples_df_dt = false;  // the march's samples carry it: the test reads it
-  bool range = false;    // the test reads the interval extension of f over a segment
-  bool affine = false;   // the test reads the affine extension of f over a segment
-  bool slope_range = false;  // the test reads the interval extension of df/dt
-  bool ray_poly = false;     // the test reads f along the ray as a polynomial in t
-  bool fixed_step = true;    // every step of the march is the plan's fixed step
-  bool shadows = false;  // shadow rays are traced: the scene asks for them and has lights
-  int split_depth = 0;   // the split stack's capacity: the plan's max_split
+  bool range = false;          // the test reads the interval extension of f over a segment
+  bool affine = false;         // the test reads the affine extension of f over a segment
+  bool slope_range = false;    // the test reads the interval extension of df/dt
+  bool ray_poly = false;       // the test reads f along the ray as a polynomial in t
+  bool fixed_step = true;      // every step of the march is the plan's fixed step
+  bool shadows = false;        // shadow rays are traced: the scene asks for them and has lights
+  int split_depth = 0;         // the split stack's capacity: the plan's max_split
   // Samples or secondary rays (Plan::needs_extra_rays). Without them the program is what it
   // was before they existed, byte for byte (tests/codegen/emitted_source_test.cpp): no extra
   // data, no extra code.
@@ -129,12 +129,12 @@ std::vector<std::byte> glsl_uniform_block(const GpuProgram& program);
 // against before the bytes are uploaded (shader_path/gl_program.cpp).
 DataTypeRef glsl_uniform_block_type(const GpuProgram& program);
 std::vector<std::byte> cuda_scene_bytes(const GpuProgram& program);
-std::vector<std::byte> cuda_param_bytes(const GpuProgram& program);  // empty: no parameters
+std::vector<std::byte> cuda_param_bytes(const GpuProgram& program);       // empty: no parameters
 std::vector<std::byte> cuda_extra_rays_bytes(const GpuProgram& program);  // empty: none
 
 // Names shared by the printed program and the host code that feeds and launches it.
-inline constexpr const char* kSceneSymbol = "sc";       // SceneData, in either language
-inline constexpr const char* kParamsSymbol = "params";  // ParamData, in either language
+inline constexpr const char* kSceneSymbol = "sc";        // SceneData, in either language
+inline constexpr const char* kParamsSymbol = "params";   // ParamData, in either language
 inline constexpr const char* kExtraRaysSymbol = "rays";  // ExtraRaysData, in either language
 inline constexpr const char* kUniformBlock = "IsoData";  // GLSL: the run-time block
 inline constexpr int kUniformBlockBinding = 0;

@@ -37,26 +37,26 @@ DataValue num(double v) {
 DataTypeRef camera_type(Precision precision) {
   return per_precision(precision, [](Precision p) {
     return record_type(
-      "CameraData",
-      {field("eye", real3(p)), field("forward", real3(p)), field("right", real3(p)),
-       field("up", real3(p), "up' = cross(right, forward), not the scene's up hint"),
-       field("tan_half_fov_y", real(p))},
-      true);
+        "CameraData",
+        {field("eye", real3(p)), field("forward", real3(p)), field("right", real3(p)),
+         field("up", real3(p), "up' = cross(right, forward), not the scene's up hint"),
+         field("tan_half_fov_y", real(p))},
+        true);
   });
 }
 
 DataTypeRef march_type(Precision precision) {
   return per_precision(precision, [](Precision p) {
     return record_type(
-      "MarchData",
-      {field("step", real(p), "fixed marching step in t"),
-       field("tolerance", real(p), "final bracket width in t"),
-       field("validity_shrink", real(p), "a valid root's end |f| is at most this of its start"),
-       field("shadow_bias", real(p), "shadow rays start this far off the surface"),
-       field("max_refine", i32_type(), "iteration cap of the refiner"),
-       field("max_steps", i32_type(), "cap on marching intervals per surface and ray"),
-       field("max_split", i32_type(), "depth of the bracket search")},
-      true);
+        "MarchData",
+        {field("step", real(p), "fixed marching step in t"),
+         field("tolerance", real(p), "final bracket width in t"),
+         field("validity_shrink", real(p), "a valid root's end |f| is at most this of its start"),
+         field("shadow_bias", real(p), "shadow rays start this far off the surface"),
+         field("max_refine", i32_type(), "iteration cap of the refiner"),
+         field("max_steps", i32_type(), "cap on marching intervals per surface and ray"),
+         field("max_split", i32_type(), "depth of the bracket search")},
+        true);
   });
 }
 
@@ -68,31 +68,30 @@ DataTypeRef light_type(Precision precision) {
 
 DataTypeRef material_type(Precision precision) {
   return per_precision(precision, [](Precision p) {
-    return record_type(
-      "MaterialData",
-      {field("color", real3(p)), field("diffuse", real(p)), field("specular", real(p)),
-       field("shininess", real(p))},
-      true);
+    return record_type("MaterialData",
+                       {field("color", real3(p)), field("diffuse", real(p)),
+                        field("specular", real(p)), field("shininess", real(p))},
+                       true);
   });
 }
 
 DataTypeRef surface_type(Precision precision) {
   return per_precision(precision, [](Precision p) {
     return record_type(
-      "SurfaceData",
-      {field("kind", i32_type(), "kSurfaceImplicit, kSurfaceSphere or kSurfacePlane"),
-       field("bounds_kind", i32_type(), "kBoundsSphere or kBoundsBox; implicit surfaces only"),
-       field("bounds_center", real3(p)), field("bounds_radius", real(p)),
-       field("box_min", real3(p)), field("box_max", real3(p)),
-       field("center", real3(p), "analytic sphere"), field("radius", real(p)),
-       field("normal", real3(p), "analytic plane dot(normal, p) = offset, unit normal"),
-       field("offset", real(p)),
-       field("lipschitz", real(p), "a stated bound on |grad f|; 0: none"),
-       field("frame_origin", real3(p), "origin of the frame f is evaluated in"),
-       field("view_origin", real3(p), "primary rays: eye + view_t forward - frame_origin"),
-       field("view_t", real(p), "primary rays: dot(frame_origin - eye, forward)"),
-       field("material", material_type(p))},
-      true);
+        "SurfaceData",
+        {field("kind", i32_type(), "kSurfaceImplicit, kSurfaceSphere or kSurfacePlane"),
+         field("bounds_kind", i32_type(), "kBoundsSphere or kBoundsBox; implicit surfaces only"),
+         field("bounds_center", real3(p)), field("bounds_radius", real(p)),
+         field("box_min", real3(p)), field("box_max", real3(p)),
+         field("center", real3(p), "analytic sphere"), field("radius", real(p)),
+         field("normal", real3(p), "analytic plane dot(normal, p) = offset, unit normal"),
+         field("offset", real(p)),
+         field("lipschitz", real(p), "a stated bound on |grad f|; 0: none"),
+         field("frame_origin", real3(p), "origin of the frame f is evaluated in"),
+         field("view_origin", real3(p), "primary rays: eye + view_t forward - frame_origin"),
+         field("view_t", real(p), "primary rays: dot(frame_origin - eye, forward)"),
+         field("material", material_type(p))},
+        true);
   });
 }
 
@@ -102,9 +101,8 @@ DataTypeRef scene_data_type(int surfaces, int lights, Precision p) {
   return record_type(
       "SceneData",
       {field("camera", camera_type(p)), field("width", i32_type(), "image size in pixels"),
-       field("height", i32_type()), field("march", march_type(p)),
-       field("background", real3(p)), field("ambient", real(p)),
-       field("shadows", i32_type(), "trace shadow rays"),
+       field("height", i32_type()), field("march", march_type(p)), field("background", real3(p)),
+       field("ambient", real(p)), field("shadows", i32_type(), "trace shadow rays"),
        field("highlight_invalid", i32_type(), "paint invalid-first rays magenta"),
        field("light_count", i32_type()), field("surface_count", i32_type()),
        field("surfaces", array_type(surface_type(p), surfaces)),
@@ -148,12 +146,11 @@ namespace {
 
 DataTypeRef optics_type(Precision precision) {
   return per_precision(precision, [](Precision p) {
-    return record_type(
-      "OpticsData",
-      {field("reflect", real(p), "mirror weight"),
-       field("refract", real(p), "transmission weight"),
-       field("ior", real(p), "index of refraction inside (f < 0)")},
-      true);
+    return record_type("OpticsData",
+                       {field("reflect", real(p), "mirror weight"),
+                        field("refract", real(p), "transmission weight"),
+                        field("ior", real(p), "index of refraction inside (f < 0)")},
+                       true);
   });
 }
 
@@ -173,9 +170,8 @@ DataTypeRef extra_rays_data_type(int surfaces, Precision p) {
 }
 
 DataTypeRef extra_rays_data_type_of_core(Precision precision) {
-  return per_precision(precision, [](Precision p) {
-    return extra_rays_data_type(core::kMaxSurfaces, p);
-  });
+  return per_precision(precision,
+                       [](Precision p) { return extra_rays_data_type(core::kMaxSurfaces, p); });
 }
 
 template <class R>

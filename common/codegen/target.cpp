@@ -4,9 +4,12 @@ namespace isotrace::codegen {
 
 std::string_view name_of(Target target) {
   switch (target) {
-    case Target::glsl_fragment: return "glsl-fragment";
-    case Target::glsl_compute: return "glsl-compute";
-    case Target::cuda_kernel: return "cuda";
+    case Target::glsl_fragment:
+      return "glsl-fragment";
+    case Target::glsl_compute:
+      return "glsl-compute";
+    case Target::cuda_kernel:
+      return "cuda";
   }
   return "?";
 }
@@ -23,9 +26,12 @@ std::optional<Specialization> parse_specialization(std::string_view name) {
 
 std::string_view name_of(CudaMath m) {
   switch (m) {
-    case CudaMath::precise: return "precise";
-    case CudaMath::fmad: return "fmad";
-    case CudaMath::fast: return "fast";
+    case CudaMath::precise:
+      return "precise";
+    case CudaMath::fmad:
+      return "fmad";
+    case CudaMath::fast:
+      return "fast";
   }
   return "?";
 }

@@ -28,7 +28,7 @@ enum class Target { glsl_fragment, glsl_compute, cuda_kernel };
 // code-generation policies.
 enum class Specialization { runtime, constants };
 
-std::string_view name_of(Target target);  // "glsl-fragment", "glsl-compute", "cuda"
+std::string_view name_of(Target target);     // "glsl-fragment", "glsl-compute", "cuda"
 std::string_view name_of(Specialization s);  // "runtime", "constants"
 std::optional<Specialization> parse_specialization(std::string_view name);
 const std::vector<std::string>& specialization_names();

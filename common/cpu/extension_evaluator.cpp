@@ -21,27 +21,48 @@ struct RangeOps {
   static V mul(V a, V b) { return core::r_mul(a, b); }
   static V apply(Op op, V a, V b) {
     switch (op) {
-      case Op::add: return core::r_add(a, b);
-      case Op::sub: return core::r_sub(a, b);
-      case Op::mul: return core::r_mul(a, b);
-      case Op::div: return core::r_div(a, b);
-      case Op::neg: return core::r_neg(a);
-      case Op::pow: return core::r_pow(a, b);
-      case Op::sin: return core::r_sin(a);
-      case Op::cos: return core::r_cos(a);
-      case Op::tan: return core::r_tan(a);
-      case Op::asin: return core::r_asin(a);
-      case Op::acos: return core::r_acos(a);
-      case Op::atan: return core::r_atan(a);
-      case Op::atan2: return core::r_atan2(a, b);
-      case Op::exp: return core::r_exp(a);
-      case Op::log: return core::r_log(a);
-      case Op::sqrt: return core::r_sqrt(a);
-      case Op::abs: return core::r_abs(a);
-      case Op::min: return core::r_min(a, b);
-      case Op::max: return core::r_max(a, b);
-      case Op::floor: return core::r_floor(a);
-      case Op::sign: return core::r_sign(a);
+      case Op::add:
+        return core::r_add(a, b);
+      case Op::sub:
+        return core::r_sub(a, b);
+      case Op::mul:
+        return core::r_mul(a, b);
+      case Op::div:
+        return core::r_div(a, b);
+      case Op::neg:
+        return core::r_neg(a);
+      case Op::pow:
+        return core::r_pow(a, b);
+      case Op::sin:
+        return core::r_sin(a);
+      case Op::cos:
+        return core::r_cos(a);
+      case Op::tan:
+        return core::r_tan(a);
+      case Op::asin:
+        return core::r_asin(a);
+      case Op::acos:
+        return core::r_acos(a);
+      case Op::atan:
+        return core::r_atan(a);
+      case Op::atan2:
+        return core::r_atan2(a, b);
+      case Op::exp:
+        return core::r_exp(a);
+      case Op::log:
+        return core::r_log(a);
+      case Op::sqrt:
+        return core::r_sqrt(a);
+      case Op::abs:
+        return core::r_abs(a);
+      case Op::min:
+        return core::r_min(a, b);
+      case Op::max:
+        return core::r_max(a, b);
+      case Op::floor:
+        return core::r_floor(a);
+      case Op::sign:
+        return core::r_sign(a);
       case Op::constant:
       case Op::input:
       case Op::param:
@@ -60,27 +81,48 @@ struct AffineOps {
   static V mul(V a, V b) { return core::a_mul(a, b); }
   static V apply(Op op, V a, V b) {
     switch (op) {
-      case Op::add: return core::a_add(a, b);
-      case Op::sub: return core::a_sub(a, b);
-      case Op::mul: return core::a_mul(a, b);
-      case Op::div: return core::a_div(a, b);
-      case Op::neg: return core::a_neg(a);
-      case Op::pow: return core::a_pow(a, b);
-      case Op::sin: return core::a_sin(a);
-      case Op::cos: return core::a_cos(a);
-      case Op::tan: return core::a_tan(a);
-      case Op::asin: return core::a_asin(a);
-      case Op::acos: return core::a_acos(a);
-      case Op::atan: return core::a_atan(a);
-      case Op::atan2: return core::a_atan2(a, b);
-      case Op::exp: return core::a_exp(a);
-      case Op::log: return core::a_log(a);
-      case Op::sqrt: return core::a_sqrt(a);
-      case Op::abs: return core::a_abs(a);
-      case Op::min: return core::a_min(a, b);
-      case Op::max: return core::a_max(a, b);
-      case Op::floor: return core::a_floor(a);
-      case Op::sign: return core::a_sign(a);
+      case Op::add:
+        return core::a_add(a, b);
+      case Op::sub:
+        return core::a_sub(a, b);
+      case Op::mul:
+        return core::a_mul(a, b);
+      case Op::div:
+        return core::a_div(a, b);
+      case Op::neg:
+        return core::a_neg(a);
+      case Op::pow:
+        return core::a_pow(a, b);
+      case Op::sin:
+        return core::a_sin(a);
+      case Op::cos:
+        return core::a_cos(a);
+      case Op::tan:
+        return core::a_tan(a);
+      case Op::asin:
+        return core::a_asin(a);
+      case Op::acos:
+        return core::a_acos(a);
+      case Op::atan:
+        return core::a_atan(a);
+      case Op::atan2:
+        return core::a_atan2(a, b);
+      case Op::exp:
+        return core::a_exp(a);
+      case Op::log:
+        return core::a_log(a);
+      case Op::sqrt:
+        return core::a_sqrt(a);
+      case Op::abs:
+        return core::a_abs(a);
+      case Op::min:
+        return core::a_min(a, b);
+      case Op::max:
+        return core::a_max(a, b);
+      case Op::floor:
+        return core::a_floor(a);
+      case Op::sign:
+        return core::a_sign(a);
       case Op::constant:
       case Op::input:
       case Op::param:

@@ -29,11 +29,11 @@ struct DevicePeaks {
   std::string name;  // "NVIDIA H100 80GB HBM3"
   int ordinal = 0;   // CUDA device ordinal
   int cc_major = 0, cc_minor = 0;
-  int sm_count = 0;                // CU_DEVICE_ATTRIBUTE_MULTIPROCESSOR_COUNT
-  double sm_clock_khz = 0;         // CU_DEVICE_ATTRIBUTE_CLOCK_RATE (the boost clock)
-  double memory_clock_khz = 0;     // CU_DEVICE_ATTRIBUTE_MEMORY_CLOCK_RATE
-  int memory_bus_bits = 0;         // CU_DEVICE_ATTRIBUTE_GLOBAL_MEMORY_BUS_WIDTH
-  SmRates per_sm;                  // fp32_and_sfu_per_sm(cc)
+  int sm_count = 0;             // CU_DEVICE_ATTRIBUTE_MULTIPROCESSOR_COUNT
+  double sm_clock_khz = 0;      // CU_DEVICE_ATTRIBUTE_CLOCK_RATE (the boost clock)
+  double memory_clock_khz = 0;  // CU_DEVICE_ATTRIBUTE_MEMORY_CLOCK_RATE
+  int memory_bus_bits = 0;      // CU_DEVICE_ATTRIBUTE_GLOBAL_MEMORY_BUS_WIDTH
+  SmRates per_sm;               // fp32_and_sfu_per_sm(cc)
 
   // FP32 operations per second: an FMA is two (a multiply and an add), which every lane can
   // retire each cycle, so 2 x lanes x SMs x clock.

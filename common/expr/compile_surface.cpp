@@ -55,7 +55,8 @@ SurfaceCode compile_surface(std::string_view text, const std::vector<std::string
 }
 
 Program slope_program(const SurfaceCode& code) {
-  if (code.f_dfdt.outputs.size() != 2) throw Error("no program of df/dt was compiled for this surface");
+  if (code.f_dfdt.outputs.size() != 2)
+    throw Error("no program of df/dt was compiled for this surface");
   Program p = code.f_dfdt;
   p.outputs = {p.outputs[1]};
   p.output_names = {"df_dt"};

@@ -54,7 +54,7 @@ class Graph {
  private:
   NodeId intern(const Node& n);
   NodeId make(Op op, NodeId a, NodeId b = -1);  // interns without simplifying
-  bool constant_led(NodeId id) const;       // c * x: a constant factor that may move outward
+  bool constant_led(NodeId id) const;           // c * x: a constant factor that may move outward
   bool negative_multiple(NodeId id) const;  // c * x with c < 0: a - c*x reads better as a + |c|*x
   NodeId simplify_add(NodeId a, NodeId b);
   NodeId simplify_sub(NodeId a, NodeId b);

@@ -12,30 +12,30 @@ enum class CostKind { none, add_mul, div, sqrt, transcendental, other };
 
 // X(name, spelling, arity, cost)
 //   spelling: the function name in the language (or the infix symbol for arithmetic).
-#define ISOTRACE_EXPR_OPS(X)                 \
-  X(constant, "", 0, none)                   \
-  X(input, "", 0, none)                      \
-  X(param, "", 0, none)                      \
-  X(add, "+", 2, add_mul)                    \
-  X(sub, "-", 2, add_mul)                    \
-  X(mul, "*", 2, add_mul)                    \
-  X(div, "/", 2, div)                        \
-  X(neg, "-", 1, add_mul)                    \
-  X(pow, "pow", 2, transcendental)           \
-  X(sin, "sin", 1, transcendental)           \
-  X(cos, "cos", 1, transcendental)           \
-  X(tan, "tan", 1, transcendental)           \
-  X(asin, "asin", 1, transcendental)         \
-  X(acos, "acos", 1, transcendental)         \
-  X(atan, "atan", 1, transcendental)         \
-  X(atan2, "atan2", 2, transcendental)       \
-  X(exp, "exp", 1, transcendental)           \
-  X(log, "log", 1, transcendental)           \
-  X(sqrt, "sqrt", 1, sqrt)                   \
-  X(abs, "abs", 1, other)                    \
-  X(min, "min", 2, other)                    \
-  X(max, "max", 2, other)                    \
-  X(floor, "floor", 1, other)                \
+#define ISOTRACE_EXPR_OPS(X)           \
+  X(constant, "", 0, none)             \
+  X(input, "", 0, none)                \
+  X(param, "", 0, none)                \
+  X(add, "+", 2, add_mul)              \
+  X(sub, "-", 2, add_mul)              \
+  X(mul, "*", 2, add_mul)              \
+  X(div, "/", 2, div)                  \
+  X(neg, "-", 1, add_mul)              \
+  X(pow, "pow", 2, transcendental)     \
+  X(sin, "sin", 1, transcendental)     \
+  X(cos, "cos", 1, transcendental)     \
+  X(tan, "tan", 1, transcendental)     \
+  X(asin, "asin", 1, transcendental)   \
+  X(acos, "acos", 1, transcendental)   \
+  X(atan, "atan", 1, transcendental)   \
+  X(atan2, "atan2", 2, transcendental) \
+  X(exp, "exp", 1, transcendental)     \
+  X(log, "log", 1, transcendental)     \
+  X(sqrt, "sqrt", 1, sqrt)             \
+  X(abs, "abs", 1, other)              \
+  X(min, "min", 2, other)              \
+  X(max, "max", 2, other)              \
+  X(floor, "floor", 1, other)          \
   X(sign, "sign", 1, other)
 
 enum class Op : unsigned char {

@@ -100,8 +100,8 @@ class Expander {
         const Coefficients &a = of(n.a), &b = of(n.b);
         const int deg = degree(n.a) + degree(n.b);
         if (deg > kMaxRayDegree)
-          return fail(cat({"degree ", std::to_string(deg), " in t, above ",
-                           std::to_string(kMaxRayDegree)}));
+          return fail(cat(
+              {"degree ", std::to_string(deg), " in t, above ", std::to_string(kMaxRayDegree)}));
         Coefficients c(static_cast<std::size_t>(deg) + 1, -1);
         for (std::size_t i = 0; i < a.size(); ++i)
           for (std::size_t j = 0; j < b.size(); ++j) {

@@ -19,7 +19,7 @@ namespace isotrace::expr {
 inline constexpr int kMaxRayDegree = core::kMaxRayDegree;
 
 struct RayPolynomial {
-  int degree = -1;          // in t; -1: f is not a polynomial in x, y, z (or above the cap)
+  int degree = -1;             // in t; -1: f is not a polynomial in x, y, z (or above the cap)
   std::string not_polynomial;  // why, when degree is -1: "sqrt of x, y, z", "degree 14 > 12"
   // Outputs c0 ... c<degree>, with f(o + t d) = sum c_i t^i. Reads x, y, z as the ray's origin
   // o and dx, dy, dz as its direction; empty when degree is -1.

@@ -142,10 +142,8 @@ NodeId Graph::simplify_mul(NodeId a, NodeId b) {
   // moving it would recurse once per constant in it, and squaring such a chain doubles it, so
   // (8888888889*(8.9e17*z))^21065 grew chains of thousands and overflowed the stack (found by
   // the expression fuzz target, docs/fuzzing.md).
-  if (nb.op == Op::mul && is_constant(nb.a) && !constant_led(nb.b))
-    return mul(nb.a, mul(a, nb.b));
-  if (na.op == Op::mul && is_constant(na.a) && !constant_led(na.b))
-    return mul(na.a, mul(na.b, b));
+  if (nb.op == Op::mul && is_constant(nb.a) && !constant_led(nb.b)) return mul(nb.a, mul(a, nb.b));
+  if (na.op == Op::mul && is_constant(na.a) && !constant_led(na.b)) return mul(na.a, mul(na.b, b));
   return make(Op::mul, a, b);
 }
 

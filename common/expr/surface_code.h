@@ -14,10 +14,10 @@
 namespace isotrace::expr {
 
 struct SurfaceCode {
-  std::string source;      // as written in the scene
-  std::string simplified;  // f after constant folding and algebraic simplification
+  std::string source;                      // as written in the scene
+  std::string simplified;                  // f after constant folding and algebraic simplification
   std::string df_dx, df_dy, df_dz, df_dt;  // simplified derivatives, printed
-  Program f;       // outputs {"f"}; reads x y z
+  Program f;                               // outputs {"f"}; reads x y z
   Program f_dfdt;  // outputs {"f", "df_dt"}; reads x y z dx dy dz; df/dt = grad f . d
   Program grad;    // outputs {"gx", "gy", "gz"}
   // f(o + t d) as a polynomial in t (ray_polynomial.h): its degree, or -1 and why not.

@@ -4,9 +4,12 @@ namespace isotrace {
 
 std::string_view name_of(ChannelSet s) {
   switch (s) {
-    case ChannelSet::full: return "full";
-    case ChannelSet::display: return "display";
-    case ChannelSet::depth: return "depth";
+    case ChannelSet::full:
+      return "full";
+    case ChannelSet::display:
+      return "display";
+    case ChannelSet::depth:
+      return "depth";
   }
   return "full";
 }

@@ -36,10 +36,14 @@ std::vector<ScalarChannel> scalar_channels(Frame& f) {
   auto up = [](std::vector<uint32_t>& v) {
     return v.empty() ? nullptr : reinterpret_cast<char*>(v.data());
   };
-  return {{"Z", Imf::FLOAT, fp(f.z), inf},        {"N.X", Imf::FLOAT, fp(f.nx), 0.0},
-          {"N.Y", Imf::FLOAT, fp(f.ny), 0.0},     {"N.Z", Imf::FLOAT, fp(f.nz), 0.0},
-          {"steps", Imf::UINT, up(f.steps), 0.0}, {"invalid", Imf::UINT, up(f.invalid), 0.0},
-          {"uncertain", Imf::UINT, up(f.uncertain), 0.0}, {"splits", Imf::UINT, up(f.splits), 0.0}};
+  return {{"Z", Imf::FLOAT, fp(f.z), inf},
+          {"N.X", Imf::FLOAT, fp(f.nx), 0.0},
+          {"N.Y", Imf::FLOAT, fp(f.ny), 0.0},
+          {"N.Z", Imf::FLOAT, fp(f.nz), 0.0},
+          {"steps", Imf::UINT, up(f.steps), 0.0},
+          {"invalid", Imf::UINT, up(f.invalid), 0.0},
+          {"uncertain", Imf::UINT, up(f.uncertain), 0.0},
+          {"splits", Imf::UINT, up(f.splits), 0.0}};
 }
 
 size_t pixel_size(Imf::PixelType t) {
@@ -84,7 +88,8 @@ void write_exr(const Frame& frame, const std::string& path) {
   // The writer never changes the pixels; OpenEXR's Slice wants non-const pointers.
   Frame& pixels = const_cast<Frame&>(frame);
   if (frame.has_colour())  // a frame of the depth set has none (channel_set.h)
-    for (const char* c : {"R", "G", "B", "A"}) header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+    for (const char* c : {"R", "G", "B", "A"})
+      header.channels().insert(c, Imf::Channel(Imf::FLOAT));
   for (const ScalarChannel& ch : scalar_channels(pixels)) {
     if (ch.base) header.channels().insert(ch.name, Imf::Channel(ch.type));
   }
@@ -104,8 +109,8 @@ Frame read_exr(const std::string& path) {
     // A frame of the depth set has Z and no colour (channel_set.h); one of the display set
     // says so in its header (an RGB file from another tool reads as a full frame with every
     // pixel a miss, as it always did); any other frame has both.
-    const auto* set_name =
-        header.findTypedAttribute<Imf::StringAttribute>(std::string(kExrMetadataPrefix) + "channels");
+    const auto* set_name = header.findTypedAttribute<Imf::StringAttribute>(
+        std::string(kExrMetadataPrefix) + "channels");
     const bool display_set = set_name && set_name->value() == name_of(ChannelSet::display);
     const bool depth = !display_set;
     const bool colour = header.channels().findChannel("R") != nullptr;
@@ -116,7 +121,7 @@ Frame read_exr(const std::string& path) {
                     {path});
       }
     }
-    const ChannelSet set = !depth ? ChannelSet::display
+    const ChannelSet set = !depth    ? ChannelSet::display
                            : !colour ? ChannelSet::depth
                                      : ChannelSet::full;
     const Imath::Box2i dw = header.dataWindow();

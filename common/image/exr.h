@@ -1,8 +1,9 @@
 // Frames as multi-channel OpenEXR (docs/design.md "Images"): R G B A Z N.X N.Y N.Z as 32-bit
 // float, steps, invalid, uncertain and splits as 32-bit unsigned int, ZIP compression
-// (lossless, so a read-back frame equals the written one bit for bit). Every Frame::metadata entry becomes a string attribute
-// named "isotrace/<key>", so the scene, the path and every march option travel with the
-// picture; the prefix keeps our keys clear of OpenEXR's own ("name", "type", "version", ...).
+// (lossless, so a read-back frame equals the written one bit for bit). Every Frame::metadata entry
+// becomes a string attribute named "isotrace/<key>", so the scene, the path and every march option
+// travel with the picture; the prefix keeps our keys clear of OpenEXR's own ("name", "type",
+// "version", ...).
 #pragma once
 
 #include <string>

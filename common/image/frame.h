@@ -25,13 +25,13 @@ inline constexpr const char* kStepsOfSamples = "samples";
 struct Frame {
   int width = 0;
   int height = 0;
-  std::vector<float> rgba;            // linear shaded colour, 4 floats a pixel
-  std::vector<float> z;               // t of the first hit; +inf where none
-  std::vector<float> nx, ny, nz;      // unit normal at the hit; 0 where none
-  std::vector<uint32_t> steps;        // function evaluations spent on the pixel
-  std::vector<uint32_t> invalid;      // roots on this ray that failed the validity check
-  std::vector<uint32_t> uncertain;    // leaves a never-missing test kept without a sign change
-  std::vector<uint32_t> splits;       // bracket-search splits spent on the pixel
+  std::vector<float> rgba;          // linear shaded colour, 4 floats a pixel
+  std::vector<float> z;             // t of the first hit; +inf where none
+  std::vector<float> nx, ny, nz;    // unit normal at the hit; 0 where none
+  std::vector<uint32_t> steps;      // function evaluations spent on the pixel
+  std::vector<uint32_t> invalid;    // roots on this ray that failed the validity check
+  std::vector<uint32_t> uncertain;  // leaves a never-missing test kept without a sign change
+  std::vector<uint32_t> splits;     // bracket-search splits spent on the pixel
   std::map<std::string, std::string> metadata;  // scene, path, every march option
 
   Frame() = default;

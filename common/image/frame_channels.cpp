@@ -12,9 +12,8 @@ ChannelSet channel_set_of(const Frame& frame) {
   if (colour && !rest) return ChannelSet::display;
   if (depth && !rest) return ChannelSet::depth;
   throw Error("frame carries a mixture of channels that is no channel set (" +
-              std::string(colour ? "colour" : "no colour") + ", " +
-              (depth ? "Z" : "no Z") + ", " + (rest ? "normals or counters" : "nothing else") +
-              ")");
+              std::string(colour ? "colour" : "no colour") + ", " + (depth ? "Z" : "no Z") + ", " +
+              (rest ? "normals or counters" : "nothing else") + ")");
 }
 
 void keep_channel_set(Frame& frame, ChannelSet set) {

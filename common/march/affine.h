@@ -94,10 +94,11 @@ ISOTRACE_HD inline Affine<R> a_mul(Affine<R> a, Affine<R> b) {
   const R p = a.c0 * b.c1, q = a.c1 * b.c0;
   const R c1 = p + q;
   // The non-linear rest, then every rounding error of c0, p, q and c1.
-  const R rest = add_up(add_up(mul_bound_up(core_abs(a.c0), b.r), mul_bound_up(core_abs(b.c0), a.r)),
-                        mul_bound_up(add_up(core_abs(a.c1), a.r), add_up(core_abs(b.c1), b.r)));
-  const R rounding = add_up(add_up(round_error(c0), round_error(c1)),
-                            add_up(round_error(p), round_error(q)));
+  const R rest =
+      add_up(add_up(mul_bound_up(core_abs(a.c0), b.r), mul_bound_up(core_abs(b.c0), a.r)),
+             mul_bound_up(add_up(core_abs(a.c1), a.r), add_up(core_abs(b.c1), b.r)));
+  const R rounding =
+      add_up(add_up(round_error(c0), round_error(c1)), add_up(round_error(p), round_error(q)));
   return Affine<R>{c0, c1, add_up(rest, rounding)};
 }
 

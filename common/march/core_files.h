@@ -7,9 +7,9 @@
 namespace isotrace {
 
 inline constexpr const char* kMarchCoreFiles[] = {
-    "common/march/methods.h",        "common/march/core_math.h", "common/march/vec.h",
-    "common/march/scene_data.h",     "common/march/camera.h",    "common/march/geometry.h",
-    "common/march/interval_tests.h", "common/march/refiners.h",  "common/march/shade.h",
+    "common/march/methods.h",        "common/march/core_math.h",  "common/march/vec.h",
+    "common/march/scene_data.h",     "common/march/camera.h",     "common/march/geometry.h",
+    "common/march/interval_tests.h", "common/march/refiners.h",   "common/march/shade.h",
     "common/march/march_core.h",     "common/march/extra_rays.h", "common/march/secondary.h",
     "common/march/supersample.h",
 };

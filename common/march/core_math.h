@@ -40,16 +40,28 @@ namespace isotrace::core {
 #else
 #define ISOTRACE_LIBM_FN ISOTRACE_HD inline
 #endif
-#define ISOTRACE_CORE_FN1(name, f, d)                    \
-  ISOTRACE_HD inline float name(float x) { return f(x); } \
-  ISOTRACE_HD inline double name(double x) { return d(x); }
-#define ISOTRACE_LIBM_FN1(name, f, d)                         \
-  ISOTRACE_LIBM_FN float name(float x) { return f(x); } \
-  ISOTRACE_LIBM_FN double name(double x) { return d(x); }
+#define ISOTRACE_CORE_FN1(name, f, d)        \
+  ISOTRACE_HD inline float name(float x) {   \
+    return f(x);                             \
+  }                                          \
+  ISOTRACE_HD inline double name(double x) { \
+    return d(x);                             \
+  }
+#define ISOTRACE_LIBM_FN1(name, f, d)      \
+  ISOTRACE_LIBM_FN float name(float x) {   \
+    return f(x);                           \
+  }                                        \
+  ISOTRACE_LIBM_FN double name(double x) { \
+    return d(x);                           \
+  }
 #else
-#define ISOTRACE_CORE_FN1(name, f, d)                                  \
-  ISOTRACE_HD inline float name(float x) { return __builtin_##f(x); } \
-  ISOTRACE_HD inline double name(double x) { return __builtin_##d(x); }
+#define ISOTRACE_CORE_FN1(name, f, d)        \
+  ISOTRACE_HD inline float name(float x) {   \
+    return __builtin_##f(x);                 \
+  }                                          \
+  ISOTRACE_HD inline double name(double x) { \
+    return __builtin_##d(x);                 \
+  }
 #define ISOTRACE_LIBM_FN1 ISOTRACE_CORE_FN1
 #endif
 // The elementary functions the interval arithmetic of range.h and the generated cuda programs

@@ -102,20 +102,20 @@ struct FixedStep {
   using State = NoState<R>;
 
   template <class R, class S>
-  ISOTRACE_HD static void begin(const SceneData<R>&, const S&, int, const Ray<R>&,
-                                const Sample<R>&, State<R>& st, Tally&) {
+  ISOTRACE_HD static void begin(const SceneData<R>&, const S&, int, const Ray<R>&, const Sample<R>&,
+                                State<R>& st, Tally&) {
     st.unused = R(0);
   }
   // Any rule's state: a rule with a state of its own may still march at the fixed step, have
   // nothing to check, and refine a bracket across one step as it is.
   template <class R, class S, class St>
-  ISOTRACE_HD static R step(const SceneData<R>& sc, const S&, int, const Ray<R>&,
-                            const Sample<R>&, R, St&, Tally&) {
+  ISOTRACE_HD static R step(const SceneData<R>& sc, const S&, int, const Ray<R>&, const Sample<R>&,
+                            R, St&, Tally&) {
     return sc.march.step;
   }
   template <class R, class St>
-  ISOTRACE_HD static void check(const SceneData<R>&, int, const Sample<R>&, const Sample<R>&,
-                                St&, Tally&) {}
+  ISOTRACE_HD static void check(const SceneData<R>&, int, const Sample<R>&, const Sample<R>&, St&,
+                                Tally&) {}
   template <class R, class St>
   ISOTRACE_HD static Bracket<R> widen(const St&, Bracket<R> br) {
     return br;
@@ -247,9 +247,8 @@ struct IntervalTestRule<IntervalTest::lipschitz> : FixedStep {
   }
 
   template <class R, class S>
-  ISOTRACE_HD static R distance_step(const SceneData<R>& sc, const S& s, int k,
-                                     const Ray<R>& ray, const Sample<R>& a, R t_end,
-                                     State<R>& st, Tally& tally) {
+  ISOTRACE_HD static R distance_step(const SceneData<R>& sc, const S& s, int k, const Ray<R>& ray,
+                                     const Sample<R>& a, R t_end, State<R>& st, Tally& tally) {
     const R floor_step = sc.march.tolerance;
     const R distance = core_abs(a.f);
     if (is_nan(distance)) return sc.march.step;  // f undefined here: no bound to step by
@@ -264,8 +263,8 @@ struct IntervalTestRule<IntervalTest::lipschitz> : FixedStep {
       st.delta = sc.march.step;
       return sc.march.step;
     }
-    const R h = core_max(lambda > R(0) ? core_min(segment, distance / lambda) : segment,
-                         floor_step);
+    const R h =
+        core_max(lambda > R(0) ? core_min(segment, distance / lambda) : segment, floor_step);
     st.delta = R(2) * h;
     return h;
   }

@@ -1,8 +1,9 @@
 // THE marching algorithm (docs/design.md "Marching"), written once. The host compiler builds it
 // for the cpu path (common/cpu/), NVRTC receives this file and the headers it includes as
-// strings for the CUDA kernel, and the GLSL twin (common/march/glsl/) mirrors it line for line. It includes nothing but
-// its own small headers (listed in common/march/core_files.h): no standard library, no GLM, no
-// exceptions, no recursion, no allocation, and every loop has a bound from the plan.
+// strings for the CUDA kernel, and the GLSL twin (common/march/glsl/) mirrors it line for line. It
+// includes nothing but its own small headers (listed in common/march/core_files.h): no standard
+// library, no GLM, no exceptions, no recursion, no allocation, and every loop has a bound from the
+// plan.
 //
 // Template parameters, all compile-time:
 //   TEST    an IntervalTest (methods.h): IntervalTestRule<TEST> in interval_tests.h
@@ -32,8 +33,8 @@
 //     f (or f and df/dt, for the tests that read the slope) is evaluated once per interval
 //     end, each evaluation counted.
 //  4. Bracket (find_bracket). A sign change of f across [a, b] is the bracket (for a test that
-//     never misses, only at the split depth: it splits on towards the first root). Otherwise, if the
-//     interval test fires, [a, b] is split depth-first, left half first (nearer the eye, so the
+//     never misses, only at the split depth: it splits on towards the first root). Otherwise, if
+//     the interval test fires, [a, b] is split depth-first, left half first (nearer the eye, so the
 //     first root is found first), applying the same test to the halves, down to max_split levels
 //     (an explicit stack of at most max_split pending right halves). The first sub-interval with
 //     a sign change is the bracket; none means no root in [a, b]. For a test that never misses
@@ -50,10 +51,10 @@
 //     start and a second look (where F fell at all), the bracket narrowed by
 //     kValidityNarrowing again, does not see F fall to validity_shrink of that: a pole makes
 //     |f| grow as the bracket closes on it, a jump keeps it constant, a genuine root makes it
-//     fall with the bracket width. (|f| / |grad f| alone would be fooled by a pole.) No tolerance enters the first stage, so neither does the verdict.
-//     An invalid root is counted, never shaded, and marching goes on through the rest of its
-//     step, from the far end of the checked bracket. The first valid root of a surface ends its
-//     march.
+//     fall with the bracket width. (|f| / |grad f| alone would be fooled by a pole.) No tolerance
+//     enters the first stage, so neither does the verdict. An invalid root is counted, never
+//     shaded, and marching goes on through the rest of its step, from the far end of the checked
+//     bracket. The first valid root of a surface ends its march.
 //  7. Normal. Closed form for spheres and planes, else normalize(grad f) at the hit; stored as
 //     it is (unflipped), turned towards the eye only for shading.
 //  8. Shade (shade_hit). ambient * colour, plus per light Lambert + Blinn-Phong (shade.h). When
@@ -149,21 +150,33 @@ using VoidT = void;
 template <class S, class = void>
 struct SceneShape {
   template <class R>
-  ISOTRACE_HD static int surface_count(const SceneData<R>& sc) { return sc.surface_count; }
+  ISOTRACE_HD static int surface_count(const SceneData<R>& sc) {
+    return sc.surface_count;
+  }
   template <class R>
-  ISOTRACE_HD static int light_count(const SceneData<R>& sc) { return sc.light_count; }
+  ISOTRACE_HD static int light_count(const SceneData<R>& sc) {
+    return sc.light_count;
+  }
   template <class R>
-  ISOTRACE_HD static int kind(const SceneData<R>& sc, int k) { return sc.surfaces[k].kind; }
+  ISOTRACE_HD static int kind(const SceneData<R>& sc, int k) {
+    return sc.surfaces[k].kind;
+  }
 };
 
 template <class S>
 struct SceneShape<S, VoidT<decltype(S::kSurfaceCount), decltype(S::kLightCount)>> {
   template <class R>
-  ISOTRACE_HD static constexpr int surface_count(const SceneData<R>&) { return S::kSurfaceCount; }
+  ISOTRACE_HD static constexpr int surface_count(const SceneData<R>&) {
+    return S::kSurfaceCount;
+  }
   template <class R>
-  ISOTRACE_HD static constexpr int light_count(const SceneData<R>&) { return S::kLightCount; }
+  ISOTRACE_HD static constexpr int light_count(const SceneData<R>&) {
+    return S::kLightCount;
+  }
   template <class R>
-  ISOTRACE_HD static constexpr int kind(const SceneData<R>&, int k) { return S::kind(k); }
+  ISOTRACE_HD static constexpr int kind(const SceneData<R>&, int k) {
+    return S::kind(k);
+  }
 };
 
 // What the bracket search found in one step: nothing, a bracket (a sign change, to refine), or
@@ -368,8 +381,8 @@ ISOTRACE_HD inline RootVerdict<R> refine_root(const Fn& fn, Bracket<R> br, const
   // goes on from the first look's bracket, as it did without the second.
   const R past = checked.bracket.hi;
   if (finite && !valid && end < start && used < m.max_refine) {
-    checked = Rule::refine(fn, checked.bracket, check_width / R(kValidityNarrowing),
-                           m.max_refine - used);
+    checked =
+        Rule::refine(fn, checked.bracket, check_width / R(kValidityNarrowing), m.max_refine - used);
     used += checked.iterations;
     const R again = core_max(core_abs(checked.bracket.f_lo), core_abs(checked.bracket.f_hi));
     finite = !is_nan(checked.bracket.f_lo) && !is_nan(checked.bracket.f_hi);
@@ -451,10 +464,9 @@ ISOTRACE_HD inline SurfaceRoot<R> march_surface(const SceneData<R>& sc, const S&
     const Found<R> found = find_bracket<TEST>(s, fn, m, k, ray, a, b, st, tally);
     if (found.kind != kFoundNothing) {
       // A tangent root was validated by the leaf search itself; a bracket is refined here.
-      const RootVerdict<R> root =
-          found.kind == kFoundTangent
-              ? RootVerdict<R>{found.t, true, found.t}
-              : refine_root<REFINE>(fn, Test::widen(st, found.bracket), m);
+      const RootVerdict<R> root = found.kind == kFoundTangent
+                                      ? RootVerdict<R>{found.t, true, found.t}
+                                      : refine_root<REFINE>(fn, Test::widen(st, found.bracket), m);
       if (root.valid) {
         out.t = entry.t_frame + (entry.t_in + root.t);
         out.point = along(ray.origin, ray.dir, root.t);
@@ -558,9 +570,9 @@ struct PixelResult {
   R rgba[4];
   R t;             // +inf: no hit
   Vec3<R> normal;  // unit, unflipped; 0 where no hit
-  unsigned evals;      // evaluations of f, f_dfdt or f_range, shadow rays included
+  unsigned evals;  // evaluations of f, f_dfdt or f_range, shadow rays included
 #if ISOTRACE_HOST_TALLY
-  unsigned samples;    // of evals, the march's samples (Tally::samples)
+  unsigned samples;  // of evals, the march's samples (Tally::samples)
 #endif
   unsigned invalid;    // invalid roots met
   unsigned uncertain;  // leaves kept on the suspicion of a tangent root (never-missing tests)

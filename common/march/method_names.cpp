@@ -15,8 +15,12 @@ const std::vector<std::string>& refiner_names() {
   return names;
 }
 
-std::string_view name_of(IntervalTest test) { return interval_test_names().at(int(test)); }
-std::string_view name_of(Refiner refiner) { return refiner_names().at(int(refiner)); }
+std::string_view name_of(IntervalTest test) {
+  return interval_test_names().at(int(test));
+}
+std::string_view name_of(Refiner refiner) {
+  return refiner_names().at(int(refiner));
+}
 
 std::optional<IntervalTest> parse_interval_test(std::string_view name) {
   const auto& names = interval_test_names();

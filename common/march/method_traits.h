@@ -1,5 +1,5 @@
-// What each interval test (and refiner) reads, as run-time values for the host: the code generator, the plan
-// and the reports ask which parts of a program a plan needs. Read off the rules themselves
+// What each interval test (and refiner) reads, as run-time values for the host: the code generator,
+// the plan and the reports ask which parts of a program a plan needs. Read off the rules themselves
 // (interval_tests.h), so a new test's properties are stated once, in its rule.
 #pragma once
 
@@ -8,19 +8,19 @@
 namespace isotrace {
 
 struct TestTraits {
-  bool uses_derivative;  // samples carry df/dt: f_dfdt is generated
-  bool uses_range;       // the interval extension f_range is generated
-  bool uses_affine;      // the affine extension f_affine is generated
-  bool uses_slope_range; // the interval extension of df/dt, f_slope_range, is generated
-  bool uses_ray_poly;    // f along the ray as a polynomial in t, ray_poly, is generated
-  bool fixed_step;       // every step is the plan's fixed one (FixedStep's begin, step, check)
-  bool never_misses;     // leaves at the split depth are searched and counted as uncertain
+  bool uses_derivative;   // samples carry df/dt: f_dfdt is generated
+  bool uses_range;        // the interval extension f_range is generated
+  bool uses_affine;       // the affine extension f_affine is generated
+  bool uses_slope_range;  // the interval extension of df/dt, f_slope_range, is generated
+  bool uses_ray_poly;     // f along the ray as a polynomial in t, ray_poly, is generated
+  bool fixed_step;        // every step is the plan's fixed one (FixedStep's begin, step, check)
+  bool never_misses;      // leaves at the split depth are searched and counted as uncertain
 };
 
 inline TestTraits traits_of(IntervalTest test) {
   switch (test) {
-#define ISOTRACE_TEST_TRAITS(name)                                     \
-  case IntervalTest::name:                                             \
+#define ISOTRACE_TEST_TRAITS(name)                                                 \
+  case IntervalTest::name:                                                         \
     return TestTraits{core::IntervalTestRule<IntervalTest::name>::kUsesDerivative, \
                       core::IntervalTestRule<IntervalTest::name>::kUsesRange,      \
                       core::IntervalTestRule<IntervalTest::name>::kUsesAffine,     \

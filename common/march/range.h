@@ -3,8 +3,9 @@
 // outward: on the GPU through CUDA's directed-rounding intrinsics (__fadd_rd, __fmul_ru, ...);
 // on the host and in the GLSL twin (glsl/range.glsl) by computing in round-to-nearest and
 // stepping the bound outward by the operation's error. Functions that are not correctly rounded
-// (sin, exp, ...) are widened by their error bounds (see widen_libm below). A bound that cannot be given is infinite; an expression undefined on the
-// whole segment gives NaN bounds, which contain no zero: no root where f has no value.
+// (sin, exp, ...) are widened by their error bounds (see widen_libm below). A bound that cannot be
+// given is infinite; an expression undefined on the whole segment gives NaN bounds, which contain
+// no zero: no root where f has no value.
 //
 // Self-contained, like every header of the core: NVRTC receives it as a string.
 #pragma once
@@ -75,33 +76,81 @@ constexpr int kDivisionUlps = 3;
 constexpr int kSqrtUlps = 5;
 
 #if defined(__CUDA_ARCH__)
-ISOTRACE_HD inline float add_down(float a, float b) { return __fadd_rd(a, b); }
-ISOTRACE_HD inline float add_up(float a, float b) { return __fadd_ru(a, b); }
-ISOTRACE_HD inline float mul_down(float a, float b) { return __fmul_rd(a, b); }
-ISOTRACE_HD inline float mul_up(float a, float b) { return __fmul_ru(a, b); }
-ISOTRACE_HD inline float div_down(float a, float b) { return __fdiv_rd(a, b); }
-ISOTRACE_HD inline float div_up(float a, float b) { return __fdiv_ru(a, b); }
-ISOTRACE_HD inline float sqrt_down(float a) { return __fsqrt_rd(a); }
-ISOTRACE_HD inline float sqrt_up(float a) { return __fsqrt_ru(a); }
+ISOTRACE_HD inline float add_down(float a, float b) {
+  return __fadd_rd(a, b);
+}
+ISOTRACE_HD inline float add_up(float a, float b) {
+  return __fadd_ru(a, b);
+}
+ISOTRACE_HD inline float mul_down(float a, float b) {
+  return __fmul_rd(a, b);
+}
+ISOTRACE_HD inline float mul_up(float a, float b) {
+  return __fmul_ru(a, b);
+}
+ISOTRACE_HD inline float div_down(float a, float b) {
+  return __fdiv_rd(a, b);
+}
+ISOTRACE_HD inline float div_up(float a, float b) {
+  return __fdiv_ru(a, b);
+}
+ISOTRACE_HD inline float sqrt_down(float a) {
+  return __fsqrt_rd(a);
+}
+ISOTRACE_HD inline float sqrt_up(float a) {
+  return __fsqrt_ru(a);
+}
 #else
-ISOTRACE_HD inline float add_down(float a, float b) { return next_down(a + b); }
-ISOTRACE_HD inline float add_up(float a, float b) { return next_up(a + b); }
-ISOTRACE_HD inline float mul_down(float a, float b) { return next_down(a * b); }
-ISOTRACE_HD inline float mul_up(float a, float b) { return next_up(a * b); }
-ISOTRACE_HD inline float div_down(float a, float b) { return step_down(a / b, kDivisionUlps); }
-ISOTRACE_HD inline float div_up(float a, float b) { return step_up(a / b, kDivisionUlps); }
-ISOTRACE_HD inline float sqrt_down(float a) { return step_down(core_sqrt(a), kSqrtUlps); }
-ISOTRACE_HD inline float sqrt_up(float a) { return step_up(core_sqrt(a), kSqrtUlps); }
+ISOTRACE_HD inline float add_down(float a, float b) {
+  return next_down(a + b);
+}
+ISOTRACE_HD inline float add_up(float a, float b) {
+  return next_up(a + b);
+}
+ISOTRACE_HD inline float mul_down(float a, float b) {
+  return next_down(a * b);
+}
+ISOTRACE_HD inline float mul_up(float a, float b) {
+  return next_up(a * b);
+}
+ISOTRACE_HD inline float div_down(float a, float b) {
+  return step_down(a / b, kDivisionUlps);
+}
+ISOTRACE_HD inline float div_up(float a, float b) {
+  return step_up(a / b, kDivisionUlps);
+}
+ISOTRACE_HD inline float sqrt_down(float a) {
+  return step_down(core_sqrt(a), kSqrtUlps);
+}
+ISOTRACE_HD inline float sqrt_up(float a) {
+  return step_up(core_sqrt(a), kSqrtUlps);
+}
 #endif
 // Double: host tests and experiments, correctly rounded everywhere.
-ISOTRACE_HD inline double add_down(double a, double b) { return next_down(a + b); }
-ISOTRACE_HD inline double add_up(double a, double b) { return next_up(a + b); }
-ISOTRACE_HD inline double mul_down(double a, double b) { return next_down(a * b); }
-ISOTRACE_HD inline double mul_up(double a, double b) { return next_up(a * b); }
-ISOTRACE_HD inline double div_down(double a, double b) { return next_down(a / b); }
-ISOTRACE_HD inline double div_up(double a, double b) { return next_up(a / b); }
-ISOTRACE_HD inline double sqrt_down(double a) { return next_down(core_sqrt(a)); }
-ISOTRACE_HD inline double sqrt_up(double a) { return next_up(core_sqrt(a)); }
+ISOTRACE_HD inline double add_down(double a, double b) {
+  return next_down(a + b);
+}
+ISOTRACE_HD inline double add_up(double a, double b) {
+  return next_up(a + b);
+}
+ISOTRACE_HD inline double mul_down(double a, double b) {
+  return next_down(a * b);
+}
+ISOTRACE_HD inline double mul_up(double a, double b) {
+  return next_up(a * b);
+}
+ISOTRACE_HD inline double div_down(double a, double b) {
+  return next_down(a / b);
+}
+ISOTRACE_HD inline double div_up(double a, double b) {
+  return next_up(a / b);
+}
+ISOTRACE_HD inline double sqrt_down(double a) {
+  return next_down(core_sqrt(a));
+}
+ISOTRACE_HD inline double sqrt_up(double a) {
+  return next_up(core_sqrt(a));
+}
 
 template <class R>
 ISOTRACE_HD inline R min4(R a, R b, R c, R d) {
@@ -152,8 +201,8 @@ ISOTRACE_HD inline Range<R> r_mul(Range<R> a, Range<R> b) {
   if (is_nan(a.lo) || is_nan(b.lo)) return r_nan<R>();
   const R lo = min4(mul_bound_down(a.lo, b.lo), mul_bound_down(a.lo, b.hi),
                     mul_bound_down(a.hi, b.lo), mul_bound_down(a.hi, b.hi));
-  const R hi = max4(mul_bound_up(a.lo, b.lo), mul_bound_up(a.lo, b.hi),
-                    mul_bound_up(a.hi, b.lo), mul_bound_up(a.hi, b.hi));
+  const R hi = max4(mul_bound_up(a.lo, b.lo), mul_bound_up(a.lo, b.hi), mul_bound_up(a.hi, b.lo),
+                    mul_bound_up(a.hi, b.hi));
   return Range<R>{lo, hi};
 }
 
@@ -162,10 +211,9 @@ template <class R>
 ISOTRACE_HD inline Range<R> r_div(Range<R> a, Range<R> b) {
   if (is_nan(a.lo) || is_nan(b.lo)) return r_nan<R>();
   if (b.lo <= R(0) && R(0) <= b.hi) return r_entire<R>();
-  const R lo = min4(div_down(a.lo, b.lo), div_down(a.lo, b.hi), div_down(a.hi, b.lo),
-                    div_down(a.hi, b.hi));
-  const R hi = max4(div_up(a.lo, b.lo), div_up(a.lo, b.hi), div_up(a.hi, b.lo),
-                    div_up(a.hi, b.hi));
+  const R lo =
+      min4(div_down(a.lo, b.lo), div_down(a.lo, b.hi), div_down(a.hi, b.lo), div_down(a.hi, b.hi));
+  const R hi = max4(div_up(a.lo, b.lo), div_up(a.lo, b.hi), div_up(a.hi, b.lo), div_up(a.hi, b.hi));
   return Range<R>{lo, hi};
 }
 

@@ -22,8 +22,8 @@ namespace isotrace::core {
 
 // The ray of sample s (of n x n) of pixel (i, j): primary_ray's formula at (i + x, j + y).
 template <class R>
-ISOTRACE_HD inline Ray<R> sample_ray(const CameraData<R>& cam, int width, int height, int i,
-                                     int j, int s, int n) {
+ISOTRACE_HD inline Ray<R> sample_ray(const CameraData<R>& cam, int width, int height, int i, int j,
+                                     int s, int n) {
   const int a = s / n;
   const int b = s - a * n;
   const R count = R(n * n);
@@ -42,8 +42,8 @@ ISOTRACE_HD inline Ray<R> sample_ray(const CameraData<R>& cam, int width, int he
 // Every sample of pixel (i, j), each with its tree of secondary rays.
 template <IntervalTest TEST, Refiner REFINE, class R, class S>
 ISOTRACE_HD inline PixelResult<R> render_pixel_rays(const SceneData<R>& sc,
-                                                    const ExtraRaysData<R>& xr, const S& s,
-                                                    int i, int j) {
+                                                    const ExtraRaysData<R>& xr, const S& s, int i,
+                                                    int j) {
   const int n = core_clamp(xr.samples_per_side, 1, kMaxSamplesPerSide);
   const int count = n * n;
   const int centre = n % 2 == 1 ? count / 2 : -1;

@@ -97,13 +97,13 @@ struct Bounds {
 struct Surface {
   enum class Kind { implicit, sphere, plane };
   Kind kind = Kind::implicit;
-  std::string name;          // "surface[0]" unless the file names it
-  SourceLocation where;      // of the [[surface]] table, for error messages
+  std::string name;      // "surface[0]" unless the file names it
+  SourceLocation where;  // of the [[surface]] table, for error messages
   // implicit
-  std::string f;             // the expression as written
-  SourceLocation f_where;    // of the f string, so expression errors point into the file
+  std::string f;           // the expression as written
+  SourceLocation f_where;  // of the f string, so expression errors point into the file
   Bounds bounds;
-  double lipschitz = 0.0;    // a stated bound on |grad f| in the bounds; 0: none stated
+  double lipschitz = 0.0;  // a stated bound on |grad f| in the bounds; 0: none stated
   // sphere
   Vec3d center{0.0, 0.0, 0.0};
   double radius = 1.0;

@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "common/image/image_limits.h"
-#include "common/march/method_names.h"
 #include "common/march/extra_rays.h"
+#include "common/march/method_names.h"
 #include "common/march/scene_data.h"
 #include "common/scene/key_suggestion.h"
 #include "common/scene/scene_limits.h"
@@ -203,8 +203,8 @@ void read_march(const TomlTable& table, MarchOptions& march) {
   if (table.read("frame", name)) {
     auto frame = parse_surface_frame(name);
     if (!frame)
-      table.fail("frame", "unknown frame '" + name + "'; expected one of: " +
-                              join_names(surface_frame_names()) +
+      table.fail("frame", "unknown frame '" + name +
+                              "'; expected one of: " + join_names(surface_frame_names()) +
                               did_you_mean(name, surface_frame_names()));
     march.frame = *frame;
   }

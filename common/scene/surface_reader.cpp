@@ -122,7 +122,8 @@ void read_implicit(const TomlTable& table, Surface& surface, std::string_view te
   read_bounds(*bounds, surface.bounds);
   // A bound on |grad f| inside the bounds, for sphere tracing (the `lipschitz` test); without
   // one that test bounds f's slope segment by segment instead.
-  if (table.read("lipschitz", surface.lipschitz)) require_positive(table, "lipschitz", surface.lipschitz);
+  if (table.read("lipschitz", surface.lipschitz))
+    require_positive(table, "lipschitz", surface.lipschitz);
 }
 
 void read_sphere(const TomlTable& table, Surface& surface) {

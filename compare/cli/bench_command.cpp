@@ -5,7 +5,10 @@
 #include "common/image/output_check.h"
 #include "common/text/printable_text.h"
 #include "compare/cli/commands.h"
+#include "compare/cli/data_dir.h"
+#include "compare/cli/number_flags.h"
 #include "compare/cli/progress_bar.h"
+#include "compare/cli/warnings.h"
 #include "compare/harness/accuracy.h"
 #include "compare/harness/bench_matrix.h"
 #include "compare/harness/bench_merge.h"
@@ -14,11 +17,8 @@
 #include "compare/report/bench_output.h"
 #include "compare/report/build_info.h"
 #include "compare/report/html_page.h"
-#include "compare/report/summary_json.h"
-#include "compare/cli/data_dir.h"
-#include "compare/cli/number_flags.h"
 #include "compare/report/poster_table.h"
-#include "compare/cli/warnings.h"
+#include "compare/report/summary_json.h"
 #include "compare/report/text_file.h"
 
 namespace isotrace {
@@ -54,8 +54,7 @@ void check_bench_outputs(const std::string& prefix) {
 
 }  // namespace
 
-int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress,
-              std::ostream& err) {
+int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress, std::ostream& err) {
   if (args.output.empty()) throw Error("an output prefix is required (-o FILE_PREFIX)", {}, "-o");
   if (args.poster && !args.scenes.empty())
     throw Error("--poster runs the poster's own three scenes; give no scene files with it", {},
@@ -66,10 +65,9 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress,
   std::optional<Shard> shard;
   if (!args.shard.empty()) shard = parse_shard(args.shard);
   // A slice writes files of its own, so that every slice of a job array can share one -o.
-  const std::string prefix =
-      shard ? args.output + "-shard" + std::to_string(shard->index) + "of" +
-                  std::to_string(shard->count)
-            : args.output;
+  const std::string prefix = shard ? args.output + "-shard" + std::to_string(shard->index) + "of" +
+                                         std::to_string(shard->count)
+                                   : args.output;
   // Before the matrix runs (minutes): each file it will write can be written.
   check_bench_outputs(prefix);
 
@@ -130,10 +128,12 @@ int run_bench_merge(const BenchMergeArgs& args, std::ostream& out) {
 Subcommand add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "bench", "time a matrix of scenes x paths x tests x refiners x steps x sizes x samples (CSV, JSON)");
+      "bench",
+      "time a matrix of scenes x paths x tests x refiners x steps x sizes x samples (CSV, JSON)");
   cmd->add_option("scenes", args->scenes, "scene files (TOML)");
   cmd->add_flag("--poster", args->poster,
-                "the poster's experiment: its three scenes x every interval test that applies x bisection|ridders, and taylor x the other refiners");
+                "the poster's experiment: its three scenes x every interval test that applies x "
+                "bisection|ridders, and taylor x the other refiners");
   cmd->add_option("--poster-scenes", args->poster_scenes, "folder of the poster's scenes")
       ->capture_default_str();
   cmd->add_option("--paths", args->paths, "comma-separated paths, or all")->capture_default_str();

@@ -1,5 +1,5 @@
-#include <algorithm>
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 
@@ -34,9 +34,12 @@ void print_counts(const char* label, const expr::Program& p, std::ostream& out) 
 
 const char* kind_name(Surface::Kind k) {
   switch (k) {
-    case Surface::Kind::implicit: return "implicit";
-    case Surface::Kind::sphere: return "sphere";
-    case Surface::Kind::plane: return "plane";
+    case Surface::Kind::implicit:
+      return "implicit";
+    case Surface::Kind::sphere:
+      return "sphere";
+    case Surface::Kind::plane:
+      return "plane";
   }
   return "?";
 }
@@ -55,7 +58,8 @@ std::string frame_text(SurfaceFrame frame, const Vec3d& origin) {
 Scene load_with_overrides(const std::string& scene_path, const std::string& expr,
                           const Overrides& overrides) {
   // A scene path that does not exist here may name an installed scene (data_dir.h).
-  Scene scene = expr.empty() ? load_scene(resolve_data_path(scene_path)) : scene_from_expression(expr);
+  Scene scene =
+      expr.empty() ? load_scene(resolve_data_path(scene_path)) : scene_from_expression(expr);
   apply_overrides(scene, overrides);
   return scene;
 }
@@ -79,10 +83,10 @@ void print_plan(const Plan& plan, std::ostream& out) {
   // Only for plans that ask, so a plain scene's plan reads as it did.
   if (plan.needs_extra_rays())
     out << "  extra rays: " << plan.image.samples << " sample(s) per pixel, secondary rays "
-        << (plan.needs_secondary() ? "on, max_bounces " + std::to_string(plan.shading.max_bounces) +
-                                         ", secondary_bias " +
-                                         number_text(plan.shading.secondary_bias)
-                                   : std::string("off"))
+        << (plan.needs_secondary()
+                ? "on, max_bounces " + std::to_string(plan.shading.max_bounces) +
+                      ", secondary_bias " + number_text(plan.shading.secondary_bias)
+                : std::string("off"))
         << "\n";
   if (!plan.params.empty()) {
     out << "  params:";
@@ -109,7 +113,8 @@ void print_plan(const Plan& plan, std::ostream& out) {
     if (plan.needs_df_dt()) print_counts("f+df/dt", c.f_dfdt, out);
     print_counts("grad", c.grad, out);
     if (c.ray_degree >= 0)
-      out << "    along a ray: a polynomial of degree " << c.ray_degree << " in t (descartes applies)\n";
+      out << "    along a ray: a polynomial of degree " << c.ray_degree
+          << " in t (descartes applies)\n";
     else
       out << "    along a ray: not a polynomial (" << c.not_polynomial << "; descartes refused)\n";
     for (const std::string& name : interval_test_names()) {
@@ -134,8 +139,7 @@ std::vector<std::string> emitting_path_names() {
 std::string emitted_source(const Plan& plan, const std::string& path, const PathOptions& options) {
   const std::optional<PathId> id = parse_path_id(path);
   const std::optional<codegen::Target> target = id ? path_info(*id).emitter : std::nullopt;
-  if (!target)
-    throw Error("path '" + path + "' runs no generated program", {}, "--emit");
+  if (!target) throw Error("path '" + path + "' runs no generated program", {}, "--emit");
   glsl::EmitOptions emit;
   emit.specialize = options.specialize;
   emit.precision = options.precision;
@@ -182,16 +186,18 @@ void write_cubin(const Plan& plan, const CheckArgs& args, std::ostream& out) {
   if (std::optional<cuda::KernelResources> r = k.resources) {
     const bool occupancy = cuda::add_occupancy(*r, args.arch, kernel.block_x * kernel.block_y);
     out << "ptxas: " << r->registers << " registers, " << r->stack_bytes << " bytes stack, "
-        << r->spill_store_bytes << " / " << r->spill_load_bytes << " bytes spilled (stores / loads)";
+        << r->spill_store_bytes << " / " << r->spill_load_bytes
+        << " bytes spilled (stores / loads)";
     if (occupancy)
-      out << "; " << r->active_warps << " of " << r->max_warps << " warps per SM for a " << kernel.block_x
-          << "x" << kernel.block_y << " block (limited by " << r->limited_by << ")";
+      out << "; " << r->active_warps << " of " << r->max_warps << " warps per SM for a "
+          << kernel.block_x << "x" << kernel.block_y << " block (limited by " << r->limited_by
+          << ")";
     out << "\n";
   } else {
     // No report (a module cached before the logs were kept, or an NVRTC that wrote none, as
     // its own cache did before --no-cache: nvrtc_compiler.cpp): say so, with what the log held.
-    out << "ptxas: no report of " << cuda::kKernelName << " read from NVRTC's log ("
-        << k.log.size() << " bytes" << (k.from_cache ? "; the module cache's copy" : "") << ")\n";
+    out << "ptxas: no report of " << cuda::kKernelName << " read from NVRTC's log (" << k.log.size()
+        << " bytes" << (k.from_cache ? "; the module cache's copy" : "") << ")\n";
     for (size_t at = 0; at < k.log.size();) {
       const size_t end = std::min(k.log.find('\n', at), k.log.size());
       out << "  | " << k.log.substr(at, end - at) << "\n";
@@ -214,7 +220,8 @@ void print_precision(const Plan& plan, const PathOptions& options, std::ostream&
   out << "  cpu: marches in double\n";
   for (const PathInfo& p : path_infos()) {
     if (!p.emitter) continue;
-    const std::optional<std::string> why = codegen::precision_refusal(plan, *p.emitter, options.precision);
+    const std::optional<std::string> why =
+        codegen::precision_refusal(plan, *p.emitter, options.precision);
     out << "  " << p.name << ": " << (why ? "refused: " + *why : std::string("marches in double"));
     if (!why && *p.emitter == codegen::Target::cuda_kernel)
       out << " (--cuda-math fast approximates float only: double arithmetic is fmad's)";
@@ -249,7 +256,8 @@ Subcommand add_check_command(CLI::App& app) {
   auto s = std::make_shared<State>();
   CLI::App* cmd = app.add_subcommand("check", "validate a scene and print its plan");
   cmd->add_option("scene", s->args.scene, "scene file (TOML)");
-  CLI::Option* expr = cmd->add_option("--expr", s->args.expr, "check one expression without a scene file");
+  CLI::Option* expr =
+      cmd->add_option("--expr", s->args.expr, "check one expression without a scene file");
   CLI::Option* emit =
       cmd->add_option("--emit", s->args.emit, "print the generated source of this path instead")
           ->check(CLI::IsMember(emitting_path_names()));
@@ -267,8 +275,8 @@ Subcommand add_check_command(CLI::App& app) {
   return {cmd, [s, expr] {
             // `--expr ""` is an expression, an empty one, not a missing option.
             if (expr->count() > 0 && s->args.expr.find_first_not_of(" \t\r\n") == std::string::npos)
-              throw Error("the expression is empty: give f(x, y, z), e.g. \"x^2 + y^2 + z^2 - 1\"", {},
-                          "expr.f");
+              throw Error("the expression is empty: give f(x, y, z), e.g. \"x^2 + y^2 + z^2 - 1\"",
+                          {}, "expr.f");
             if (s->args.scene.empty() == s->args.expr.empty())
               throw Error("give either a scene file or --expr", {}, "check");
             s->args.overrides = s->march.resolved();

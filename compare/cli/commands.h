@@ -15,10 +15,10 @@
 namespace isotrace {
 
 struct CheckArgs {
-  std::string scene;  // a scene file, or empty with `expr`
-  std::string expr;   // --expr "x^2+y^2+z^2-1"
-  std::string emit;   // --emit glsl|glsl-compute|cuda: print the generated source instead
-  std::string cubin;  // --cubin FILE: write the cuda kernel's CUBIN there instead
+  std::string scene;           // a scene file, or empty with `expr`
+  std::string expr;            // --expr "x^2+y^2+z^2-1"
+  std::string emit;            // --emit glsl|glsl-compute|cuda: print the generated source instead
+  std::string cubin;           // --cubin FILE: write the cuda kernel's CUBIN there instead
   std::string arch = "sm_90";  // --arch: what --cubin compiles for (no device is asked)
   Overrides overrides;
   PathOptions path_options;  // --specialize and --gl-workgroup decide the emitted source
@@ -48,7 +48,7 @@ struct CompareArgs {
   // Accuracy of every path against the certified reference (compare/accuracy.h): one reference
   // render of the scene, about 1 s per 320x180 on 2 cores, growing with the pixels.
   bool accuracy = true;
-  bool json = false;              // --json: the summary as JSON
+  bool json = false;                 // --json: the summary as JSON
   std::ostream* progress = nullptr;  // the progress bar's stream (stderr from the CLI), or none
   bool strict = false;
 };
@@ -59,7 +59,7 @@ struct BenchArgs {
   std::vector<std::string> tests, refiners;  // empty: each scene's own
   std::vector<double> steps;                 // empty: each scene's own
   std::vector<std::string> sizes;            // WIDTHxHEIGHT; empty: each scene's own
-  std::vector<int> samples;  // --samples: rays per pixel, a matrix dimension
+  std::vector<int> samples;                  // --samples: rays per pixel, a matrix dimension
   std::string baseline;                      // empty: cpu when it can run
   std::string output;                        // FILE_PREFIX: .csv, .json (and .md for --poster)
   bool poster = false;                       // the poster's experiment (bench_matrix.h)

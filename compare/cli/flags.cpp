@@ -95,14 +95,18 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
   CLI::Option* math =
       cmd.add_option_function<std::string>(
              "--cuda-math",
-             [&options](const std::string& text) { options.cuda_math = *codegen::parse_cuda_math(text); },
+             [&options](const std::string& text) {
+               options.cuda_math = *codegen::parse_cuda_math(text);
+             },
              "cuda: precise (no FMA contraction, IEEE division and square root), fmad (NVRTC's "
              "default) or fast (--use_fast_math); default " +
                  std::string(codegen::name_of(options.cuda_math)))
           ->check(CLI::IsMember(codegen::cuda_math_names()));
   cmd.add_option_function<std::string>(
          "--cuda-libm",
-         [&options](const std::string& text) { options.cuda_libm = *codegen::parse_cuda_libm(text); },
+         [&options](const std::string& text) {
+           options.cuda_libm = *codegen::parse_cuda_libm(text);
+         },
          "cuda: the large precise functions (sin, cos, tan, pow, atan2) as one out-of-line copy "
          "each (outline: a smaller kernel) or inlined at every call as NVRTC does (inline); "
          "exp, log, atan, asin, acos are inlined either way; no effect under fast math; "
@@ -113,8 +117,8 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
                  "cuda: the warps an SM should hold at least (1 to " +
                      std::to_string(codegen::kMaxCudaOccupancyWarps) +
                      "): the kernel asks for "
-                 "enough resident blocks and ptxas caps its registers to fit, spilling if it "
-                 "must; 0 leaves the registers to ptxas; default " +
+                     "enough resident blocks and ptxas caps its registers to fit, spilling if it "
+                     "must; 0 leaves the registers to ptxas; default " +
                      std::to_string(options.cuda_occupancy))
       ->check(CLI::Range(0, codegen::kMaxCudaOccupancyWarps));
   cmd.add_flag_callback(
@@ -137,7 +141,9 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
         ->check(CLI::IsMember(channel_set_names()));
   cmd.add_option_function<std::string>(
          "--precision",
-         [&options](const std::string& text) { options.precision = *codegen::parse_precision(text); },
+         [&options](const std::string& text) {
+           options.precision = *codegen::parse_precision(text);
+         },
          "the scalar of the march: float or double (every path; GLSL refuses, by name, what it "
          "lacks in double: sin and the other transcendentals, tests other than sign and "
          "taylor); default float")
@@ -146,9 +152,10 @@ void add_path_flags(CLI::App& cmd, PathOptions& options, bool gl_backend) {
 
 void refuse_accuracy_without_depth(const PathOptions& options, bool accuracy) {
   if (!accuracy || options.channels != ChannelSet::display) return;
-  throw Error("accuracy needs Z and the hit mask, which --channels display does not write "
-              "(8-bit colour alone): use --channels full or depth, or --no-accuracy",
-              {}, "--channels");
+  throw Error(
+      "accuracy needs Z and the hit mask, which --channels display does not write "
+      "(8-bit colour alone): use --channels full or depth, or --no-accuracy",
+      {}, "--channels");
 }
 
 void add_arithmetic_flags(CLI::App& cmd, std::vector<codegen::Precision>& precisions,

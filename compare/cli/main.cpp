@@ -16,8 +16,9 @@ int main(int argc, char** argv) {
   CLI::App app{"isotrace: ray trace implicit surfaces on the GPU and compare the paths"};
   app.require_subcommand(1);
   const Subcommand commands[] = {
-      add_check_command(app), add_render_command(app), add_compare_command(app),
-      add_bench_command(app), add_bench_merge_command(app), add_pareto_command(app), add_view_command(app),
+      add_check_command(app), add_render_command(app),      add_compare_command(app),
+      add_bench_command(app), add_bench_merge_command(app), add_pareto_command(app),
+      add_view_command(app),
   };
   try {
     app.parse(argc, argv);

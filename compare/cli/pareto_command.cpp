@@ -2,19 +2,19 @@
 #include <iostream>
 
 #include "common/image/output_check.h"
-#include "common/text/printable_text.h"
 #include "common/march/method_names.h"
+#include "common/text/printable_text.h"
 #include "compare/harness/accuracy_figures.h"
 
-#include "compare/harness/bench_matrix.h"
 #include "compare/cli/commands.h"
 #include "compare/cli/data_dir.h"
-#include "compare/report/number_text.h"
-#include "compare/harness/pareto.h"
-#include "compare/report/pareto_output.h"
-#include "compare/report/summary_json.h"
 #include "compare/cli/progress_bar.h"
 #include "compare/cli/warnings.h"
+#include "compare/harness/bench_matrix.h"
+#include "compare/harness/pareto.h"
+#include "compare/report/number_text.h"
+#include "compare/report/pareto_output.h"
+#include "compare/report/summary_json.h"
 
 namespace isotrace {
 
@@ -23,7 +23,7 @@ int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* 
   if (args.output.empty()) throw Error("an output folder is required (-o DIR)", {}, "-o");
   if (args.scene.empty()) throw Error("give a scene file", {}, "scene");
   refuse_accuracy_without_depth(args.path_options, true);  // its x axis is an error figure
-  check_folder_output(args.output, "-o");  // before the sweep renders
+  check_folder_output(args.output, "-o");                  // before the sweep renders
 
   ParetoSpec spec;
   spec.scene = resolve_data_path(args.scene);

@@ -33,12 +33,13 @@ void ProgressBar::update(size_t done, size_t total, const std::string& what) {
   const size_t filled = total ? std::min(done, total) * kWidth / total : kWidth;
   const double elapsed = std::chrono::duration<double>(now - phase_start_).count();
   // The pace of this phase so far; no estimate until a step is done and a second has passed.
-  const std::string left = done > 0 && done < total && elapsed > 1
-                               ? ", " + time_left_text(elapsed / double(done) * double(total - done))
-                               : "";
+  const std::string left =
+      done > 0 && done < total && elapsed > 1
+          ? ", " + time_left_text(elapsed / double(done) * double(total - done))
+          : "";
   // \r returns to the start of the line, \033[K clears what a longer label left behind.
-  out_ << "\r[" << std::string(filled, '#') << std::string(kWidth - filled, '.') << "] "
-       << done << "/" << total << " " << what << left << "\033[K" << std::flush;
+  out_ << "\r[" << std::string(filled, '#') << std::string(kWidth - filled, '.') << "] " << done
+       << "/" << total << " " << what << left << "\033[K" << std::flush;
   open_line_ = true;
 }
 

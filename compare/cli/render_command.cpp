@@ -12,7 +12,8 @@
 namespace isotrace {
 
 int run_render(const RenderArgs& args, std::ostream& out, std::ostream& err) {
-  if (args.output.empty()) throw Error("an output file is required (-o out.exr or out.png)", {}, "-o");
+  if (args.output.empty())
+    throw Error("an output file is required (-o out.exr or out.png)", {}, "-o");
   // The output is checked before anything renders: a wrong extension or folder costs no render.
   check_image_output(args.output, "-o");
   Scene scene = load_with_overrides(args.scene, "", args.overrides);

@@ -69,9 +69,10 @@ Subcommand add_view_command(CLI::App& app) {
     if (args.offscreen && cmd->count("--gl-api") > 0)
       throw CLI::ValidationError("--gl-api", "applies to a window; --offscreen uses EGL's device");
     if (args.path_options.precision != codegen::Precision::f32)
-      throw CLI::ValidationError("--precision",
-                                 "the viewer marches in float only (render, compare, bench and pareto take "
-                                 "--precision double)");
+      throw CLI::ValidationError(
+          "--precision",
+          "the viewer marches in float only (render, compare, bench and pareto take "
+          "--precision double)");
   });
   return {cmd, [s] {
             s->args.overrides = s->march.resolved();

@@ -122,8 +122,8 @@ BenchRow row_of(const Cell& cell, const std::string& path, const RenderRequest& 
   row.samples = cell.plan.image.samples;
   row.warmup = request.warmup;
   row.frames = request.frames;
-  row.fps_mean = row.fps_std = row.evals_per_pixel = row.splits_per_pixel =
-      row.back_to_back_ms = row.empty_kernel_ms = std::numeric_limits<double>::quiet_NaN();
+  row.fps_mean = row.fps_std = row.evals_per_pixel = row.splits_per_pixel = row.back_to_back_ms =
+      row.empty_kernel_ms = std::numeric_limits<double>::quiet_NaN();
   return row;
 }
 
@@ -137,16 +137,14 @@ std::string matrix_key_of(const BenchSpec& spec, const std::vector<Cell>& cells,
   for (const std::string& p : spec.paths) text += "path " + p + "\n";
   const PathOptions& o = spec.path_options;
   text += "baseline " + spec.baseline + "\nframes " + std::to_string(spec.request.warmup) + " " +
-          std::to_string(spec.request.frames) + "\ngl " + o.gl + " " + o.gl_workgroup +
-          "\ncuda " + std::string(codegen::name_of(o.cuda_math)) + " " + o.arch + " " +
-          o.cuda_block + " libm " + std::string(codegen::name_of(o.cuda_libm)) +
+          std::to_string(spec.request.frames) + "\ngl " + o.gl + " " + o.gl_workgroup + "\ncuda " +
+          std::string(codegen::name_of(o.cuda_math)) + " " + o.arch + " " + o.cuda_block +
+          " libm " + std::string(codegen::name_of(o.cuda_libm)) +
           // Only when asked for, so that the keys of runs without it stay what they were.
           (o.cuda_occupancy > 0 ? " occupancy " + std::to_string(o.cuda_occupancy) : "") +
-          "\nprecision " +
-          std::string(codegen::name_of(o.precision)) + "\nframe " + spec.frame + "\nspecialize " +
-          std::string(codegen::name_of(o.specialize)) + "\nchannels " +
-          std::string(name_of(o.channels)) + "\naccuracy " +
-          (spec.accuracy ? "on" : "off") + "\n";
+          "\nprecision " + std::string(codegen::name_of(o.precision)) + "\nframe " + spec.frame +
+          "\nspecialize " + std::string(codegen::name_of(o.specialize)) + "\nchannels " +
+          std::string(name_of(o.channels)) + "\naccuracy " + (spec.accuracy ? "on" : "off") + "\n";
   std::uint64_t h = 14695981039346656037ull;
   for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
   char hex[17];
@@ -212,8 +210,8 @@ Shard parse_shard(const std::string& text, const std::string& key) {
   if (slash == std::string::npos || !whole(text.substr(0, slash), shard.index) ||
       !whole(text.substr(slash + 1), shard.count) || shard.count < 1 || shard.index < 1 ||
       shard.index > shard.count)
-    throw Error("expected i/n, the i-th of n slices with 1 <= i <= n (2/4), got '" + text + "'",
-                {}, key);
+    throw Error("expected i/n, the i-th of n slices with 1 <= i <= n (2/4), got '" + text + "'", {},
+                key);
   return shard;
 }
 
@@ -291,7 +289,8 @@ BenchSpec poster_spec(const std::string& scene_dir) {
   // poster 100 configurations a path instead of 49, and a refiner does the same work whatever
   // test found its bracket (tests/hard/refiner_comparison_test.cpp, docs/pareto/*-refiners).
   for (const std::string& refine : refiner_names())
-    if (refine != "bisection" && refine != "ridders") spec.extra_methods.emplace_back("taylor", refine);
+    if (refine != "bisection" && refine != "ridders")
+      spec.extra_methods.emplace_back("taylor", refine);
   return spec;
 }
 
@@ -314,8 +313,8 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
                 {}, "--shard");
   // One matrix per precision, rows appended in the order asked. A path that cannot run one
   // precision is listed as skipped for it, and a cell a path's program lacks something for in
-  // it (GLSL in double: a transcendental function, an interval test) as refused; only a precision with
-  // no path at all stops the bench.
+  // it (GLSL in double: a transcendental function, an interval test) as refused; only a precision
+  // with no path at all stops the bench.
   BenchResult all;
   for (codegen::Precision p : spec.precisions) {
     BenchSpec one = spec;
@@ -419,7 +418,8 @@ BenchResult run_one_precision(const BenchSpec& spec) {
     for (const std::string& name : order) {
       // What a path lacks in this precision for this cell (GLSL in double: sin, the interval
       // test) is a refusal listed once, as a test's is, not a failed row.
-      if (std::optional<std::string> why = precision_refusal_of(name, cell.plan, spec.path_options)) {
+      if (std::optional<std::string> why =
+              precision_refusal_of(name, cell.plan, spec.path_options)) {
         const std::string line = cell.plan.scene_name + ": " + name + " " +
                                  std::string(codegen::name_of(spec.path_options.precision)) +
                                  " left out: " + *why;

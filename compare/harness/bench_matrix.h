@@ -70,7 +70,7 @@ inline constexpr const char* kKernelResourceKeys[] = {"cuda.registers", "cuda.st
 struct BenchRow {
   size_t cell = 0;  // the cell's place in the whole matrix (of every slice), for bench-merge
   std::string scene, scene_path, path, device;
-  std::string cuda_math;  // "math precise|fmad|fast" (--cuda-math) for cuda rows, else empty
+  std::string cuda_math;      // "math precise|fmad|fast" (--cuda-math) for cuda rows, else empty
   std::string gl_work_group;  // "8x8" (--gl-workgroup) for glsl-compute rows, else empty
   std::string cuda_block;     // "8x8" (--cuda-block) for cuda rows, else empty
   std::string specialize;     // "runtime" or "constants" (--specialize) for GPU rows, else empty

@@ -31,15 +31,17 @@ BenchResult merge_bench_slices(const std::vector<BenchSlice>& slices) {
     if (r.matrix_key != first.result.matrix_key || r.matrix_cells != first.result.matrix_cells)
       throw Error("a slice of another matrix than " + first.file +
                       " (scenes, configurations, paths, frames or path options differ: matrix "
-                      "key " + r.matrix_key + " against " + first.result.matrix_key + ")",
+                      "key " +
+                      r.matrix_key + " against " + first.result.matrix_key + ")",
                   {s.file}, "matrix");
     if (r.baseline != first.result.baseline)
       throw Error("diffed against " + r.baseline + ", " + first.file + " against " +
                       first.result.baseline + ": pass the same --baseline to every slice",
                   {s.file}, "baseline");
     if (auto [it, fresh] = by_index.emplace(r.shard->index, &s); !fresh)
-      throw Error("slice " + slice_name(*r.shard) + " is given twice (also " + it->second->file + ")",
-                  {s.file}, "shard");
+      throw Error(
+          "slice " + slice_name(*r.shard) + " is given twice (also " + it->second->file + ")",
+          {s.file}, "shard");
     for (const BenchRow& row : r.rows)
       if (int(row.cell % size_t(count)) != r.shard->index - 1 || row.cell >= r.matrix_cells)
         throw Error("row of cell " + std::to_string(row.cell) + " does not belong to slice " +
@@ -59,9 +61,9 @@ BenchResult merge_bench_slices(const std::vector<BenchSlice>& slices) {
     const BenchResult& r = slice->result;
     for (const BenchRow& row : r.rows) merged.rows.push_back(row);
     for (const SkippedPath& p : r.skipped) {
-      const bool seen = std::any_of(merged.skipped.begin(), merged.skipped.end(), [&](const SkippedPath& q) {
-        return q.path == p.path && q.reason == p.reason;
-      });
+      const bool seen = std::any_of(
+          merged.skipped.begin(), merged.skipped.end(),
+          [&](const SkippedPath& q) { return q.path == p.path && q.reason == p.reason; });
       if (!seen) merged.skipped.push_back(p);
     }
     if (!merged.peaks.peaks && r.peaks.peaks) merged.peaks = r.peaks;

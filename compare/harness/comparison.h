@@ -37,7 +37,7 @@ struct PathRun {
   // Non-empty when the GPU clock does not bracket this path's work (gpu_clock.h): its GPU
   // figures are then shown as "n/a" with this reason, the wall time in their place.
   std::string gpu_time_na;
-  size_t hit_pixels = 0;  // 0 under --channels display, which has no hit mask
+  size_t hit_pixels = 0;                   // 0 under --channels display, which has no hit mask
   size_t invalid_pixels = 0;               // pixels whose ray met at least one invalid root
   std::map<std::string, double> accuracy;  // empty unless CompareSpec::accuracy is set
 };

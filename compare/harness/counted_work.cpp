@@ -158,8 +158,8 @@ void check_counting_frame(const Frame& counted, const Frame& samples) {
 
 }  // namespace
 
-FrameWork count_frame_work(const Plan& plan, const Frame& frame, ChannelSet channels,
-                           WarpTile tile, const Frame* samples) {
+FrameWork count_frame_work(const Plan& plan, const Frame& frame, ChannelSet channels, WarpTile tile,
+                           const Frame* samples) {
   if (!frame.has_counts() || !frame.has_depth())
     throw Error("counting a frame's work needs its steps and Z: a frame of --channels " +
                 std::string(name_of(channel_set_of(frame))) +
@@ -237,7 +237,8 @@ std::pair<double, std::string> binding_floor(double fp32_ms, double sfu_ms, doub
 }
 
 double share(double floor_ms, double measured_ms) {
-  if (!(std::isfinite(measured_ms) && measured_ms > 0)) return std::numeric_limits<double>::quiet_NaN();
+  if (!(std::isfinite(measured_ms) && measured_ms > 0))
+    return std::numeric_limits<double>::quiet_NaN();
   return 100.0 * floor_ms / measured_ms;
 }
 

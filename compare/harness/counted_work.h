@@ -59,11 +59,11 @@ struct FrameWork {
   // The point on the ray and the program the test samples with (f, or f with df/dt), at the
   // cheapest implicit surface; per_evaluation when the samples are not counted.
   OpTally per_sample;
-  OpTally per_hit;         // the normal and the shading, every light lit
+  OpTally per_hit;  // the normal and the shading, every light lit
   // pixels x per_pixel + samples x per_sample + (evaluations - samples) x per_evaluation +
   // hits x per_hit (samples taken as 0 when not counted)
   OpTally total;
-  double bytes_written = 0;  // every channel of the run's channel set, once
+  double bytes_written = 0;                // every channel of the run's channel set, once
   ChannelSet channels = ChannelSet::full;  // the set bytes_written counts
   // The same frame run in warps of `tile` (lockstep): every lane of a warp spends what its
   // busiest lane spends, evaluations and shading, and a warp past the image's edge holds idle
@@ -76,7 +76,8 @@ struct FrameWork {
   // counted. lockstep_total prices these at per_sample, and the most other evaluations of a
   // lane (steps less samples) at per_evaluation.
   double lockstep_samples = 0;
-  double lockstep_others = 0;  double lockstep_hits = 0;         // sum over warps with a hit of 32
+  double lockstep_others = 0;
+  double lockstep_hits = 0;  // sum over warps with a hit of 32
   OpTally lockstep_total;
   // evaluations / lockstep_evaluations: 1 when every lane of each warp steps alike; NaN for a
   // frame without evaluations.

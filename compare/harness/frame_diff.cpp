@@ -40,7 +40,8 @@ void check_comparable(const Frame& a, const Frame& b) {
   const ChannelSet sa = channel_set_of(a), sb = channel_set_of(b);
   if (sa != sb)
     throw Error("frames of different channel sets (" + std::string(name_of(sa)) + " and " +
-                    std::string(name_of(sb)) + ") are not compared: render both with one --channels",
+                    std::string(name_of(sb)) +
+                    ") are not compared: render both with one --channels",
                 {}, "--channels");
 }
 
@@ -127,8 +128,7 @@ FrameDiff diff_frames(const Frame& a, const Frame& b, const DiffOptions& options
   }
 
   const char* rgba_names[4] = {"R", "G", "B", "A"};
-  for (int c = 0; c < 4 && colour; ++c)
-    d.channels.push_back(rgba_err[c].result(rgba_names[c]));
+  for (int c = 0; c < 4 && colour; ++c) d.channels.push_back(rgba_err[c].result(rgba_names[c]));
   if (depth) d.channels.push_back(z_err.result("Z"));
   if (normals) {
     const char* n_names[3] = {"N.X", "N.Y", "N.Z"};

@@ -110,8 +110,7 @@ ParetoResult run_pareto(const ParetoSpec& spec) {
   // The bench's order is scene, test, refiner, step, path: group by path first (in the order
   // the paths first appear), so that the legend reads path by path.
   std::map<std::string, size_t> path_rank;
-  for (const ParetoSeries& s : result.series)
-    path_rank.try_emplace(s.machine(), path_rank.size());
+  for (const ParetoSeries& s : result.series) path_rank.try_emplace(s.machine(), path_rank.size());
   std::stable_sort(result.series.begin(), result.series.end(),
                    [&](const ParetoSeries& a, const ParetoSeries& b) {
                      return path_rank.at(a.machine()) < path_rank.at(b.machine());

@@ -21,8 +21,8 @@ struct PathOptions {
   // cuda: the warps an SM should hold at least, ptxas capping the registers to fit
   // (--cuda-occupancy); 0: ptxas decides.
   int cuda_occupancy = 0;
-  bool no_cache = false;    // cuda: bypass the module cache
-  std::string arch;         // cuda: override the device's architecture, e.g. sm_90
+  bool no_cache = false;             // cuda: bypass the module cache
+  std::string arch;                  // cuda: override the device's architecture, e.g. sm_90
   std::string gl_workgroup = "8x8";  // glsl-compute: the work-group size, WIDTHxHEIGHT
   std::string cuda_block = "8x8";    // cuda: the thread block, WIDTHxHEIGHT (--cuda-block)
   // The scalar of the march (--precision): double on the cpu path; the GPU paths refuse it.

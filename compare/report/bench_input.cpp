@@ -29,7 +29,9 @@ class Reader {
     if (!j_.is_object() || !j_.contains(key)) fail(key, "missing");
     return j_.at(key);
   }
-  bool has(const char* key) const { return j_.is_object() && j_.contains(key) && !j_.at(key).is_null(); }
+  bool has(const char* key) const {
+    return j_.is_object() && j_.contains(key) && !j_.at(key).is_null();
+  }
   Reader child(const char* key) const { return Reader(at(key), file_, path(key)); }
   Reader element(const json& e, size_t i) const {
     return Reader(e, file_, where_ + "[" + std::to_string(i) + "]");
@@ -94,7 +96,8 @@ stats::Distribution distribution(const Reader& r) {
   d.far_outliers = r.whole<size_t>("far_outliers");
   if (r.has("histogram")) {
     const Reader h = r.child("histogram");
-    for (const json& e : h.array("edges")) d.histogram.edges.push_back(e.is_null() ? kNaN : e.get<double>());
+    for (const json& e : h.array("edges"))
+      d.histogram.edges.push_back(e.is_null() ? kNaN : e.get<double>());
     for (const json& c : h.array("counts")) d.histogram.counts.push_back(c.get<size_t>());
   }
   return d;
@@ -128,8 +131,8 @@ FrameDiff frame_diff(const Reader& r) {
   const json& channels = r.array("channels");
   for (size_t i = 0; i < channels.size(); ++i) {
     const Reader c = r.element(channels[i], i);
-    d.channels.push_back({c.text("channel"), c.whole<size_t>("pixels"), c.number("mean_abs"),
-                          c.number("max_abs")});
+    d.channels.push_back(
+        {c.text("channel"), c.whole<size_t>("pixels"), c.number("mean_abs"), c.number("max_abs")});
   }
   return d;
 }
@@ -206,7 +209,8 @@ BenchRow row(const Reader& r) {
   row.warmup = r.whole<int>("warmup");
   row.frames = r.whole<int>("frames");
   row.baseline = r.text("baseline");
-  for (const auto& [k, v] : r.at("accuracy").items()) row.accuracy[k] = v.is_null() ? kNaN : v.get<double>();
+  for (const auto& [k, v] : r.at("accuracy").items())
+    row.accuracy[k] = v.is_null() ? kNaN : v.get<double>();
   row.fps_mean = row.fps_std = row.evals_per_pixel = row.splits_per_pixel = kNaN;
   row.back_to_back_ms = row.empty_kernel_ms = kNaN;
   if (r.has("error")) {
@@ -311,7 +315,8 @@ BenchResult bench_result_from_json(const std::string& text, const std::string& f
     else
       result.peaks.peaks = peaks(p);
     const json& rows = r.array("rows");
-    for (size_t i = 0; i < rows.size(); ++i) result.rows.push_back(row(Reader(rows[i], file, "rows[" + std::to_string(i) + "]")));
+    for (size_t i = 0; i < rows.size(); ++i)
+      result.rows.push_back(row(Reader(rows[i], file, "rows[" + std::to_string(i) + "]")));
     return result;
   } catch (const json::exception& e) {
     throw Error(std::string("not a bench JSON of this isotrace: ") + e.what(), {file});
@@ -320,7 +325,8 @@ BenchResult bench_result_from_json(const std::string& text, const std::string& f
 
 BenchResult read_bench_json(const std::string& file) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw Error("no such file (a slice's .json)", {file});
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw Error("no such file (a slice's .json)", {file});
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error("cannot be read", {file});
   std::ostringstream text;

@@ -17,11 +17,11 @@ std::string figure(const BenchRow& r, const char* field) {
 }
 
 std::string path_section(const BenchResult& result, const std::string& path) {
-  MarkdownTable t({"scene", "configuration", "step", "size", "GPU p50 ms", "GPU p95 ms",
-                   "wall p50 ms", "wall p95 ms", "mean fps", "evaluations per pixel",
-                   "hit mismatches vs " + result.baseline, "wrong pixels vs reference",
-                   "|dt| p99", "invalid shaded"},
-                  "llrlrrrrrrrrrr");
+  MarkdownTable t(
+      {"scene", "configuration", "step", "size", "GPU p50 ms", "GPU p95 ms", "wall p50 ms",
+       "wall p95 ms", "mean fps", "evaluations per pixel", "hit mismatches vs " + result.baseline,
+       "wrong pixels vs reference", "|dt| p99", "invalid shaded"},
+      "llrlrrrrrrrrrr");
   std::string device, na;
   for (const BenchRow& r : result.rows) {
     if (r.path != path) continue;
@@ -38,8 +38,10 @@ std::string path_section(const BenchResult& result, const std::string& path) {
     t.add({r.scene, r.configuration(), sig(r.step), size, gpu_ms(r.gpu_ms.p50),
            gpu_ms(r.gpu_ms.p95), fixed(r.wall_ms.p50, 3), fixed(r.wall_ms.p95, 3),
            gpu ? fixed(r.fps_mean, 1) : "n/a", fixed(r.evals_per_pixel, 1),
-           !r.diff ? "-" : r.diff->has_depth() ? std::to_string(r.diff->hit_mismatches) : "n/a", figure(r, "wrong_pixels"),
-           figure(r, "dt.p99"), figure(r, "invalid_shaded")});
+           !r.diff               ? "-"
+           : r.diff->has_depth() ? std::to_string(r.diff->hit_mismatches)
+                                 : "n/a",
+           figure(r, "wrong_pixels"), figure(r, "dt.p99"), figure(r, "invalid_shaded")});
   }
   std::string out = "## " + path + " on " + device + "\n\n";
   if (!na.empty()) out += "GPU time and fps n/a: " + na + ".\n\n";

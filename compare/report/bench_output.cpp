@@ -21,13 +21,31 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-const std::vector<std::string> kFloorColumns = {
-    "fp32_ops",        "sfu_ops",     "bytes_written",  "peak_fp32_tops", "peak_sfu_tops",
-    "peak_gb_s",       "floor_fp32_ms", "floor_sfu_ms", "floor_bytes_ms", "floor_ms",
-    "floor_binds",     "percent_of_floor", "warp_tile", "lane_efficiency", "lockstep_floor_ms",
-    "lockstep_binds",  "percent_of_lockstep_floor", "floor_na", "back_to_back_ms",
-    "empty_kernel_ms", "registers",   "stack_bytes", "spill_bytes",    "occupancy",
-    "sample_share"};
+const std::vector<std::string> kFloorColumns = {"fp32_ops",
+                                                "sfu_ops",
+                                                "bytes_written",
+                                                "peak_fp32_tops",
+                                                "peak_sfu_tops",
+                                                "peak_gb_s",
+                                                "floor_fp32_ms",
+                                                "floor_sfu_ms",
+                                                "floor_bytes_ms",
+                                                "floor_ms",
+                                                "floor_binds",
+                                                "percent_of_floor",
+                                                "warp_tile",
+                                                "lane_efficiency",
+                                                "lockstep_floor_ms",
+                                                "lockstep_binds",
+                                                "percent_of_lockstep_floor",
+                                                "floor_na",
+                                                "back_to_back_ms",
+                                                "empty_kernel_ms",
+                                                "registers",
+                                                "stack_bytes",
+                                                "spill_bytes",
+                                                "occupancy",
+                                                "sample_share"};
 
 std::string kernel_field(const BenchRow& r, const char* key) {
   auto it = r.kernel.find(key);
@@ -191,14 +209,16 @@ nlohmann::json json_peaks(const DevicePeaks& p) {
 
 const std::vector<std::string>& bench_csv_columns() {
   const std::vector<std::string> columns = {
-      "scene",       "path",           "device",        "test",
-      "refine",      "step",           "width",         "height",        "samples",
-      "warmup",      "frames",         "cuda_math",     "gl_work_group", "cuda_block",
-      "specialize",  "precision",   "frame",       "channels",    "gpu_n",       "gpu_mean_ms",    "gpu_std_ms",    "gpu_p50_ms",
-      "gpu_p95_ms",  "wall_n",         "wall_mean_ms",  "wall_std_ms",
-      "wall_p50_ms", "wall_p95_ms",    "fps_mean",      "fps_std",
-      "evals_per_pixel", "splits_per_pixel", "baseline",   "hit_mismatches", "median_abs_dz",
-      "psnr_db",     "rgb_rmse"};
+      "scene",         "path",           "device",          "test",
+      "refine",        "step",           "width",           "height",
+      "samples",       "warmup",         "frames",          "cuda_math",
+      "gl_work_group", "cuda_block",     "specialize",      "precision",
+      "frame",         "channels",       "gpu_n",           "gpu_mean_ms",
+      "gpu_std_ms",    "gpu_p50_ms",     "gpu_p95_ms",      "wall_n",
+      "wall_mean_ms",  "wall_std_ms",    "wall_p50_ms",     "wall_p95_ms",
+      "fps_mean",      "fps_std",        "evals_per_pixel", "splits_per_pixel",
+      "baseline",      "hit_mismatches", "median_abs_dz",   "psnr_db",
+      "rgb_rmse"};
   static const std::vector<std::string> all = [&columns] {
     std::vector<std::string> c = columns;
     c.insert(c.end(), kFloorColumns.begin(), kFloorColumns.end());
@@ -237,16 +257,27 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
     for (const auto& [k, v] : r.accuracy) accuracy[k] = json_number(v);
     nlohmann::json j = {
         {"cell", r.cell},
-        {"scene", r.scene},         {"scene_path", r.scene_path},
-        {"path", r.path},           {"device", r.device},
-        {"cuda_math", r.cuda_math}, {"gl_work_group", r.gl_work_group},
+        {"scene", r.scene},
+        {"scene_path", r.scene_path},
+        {"path", r.path},
+        {"device", r.device},
+        {"cuda_math", r.cuda_math},
+        {"gl_work_group", r.gl_work_group},
         {"cuda_block", r.cuda_block},
-        {"specialize", r.specialize}, {"precision", r.precision}, {"frame", r.frame},
-        {"channels", r.channels},   {"test", r.test},
-        {"refine", r.refine},       {"step", r.step},
-        {"width", r.width},         {"height", r.height},       {"samples", r.samples},
-        {"warmup", r.warmup},       {"frames", r.frames},
-        {"baseline", r.baseline},   {"accuracy", accuracy},
+        {"specialize", r.specialize},
+        {"precision", r.precision},
+        {"frame", r.frame},
+        {"channels", r.channels},
+        {"test", r.test},
+        {"refine", r.refine},
+        {"step", r.step},
+        {"width", r.width},
+        {"height", r.height},
+        {"samples", r.samples},
+        {"warmup", r.warmup},
+        {"frames", r.frames},
+        {"baseline", r.baseline},
+        {"accuracy", accuracy},
     };
     if (r.ok()) {
       j["gpu_ms"] = json_distribution(r.gpu_ms);
@@ -257,7 +288,8 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
       j["splits_per_pixel"] = json_number(r.splits_per_pixel);
       j["diff"] = r.diff ? json_diff(*r.diff) : nlohmann::json(nullptr);
       if (r.work) j["work"] = json_work(*r.work);
-      j["floor"] = r.floor ? json_floor(*r.floor, r.percent_of_floor, r.percent_of_lockstep_floor) : nlohmann::json(nullptr);
+      j["floor"] = r.floor ? json_floor(*r.floor, r.percent_of_floor, r.percent_of_lockstep_floor)
+                           : nlohmann::json(nullptr);
       if (r.peaks) j["peaks"] = json_peaks(*r.peaks);
       if (!r.floor_na.empty()) j["floor_na"] = r.floor_na;
       j["back_to_back_ms"] = json_number(r.back_to_back_ms);
@@ -293,9 +325,9 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
       {"refused", result.refused},
       {"poster", result.poster},
       {"matrix", {{"cells", result.matrix_cells}, {"key", result.matrix_key}}},
-      {"shard", result.shard ? nlohmann::json{{"index", result.shard->index},
-                                              {"count", result.shard->count}}
-                             : nlohmann::json(nullptr)},
+      {"shard", result.shard
+                    ? nlohmann::json{{"index", result.shard->index}, {"count", result.shard->count}}
+                    : nlohmann::json(nullptr)},
       {"peaks", result.peaks.peaks ? json_peaks(*result.peaks.peaks)
                                    : nlohmann::json{{"n/a", result.peaks.why_not}}},
       {"rows", rows},

@@ -4,8 +4,8 @@
 
 #include "common/image/image_file.h"
 #include "compare/harness/device_notes.h"
-#include "compare/report/html_page.h"
 #include "compare/report/build_info.h"
+#include "compare/report/html_page.h"
 #include "compare/report/number_text.h"
 #include "compare/report/staged_folder.h"
 #include "compare/report/stale_report_files.h"
@@ -70,9 +70,10 @@ std::string frame_time_svg(const Comparison& c, FrameClock clock) {
                       gpu ? r.gpu_time_na : ""});
   const std::string size =
       std::to_string(c.plan.image.width) + "x" + std::to_string(c.plan.image.height);
-  return svg_time_cdf(c.plan.scene_name + " " + size +
-                          (gpu ? ": GPU time per frame" : ": wall time per frame, issue to readback"),
-                      series, gpu ? "GPU time per frame (ms)" : "wall time per frame (ms)", "ms");
+  return svg_time_cdf(
+      c.plan.scene_name + " " + size +
+          (gpu ? ": GPU time per frame" : ": wall time per frame, issue to readback"),
+      series, gpu ? "GPU time per frame (ms)" : "wall time per frame (ms)", "ms");
 }
 
 ReportFiles write_compare_report(const Comparison& c, const std::string& dir) {

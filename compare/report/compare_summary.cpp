@@ -31,9 +31,9 @@ void print_compare_summary(const Comparison& c, std::ostream& out) {
     const bool gpu = r.gpu_time_na.empty();
     auto gpu_ms = [&](double v) { return gpu ? fixed(v, 3) + " ms" : std::string("n/a"); };
     out << "  " << std::left << std::setw(int(width)) << r.label << std::right << "  gpu median "
-        << std::setw(12) << gpu_ms(r.gpu_ms.p50) << ", std " << std::setw(11) << gpu_ms(r.gpu_ms.std)
-        << ", wall median " << std::setw(9) << fixed(r.wall_ms.p50, 3) << " ms  (" << r.device
-        << ")\n";
+        << std::setw(12) << gpu_ms(r.gpu_ms.p50) << ", std " << std::setw(11)
+        << gpu_ms(r.gpu_ms.std) << ", wall median " << std::setw(9) << fixed(r.wall_ms.p50, 3)
+        << " ms  (" << r.device << ")\n";
   }
   for (const PathRun& r : c.runs) {
     if (r.accuracy.empty()) continue;

@@ -13,8 +13,8 @@ std::string floor_markdown(const BenchResult& result) {
   std::ostringstream md;
   md << "## Floors\n\n";
   if (const auto& p = result.peaks.peaks) {
-    md << p->name << " (CUDA device " << p->ordinal << ", compute capability " << p->cc_major
-       << "." << p->cc_minor << "): " << p->sm_count << " SMs at " << fixed(p->sm_clock_khz / 1e6, 3)
+    md << p->name << " (CUDA device " << p->ordinal << ", compute capability " << p->cc_major << "."
+       << p->cc_minor << "): " << p->sm_count << " SMs at " << fixed(p->sm_clock_khz / 1e6, 3)
        << " GHz, " << p->per_sm.fp32_lanes << " FP32 lanes and " << p->per_sm.sfu
        << " SFU results per SM and clock: " << fixed(p->fp32_ops_per_s() / 1e12, 1)
        << " T FP32 operations/s, " << fixed(p->sfu_ops_per_s() / 1e12, 2)
@@ -29,7 +29,8 @@ std::string floor_markdown(const BenchResult& result) {
         "they run (f with df/dt for a test that reads the slope; a counting frame of the same "
         "path says how many they were: samples %), every other evaluation at f alone; bytes "
         "are every channel the frame writes. A floor is that work at the card's peak rate; the "
-        "largest binds. % of floor = 100 x floor / GPU p50 (100 % runs at the floor). Back to back: "
+        "largest binds. % of floor = 100 x floor / GPU p50 (100 % runs at the floor). Back to "
+        "back: "
         "the frames issued between one pair of events or timestamps, per frame; empty kernel: "
         "an empty kernel (compute shader) over the same grid timed as a frame is, the launch "
         "and event overhead inside every GPU time. Registers and occupancy: ptxas's, for the "
@@ -39,25 +40,41 @@ std::string floor_markdown(const BenchResult& result) {
         "32 threads otherwise; 8 x 4 taken for the fragment shader); lockstep floor: the floor "
         "of the work so issued, which divergence sets and no kernel can beat without "
         "reordering its rays.\n\n";
-  MarkdownTable t({"scene", "configuration", "size", "path", "G FP32 ops", "G SFU ops",
-                   "samples %", "MB written", "FP32 ms", "SFU ms", "bytes ms", "floor ms", "binds",
-                   "GPU p50 ms", "% of floor", "lanes busy %", "lockstep floor ms",
-                   "% of lockstep floor", "back to back ms", "empty kernel ms", "registers",
+  MarkdownTable t({"scene",
+                   "configuration",
+                   "size",
+                   "path",
+                   "G FP32 ops",
+                   "G SFU ops",
+                   "samples %",
+                   "MB written",
+                   "FP32 ms",
+                   "SFU ms",
+                   "bytes ms",
+                   "floor ms",
+                   "binds",
+                   "GPU p50 ms",
+                   "% of floor",
+                   "lanes busy %",
+                   "lockstep floor ms",
+                   "% of lockstep floor",
+                   "back to back ms",
+                   "empty kernel ms",
+                   "registers",
                    "occupancy"},
                   "llllrrrrrrrrlrrrrrrrrl");
   for (const BenchRow& r : result.rows) {
     if (!r.ok() || !r.work) continue;
     const std::string size = r.size_label();
-    std::vector<std::string> cells = {r.scene,
-                                      r.configuration(),
-                                      size,
-                                      r.path,
-                                      sig_cell(r.work->total.fp32 / 1e9),
-                                      sig_cell(r.work->total.sfu / 1e9),
-                                      std::isfinite(r.work->sample_share())
-                                          ? fixed(100 * r.work->sample_share(), 1)
-                                          : "-",
-                                      sig_cell(r.work->bytes_written / 1e6)};
+    std::vector<std::string> cells = {
+        r.scene,
+        r.configuration(),
+        size,
+        r.path,
+        sig_cell(r.work->total.fp32 / 1e9),
+        sig_cell(r.work->total.sfu / 1e9),
+        std::isfinite(r.work->sample_share()) ? fixed(100 * r.work->sample_share(), 1) : "-",
+        sig_cell(r.work->bytes_written / 1e6)};
     if (r.floor) {
       cells.insert(cells.end(),
                    {sig_cell(r.floor->fp32_ms), sig_cell(r.floor->sfu_ms),

@@ -52,12 +52,17 @@ class Inline {
   std::string operator()(const std::string& s) const {
     std::string out;
     for (size_t i = 0; i < s.size();) {
-      if (s[i] == '\\' && i + 1 < s.size() && (s[i + 1] == '|' || s[i + 1] == '*' || s[i + 1] == '`')) {
+      if (s[i] == '\\' && i + 1 < s.size() &&
+          (s[i + 1] == '|' || s[i + 1] == '*' || s[i + 1] == '`')) {
         out += escape(std::string(1, s[i + 1]));
         i += 2;
       } else if (s[i] == '`') {
         const size_t end = s.find('`', i + 1);
-        if (end == std::string::npos) { out += "`"; ++i; continue; }
+        if (end == std::string::npos) {
+          out += "`";
+          ++i;
+          continue;
+        }
         out += "<code>" + escape(s.substr(i + 1, end - i - 1)) + "</code>";
         i = end + 1;
       } else if (s.compare(i, 2, "**") == 0 && s.find("**", i + 2) != std::string::npos) {
@@ -69,7 +74,11 @@ class Inline {
         const size_t open = i + (image ? 1 : 0);
         const size_t close = s.find("](", open);
         const size_t end = close == std::string::npos ? close : s.find(')', close);
-        if (end == std::string::npos) { out += escape(std::string(1, s[i])); ++i; continue; }
+        if (end == std::string::npos) {
+          out += escape(std::string(1, s[i]));
+          ++i;
+          continue;
+        }
         const std::string text = s.substr(open + 1, close - open - 1);
         const std::string target = s.substr(close + 2, end - close - 2);
         out += image ? picture(text, target)
@@ -88,8 +97,8 @@ class Inline {
     const std::string bytes = read_file(std::filesystem::path(dir_) / file);
     if (ends_with(file, ".svg")) {
       // Inline, with its title for screen readers; our SVGs carry no prolog and no ids.
-      return "<span class=\"figure\" role=\"img\" aria-label=\"" + escape(alt) +
-             "\" data-file=\"" + escape(file) + "\">" + bytes + "</span>";
+      return "<span class=\"figure\" role=\"img\" aria-label=\"" + escape(alt) + "\" data-file=\"" +
+             escape(file) + "\">" + bytes + "</span>";
     }
     const std::string type = ends_with(file, ".png") ? "image/png" : "application/octet-stream";
     return "<img alt=\"" + escape(alt) + "\" title=\"" + escape(file) + "\" data-file=\"" +
@@ -188,7 +197,8 @@ std::string html_page(const std::string& title, const std::string& markdown,
       ++i;
     } else if (line[0] == '|') {
       std::vector<std::string> rows;
-      while (i < lines.size() && !lines[i].empty() && lines[i][0] == '|') rows.push_back(lines[i++]);
+      while (i < lines.size() && !lines[i].empty() && lines[i][0] == '|')
+        rows.push_back(lines[i++]);
       body += table_html(rows, in);
     } else if (line.rfind("> ", 0) == 0) {
       std::string text;

@@ -11,9 +11,8 @@ namespace isotrace {
 namespace {
 
 MarkdownTable points_table(const ParetoResult& r, bool front_only) {
-  MarkdownTable t({"path", "device", "test + refiner", "step", r.metric.label,
-                   cost_label(r.cost), "GPU p50 ms", "wall p50 ms", "evaluations per pixel",
-                   "on the front"},
+  MarkdownTable t({"path", "device", "test + refiner", "step", r.metric.label, cost_label(r.cost),
+                   "GPU p50 ms", "wall p50 ms", "evaluations per pixel", "on the front"},
                   "lllrrrrrrl");
   for (const ParetoSeries& s : r.series)
     for (const ParetoPoint& p : s.points) {

@@ -65,7 +65,8 @@ std::string pareto_svg(const ParetoResult& r) {
 
 std::string pareto_csv(const ParetoResult& r) {
   std::ostringstream csv;
-  csv << "scene,path,precision,frame,test,refine,step,width,height,gpu_p50_ms,gpu_p95_ms,wall_p50_ms,"
+  csv << "scene,path,precision,frame,test,refine,step,width,height,gpu_p50_ms,gpu_p95_ms,wall_p50_"
+         "ms,"
          "evals_per_pixel,metric,error,pareto_optimal";
   for (const AccuracyFigure& f : accuracy_figures()) csv << "," << f.metric;
   csv << ",compared,reference_roots\n";
@@ -73,11 +74,10 @@ std::string pareto_csv(const ParetoResult& r) {
     for (const ParetoPoint& p : s.points) {
       const BenchRow& row = r.bench.rows[p.row];
       csv << row.scene << "," << row.path << "," << s.precision << "," << row.frame << ","
-          << row.test << "," << row.refine << ","
-          << sig(row.step) << "," << row.width << "," << row.height << "," << sig(row.gpu_ms.p50)
-          << "," << sig(row.gpu_ms.p95) << "," << sig(row.wall_ms.p50) << ","
-          << sig(row.evals_per_pixel) << "," << r.metric.metric << "," << sig(p.error) << ","
-          << (p.optimal ? "yes" : "no");
+          << row.test << "," << row.refine << "," << sig(row.step) << "," << row.width << ","
+          << row.height << "," << sig(row.gpu_ms.p50) << "," << sig(row.gpu_ms.p95) << ","
+          << sig(row.wall_ms.p50) << "," << sig(row.evals_per_pixel) << "," << r.metric.metric
+          << "," << sig(p.error) << "," << (p.optimal ? "yes" : "no");
       for (const AccuracyFigure& f : accuracy_figures()) csv << "," << sig(figure(row, f.field));
       csv << "," << sig(figure(row, "compared")) << "," << sig(figure(row, "reference_roots"))
           << "\n";

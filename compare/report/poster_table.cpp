@@ -70,7 +70,9 @@ MarkdownTable path_table(const BenchResult& result, const std::string& path) {
                fixed(r.wall_ms.p50, 3),
                sig_cell(r.evals_per_pixel),
                sig_cell(r.splits_per_pixel),
-               !diffed ? "-" : r.diff->has_depth() ? std::to_string(r.diff->hit_mismatches) : "n/a",
+               !diffed               ? "-"
+               : r.diff->has_depth() ? std::to_string(r.diff->hit_mismatches)
+                                     : "n/a",
                diffed ? sig_cell(r.diff->abs_dz.p50) : "-"};
     }
     if (accuracy)
@@ -101,8 +103,7 @@ std::string poster_markdown(const BenchResult& result) {
      << "Three scenes x every configuration (interval test + refiner) that applies to each, "
         "each scene at its own step; "
      << sizes_of(result) << ", " << result.request.frames << " frames timed after "
-     << result.request.warmup
-     << " warm-up frames per row; GPU programs specialised on "
+     << result.request.warmup << " warm-up frames per row; GPU programs specialised on "
      << codegen::name_of(result.path_options.specialize)
      << ". fps = 1000 / GPU ms per frame; mean and standard deviation over the frames."
      << (has_accuracy(result)

@@ -2,8 +2,8 @@
 // milliseconds; "gpu_ms" and "wall_ms" are never mixed (docs/design.md "Timing").
 #include <nlohmann/json.hpp>
 
-#include "compare/report/compare_report.h"
 #include "compare/harness/device_notes.h"
+#include "compare/report/compare_report.h"
 #include "compare/report/json_figures.h"
 
 namespace isotrace {

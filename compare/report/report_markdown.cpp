@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "compare/harness/accuracy_figures.h"
+#include "compare/harness/device_notes.h"
 #include "compare/report/build_info.h"
 #include "compare/report/compare_report.h"
-#include "compare/harness/device_notes.h"
 #include "compare/report/markdown_table.h"
 #include "compare/report/number_text.h"
 #include "compare/report/option_labels.h"
@@ -154,7 +154,8 @@ void accuracy_table(const Comparison& c, std::ostream& md) {
   };
   double reference_ms = 0;
   for (const PathRun& r : c.runs)
-    if (auto it = r.accuracy.find("reference.ms"); it != r.accuracy.end()) reference_ms += it->second;
+    if (auto it = r.accuracy.find("reference.ms"); it != r.accuracy.end())
+      reference_ms += it->second;
   md << "## Accuracy against the reference\n\nEvery path's last frame against the certified "
         "reference (double precision, interval arithmetic). Counts are pixels; uncertain "
         "pixels (the reference could not certify them) are left out of every other count. A "

@@ -69,7 +69,7 @@ std::string compare_summary_json(const Comparison& c, const std::string& dir,
 std::string bench_summary_json(const BenchResult& result, const std::vector<std::string>& files) {
   nlohmann::json rows = nlohmann::json::array();
   for (const BenchRow& r : result.rows) {
-    nlohmann::json j = {{"scene", r.scene}, {"path", r.path},   {"device", r.device},
+    nlohmann::json j = {{"scene", r.scene}, {"path", r.path},     {"device", r.device},
                         {"test", r.test},   {"refine", r.refine}, {"step", r.step},
                         {"width", r.width}, {"height", r.height}, {"channels", r.channels}};
     if (r.ok()) {

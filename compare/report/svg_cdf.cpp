@@ -41,7 +41,8 @@ std::string svg_time_cdf(const std::string& title, const std::vector<TimeSeries>
     for (double v : series[i].values)
       if (std::isfinite(v)) sorted[i].push_back(v);
     std::sort(sorted[i].begin(), sorted[i].end());
-    if (!sorted[i].empty()) lo = std::min(lo, sorted[i].front()), hi = std::max(hi, sorted[i].back());
+    if (!sorted[i].empty())
+      lo = std::min(lo, sorted[i].front()), hi = std::max(hi, sorted[i].back());
   }
   if (!std::isfinite(lo)) lo = 0, hi = 1;
   const bool log = lo > 0 && hi / lo > 10;
@@ -64,8 +65,8 @@ std::string svg_time_cdf(const std::string& title, const std::vector<TimeSeries>
       entry += "no frames.";
     else
       entry += "median " + ms_text(quantile(sorted[i], 0.5), unit) + ", p95 " +
-               ms_text(quantile(sorted[i], 0.95), unit) + ", " +
-               std::to_string(sorted[i].size()) + " frames.";
+               ms_text(quantile(sorted[i], 0.95), unit) + ", " + std::to_string(sorted[i].size()) +
+               " frames.";
     if (!t.device.empty()) entry += " Device: " + t.device + ".";
     legend[i] = svg::wrap(entry, plot_w - 24, legend_size);
     for (const std::string& line : legend[i])
@@ -73,14 +74,15 @@ std::string svg_time_cdf(const std::string& title, const std::vector<TimeSeries>
   }
   const double plot_right = left + plot_w;
   const double axis_text = top + plot_h + 16 + 4 + label_size + 12;  // ticks, then the axis label
-  size_t legend_lines = 1;                                            // the marker key
+  size_t legend_lines = 1;                                           // the marker key
   for (const auto& l : legend) legend_lines += l.size();
   const double line_h = 16;
   const double H = axis_text + 10 + line_h * double(legend_lines) + 8;
   const std::vector<double> x_ticks = svg::ticks(lo, hi, log);
   // How far a tick's label can reach past the plot's right end: half of it, at most.
   double tick_overhang = 0;
-  for (double v : x_ticks) tick_overhang = std::max(tick_overhang, 0.5 * text_width(num(v), tick_size));
+  for (double v : x_ticks)
+    tick_overhang = std::max(tick_overhang, 0.5 * text_width(num(v), tick_size));
   const double guide_w = 4 + text_width("median", 10) + 6;
   const double W = std::max({left + widest + 16, plot_right + std::max(guide_w, tick_overhang + 4),
                              text_width(title, title_size) + 20});
@@ -99,7 +101,8 @@ std::string svg_time_cdf(const std::string& title, const std::vector<TimeSeries>
     svg::text(s, plot_right + 4, y(q) + 3, q == 0.5 ? "median" : "p95", "start", 10);
   }
   for (double v : x_ticks) svg::text(s, x(v), top + plot_h + 16, num(v), "middle", tick_size);
-  for (double f : {0.0, 0.25, 0.5, 0.75, 1.0}) svg::text(s, left - 6, y(f) + 4, num(f), "end", tick_size);
+  for (double f : {0.0, 0.25, 0.5, 0.75, 1.0})
+    svg::text(s, left - 6, y(f) + 4, num(f), "end", tick_size);
   svg::text(s, (left + plot_right) / 2, top + plot_h + 16 + 4 + label_size + 4, x_label, "middle",
             label_size);
   s << "<text transform=\"translate(" << num(8 + label_size) << "," << num(top + plot_h / 2)
@@ -108,7 +111,8 @@ std::string svg_time_cdf(const std::string& title, const std::vector<TimeSeries>
 
   double ly = axis_text + 10 + 12;
   // The marker key, then one entry per path.
-  s << "<circle cx=\"" << num(left + 6) << "\" cy=\"" << num(ly - 4) << "\" r=\"4\" fill=\"#444\"/>\n";
+  s << "<circle cx=\"" << num(left + 6) << "\" cy=\"" << num(ly - 4)
+    << "\" r=\"4\" fill=\"#444\"/>\n";
   svg::text(s, left + 14, ly, "median", "start", legend_size);
   const double key2 = left + 14 + text_width("median", legend_size) + 18;
   s << "<rect x=\"" << num(key2 - 4) << "\" y=\"" << num(ly - 8) << "\" width=\"8\" height=\"8\" "

@@ -26,11 +26,20 @@ std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -119,7 +128,8 @@ std::vector<std::string> wrap(const std::string& line, double width, double size
   size_t i = 0;
   while (i < line.size()) {
     const size_t space = line.find(' ', i);
-    const std::string word = line.substr(i, space == std::string::npos ? std::string::npos : space - i);
+    const std::string word =
+        line.substr(i, space == std::string::npos ? std::string::npos : space - i);
     i = space == std::string::npos ? line.size() : space + 1;
     const std::string joined = current.empty() ? word : current + " " + word;
     if (!current.empty() && text_width(joined, size) > width) {

@@ -69,12 +69,14 @@ std::string svg_curves(const std::string& title, const std::vector<Curve>& curve
   if (zeros) svg::text(s, x(xlo), H - bottom + 16, "0", "middle", tick_size);
   for (double fx : svg::ticks(xlo, xhi, axes.log_x))
     // Off the zero's tick by at least a fifth of a decade, so that labels do not collide.
-    if (!zeros || fx > xlo * 1.6) svg::text(s, x(fx), H - bottom + 16, num(fx), "middle", tick_size);
+    if (!zeros || fx > xlo * 1.6)
+      svg::text(s, x(fx), H - bottom + 16, num(fx), "middle", tick_size);
   for (double fy : y_ticks) svg::text(s, left - 6, y(fy) + 4, num(fy), "end", tick_size);
   svg::text(s, (left + plot_right) / 2, H - 10, axes.x_label, "middle", label_size);
   // The rotated y label shrinks when it is longer than the plot is high.
-  const double y_label_size = std::min(
-      label_size, label_size * (H - bottom - top) / std::max(1.0, text_width(axes.y_label, label_size)));
+  const double y_label_size =
+      std::min(label_size, label_size * (H - bottom - top) /
+                               std::max(1.0, text_width(axes.y_label, label_size)));
   s << "<text transform=\"translate(" << num(8 + y_label_size) << "," << (top + H - bottom) / 2
     << ") rotate(-90)\" font-size=\"" << num(y_label_size)
     << "\" text-anchor=\"middle\" font-family=\"" << kFigureFontFamily << "\">"

@@ -12,13 +12,18 @@ namespace isotrace {
 
 // The font-family every figure's text asks for: DejaVu Sans first, then the fonts with its
 // metrics, then any sans-serif.
-inline constexpr const char* kFigureFontFamily = "DejaVu Sans, Bitstream Vera Sans, Verdana, sans-serif";
+inline constexpr const char* kFigureFontFamily =
+    "DejaVu Sans, Bitstream Vera Sans, Verdana, sans-serif";
 
 // Advance width of `text` (UTF-8) at `font_size` px.
 double text_width(std::string_view text, double font_size);
 
 // The part of a line above and below the baseline, in px: DejaVu Sans's ascent and descent.
-inline double text_ascent(double font_size) { return 0.93 * font_size; }
-inline double text_descent(double font_size) { return 0.24 * font_size; }
+inline double text_ascent(double font_size) {
+  return 0.93 * font_size;
+}
+inline double text_descent(double font_size) {
+  return 0.24 * font_size;
+}
 
 }  // namespace isotrace

@@ -48,9 +48,7 @@ class CudaInteropSource final : public ViewSource {
     return "CUDA-GL interop: mapped GL buffer, no CPU round trip";
   }
   std::string route_tag() const override { return "CUDA-GL interop"; }
-  std::string clock() const override {
-    return std::string(name_of(path_info(PathId::cuda).clock));
-  }
+  std::string clock() const override { return std::string(name_of(path_info(PathId::cuda).clock)); }
 
   void prepare(const Plan& plan) override { render(plan); }
 

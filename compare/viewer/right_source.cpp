@@ -36,8 +36,8 @@ RightSource make_right_source(const std::string& wanted, const gl::Context& wind
   }
   const std::optional<PathId> id = parse_path_id(name);
   if (!id || name == path_name(PathId::reference))
-    throw Error("unknown path '" + wanted + "' for the right side (auto, " + cuda + ", " +
-                    compute + ", " + path_name(PathId::glsl) + ", " + path_name(PathId::cpu) + ")",
+    throw Error("unknown path '" + wanted + "' for the right side (auto, " + cuda + ", " + compute +
+                    ", " + path_name(PathId::glsl) + ", " + path_name(PathId::cpu) + ")",
                 {}, "--right");
   switch (*id) {
     case PathId::cuda: {
@@ -49,10 +49,10 @@ RightSource make_right_source(const std::string& wanted, const gl::Context& wind
         no_interop = e.message();
       }
 #endif
-      return {make_host_source(make_path(cuda, options),
-                               "host copy (cuMemcpyDtoH + glTexSubImage2D): no interop, " +
-                                   no_interop),
-              ""};
+      return {
+          make_host_source(make_path(cuda, options),
+                           "host copy (cuMemcpyDtoH + glTexSubImage2D): no interop, " + no_interop),
+          ""};
     }
     case PathId::glsl_compute:
       return {make_glsl_source(glsl::Variant::compute, window, options), note};

@@ -47,8 +47,8 @@ struct ViewArgs {
 // What --right accepts: "auto" (cuda where it runs, else glsl-compute), then the paths that
 // can draw the right half.
 inline std::vector<std::string> viewer_right_names() {
-  return {"auto", path_name(PathId::cuda), path_name(PathId::glsl_compute),
-          path_name(PathId::glsl), path_name(PathId::cpu)};
+  return {"auto", path_name(PathId::cuda), path_name(PathId::glsl_compute), path_name(PathId::glsl),
+          path_name(PathId::cpu)};
 }
 
 // Opens the window on `scene` (the command line loads it and applies args.overrides: the

@@ -125,8 +125,7 @@ bool Viewer::frame() {
   policy_.drew();
   const bool done = !args_.screenshot.empty() && rendered && policy_.frames_left() == 0;
   // A side that failed leaves its picture out: such a window is no screenshot of the two paths.
-  if (done && rendered_cleanly())
-    write_png_rgb8(read_back_buffer(width, height), args_.screenshot);
+  if (done && rendered_cleanly()) write_png_rgb8(read_back_buffer(width, height), args_.screenshot);
   window_->swap_buffers();
   return done;
 }

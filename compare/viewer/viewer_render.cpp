@@ -148,8 +148,8 @@ void Viewer::report(std::ostream& out) const {
   out << model_.plan().scene_name << " at " << picture_width_ << "x" << picture_height_ << " ("
       << name_of(controls_.mode) << ")\n";
   const gl::Context& gl = window_->context();
-  out << "drawn into: " << window_->kind() << ", GL context " << gl.backend() << " ("
-      << gl.device() << "), " << gl.renderer() << ", " << gl.version() << "\n";
+  out << "drawn into: " << window_->kind() << ", GL context " << gl.backend() << " (" << gl.device()
+      << "), " << gl.renderer() << ", " << gl.version() << "\n";
   for (size_t k : model_.implicit_surfaces()) {
     const Surface& s = model_.plan().surfaces[k].surface;
     out << "  " << s.name << ": f = " << s.f << "\n";

@@ -135,7 +135,8 @@ TEST(OutputChecks, CheckWritesTheCubinNvrtcCompilesAndSaysWithWhichOptions) {
   testing::ScratchDir scratch("cubin");
   const std::string cubin = scratch.file("k.cubin");
   const std::string torus = std::string(ISOTRACE_SOURCE_DIR) + "/scenes/poster/torus.toml";
-  const Timed t = isotrace({"check", torus, "--cubin", cubin, "--cuda-math", "precise", "--no-cache"});
+  const Timed t =
+      isotrace({"check", torus, "--cubin", cubin, "--cuda-math", "precise", "--no-cache"});
   ASSERT_EQ(t.result.exit_code, 0) << t.result.err;
   EXPECT_NE(t.result.out.find("cubin: " + cubin), std::string::npos) << t.result.out;
   EXPECT_NE(t.result.out.find("--gpu-architecture=sm_90"), std::string::npos) << t.result.out;
@@ -145,11 +146,15 @@ TEST(OutputChecks, CheckWritesTheCubinNvrtcCompilesAndSaysWithWhichOptions) {
   std::ifstream file(cubin, std::ios::binary);
   char magic[4] = {};
   file.read(magic, 4);
-  EXPECT_EQ(std::string(magic, 4), "\x7f" "ELF") << "a CUBIN is an ELF file";
+  EXPECT_EQ(std::string(magic, 4),
+            "\x7f"
+            "ELF")
+      << "a CUBIN is an ELF file";
   EXPECT_GT(std::filesystem::file_size(cubin), 10000u);
   EXPECT_EQ(scratch.entries(), 1u) << "no temporary file left beside it";
   // --cuda-libm outline reaches NVRTC as the core's switch (common/march/core_math.h).
-  const Timed outlined = isotrace({"check", torus, "--cubin", cubin, "--cuda-libm", "outline", "--no-cache"});
+  const Timed outlined =
+      isotrace({"check", torus, "--cubin", cubin, "--cuda-libm", "outline", "--no-cache"});
   ASSERT_EQ(outlined.result.exit_code, 0) << outlined.result.err;
   EXPECT_NE(outlined.result.out.find(" -DISOTRACE_OUTLINE_LIBM "), std::string::npos)
       << outlined.result.out;

@@ -200,9 +200,9 @@ TEST(CliChannels, DisplayWithAccuracyIsRefusedBeforeRendering) {
 TEST(CliChannels, BenchRowsCarryTheSetAndCompareSaysWhichItUsed) {
   testing::ScratchDir scratch("cli-channels-bench");
   const std::string prefix = scratch.file("b");
-  const ChildResult bench = isotrace({"bench", kScene, "--paths", "cpu", "--channels", "depth",
-                                      "--sizes", "16x9", "--frames", "1", "--warmup", "0",
-                                      "--no-accuracy", "-q", "-o", prefix});
+  const ChildResult bench =
+      isotrace({"bench", kScene, "--paths", "cpu", "--channels", "depth", "--sizes", "16x9",
+                "--frames", "1", "--warmup", "0", "--no-accuracy", "-q", "-o", prefix});
   ASSERT_EQ(bench.exit_code, 0) << bench.err;
   std::ifstream csv(prefix + ".csv");
   std::string header, row;
@@ -210,9 +210,9 @@ TEST(CliChannels, BenchRowsCarryTheSetAndCompareSaysWhichItUsed) {
   std::getline(csv, row);
   EXPECT_NE(header.find(",frame,channels,"), std::string::npos) << header;
   EXPECT_NE(row.find(",depth,"), std::string::npos) << row;
-  const ChildResult compare = isotrace({"compare", kScene, "--paths", "cpu", "--channels",
-                                        "display", "--no-accuracy", "--size", "16x9", "--frames",
-                                        "1", "--warmup", "0", "-q", "-o", scratch.file("c")});
+  const ChildResult compare =
+      isotrace({"compare", kScene, "--paths", "cpu", "--channels", "display", "--no-accuracy",
+                "--size", "16x9", "--frames", "1", "--warmup", "0", "-q", "-o", scratch.file("c")});
   ASSERT_EQ(compare.exit_code, 0) << compare.err;
   EXPECT_NE(compare.out.find("every path wrote --channels display"), std::string::npos)
       << compare.out;

@@ -77,15 +77,15 @@ TEST_P(EmittedSource, PlainSceneCompilesToTheProgramItHadBeforeExtraRays) {
 
 INSTANTIATE_TEST_SUITE_P(
     PlainScenes, EmittedSource,
-    ::testing::Values(EmittedCase{"scenes/poster/torus.toml", "glsl", Specialization::runtime},
-                      EmittedCase{"scenes/poster/torus.toml", "glsl-compute", Specialization::constants},
-                      EmittedCase{"scenes/poster/torus.toml", "cuda", Specialization::runtime},
-                      EmittedCase{"scenes/poster/torus.toml", "cuda", Specialization::constants},
-                      EmittedCase{"scenes/poster/blobby.toml", "glsl-compute", Specialization::runtime},
-                      EmittedCase{"scenes/examples/rounded-cube-shadows.toml", "glsl-compute",
-                                  Specialization::runtime},
-                      EmittedCase{"scenes/examples/rounded-cube-shadows.toml", "cuda",
-                                  Specialization::runtime}),
+    ::testing::Values(
+        EmittedCase{"scenes/poster/torus.toml", "glsl", Specialization::runtime},
+        EmittedCase{"scenes/poster/torus.toml", "glsl-compute", Specialization::constants},
+        EmittedCase{"scenes/poster/torus.toml", "cuda", Specialization::runtime},
+        EmittedCase{"scenes/poster/torus.toml", "cuda", Specialization::constants},
+        EmittedCase{"scenes/poster/blobby.toml", "glsl-compute", Specialization::runtime},
+        EmittedCase{"scenes/examples/rounded-cube-shadows.toml", "glsl-compute",
+                    Specialization::runtime},
+        EmittedCase{"scenes/examples/rounded-cube-shadows.toml", "cuda", Specialization::runtime}),
     [](const ::testing::TestParamInfo<EmittedCase>& info) {
       std::string n = std::filesystem::path(info.param.scene).stem().string() + "_" +
                       info.param.path + "_" + std::string(name_of(info.param.policy));
@@ -115,7 +115,8 @@ TEST(EmittedSource, AMirrorOrSamplesBringTheExtraRaysCodeAndData) {
 
     Scene sampled = scene;
     sampled.image.samples = 4;
-    const std::string with_samples = program_text(make_plan(sampled), path, Specialization::runtime);
+    const std::string with_samples =
+        program_text(make_plan(sampled), path, Specialization::runtime);
     EXPECT_NE(with_samples.find("render_pixel_rays"), std::string::npos) << path;
     EXPECT_NE(with_samples.find(path == "cuda" ? "ISOTRACE_BOUNCE_STACK_DEPTH 0"
                                                : "const int kBounceStackDepth = 0;"),

@@ -8,8 +8,8 @@
 // on a GPU driver (llvmpipe included) GLSL may round division and sqrt to 2.5 ulp, so there the
 // twins agree within limits only (tests/glsl/render_llvmpipe_test.cpp, tests/glsl/twin_test.cpp).
 #include <dlfcn.h>
-#include <unistd.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cctype>
 #include <cmath>
@@ -109,17 +109,22 @@ std::string as_cpp(const ProgramText& program, bool has_params, bool has_rays) {
   }
   text = std::regex_replace(text, std::regex("#version[^\n]*\n"), "");
   text = std::regex_replace(text, std::regex(R"(layout\(std140[^\n]*\{\n)"), "");
-  text = std::regex_replace(text, std::regex(R"(\n  (SceneData sc;|ParamData params;|ExtraRaysData rays;))"), "\n$1");
-  text = std::regex_replace(text, std::regex(R"((ExtraRaysData rays;|ParamData params;|SceneData sc;)\n\};\n)"), "$1\n");
+  text = std::regex_replace(
+      text, std::regex(R"(\n  (SceneData sc;|ParamData params;|ExtraRaysData rays;))"), "\n$1");
+  text = std::regex_replace(
+      text, std::regex(R"((ExtraRaysData rays;|ParamData params;|SceneData sc;)\n\};\n)"), "$1\n");
   text = std::regex_replace(text, std::regex(R"(([(,]\s*)(?:inout|out) (\w+) )"), "$1$2& ");
-  text = std::regex_replace(text, std::regex(R"(\b([0-9]+\.[0-9]*(?:e[-+]?[0-9]+)?|[0-9]+e[-+]?[0-9]+)\b)"), "$1f");
+  text = std::regex_replace(
+      text, std::regex(R"(\b([0-9]+\.[0-9]*(?:e[-+]?[0-9]+)?|[0-9]+e[-+]?[0-9]+)\b)"), "$1f");
   std::string entry = kEntry;
   entry.replace(entry.find("SCENE_BYTES"), 11,
                 std::to_string(size_of(*scene_data_type_of_core(), LayoutRule::c)));
   entry.replace(entry.find("PARAMS_COPY"), 11,
-                has_params ? "std::memcpy(&glsl_twin::params, params, sizeof glsl_twin::params);" : "(void)params;");
-  entry.replace(entry.find("RAYS_COPY"), 9,
-                has_rays ? "std::memcpy(&glsl_twin::rays, rays, sizeof glsl_twin::rays);" : "(void)rays;");
+                has_params ? "std::memcpy(&glsl_twin::params, params, sizeof glsl_twin::params);"
+                           : "(void)params;");
+  entry.replace(
+      entry.find("RAYS_COPY"), 9,
+      has_rays ? "std::memcpy(&glsl_twin::rays, rays, sizeof glsl_twin::rays);" : "(void)rays;");
   return std::string(kShim) + text + entry;
 }
 
@@ -187,10 +192,9 @@ TEST_P(GlslTwinOnTheHost, SpendsTheCoresEvaluationsAndFindsItsRootsOnEveryPixelW
            std::to_string(int(test)) + std::to_string(int(refine)));
       std::filesystem::create_directories(dir);
       HostTwin twin;
-      const std::string failure =
-          build(as_cpp(print_program(program), program.params_type != nullptr,
-                       program.core.extra_rays),
-                dir, twin);
+      const std::string failure = build(
+          as_cpp(print_program(program), program.params_type != nullptr, program.core.extra_rays),
+          dir, twin);
       ASSERT_TRUE(failure.empty()) << what << ":\n" << failure;
 
       const std::vector<std::byte> sc = cuda_scene_bytes(program);
@@ -209,7 +213,8 @@ TEST_P(GlslTwinOnTheHost, SpendsTheCoresEvaluationsAndFindsItsRootsOnEveryPixelW
         steps_differ += cpu.steps[k] != counts[4 * k];
         t_differ += !(cpu.z[k] == t[k] || (std::isinf(cpu.z[k]) && std::isinf(t[k])));
         counts_differ += cpu.invalid[k] != counts[4 * k + 1] ||
-                         cpu.uncertain[k] != counts[4 * k + 2] || cpu.splits[k] != counts[4 * k + 3];
+                         cpu.uncertain[k] != counts[4 * k + 2] ||
+                         cpu.splits[k] != counts[4 * k + 3];
       }
       EXPECT_EQ(steps_differ, 0u) << what;
       EXPECT_EQ(t_differ, 0u) << what;
@@ -219,7 +224,8 @@ TEST_P(GlslTwinOnTheHost, SpendsTheCoresEvaluationsAndFindsItsRootsOnEveryPixelW
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, GlslTwinOnTheHost, ::testing::ValuesIn(test_support::scene_files()),
+INSTANTIATE_TEST_SUITE_P(Scenes, GlslTwinOnTheHost,
+                         ::testing::ValuesIn(test_support::scene_files()),
                          [](const ::testing::TestParamInfo<std::filesystem::path>& info) {
                            std::string n = info.param.parent_path().filename().string() + "_" +
                                            info.param.stem().string();

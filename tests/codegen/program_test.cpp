@@ -57,7 +57,8 @@ std::vector<double> scene_literal_numbers(const std::string& text) {
   // GLSL's array constructors name their size ("LightData[1](...)"): not a value.
   const std::string literal =
       std::regex_replace(text.substr(start, end - start), std::regex(R"(\[[0-9]+\])"), "");
-  static const std::regex token(R"((-?[0-9]+\.?[0-9]*(?:e[-+]?[0-9]+)?)f?|([A-Za-z_][A-Za-z_0-9]*))");
+  static const std::regex token(
+      R"((-?[0-9]+\.?[0-9]*(?:e[-+]?[0-9]+)?)f?|([A-Za-z_][A-Za-z_0-9]*))");
   std::vector<double> out;
   for (std::sregex_iterator it(literal.begin(), literal.end(), token), e; it != e; ++it)
     if ((*it)[1].matched) out.push_back(std::strtod((*it)[1].str().c_str(), nullptr));
@@ -69,7 +70,8 @@ TEST(ProgramDescription, BothDialectsPrintTheSameSurfacesDispatchAndFallbackForE
   for (const auto& file : test_support::scene_files()) {
     Plan plan = make_plan(load_scene(file.string()));
     size_t implicit = 0;
-    for (const PlannedSurface& s : plan.surfaces) implicit += s.surface.kind == Surface::Kind::implicit;
+    for (const PlannedSurface& s : plan.surfaces)
+      implicit += s.surface.kind == Surface::Kind::implicit;
     for (IntervalTest test : {IntervalTest::sign, IntervalTest::taylor}) {
       plan.march.test = test;
       const size_t per_surface = plan.needs_df_dt() ? 3 : 2;  // f, (f with df/dt,) grad f
@@ -84,9 +86,11 @@ TEST(ProgramDescription, BothDialectsPrintTheSameSurfacesDispatchAndFallbackForE
         EXPECT_TRUE(contains(glsl, "  return uintBitsToFloat(0x7FC00000u);\n}")) << file;
         EXPECT_TRUE(contains(cuda, "  return __int_as_float(0x7fffffff);\n}")) << file;
         // The same parts of the core: the test and the refiner chosen, shadow rays or none.
-        EXPECT_TRUE(contains(glsl, "// ---- test_" + std::string(isotrace::name_of(test)) + ".glsl"))
+        EXPECT_TRUE(
+            contains(glsl, "// ---- test_" + std::string(isotrace::name_of(test)) + ".glsl"))
             << file;
-        EXPECT_TRUE(contains(cuda, "kTest = isotrace::IntervalTest::" + std::string(isotrace::name_of(test))))
+        EXPECT_TRUE(contains(
+            cuda, "kTest = isotrace::IntervalTest::" + std::string(isotrace::name_of(test))))
             << file;
         EXPECT_EQ(contains(glsl, "Ray shadow = "), plan.needs_shadows()) << file;
         EXPECT_TRUE(contains(cuda, std::string("#define ISOTRACE_SHADOW_RAYS ") +
@@ -120,9 +124,9 @@ TEST(ProgramDescription, ANewtonProgramCarriesTheDerivativeForTheRefinerNotForTh
   EXPECT_TRUE(contains(cuda, "Refiner::newton"));
   // bisection under the sign test generates no derivative at all.
   scene.march.refine = Refiner::bisection;
-  EXPECT_FALSE(generated_functions(print(make_plan(scene), Target::glsl_compute,
-                                         Specialization::runtime))
-                   .count("f_dfdt_0"));
+  EXPECT_FALSE(
+      generated_functions(print(make_plan(scene), Target::glsl_compute, Specialization::runtime))
+          .count("f_dfdt_0"));
 }
 
 TEST(ProgramDescription, CompiledInTheSceneIsTheSameNumbersInBothDialects) {
@@ -224,7 +228,8 @@ TEST(ProgramDescription, ADoubleProgramsDataIsSceneDataOfDoubleAndItsParametersW
   EXPECT_NE(glsl.find("lf"), std::string::npos);
   EXPECT_EQ(format_literal(0.1, glsl_dialect(Precision::f64)), "0.1lf");
   EXPECT_EQ(format_literal(0.1, cuda_dialect(Precision::f64)), "0.1");
-  EXPECT_EQ(format_literal(1.0 / 3.0, cuda_dialect(Precision::f64)), "0.3333333333333333");  // shortest that round-trips
+  EXPECT_EQ(format_literal(1.0 / 3.0, cuda_dialect(Precision::f64)),
+            "0.3333333333333333");  // shortest that round-trips
   EXPECT_EQ(format_literal(1.0 / 3.0, cuda_dialect()), "0.33333334f");
 }
 

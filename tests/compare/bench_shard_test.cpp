@@ -125,7 +125,8 @@ TEST(BenchShard, BadShardSpecsAreRefusedWithTheExpectedForm) {
       ADD_FAILURE() << bad << " was taken";
     } catch (const Error& e) {
       EXPECT_EQ(e.format(), std::string("--shard: expected i/n, the i-th of n slices with 1 <= i "
-                                        "<= n (2/4), got '") + bad + "'");
+                                        "<= n (2/4), got '") +
+                                bad + "'");
     }
   }
   EXPECT_EQ(parse_shard("3/4").index, 3);

@@ -12,10 +12,10 @@
 
 #include "common/error.h"
 #include "common/march/method_names.h"
-#include "compare/harness/bench_matrix.h"
-#include "compare/report/bench_output.h"
 #include "compare/cli/commands.h"
+#include "compare/harness/bench_matrix.h"
 #include "compare/paths/path_table.h"
+#include "compare/report/bench_output.h"
 #include "compare/report/poster_table.h"
 #include "fake_paths.h"
 #include "tests/image/scratch_dir.h"
@@ -162,9 +162,10 @@ TEST(BenchMatrix, PrecisionsRunTheMatrixOncePerScalarAndEveryRowSaysWhichAndInWh
   }
   EXPECT_EQ(glsl_double, gl ? 1u : 0u);
   if (gl) {
-    const auto refused = std::find_if(result.refused.begin(), result.refused.end(), [](const auto& line) {
-      return line.rfind("blobby: glsl-compute double left out: ", 0) == 0;
-    });
+    const auto refused =
+        std::find_if(result.refused.begin(), result.refused.end(), [](const auto& line) {
+          return line.rfind("blobby: glsl-compute double left out: ", 0) == 0;
+        });
     ASSERT_NE(refused, result.refused.end());
     EXPECT_NE(refused->find("GLSL has no double-precision sin"), std::string::npos) << *refused;
   } else {
@@ -172,7 +173,8 @@ TEST(BenchMatrix, PrecisionsRunTheMatrixOncePerScalarAndEveryRowSaysWhichAndInWh
                             [](const SkippedPath& s) { return s.path == "glsl-compute"; }));
   }
   const auto csv = csv_rows(bench_csv(result));
-  const size_t precision = size_t(std::find(csv[0].begin(), csv[0].end(), "precision") - csv[0].begin());
+  const size_t precision =
+      size_t(std::find(csv[0].begin(), csv[0].end(), "precision") - csv[0].begin());
   const size_t frame = size_t(std::find(csv[0].begin(), csv[0].end(), "frame") - csv[0].begin());
   ASSERT_LT(precision, csv[0].size());
   ASSERT_LT(frame, csv[0].size());
@@ -199,7 +201,8 @@ TEST(BenchMatrix, SamplesAreAMatrixDimensionAndEveryRowSaysHowManyRaysAPixelTook
   EXPECT_GT(ratio, 3.0);
   EXPECT_LT(ratio, 5.0);
   const auto csv = csv_rows(bench_csv(result));
-  const size_t samples = size_t(std::find(csv[0].begin(), csv[0].end(), "samples") - csv[0].begin());
+  const size_t samples =
+      size_t(std::find(csv[0].begin(), csv[0].end(), "samples") - csv[0].begin());
   ASSERT_LT(samples, csv[0].size());
   EXPECT_EQ(csv[1][samples], "1");
   EXPECT_EQ(csv[2][samples], "4");
@@ -386,7 +389,9 @@ TEST(BenchCommand, WritesCsvJsonAndForThePosterItsMarkdownPrintedLast) {
   const size_t rows =
       (3u * interval_test_names().size() - 1u) * 2u + 3u * (refiner_names().size() - 2u);
   EXPECT_EQ(csv_rows(test_support::read_text_file(args.output + ".csv")).size(), 1u + rows);
-  EXPECT_EQ(nlohmann::json::parse(test_support::read_text_file(args.output + ".json")).at("rows").size(), rows);
+  EXPECT_EQ(
+      nlohmann::json::parse(test_support::read_text_file(args.output + ".json")).at("rows").size(),
+      rows);
 
   BenchArgs both = args;
   both.scenes = {"scenes/default.toml"};

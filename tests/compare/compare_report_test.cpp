@@ -17,8 +17,8 @@
 #include "common/scene/scene_loader.h"
 #include "compare/cli/commands.h"
 #include "tests/image/scratch_dir.h"
-#include "xml_check.h"
 #include "tests/support/read_text.h"
+#include "xml_check.h"
 
 namespace isotrace {
 namespace {
@@ -199,10 +199,12 @@ TEST_F(CompareReport, FrameTimeFiguresAreWellFormedSvgNamingEveryPath) {
       EXPECT_NE(svg.find(">" + p.at("label").get<std::string>() + ": "), std::string::npos)
           << name << ": " << p.at("label");
   }
-  EXPECT_NE(test_support::read_text_file(fs::path(dir_) / "frame-times.svg").find("GPU time per frame"),
-            std::string::npos);
-  EXPECT_NE(test_support::read_text_file(fs::path(dir_) / "wall-times.svg").find("wall time per frame"),
-            std::string::npos);
+  EXPECT_NE(
+      test_support::read_text_file(fs::path(dir_) / "frame-times.svg").find("GPU time per frame"),
+      std::string::npos);
+  EXPECT_NE(
+      test_support::read_text_file(fs::path(dir_) / "wall-times.svg").find("wall time per frame"),
+      std::string::npos);
   EXPECT_EQ(report_.at("figures").at("wall_times"), "wall-times.svg");
 }
 
@@ -327,8 +329,10 @@ TEST(CompareCommand, BothSpecialisationPoliciesRunAndTheReportSaysWhichRan) {
     args.path_options.specialize = *codegen::parse_specialization(policy);
     std::ostringstream out;
     ASSERT_EQ(run_compare(args, out), 0);
-    EXPECT_NE(out.str().find("GPU programs specialised on " + policy), std::string::npos) << out.str();
-    const json report = json::parse(test_support::read_text_file(fs::path(scratch.file(policy)) / "report.json"));
+    EXPECT_NE(out.str().find("GPU programs specialised on " + policy), std::string::npos)
+        << out.str();
+    const json report =
+        json::parse(test_support::read_text_file(fs::path(scratch.file(policy)) / "report.json"));
     EXPECT_EQ(report.at("request").at("specialize"), policy);
     for (const json& run : report.at("paths")) {
       const bool host = run.at("path") == "cpu";

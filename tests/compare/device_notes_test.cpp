@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/scene/scene_loader.h"
-#include "compare/report/compare_report.h"
 #include "compare/harness/device_notes.h"
+#include "compare/report/compare_report.h"
 #include "fake_paths.h"
 
 namespace isotrace {
@@ -53,7 +53,8 @@ TEST(DriverText, ComesFromWhatEachPathWroteIntoItsFrame) {
   EXPECT_EQ(cuda_math_mode({{"cuda.math", "precise"}}), "math precise");
   EXPECT_EQ(cuda_math_mode({{"gl.version", "4.5"}}), "");
   // --cuda-libm where it matters: not under fast math, not for frames older than the key.
-  EXPECT_EQ(cuda_math_mode({{"cuda.math", "fmad"}, {"cuda.libm", "outline"}}), "math fmad libm outline");
+  EXPECT_EQ(cuda_math_mode({{"cuda.math", "fmad"}, {"cuda.libm", "outline"}}),
+            "math fmad libm outline");
   EXPECT_EQ(cuda_math_mode({{"cuda.math", "precise"}, {"cuda.libm", "inline"}}),
             "math precise libm inline");
   EXPECT_EQ(cuda_math_mode({{"cuda.math", "fast"}, {"cuda.libm", "outline"}}), "math fast");
@@ -70,13 +71,11 @@ TEST(DriverText, ComesFromWhatEachPathWroteIntoItsFrame) {
 Comparison hopper_comparison() {
   const std::string gl = "NVIDIA H100 80GB HBM3/PCIe/SSE2";
   const std::map<std::string, std::string> gl_meta{{"gl.version", "4.5.0 NVIDIA 580.65"}};
-  PathRegistry registry =
-      testing::fake_registry({{"glsl", {gl, gl_meta, false}},
-                              {"glsl-compute", {gl, gl_meta, false}},
-                              {"cuda",
-                               {"NVIDIA H100 80GB HBM3",
-                                {{"cuda.math", "precise"}, {"cuda.driver", "13000"}},
-                                false}}});
+  PathRegistry registry = testing::fake_registry(
+      {{"glsl", {gl, gl_meta, false}},
+       {"glsl-compute", {gl, gl_meta, false}},
+       {"cuda",
+        {"NVIDIA H100 80GB HBM3", {{"cuda.math", "precise"}, {"cuda.driver", "13000"}}, false}}});
   Scene scene = load_scene("scenes/default.toml");
   Overrides size;
   size.width = 32;

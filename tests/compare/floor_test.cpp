@@ -160,7 +160,8 @@ TEST(CountedWork, ASmallerSetLowersTheBytesFloor) {
   // 1920x1080 in RGBA8 is 8.29 MB: 2.47 us at 3.35 TB/s, a twelfth of the full set's 29.7 us.
   FrameWork w;
   w.total = {64.0 * 1920 * 1080, 0};
-  w.bytes_written = frame_bytes_written(Frame(1920, 1080, ChannelSet::display), ChannelSet::display);
+  w.bytes_written =
+      frame_bytes_written(Frame(1920, 1080, ChannelSet::display), ChannelSet::display);
   const WorkFloor f = floor_of(w, h100());
   EXPECT_NEAR(f.bytes_ms, 0.02969 / 12, 0.00001);
   EXPECT_EQ(f.binds, "bytes");
@@ -305,10 +306,10 @@ TEST(BenchFloor, RowsOnTheCardCarryTheFloorAndOthersSayWhyNot) {
   std::getline(csv, header);
   std::getline(csv, first);
   std::getline(csv, second);
-  for (const char* column : {"fp32_ops", "sfu_ops", "bytes_written", "peak_fp32_tops",
-                             "peak_gb_s", "floor_ms", "floor_binds", "percent_of_floor", "warp_tile",
-                             "lane_efficiency", "lockstep_floor_ms", "lockstep_binds",
-                             "percent_of_lockstep_floor", "floor_na"})
+  for (const char* column :
+       {"fp32_ops", "sfu_ops", "bytes_written", "peak_fp32_tops", "peak_gb_s", "floor_ms",
+        "floor_binds", "percent_of_floor", "warp_tile", "lane_efficiency", "lockstep_floor_ms",
+        "lockstep_binds", "percent_of_lockstep_floor", "floor_na"})
     EXPECT_NE(header.find(column), std::string::npos) << column;
   EXPECT_NE(second.find(",bytes,"), std::string::npos) << second;
   EXPECT_NE(second.find(",66.9082,"), std::string::npos) << "the peak in T FP32 ops/s: " << second;
@@ -331,7 +332,8 @@ TEST(BenchFloor, RowsOnTheCardCarryTheFloorAndOthersSayWhyNot) {
 TEST(BenchFloor, WithoutACardEveryRowSaysWhyItHasNoFloor) {
   PathRegistry registry = testing::fake_registry({});
   registry.device_peaks = [](const PathOptions&) {
-    return DevicePeaksOrWhy{std::nullopt, "no CUDA device to read peaks from: libcuda.so.1 not found"};
+    return DevicePeaksOrWhy{std::nullopt,
+                            "no CUDA device to read peaks from: libcuda.so.1 not found"};
   };
   BenchSpec spec;
   spec.scenes = {"scenes/poster/three-spheres.toml"};

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <utility>
 #include <ostream>
+#include <utility>
 
 #include "common/cpu/cpu_path.h"
 #include "common/scene/scene_loader.h"
@@ -131,7 +131,8 @@ class CudaExtraRaysVsCpu : public ::testing::TestWithParam<Case> {};
 
 TEST_P(CudaExtraRaysVsCpu, HitMaskDepthAndColourAgreeAt320x180) {
   ISOTRACE_SKIP_WITHOUT_GPU();
-  Scene scene = load_scene((cuda_test::source_root() / "scenes/examples" / GetParam().scene).string());
+  Scene scene =
+      load_scene((cuda_test::source_root() / "scenes/examples" / GetParam().scene).string());
   scene.image.width = 320;
   scene.image.height = 180;
   const Plan plan = make_plan(scene);
@@ -237,8 +238,8 @@ TEST(CudaPathOnGpu, FarScenesInTheirFramesAgreeWithTheCpuPath) {
   options.math = codegen::CudaMath::precise;
   CudaPath cuda(options);
   for (const char* name : {"far-object", "far-object-1e6", "far-camera"}) {
-    Scene scene =
-        load_scene((cuda_test::source_root() / "scenes/hard" / (std::string(name) + ".toml")).string());
+    Scene scene = load_scene(
+        (cuda_test::source_root() / "scenes/hard" / (std::string(name) + ".toml")).string());
     scene.image = {320, 180};
     const Plan plan = make_plan(scene);
     const RenderResult gpu = cuda.render(plan, RenderRequest{1, 1});
@@ -333,12 +334,13 @@ TEST_P(CudaDoubleVsCpuDouble, HitMaskAndDepthAgreeAt320x180) {
   const RenderResult gpu = cuda.render(plan, RenderRequest{1, 3});
   EXPECT_EQ(gpu.frame.metadata.at("precision"), "double");
   const Agreement agree = compare(cpu, gpu.frame);
-  std::printf("%s double, math %s %s on %s: hit mismatches %zu of %zu, median |dZ| %.3g, max |dZ| "
-              "%.3g, median |dN| %.3g, gpu %.3f ms\n",
-              GetParam().scene.c_str(), std::string(codegen::name_of(GetParam().math)).c_str(),
-              std::string(codegen::name_of(GetParam().policy)).c_str(), cuda.device().c_str(),
-              agree.mismatched_hits, agree.pixels, agree.median_dz, agree.max_dz, agree.median_dn,
-              gpu.times.gpu_ms.back());
+  std::printf(
+      "%s double, math %s %s on %s: hit mismatches %zu of %zu, median |dZ| %.3g, max |dZ| "
+      "%.3g, median |dN| %.3g, gpu %.3f ms\n",
+      GetParam().scene.c_str(), std::string(codegen::name_of(GetParam().math)).c_str(),
+      std::string(codegen::name_of(GetParam().policy)).c_str(), cuda.device().c_str(),
+      agree.mismatched_hits, agree.pixels, agree.median_dz, agree.max_dz, agree.median_dn,
+      gpu.times.gpu_ms.back());
   EXPECT_GT(agree.both_hit, agree.pixels / 20);
   EXPECT_LE(agree.mismatch_fraction(), 0.001);
   EXPECT_LE(agree.median_dz, 1e-4);
@@ -357,7 +359,8 @@ std::vector<Case> double_cases() {
 
 INSTANTIATE_TEST_SUITE_P(PosterScenes, CudaDoubleVsCpuDouble, ::testing::ValuesIn(double_cases()),
                          [](const ::testing::TestParamInfo<Case>& info) {
-                           std::string name = info.param.scene.substr(0, info.param.scene.find('.'));
+                           std::string name =
+                               info.param.scene.substr(0, info.param.scene.find('.'));
                            for (char& c : name)
                              if (c == '-') c = '_';
                            return name + "_" + std::string(codegen::name_of(info.param.math)) +

@@ -1,8 +1,9 @@
 // The generated kernel, run on the host: its text (dispatch by surface index, parameters, the
 // scene in __constant__ memory or compiled in, pixel indexing, the nine channel writes) is
 // compiled by the host compiler under a small shim that stands in for CUDA's built-ins, then
-// called once per "thread" and compared with the cpu path, under both specialisation policies. The GPU run checks the same on the device; this
-// catches a wrong kernel on any machine, before device time is spent.
+// called once per "thread" and compared with the cpu path, under both specialisation policies. The
+// GPU run checks the same on the device; this catches a wrong kernel on any machine, before device
+// time is spent.
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
@@ -47,7 +48,7 @@ struct HostKernel {
   // without parameters).
   void* scene = nullptr;   // core::SceneData<R>, R the program's precision
   void* params = nullptr;  // ParamData: one R per parameter
-  void* rays = nullptr;  // a plan with samples or secondary rays only
+  void* rays = nullptr;    // a plan with samples or secondary rays only
   struct Uint3 {
     unsigned x, y, z;
   };
@@ -104,12 +105,12 @@ Frame run(const Plan& plan, const codegen::GpuProgram& program, HostKernel& k) {
     throw std::runtime_error("a kernel of constants exports run-time data symbols");
   }
   Frame f(plan.image.width, plan.image.height);
-  const DeviceFrame out{uint64_t(uintptr_t(f.rgba.data())),   uint64_t(uintptr_t(f.z.data())),
-                        uint64_t(uintptr_t(f.nx.data())),     uint64_t(uintptr_t(f.ny.data())),
-                        uint64_t(uintptr_t(f.nz.data())),     uint64_t(uintptr_t(f.steps.data())),
-                        uint64_t(uintptr_t(f.invalid.data())),
-                        uint64_t(uintptr_t(f.uncertain.data())),
-                        uint64_t(uintptr_t(f.splits.data()))};
+  const DeviceFrame out{
+      uint64_t(uintptr_t(f.rgba.data())),    uint64_t(uintptr_t(f.z.data())),
+      uint64_t(uintptr_t(f.nx.data())),      uint64_t(uintptr_t(f.ny.data())),
+      uint64_t(uintptr_t(f.nz.data())),      uint64_t(uintptr_t(f.steps.data())),
+      uint64_t(uintptr_t(f.invalid.data())), uint64_t(uintptr_t(f.uncertain.data())),
+      uint64_t(uintptr_t(f.splits.data()))};
   const unsigned gx = unsigned((f.width + kBlockWidth - 1) / kBlockWidth);
   const unsigned gy = unsigned((f.height + kBlockHeight - 1) / kBlockHeight);
   *k.block_dim = {unsigned(kBlockWidth), unsigned(kBlockHeight), 1};
@@ -166,14 +167,16 @@ TEST_P(EmulatedKernel, RunOnTheHostMatchesTheCpuPath) {
     EXPECT_EQ(cpu.invalid[p], kernel.invalid[p]) << "pixel " << p;
   }
   std::printf("%s (%s, %s): %zu hit pixels, %zu hit mismatches, max |dZ| %.3g, max |dRGBA| %.3g\n",
-              GetParam().scene.c_str(), std::string(codegen::name_of(GetParam().specialize)).c_str(),
-              std::string(codegen::name_of(GetParam().precision)).c_str(), hits, mismatched,
-              max_dz, max_drgb);
+              GetParam().scene.c_str(),
+              std::string(codegen::name_of(GetParam().specialize)).c_str(),
+              std::string(codegen::name_of(GetParam().precision)).c_str(), hits, mismatched, max_dz,
+              max_drgb);
   if (GetParam().scene.rfind("poster/", 0) == 0) {
     EXPECT_GT(hits, cpu.pixel_count() / 20);
   }
   // The same core in the same float arithmetic, op by op: only libm and the evaluator's
-  // order of operations could separate the two, so the limits are far below the GPU agreement limits.
+  // order of operations could separate the two, so the limits are far below the GPU agreement
+  // limits.
   EXPECT_EQ(mismatched, 0u);
   EXPECT_LE(max_dz, 1e-5);
   EXPECT_LE(max_drgb, 1e-4);
@@ -191,9 +194,9 @@ std::vector<Case> all_cases() {
   // --precision double: the kernel printed in double (double literals, sin not sinf, the core
   // with R = double) against the cpu path in double, on the poster scenes, a far object in the
   // scene's frame, shadows and secondary rays.
-  for (const char* scene : {"poster/torus", "poster/blobby", "poster/three-spheres",
-                            "hard/far-object", "examples/rounded-cube-shadows",
-                            "examples/mirror-torus"})
+  for (const char* scene :
+       {"poster/torus", "poster/blobby", "poster/three-spheres", "hard/far-object",
+        "examples/rounded-cube-shadows", "examples/mirror-torus"})
     for (codegen::Specialization s :
          {codegen::Specialization::runtime, codegen::Specialization::constants})
       cases.push_back({scene, s, codegen::Precision::f64});
@@ -202,8 +205,8 @@ std::vector<Case> all_cases() {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, EmulatedKernel, ::testing::ValuesIn(all_cases()),
                          [](const ::testing::TestParamInfo<Case>& info) {
-                           std::string n =
-                               info.param.scene + "_" + std::string(codegen::name_of(info.param.specialize));
+                           std::string n = info.param.scene + "_" +
+                                           std::string(codegen::name_of(info.param.specialize));
                            if (info.param.precision == codegen::Precision::f64) n += "_double";
                            for (char& c : n)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
@@ -261,13 +264,12 @@ TEST_P(EmulatedCountingKernel, CountsTheCpuPathsSamples) {
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, EmulatedCountingKernel,
-    ::testing::Values(CountingCase{"poster/torus", IntervalTest::sign, Refiner::bisection},
-                      CountingCase{"poster/torus", IntervalTest::taylor, Refiner::ridders},
-                      CountingCase{"poster/blobby", IntervalTest::taylor, Refiner::newton},
-                      CountingCase{"examples/rounded-cube-shadows", IntervalTest::taylor,
-                                   Refiner::ridders},
-                      CountingCase{"examples/mirror-torus", IntervalTest::taylor,
-                                   Refiner::ridders}),
+    ::testing::Values(
+        CountingCase{"poster/torus", IntervalTest::sign, Refiner::bisection},
+        CountingCase{"poster/torus", IntervalTest::taylor, Refiner::ridders},
+        CountingCase{"poster/blobby", IntervalTest::taylor, Refiner::newton},
+        CountingCase{"examples/rounded-cube-shadows", IntervalTest::taylor, Refiner::ridders},
+        CountingCase{"examples/mirror-torus", IntervalTest::taylor, Refiner::ridders}),
     [](const ::testing::TestParamInfo<CountingCase>& info) {
       std::string n = info.param.scene + "_" + std::string(name_of(info.param.test)) + "_" +
                       std::string(name_of(info.param.refine));

@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <utility>
 
-#include "common/error.h"
 #include "common/device_scene.h"
+#include "common/error.h"
 #include "common/march/scene_data.h"
 #include "cuda_path/cuda_path.h"
 #include "cuda_path/device_peaks_query.h"

@@ -85,11 +85,11 @@ TEST_P(KernelBudget, RegistersAndSpillsForSm90) {
     const std::optional<KernelResources> resources = resources_on_sm90(c.scene, c.math, {}, why);
     ASSERT_TRUE(resources) << why;
     const KernelResources& r = *resources;
-    std::printf("budget | %-28s | %-7s | %3d registers | %4d bytes stack | %d/%d bytes spilled | "
-                "%2d/%d warps (%s)\n",
-                c.scene.c_str(), std::string(codegen::name_of(c.math)).c_str(), r.registers,
-                r.stack_bytes, r.spill_store_bytes, r.spill_load_bytes, r.active_warps,
-                r.max_warps, r.limited_by.c_str());
+    std::printf(
+        "budget | %-28s | %-7s | %3d registers | %4d bytes stack | %d/%d bytes spilled | "
+        "%2d/%d warps (%s)\n",
+        c.scene.c_str(), std::string(codegen::name_of(c.math)).c_str(), r.registers, r.stack_bytes,
+        r.spill_store_bytes, r.spill_load_bytes, r.active_warps, r.max_warps, r.limited_by.c_str());
     if (c.scene.find("blobby-75") != std::string::npos && c.math != codegen::CudaMath::fast) {
       EXPECT_LE(r.registers, kBlobby75PreciseRegisterCeiling);
     }
@@ -154,10 +154,11 @@ TEST_P(KernelBudgetPerBlock, TheBlockBoundsTheRegistersOfEveryThread) {
     ASSERT_TRUE(resources) << why;
     const KernelResources& r = *resources;
     const int threads = c.block_x * c.block_y;
-    std::printf("budget per block | %-28s | %2dx%-2d | %3d registers | %d/%d bytes spilled | "
-                "%2d/%d warps (%s)\n",
-                c.scene.c_str(), c.block_x, c.block_y, r.registers, r.spill_store_bytes,
-                r.spill_load_bytes, r.active_warps, r.max_warps, r.limited_by.c_str());
+    std::printf(
+        "budget per block | %-28s | %2dx%-2d | %3d registers | %d/%d bytes spilled | "
+        "%2d/%d warps (%s)\n",
+        c.scene.c_str(), c.block_x, c.block_y, r.registers, r.spill_store_bytes, r.spill_load_bytes,
+        r.active_warps, r.max_warps, r.limited_by.c_str());
     EXPECT_LE(r.registers * threads, 65536) << "the block does not fit an SM's registers";
     EXPECT_GE(r.active_warps, threads / 32) << "not one block an SM";
   } catch (const Error& e) {
@@ -265,9 +266,10 @@ TEST(KernelOccupancy, TheWarpsAskedForCapTheRegisters) {
     ASSERT_TRUE(k.resources) << k.log;
     KernelResources r = *k.resources;
     ASSERT_TRUE(add_occupancy(r, "sm_90", kBlockWidth * kBlockHeight));
-    std::printf("occupancy | torus | fmad | 48 warps asked | %d registers | %d/%d bytes spilled | "
-                "%d/%d warps\n",
-                r.registers, r.spill_store_bytes, r.spill_load_bytes, r.active_warps, r.max_warps);
+    std::printf(
+        "occupancy | torus | fmad | 48 warps asked | %d registers | %d/%d bytes spilled | "
+        "%d/%d warps\n",
+        r.registers, r.spill_store_bytes, r.spill_load_bytes, r.active_warps, r.max_warps);
     EXPECT_LE(r.registers, 65536 / (24 * kBlockWidth * kBlockHeight));
     EXPECT_GE(r.active_warps, 48);
     EXPECT_NE(cache_key(source, asked), cache_key(source, sm90_options(codegen::CudaMath::fmad)));

@@ -54,9 +54,11 @@ TEST(KernelResources, CalledFunctionsAddTheirSpillsButNotTheirFrames) {
   EXPECT_EQ(r->spill_store_bytes, 12);
   EXPECT_EQ(r->spill_load_bytes, 16);
   // Two entries: a function after them is not known to be the kernel's, and is left out.
-  const auto two = parse_ptxas_log(std::string(kLog) + "ptxas info    : Function properties for f\n"
-                                   "ptxas         .     0 bytes stack frame, 8 bytes spill stores, 8 bytes spill loads\n",
-                                   "isotrace_render");
+  const auto two = parse_ptxas_log(
+      std::string(kLog) +
+          "ptxas info    : Function properties for f\n"
+          "ptxas         .     0 bytes stack frame, 8 bytes spill stores, 8 bytes spill loads\n",
+      "isotrace_render");
   ASSERT_TRUE(two);
   EXPECT_EQ(two->spill_store_bytes, 32);
   EXPECT_EQ(two->stack_bytes, 96);

@@ -8,7 +8,6 @@
 #include <cctype>
 #include <cstdio>
 #include <regex>
-#include <cstdio>
 
 #include "common/error.h"
 #include "common/march/method_names.h"
@@ -49,7 +48,8 @@ class EveryScene : public ::testing::TestWithParam<Case> {};
 TEST_P(EveryScene, KernelCompilesToCubinForSm90) {
   try {
     const int before = nvrtc_compile_count();
-    const CompiledKernel k = compile_scene(GetParam().scene, codegen::CudaMath::fmad, GetParam().specialize);
+    const CompiledKernel k =
+        compile_scene(GetParam().scene, codegen::CudaMath::fmad, GetParam().specialize);
     EXPECT_EQ(nvrtc_compile_count(), before + 1) << "NVRTC must really have run";
     EXPECT_TRUE(is_cuda_elf(k.cubin)) << k.cubin.size() << " bytes";
     EXPECT_GT(k.cubin.size(), 1000u);
@@ -158,9 +158,11 @@ struct PtxCounts {
 
 // add/sub/mul/fma/div/sqrt/min/max/abs/neg instructions on .f32 and .f64 operands.
 PtxCounts arithmetic_of(const std::string& ptx) {
-  static const std::regex op(R"(\b(add|sub|mul|fma|div|sqrt|min|max|abs|neg)(\.[a-z]+)*\.(f32|f64)\b)");
+  static const std::regex op(
+      R"(\b(add|sub|mul|fma|div|sqrt|min|max|abs|neg)(\.[a-z]+)*\.(f32|f64)\b)");
   PtxCounts c;
-  for (auto it = std::sregex_iterator(ptx.begin(), ptx.end(), op); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(ptx.begin(), ptx.end(), op); it != std::sregex_iterator();
+       ++it)
     ((*it)[3] == "f64" ? c.f64 : c.f32) += 1;
   return c;
 }
@@ -193,9 +195,9 @@ TEST_P(DoublePoster, KernelIsDoubleInTextAndInPtx) {
     const std::string generated = generated_part(source.text);
     // three-spheres is closed-form spheres only: its generated part is the data and the
     // dispatch's fallbacks.
-    const bool implicit = std::any_of(plan.surfaces.begin(), plan.surfaces.end(), [](const auto& s) {
-      return s.surface.kind == Surface::Kind::implicit;
-    });
+    const bool implicit =
+        std::any_of(plan.surfaces.begin(), plan.surfaces.end(),
+                    [](const auto& s) { return s.surface.kind == Surface::Kind::implicit; });
     if (implicit) {
       EXPECT_NE(generated.find("double f_"), std::string::npos) << "no double f_k";
     }
@@ -208,7 +210,8 @@ TEST_P(DoublePoster, KernelIsDoubleInTextAndInPtx) {
     EXPECT_FALSE(std::regex_search(generated, m, float_call)) << "float function " << m.str();
     EXPECT_EQ(generated.find("float"), std::string::npos) << "a float type in the generated code";
     // The float kernel of the same scene does have them: the checks above can fail.
-    EXPECT_NE(generated_part(single.text).find("float surface_f(int k, Vec3f p)"), std::string::npos);
+    EXPECT_NE(generated_part(single.text).find("float surface_f(int k, Vec3f p)"),
+              std::string::npos);
     if (implicit) {
       EXPECT_TRUE(std::regex_search(generated_part(single.text), float_literal));
     }
@@ -313,7 +316,8 @@ TEST_P(ChannelSetKernels, TorusAndThreeSpheresCompileToCubinForSm90) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EverySet, ChannelSetKernels,
-                         ::testing::Values(ChannelSet::full, ChannelSet::display, ChannelSet::depth),
+                         ::testing::Values(ChannelSet::full, ChannelSet::display,
+                                           ChannelSet::depth),
                          [](const auto& info) { return std::string(name_of(info.param)); });
 
 }  // namespace

@@ -37,7 +37,8 @@ TEST(CodegenEmit, CudaSurfaceFunctionsUseFloatFunctionsAndTheParamsRecord) {
   const auto sc = expr::compile_surface("R*x*y + sin(z) + abs(x)", kParams);
   const std::string src = emit_surface_functions(sc, 0, cuda_dialect(), kParams, true);
   EXPECT_TRUE(contains(src, "__device__ inline float f_0(Vec3f p) {\n"));
-  EXPECT_TRUE(contains(src, "__device__ inline float f_dfdt_0(Vec3f p, Vec3f d, float& df_dt) {\n"));
+  EXPECT_TRUE(
+      contains(src, "__device__ inline float f_dfdt_0(Vec3f p, Vec3f d, float& df_dt) {\n"));
   EXPECT_TRUE(contains(src, "__device__ inline Vec3f grad_f_0(Vec3f p) {\n"));
   // The elementary functions through the core's overloads, which take float for a float
   // (common/march/core_math.h; kernel_ptx tests that no double instruction is left).
@@ -128,20 +129,21 @@ TEST(CodegenEmit, EveryFunctionOfTheLanguageIsEmittedWellFormed) {
                          "sqrt(", "abs(", "min(", "max(", "floor(", "sign("})
     EXPECT_TRUE(contains(glsl, std::string(" ") + fn)) << fn;
   EXPECT_TRUE(contains(glsl, "atan(p.y, p.x)"));
-  for (const char* fn :
-       {"core_pow(", "core_sin(", "core_cos(", "core_tan(", "core_asin(", "core_acos(",
-        "core_atan(", "core_atan2(", "core_exp(", "core_log(", "sqrtf(", "fabsf(", "fminf(",
-        "fmaxf(", "floorf("})
+  for (const char* fn : {"core_pow(", "core_sin(", "core_cos(", "core_tan(", "core_asin(",
+                         "core_acos(", "core_atan(", "core_atan2(", "core_exp(", "core_log(",
+                         "sqrtf(", "fabsf(", "fminf(", "fmaxf(", "floorf("})
     EXPECT_TRUE(contains(cuda, fn)) << fn;
   expect_well_formed(glsl);
   expect_well_formed(cuda);
 }
 
 // sin and cos of one value: one sincos in CUDA (core_sincos: sincosf, one argument reduction,
-// where precise sinf and cosf would reduce it twice), two calls in GLSL; counted as a pair by op_counts, which the
-// floors read (compare/harness/counted_work.cpp), and named in the cost comment.
+// where precise sinf and cosf would reduce it twice), two calls in GLSL; counted as a pair by
+// op_counts, which the floors read (compare/harness/counted_work.cpp), and named in the cost
+// comment.
 TEST(CodegenEmit, SinAndCosOfOneValueAreOneSincosInCuda) {
-  const auto sc = expr::compile_surface("sin(x + z) + R*cos(x + z) + cos(y) + x*y*z + exp(x*y) - y^3", kParams);
+  const auto sc =
+      expr::compile_surface("sin(x + z) + R*cos(x + z) + cos(y) + x*y*z + exp(x*y) - y^3", kParams);
   const std::string cuda = emit_surface_functions(sc, 0, cuda_dialect(), kParams, true);
   EXPECT_TRUE(contains(cuda, "  isotrace::core::core_sincos(")) << cuda;
   const std::string f_only = cuda.substr(0, cuda.find("f_dfdt_0"));

@@ -13,8 +13,7 @@ namespace {
 // A sum of k Gaussians along x, as blobby-75 is of 75: f = sum exp(-4((x - i)^2 + y^2)) - 0.5.
 std::string gaussians(int k) {
   std::string f;
-  for (int i = 0; i < k; ++i)
-    f += "exp(-4*((x - " + std::to_string(i) + ")^2 + y^2 + z^2)) + ";
+  for (int i = 0; i < k; ++i) f += "exp(-4*((x - " + std::to_string(i) + ")^2 + y^2 + z^2)) + ";
   return f + "(-0.5)";
 }
 

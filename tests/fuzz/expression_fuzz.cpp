@@ -120,7 +120,8 @@ double propagate(Op op, const Value& a, const Value& b, double n) {
       if (ea <= kSmall * va) e = ea / (va - ea);
       break;
     case Op::sqrt:
-      if (ea == 0 || a.value - ea >= 0) e = ea == 0 ? 0 : std::min(ea / std::sqrt(va), std::sqrt(ea));
+      if (ea == 0 || a.value - ea >= 0)
+        e = ea == 0 ? 0 : std::min(ea / std::sqrt(va), std::sqrt(ea));
       break;
     case Op::floor:
       if (std::floor(a.value - ea) == std::floor(a.value + ea)) e = 0;

@@ -71,7 +71,8 @@ TEST(BlockRelocation, EveryMemberReachesTheOffsetTheDriverReadsItAt) {
     ASSERT_FALSE(layout.identity());
     const std::vector<std::byte> moved = relocate(b.bytes, layout);
     size_t compared = 0;
-    for (const codegen::LeafOffset& leaf : codegen::leaf_offsets(*b.type, codegen::LayoutRule::std140)) {
+    for (const codegen::LeafOffset& leaf :
+         codegen::leaf_offsets(*b.type, codegen::LayoutRule::std140)) {
       const BlockMove* m = nullptr;
       for (const BlockMove& x : layout.members)
         if (x.path == leaf.path) m = &x;
@@ -104,7 +105,8 @@ TEST(BlockRelocation, ADriverPlacingTwoMembersOnTheSameBytesIsRefusedNamingBoth)
   std::map<std::string, long> driver = other_offsets(*b.type);
   driver["sc.light_count"] = driver.at("sc.surface_count");
   try {
-    block_layout(*b.type, [&](const std::string& path) { return driver.at(path); }, 0);
+    block_layout(
+        *b.type, [&](const std::string& path) { return driver.at(path); }, 0);
     FAIL() << "an overlapping layout was accepted";
   } catch (const Error& e) {
     EXPECT_NE(e.message().find("sc.light_count"), std::string::npos) << e.message();
@@ -112,9 +114,10 @@ TEST(BlockRelocation, ADriverPlacingTwoMembersOnTheSameBytesIsRefusedNamingBoth)
   }
   // And one that reads past its own block's end.
   const std::map<std::string, long> shifted = other_offsets(*b.type);
-  EXPECT_THROW(block_layout(*b.type, [&](const std::string& path) { return shifted.at(path) + 64; },
-                            b.bytes.size()),
-               Error);
+  EXPECT_THROW(
+      block_layout(
+          *b.type, [&](const std::string& path) { return shifted.at(path) + 64; }, b.bytes.size()),
+      Error);
 }
 
 }  // namespace

@@ -62,10 +62,9 @@ TEST_P(DoubleOnLlvmpipe, PosterScenesAgreeWithTheCpuPathInDouble) {
     EXPECT_EQ(cpu.metadata.at("precision"), "double");
     // llvmpipe follows std140 in double: the host's bytes go up unmoved (block_relocation.h).
     EXPECT_EQ(gl.metadata.at("gl.uniform_block"), "std140");
-    glsl_test::expect_agreement(cpu, gl,
-                                std::string(glsl::name_of(GetParam())) + " double vs cpu double, " +
-                                    name,
-                                glsl_test::llvmpipe_limits());
+    glsl_test::expect_agreement(
+        cpu, gl, std::string(glsl::name_of(GetParam())) + " double vs cpu double, " + name,
+        glsl_test::llvmpipe_limits());
   }
 }
 
@@ -128,11 +127,12 @@ TEST_P(DoubleOnLlvmpipe, DoubleReachesTheToleranceOnTheFarObjectInTheScenesFrame
   const AccuracyReport d = accuracy(codegen::Precision::f64);
   const AccuracyReport f = accuracy(codegen::Precision::f32);
   const double tolerance = scene.march.tolerance;
-  std::printf("  far-object, global frame, %s: double |dt| median %.3g p99 %.3g, %zu wrong+early, "
-              "%zu missed+false; float |dt| median %.3g p99 %.3g, %zu wrong+early\n",
-              std::string(glsl::name_of(GetParam())).c_str(), d.dt.median, d.dt.p99,
-              d.wrong_roots + d.early_hits, d.missed_roots + d.false_hits, f.dt.median, f.dt.p99,
-              f.wrong_roots + f.early_hits);
+  std::printf(
+      "  far-object, global frame, %s: double |dt| median %.3g p99 %.3g, %zu wrong+early, "
+      "%zu missed+false; float |dt| median %.3g p99 %.3g, %zu wrong+early\n",
+      std::string(glsl::name_of(GetParam())).c_str(), d.dt.median, d.dt.p99,
+      d.wrong_roots + d.early_hits, d.missed_roots + d.false_hits, f.dt.median, f.dt.p99,
+      f.wrong_roots + f.early_hits);
   ASSERT_GT(d.reference_roots, d.pixels / 5);
   EXPECT_LE(d.dt.p99, tolerance);
   EXPECT_EQ(d.wrong_roots + d.early_hits + d.missed_roots + d.false_hits, 0u);

@@ -64,7 +64,8 @@ TEST(GlslEmitter, APlanWithoutLightsOrImplicitSurfacesStillGivesValidGlsl) {
     }
   }
   // No light: the compiled-in scene says so (its light array still needs one element).
-  EXPECT_TRUE(contains(emit_shader(dark, Variant::compute, kConstants).text(), "0,  // light_count"));
+  EXPECT_TRUE(
+      contains(emit_shader(dark, Variant::compute, kConstants).text(), "0,  // light_count"));
   EXPECT_FALSE(contains(emit_shader(dark, Variant::compute).text(), "Ray shadow"));
   EXPECT_FALSE(contains(emit_shader(spheres, Variant::compute).text(), "float f_0("));
 }
@@ -100,11 +101,13 @@ TEST(GlslEmitter, SceneWithoutShadowsHasNoShadowRay) {
   }
 }
 
-TEST(GlslEmitter, UnderRuntimeParametersCameraAndLightsAreAUniformBlockSoMovingThemRecompilesNothing) {
+TEST(GlslEmitter,
+     UnderRuntimeParametersCameraAndLightsAreAUniformBlockSoMovingThemRecompilesNothing) {
   const Plan base = glsl_test::plan_of("scenes/poster/torus.toml");
   const std::string text = emit_shader(base, Variant::fragment, kRuntime).text();
-  EXPECT_TRUE(contains(text, "layout(std140, binding = 0) uniform IsoData {\n"
-                             "  ParamData params;\n  SceneData sc;\n};"));
+  EXPECT_TRUE(contains(text,
+                       "layout(std140, binding = 0) uniform IsoData {\n"
+                       "  ParamData params;\n  SceneData sc;\n};"));
   EXPECT_TRUE(contains(text, "  float p_R;\n  float p_r;\n"));
   EXPECT_TRUE(contains(text, "params.p_R * params.p_R;"));
   EXPECT_TRUE(contains(text, "  CameraData camera;\n"));
@@ -178,8 +181,8 @@ TEST(GlslEmitter, HeaderNamesTheSceneTheExpressionAsWrittenAndWhatIsCompiledIn) 
     EXPECT_EQ(text.rfind("#version 450 core\n", 0), 0u);
     EXPECT_TRUE(contains(text, "scene \"torus\""));
     EXPECT_TRUE(contains(text, "f = " + plan.surfaces[0].surface.f));
-    EXPECT_TRUE(contains(text, "// Specialisation: " +
-                                   std::string(codegen::name_of(policy.specialize)) + "."));
+    EXPECT_TRUE(contains(
+        text, "// Specialisation: " + std::string(codegen::name_of(policy.specialize)) + "."));
     const size_t run_time_list = text.find("// Read at run time");
     EXPECT_EQ(run_time_list == std::string::npos, constants);
     int compiled_in = 0;
@@ -187,9 +190,8 @@ TEST(GlslEmitter, HeaderNamesTheSceneTheExpressionAsWrittenAndWhatIsCompiledIn) 
       if (key == "scene" || key == "scene.path") continue;  // the first line names them
       // What decides the code is compiled in under either policy; the values only under
       // `constants`.
-      const bool code = key == "march.test" || key == "march.refine" ||
-                        key == "march.max_split" || key == "shading.shadows" ||
-                        key.rfind("surface[", 0) == 0;
+      const bool code = key == "march.test" || key == "march.refine" || key == "march.max_split" ||
+                        key == "shading.shadows" || key.rfind("surface[", 0) == 0;
       // Compiled in: the value is in the text. Read at run time: only the name is, so that the
       // text does not change with the value.
       const bool in = code || constants;

@@ -69,8 +69,8 @@ INSTANTIATE_TEST_SUITE_P(ExampleScenes, ExtraRaysOnLlvmpipe, ::testing::ValuesIn
                          [](const ::testing::TestParamInfo<Case>& info) {
                            std::string n = info.param.scene + "_" +
                                            std::string(glsl::name_of(info.param.variant)) + "_" +
-                                           std::string(codegen::name_of(info.param.policy)) +
-                                           "_" + std::to_string(info.param.samples);
+                                           std::string(codegen::name_of(info.param.policy)) + "_" +
+                                           std::to_string(info.param.samples);
                            for (char& ch : n)
                              if (ch == '-') ch = '_';
                            return n;

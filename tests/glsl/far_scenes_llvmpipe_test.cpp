@@ -51,11 +51,12 @@ TEST_P(FarScenesOnLlvmpipe, FarObjectsInTheirFramesHaveTheOriginsAccuracyAndTheS
     const double tolerance = scene.march.tolerance;
     const AccuracyReport local = measure(scene, SurfaceFrame::local, GetParam());
     const AccuracyReport global = measure(scene, SurfaceFrame::global, GetParam());
-    std::printf("  %s %s: local |dt| p99 %.3g, %zu wrong+early, %zu missed+false; global |dt| "
-                "median %.3g, %zu wrong+early\n",
-                name, std::string(glsl::name_of(GetParam())).c_str(), local.dt.p99,
-                local.wrong_roots + local.early_hits, local.missed_roots + local.false_hits,
-                global.dt.median, global.wrong_roots + global.early_hits);
+    std::printf(
+        "  %s %s: local |dt| p99 %.3g, %zu wrong+early, %zu missed+false; global |dt| "
+        "median %.3g, %zu wrong+early\n",
+        name, std::string(glsl::name_of(GetParam())).c_str(), local.dt.p99,
+        local.wrong_roots + local.early_hits, local.missed_roots + local.false_hits,
+        global.dt.median, global.wrong_roots + global.early_hits);
     ASSERT_GT(local.reference_roots, local.pixels / 5);
     EXPECT_LE(local.dt.p99, tolerance);
     EXPECT_EQ(local.wrong_roots + local.early_hits, 0u);

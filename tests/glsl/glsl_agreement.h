@@ -1,6 +1,6 @@
-// The agreement of a GLSL frame with the cpu path's, in the three figures the agreement limits bound:
-// hit-mask mismatches (share of pixels), median |dZ| on common hits, RGB PSNR. Printed so that
-// the CI log states the numbers reached, not only that they passed.
+// The agreement of a GLSL frame with the cpu path's, in the three figures the agreement limits
+// bound: hit-mask mismatches (share of pixels), median |dZ| on common hits, RGB PSNR. Printed so
+// that the CI log states the numbers reached, not only that they passed.
 #pragma once
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // Both GLSL variants on a CPU (Mesa's llvmpipe through EGL's device platform, and once through
-// OSMesa) against the cpu path: the poster scenes at 320x180 agree within the agreement limits (glsl_agreement.h), the
-// frames are timed, a parameter moves the surface with no recompilation, and the validity
-// check marks the same invalid roots.
+// OSMesa) against the cpu path: the poster scenes at 320x180 agree within the agreement limits
+// (glsl_agreement.h), the frames are timed, a parameter moves the surface with no recompilation,
+// and the validity check marks the same invalid roots.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -126,7 +126,8 @@ TEST(GlslOnLlvmpipe, EverySceneUnderScenesAgreesWithTheCpuPathAtThumbnailSize) {
     const Frame cpu = glsl_test::cpu_frame(plan);
     // hard/tangent-contact has no sign change, so its own test (taylor) hits nothing: nothing
     // to compare (tests/glsl/twin_test.cpp compares it under the tests that find it).
-    if (std::none_of(cpu.z.begin(), cpu.z.end(), [](float z) { return std::isfinite(z); })) continue;
+    if (std::none_of(cpu.z.begin(), cpu.z.end(), [](float z) { return std::isfinite(z); }))
+      continue;
     for (Variant variant : {Variant::fragment, Variant::compute}) {
       const Frame gl = path_for(variant, gl::Backend::egl).render(plan, {}).frame;
       glsl_test::Limits limits = glsl_test::llvmpipe_limits();

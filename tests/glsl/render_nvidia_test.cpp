@@ -18,8 +18,8 @@
 namespace isotrace {
 namespace {
 
-using glsl::Variant;
 using codegen::Specialization;
+using glsl::Variant;
 using Key = std::pair<Variant, Specialization>;
 
 // One path per variant and policy for the whole binary, released when the tests end (not by
@@ -62,9 +62,9 @@ GlslPath* nvidia_path(Variant variant, std::string& why,
   return paths[key].get();
 }
 
-#define ISOTRACE_NVIDIA_PATH_OR_SKIP(path, ...)                   \
-  std::string why_##path;                                         \
-  GlslPath* path = nvidia_path(__VA_ARGS__, why_##path);          \
+#define ISOTRACE_NVIDIA_PATH_OR_SKIP(path, ...)          \
+  std::string why_##path;                                \
+  GlslPath* path = nvidia_path(__VA_ARGS__, why_##path); \
   if (!path) GTEST_SKIP() << "no NVIDIA GL (needs the GPU host): " << why_##path
 
 struct Case {
@@ -92,7 +92,8 @@ void expect_agreement_on_nvidia(const std::string& folder, const Case& c) {
   std::string why;
   GlslPath* path = nvidia_path(c.variant, why, c.policy);
   if (!path) GTEST_SKIP() << "no NVIDIA GL (needs the GPU host): " << why;
-  const Plan plan = glsl_test::plan_of("scenes/" + folder + "/" + c.scene + ".toml", c.width, c.height);
+  const Plan plan =
+      glsl_test::plan_of("scenes/" + folder + "/" + c.scene + ".toml", c.width, c.height);
   const RenderResult r = path->render(plan, RenderRequest{1, 1});
   glsl_test::Limits limits;
   // Ridders' method in two stages (the validity check at w0 / 256, then the tolerance): each
@@ -109,7 +110,9 @@ void expect_agreement_on_nvidia(const std::string& folder, const Case& c) {
 
 class GlslOnNvidia : public ::testing::TestWithParam<Case> {};
 
-TEST_P(GlslOnNvidia, AgreesWithTheCpuPath) { expect_agreement_on_nvidia("poster", GetParam()); }
+TEST_P(GlslOnNvidia, AgreesWithTheCpuPath) {
+  expect_agreement_on_nvidia("poster", GetParam());
+}
 
 std::vector<Case> agreement_cases() {
   std::vector<Case> cases;
@@ -128,7 +131,9 @@ INSTANTIATE_TEST_SUITE_P(PosterScenes, GlslOnNvidia, ::testing::ValuesIn(agreeme
 // 320x180, held to the same limits.
 class ExtraRaysOnNvidia : public ::testing::TestWithParam<Case> {};
 
-TEST_P(ExtraRaysOnNvidia, AgreesWithTheCpuPath) { expect_agreement_on_nvidia("examples", GetParam()); }
+TEST_P(ExtraRaysOnNvidia, AgreesWithTheCpuPath) {
+  expect_agreement_on_nvidia("examples", GetParam());
+}
 
 std::vector<Case> extra_rays_cases() {
   std::vector<Case> cases;
@@ -197,9 +202,9 @@ TEST_P(GlslDoubleOnNvidia, AgreesWithTheCpuPathInDouble) {
     CpuRenderOptions cpu;
     cpu.progress = false;
     cpu.double_precision = true;
-    glsl_test::expect_agreement(CpuPath(cpu).render(plan, {}).frame, r.frame,
-                                path.name() + " double (" + path.device() + ") vs cpu double, " +
-                                    scene);
+    glsl_test::expect_agreement(
+        CpuPath(cpu).render(plan, {}).frame, r.frame,
+        path.name() + " double (" + path.device() + ") vs cpu double, " + scene);
   }
 }
 

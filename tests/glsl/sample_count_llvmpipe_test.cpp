@@ -49,9 +49,9 @@ TEST_P(SampleCountOnLlvmpipe, StepsAreTheCpuPathsSamples) {
     std::string scene;
     IntervalTest test;
   };
-  for (const Run& run : {Run{"poster/torus", IntervalTest::taylor},
-                         Run{"poster/torus", IntervalTest::sign},
-                         Run{"examples/rounded-cube-shadows", IntervalTest::taylor}}) {
+  for (const Run& run :
+       {Run{"poster/torus", IntervalTest::taylor}, Run{"poster/torus", IntervalTest::sign},
+        Run{"examples/rounded-cube-shadows", IntervalTest::taylor}}) {
     const std::string scene = run.scene + " " + std::string(name_of(run.test));
     SCOPED_TRACE(scene);
     const Plan plan = small_plan(run.scene, run.test);

@@ -37,9 +37,9 @@ enum class Placement { std140, reported };
 
 struct ProbedLeaf {
   std::string path;
-  size_t host = 0;         // std140, as the host packs it
-  long reported = -1;      // GL_UNIFORM_OFFSET; -1: not reported (inactive)
-  long read_from = -1;     // byte of the upload the shader's first component came from; -1: none
+  size_t host = 0;      // std140, as the host packs it
+  long reported = -1;   // GL_UNIFORM_OFFSET; -1: not reported (inactive)
+  long read_from = -1;  // byte of the upload the shader's first component came from; -1: none
   bool components_agree = true;  // every component read from where the probe placed this leaf
   bool unread = false;           // declared, never read by the probe's shader
 
@@ -99,7 +99,8 @@ inline codegen::DataValue numbered(const codegen::DataType& t, int& leaf) {
       const double b = 1000 + 4.0 * leaf++;
       return codegen::vec3_value(b, b + 1, b + 2);
     }
-    default: return codegen::number_value(1000 + 4.0 * leaf++);
+    default:
+      return codegen::number_value(1000 + 4.0 * leaf++);
   }
 }
 
@@ -179,7 +180,8 @@ inline ProbeResult probe_std140_block(const codegen::DataType& block,
         const long at = placed_at(i, c);
         if (at < 0) continue;
         if (size_t(at) + width > moved.size())
-          throw Error("std140 probe: the driver reports " + leaves[i].path + " past the block's end");
+          throw Error("std140 probe: the driver reports " + leaves[i].path +
+                      " past the block's end");
         std::memcpy(moved.data() + at, bytes.data() + component_at(leaves[i], c), width);
       }
     }
@@ -211,9 +213,11 @@ inline ProbeResult probe_std140_block(const codegen::DataType& block,
 
   GLuint buffers[2] = {0, 0};
   ISOTRACE_GL(glCreateBuffers(2, buffers));
-  ISOTRACE_GL(glNamedBufferData(buffers[0], GLsizeiptr(bytes.size()), bytes.data(), GL_STATIC_DRAW));
+  ISOTRACE_GL(
+      glNamedBufferData(buffers[0], GLsizeiptr(bytes.size()), bytes.data(), GL_STATIC_DRAW));
   std::vector<double> out(std::max<size_t>(slots.size(), 1), -1.0);
-  ISOTRACE_GL(glNamedBufferData(buffers[1], GLsizeiptr(out.size() * 8), out.data(), GL_STATIC_READ));
+  ISOTRACE_GL(
+      glNamedBufferData(buffers[1], GLsizeiptr(out.size() * 8), out.data(), GL_STATIC_READ));
   ISOTRACE_GL(glBindBufferBase(GL_UNIFORM_BUFFER, 0, buffers[0]));
   ISOTRACE_GL(glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buffers[1]));
   ISOTRACE_GL(glUseProgram(program));
@@ -293,7 +297,9 @@ struct Std140Probe {
 
 inline std::vector<Std140Probe> std140_probes() {
   using namespace codegen;
-  const auto f = [](std::string n, DataTypeRef t) { return DataField{std::move(n), std::move(t), ""}; };
+  const auto f = [](std::string n, DataTypeRef t) {
+    return DataField{std::move(n), std::move(t), ""};
+  };
   const DataTypeRef two_vectors =
       record_type("L", {f("p", dvec3_type()), f("c", dvec3_type())}, false);
   const DataTypeRef padded =
@@ -306,27 +312,37 @@ inline std::vector<Std140Probe> std140_probes() {
   };
   return {
       {"double records ending in a dvec3, then an int",
-       block({f("l", array_type(two_vectors, 2)), f("after", i32_type())}), {}},
+       block({f("l", array_type(two_vectors, 2)), f("after", i32_type())}),
+       {}},
       {"double records ending in a double read, then an int",
-       block({f("l", array_type(padded, 2)), f("after", i32_type())}), {}},
+       block({f("l", array_type(padded, 2)), f("after", i32_type())}),
+       {}},
       {"double records ending in a double unread, then an int",
-       block({f("l", array_type(padded, 2)), f("after", i32_type())}), {"l[1].pad", "l[0].pad"}},
+       block({f("l", array_type(padded, 2)), f("after", i32_type())}),
+       {"l[1].pad", "l[0].pad"}},
       {"one double record ending in a dvec3, then an int",
-       block({f("l", two_vectors), f("after", i32_type())}), {}},
+       block({f("l", two_vectors), f("after", i32_type())}),
+       {}},
       {"a dvec3, then an int", block({f("v", dvec3_type()), f("after", i32_type())}), {}},
       {"double records ending in a dvec3, then a record starting with an int",
-       block({f("l", array_type(two_vectors, 2)), f("s", array_type(scalar_first, 2))}), {}},
+       block({f("l", array_type(two_vectors, 2)), f("s", array_type(scalar_first, 2))}),
+       {}},
       {"an int, then double records starting with an int",
-       block({f("n", i32_type()), f("s", array_type(scalar_first, 2)), f("after", i32_type())}), {}},
+       block({f("n", i32_type()), f("s", array_type(scalar_first, 2)), f("after", i32_type())}),
+       {}},
       {"double records ending in a dvec3, then a record of doubles",
        block({f("l", array_type(two_vectors, 2)),
-              f("q", record_type("Q", {f("a", f64_type()), f("b", f64_type())}, false))}), {}},
+              f("q", record_type("Q", {f("a", f64_type()), f("b", f64_type())}, false))}),
+       {}},
       {"double records ending in a dvec3, last in the block",
-       block({f("n", i32_type()), f("l", array_type(two_vectors, 2))}), {}},
+       block({f("n", i32_type()), f("l", array_type(two_vectors, 2))}),
+       {}},
       {"double records ending in a double read, then double records starting with an int",
-       block({f("l", array_type(padded, 2)), f("s", array_type(scalar_first, 2))}), {}},
+       block({f("l", array_type(padded, 2)), f("s", array_type(scalar_first, 2))}),
+       {}},
       {"float records ending in a vec3, then an int",
-       block({f("l", array_type(floats, 2)), f("after", i32_type())}), {}},
+       block({f("l", array_type(floats, 2)), f("after", i32_type())}),
+       {}},
   };
 }
 

@@ -33,73 +33,178 @@ namespace {
 const std::map<std::string, std::string>& twin_table() {
   static const std::map<std::string, std::string> t = {
       // core_math.h
-      {"core_sqrt", "builtin:sqrt"}, {"core_abs", "builtin:abs"}, {"core_pow", "builtin:pow"},
-      {"core_min", "builtin:min"}, {"core_max", "builtin:max"}, {"core_clamp", "builtin:clamp"},
-      {"infinity", "infinity"}, {"is_nan", "is_nan"}, {"negative", "negative"},
+      {"core_sqrt", "builtin:sqrt"},
+      {"core_abs", "builtin:abs"},
+      {"core_pow", "builtin:pow"},
+      {"core_min", "builtin:min"},
+      {"core_max", "builtin:max"},
+      {"core_clamp", "builtin:clamp"},
+      {"infinity", "infinity"},
+      {"is_nan", "is_nan"},
+      {"negative", "negative"},
       {"sign_change", "sign_change"},
       // vec.h: GLSL's vectors have the operators; dot is written out (the builtin may sum in
       // another order), and normalize keeps a zero vector zero.
-      {"operator+", "builtin:+"}, {"operator-", "builtin:-"}, {"operator*", "builtin:*"},
-      {"operator+=", "builtin:+="}, {"dot", "dot3"}, {"cross", "builtin:cross"},
-      {"length", "builtin:sqrt(dot3(a, a))"}, {"normalize", "normalize_safe"}, {"along", "along"},
+      {"operator+", "builtin:+"},
+      {"operator-", "builtin:-"},
+      {"operator*", "builtin:*"},
+      {"operator+=", "builtin:+="},
+      {"dot", "dot3"},
+      {"cross", "builtin:cross"},
+      {"length", "builtin:sqrt(dot3(a, a))"},
+      {"normalize", "normalize_safe"},
+      {"along", "along"},
       // camera.h, geometry.h
-      {"primary_ray", "primary_ray"}, {"empty", "span_empty"}, {"sphere_roots", "sphere_roots"},
-      {"intersect_sphere", "intersect_sphere"}, {"intersect_plane", "intersect_plane"},
-      {"clip_sphere", "clip_sphere"}, {"clip_slab", "clip_slab"}, {"clip_box", "clip_box"},
-      {"clip_to_bounds", "clip_to_bounds"}, {"clip_sphere_from", "clip_sphere_from"},
-      {"clip_box_from", "clip_box_from"}, {"clip_to_frame_bounds", "clip_to_frame_bounds"},
+      {"primary_ray", "primary_ray"},
+      {"empty", "span_empty"},
+      {"sphere_roots", "sphere_roots"},
+      {"intersect_sphere", "intersect_sphere"},
+      {"intersect_plane", "intersect_plane"},
+      {"clip_sphere", "clip_sphere"},
+      {"clip_slab", "clip_slab"},
+      {"clip_box", "clip_box"},
+      {"clip_to_bounds", "clip_to_bounds"},
+      {"clip_sphere_from", "clip_sphere_from"},
+      {"clip_box_from", "clip_box_from"},
+      {"clip_to_frame_bounds", "clip_to_frame_bounds"},
       // interval_tests.h, refiners.h: one template per method (see the method test below).
-      {"fires", "test_fires"}, {"begin", "test_begin"}, {"step", "test_step"},
-      {"check", "test_check"}, {"widen", "test_widen"}, {"distance_step", "distance_step"},
-      {"taylor_fires", "taylor_fires"}, {"narrow", "narrow"},
-      {"count_sample", "count_sample"}, {"count_evaluations", "count_evaluations"},
+      {"fires", "test_fires"},
+      {"begin", "test_begin"},
+      {"step", "test_step"},
+      {"check", "test_check"},
+      {"widen", "test_widen"},
+      {"distance_step", "distance_step"},
+      {"taylor_fires", "taylor_fires"},
+      {"narrow", "narrow"},
+      {"count_sample", "count_sample"},
+      {"count_evaluations", "count_evaluations"},
       // ray_poly.h, twinned by glsl/ray_poly.glsl
-      {"descartes_slack", "descartes_slack"}, {"descartes_may_have_root", "descartes_may_have_root"},
+      {"descartes_slack", "descartes_slack"},
+      {"descartes_may_have_root", "descartes_may_have_root"},
       {"refine", "refine"},
       // march_core.h
-      {"operator()", "ray_f"}, {"with_slope", "ray_f_dfdt"}, {"sample_at", "sample_at"},
-      {"find_bracket", "find_bracket"}, {"refine_root", "refine_root"},
-      {"entry_ray", "entry_ray"}, {"march_surface", "march_surface"},
-      {"trace_ray", "trace_ray"}, {"surface_normal", "surface_normal"},
-      {"shade_hit", "shade_hit"}, {"render_ray", "render_ray"}, {"render_pixel", "render_pixel"},
+      {"operator()", "ray_f"},
+      {"with_slope", "ray_f_dfdt"},
+      {"sample_at", "sample_at"},
+      {"find_bracket", "find_bracket"},
+      {"refine_root", "refine_root"},
+      {"entry_ray", "entry_ray"},
+      {"march_surface", "march_surface"},
+      {"trace_ray", "trace_ray"},
+      {"surface_normal", "surface_normal"},
+      {"shade_hit", "shade_hit"},
+      {"render_ray", "render_ray"},
+      {"render_pixel", "render_pixel"},
       // SceneShape: the GLSL program's own constants, printed with its data (print_program.cpp)
       {"surface_count", "none: the printed constant kSurfaceCount"},
       {"light_count", "none: the printed constant kLightCount"},
       {"kind", "none: the printed function surface_kind"},
       // secondary.h, supersample.h: twinned by glsl/secondary.glsl and glsl/supersample.glsl
-      {"schlick", "schlick"}, {"reflect_dir", "reflect_dir"}, {"refract_dir", "refract_dir"},
-      {"render_ray_bounced", "render_ray_bounced"}, {"sample_ray", "sample_ray"},
+      {"schlick", "schlick"},
+      {"reflect_dir", "reflect_dir"},
+      {"refract_dir", "refract_dir"},
+      {"render_ray_bounced", "render_ray_bounced"},
+      {"sample_ray", "sample_ray"},
       {"render_pixel_rays", "render_pixel_rays"},
       // shade.h
-      {"face_forward", "face_forward"}, {"blinn_phong", "blinn_phong"},
+      {"face_forward", "face_forward"},
+      {"blinn_phong", "blinn_phong"},
       {"invalid_highlight", "invalid_highlight"},
       // core_math.h, for range.h: GLSL has these built in.
-      {"core_floor", "builtin:floor"}, {"core_ceil", "builtin:ceil"}, {"core_exp", "builtin:exp"},
-      {"core_log", "builtin:log"}, {"core_sin", "builtin:sin"}, {"core_cos", "builtin:cos"},
-      {"core_tan", "builtin:tan"}, {"core_asin", "builtin:asin"}, {"core_acos", "builtin:acos"},
-      {"core_atan", "builtin:atan"}, {"core_atan2", "builtin:atan"},
+      {"core_floor", "builtin:floor"},
+      {"core_ceil", "builtin:ceil"},
+      {"core_exp", "builtin:exp"},
+      {"core_log", "builtin:log"},
+      {"core_sin", "builtin:sin"},
+      {"core_cos", "builtin:cos"},
+      {"core_tan", "builtin:tan"},
+      {"core_asin", "builtin:asin"},
+      {"core_acos", "builtin:acos"},
+      {"core_atan", "builtin:atan"},
+      {"core_atan2", "builtin:atan"},
       {"core_sincos", "none: the cuda programs' sincos; GLSL calls sin and cos"},
-      {"float_bits", "builtin:floatBitsToInt"}, {"bits_float", "builtin:intBitsToFloat"},
+      {"float_bits", "builtin:floatBitsToInt"},
+      {"bits_float", "builtin:intBitsToFloat"},
       {"double_bits", "none: double precision, host only"},
       {"bits_double", "none: double precision, host only"},
       // march_core.h: the leaf search of never-missing tests.
-      {"search_leaf", "search_leaf"}, {"search_domain_edge", "search_domain_edge"},
+      {"search_leaf", "search_leaf"},
+      {"search_domain_edge", "search_domain_edge"},
       // range.h, twinned by glsl/range.glsl
-      {"r_point", "r_point"}, {"r_contains_zero", "r_contains_zero"}, {"next_up", "next_up"},
-      {"next_down", "next_down"}, {"step_down", "step_down"}, {"step_up", "step_up"},
-      {"add_down", "add_down"}, {"add_up", "add_up"}, {"mul_down", "mul_down"},
-      {"mul_up", "mul_up"}, {"div_down", "div_down"}, {"div_up", "div_up"},
-      {"sqrt_down", "sqrt_down"}, {"sqrt_up", "sqrt_up"}, {"min4", "min4"}, {"max4", "max4"},
-      {"r_nan", "r_nan"}, {"r_entire", "r_entire"}, {"r_add", "r_add"}, {"r_sub", "r_sub"},
-      {"r_neg", "r_neg"}, {"mul_bound_down", "mul_bound_down"}, {"mul_bound_up", "mul_bound_up"},
-      {"r_mul", "r_mul"}, {"r_div", "r_div"}, {"r_sqrt", "r_sqrt"}, {"r_abs", "r_abs"},
-      {"r_min", "r_min"}, {"r_max", "r_max"}, {"r_floor", "r_floor"}, {"sign_of", "sign_of"},
-      {"r_sign", "r_sign"}, {"libm_error", "libm_error"}, {"widen_libm", "widen_libm"},
-      {"r_exp", "r_exp"}, {"r_log", "r_log"}, {"r_pow", "r_pow"}, {"r_sin", "r_sin"},
-      {"r_cos", "r_cos"}, {"r_tan", "r_tan"}, {"r_asin", "r_asin"}, {"r_acos", "r_acos"},
-      {"r_atan", "r_atan"}, {"r_atan2", "r_atan2"}, {"r_segment", "r_segment"},
+      {"r_point", "r_point"},
+      {"r_contains_zero", "r_contains_zero"},
+      {"next_up", "next_up"},
+      {"next_down", "next_down"},
+      {"step_down", "step_down"},
+      {"step_up", "step_up"},
+      {"add_down", "add_down"},
+      {"add_up", "add_up"},
+      {"mul_down", "mul_down"},
+      {"mul_up", "mul_up"},
+      {"div_down", "div_down"},
+      {"div_up", "div_up"},
+      {"sqrt_down", "sqrt_down"},
+      {"sqrt_up", "sqrt_up"},
+      {"min4", "min4"},
+      {"max4", "max4"},
+      {"r_nan", "r_nan"},
+      {"r_entire", "r_entire"},
+      {"r_add", "r_add"},
+      {"r_sub", "r_sub"},
+      {"r_neg", "r_neg"},
+      {"mul_bound_down", "mul_bound_down"},
+      {"mul_bound_up", "mul_bound_up"},
+      {"r_mul", "r_mul"},
+      {"r_div", "r_div"},
+      {"r_sqrt", "r_sqrt"},
+      {"r_abs", "r_abs"},
+      {"r_min", "r_min"},
+      {"r_max", "r_max"},
+      {"r_floor", "r_floor"},
+      {"sign_of", "sign_of"},
+      {"r_sign", "r_sign"},
+      {"libm_error", "libm_error"},
+      {"widen_libm", "widen_libm"},
+      {"r_exp", "r_exp"},
+      {"r_log", "r_log"},
+      {"r_pow", "r_pow"},
+      {"r_sin", "r_sin"},
+      {"r_cos", "r_cos"},
+      {"r_tan", "r_tan"},
+      {"r_asin", "r_asin"},
+      {"r_acos", "r_acos"},
+      {"r_atan", "r_atan"},
+      {"r_atan2", "r_atan2"},
+      {"r_segment", "r_segment"},
       // affine.h, twinned by glsl/affine.glsl
-      {"rounding_unit", "rounding_unit"}, {"round_error", "round_error"}, {"a_point", "a_point"}, {"a_segment", "a_segment"}, {"a_range", "a_range"}, {"a_from_range", "a_from_range"}, {"a_contains_zero", "a_contains_zero"}, {"a_add", "a_add"}, {"a_neg", "a_neg"}, {"a_sub", "a_sub"}, {"a_mul", "a_mul"}, {"a_div", "a_div"}, {"a_sqrt", "a_sqrt"}, {"a_abs", "a_abs"}, {"a_floor", "a_floor"}, {"a_sign", "a_sign"}, {"a_exp", "a_exp"}, {"a_log", "a_log"}, {"a_sin", "a_sin"}, {"a_cos", "a_cos"}, {"a_tan", "a_tan"}, {"a_asin", "a_asin"}, {"a_acos", "a_acos"}, {"a_atan", "a_atan"}, {"a_atan2", "a_atan2"}, {"a_pow", "a_pow"}, {"a_min", "a_min"}, {"a_max", "a_max"},
+      {"rounding_unit", "rounding_unit"},
+      {"round_error", "round_error"},
+      {"a_point", "a_point"},
+      {"a_segment", "a_segment"},
+      {"a_range", "a_range"},
+      {"a_from_range", "a_from_range"},
+      {"a_contains_zero", "a_contains_zero"},
+      {"a_add", "a_add"},
+      {"a_neg", "a_neg"},
+      {"a_sub", "a_sub"},
+      {"a_mul", "a_mul"},
+      {"a_div", "a_div"},
+      {"a_sqrt", "a_sqrt"},
+      {"a_abs", "a_abs"},
+      {"a_floor", "a_floor"},
+      {"a_sign", "a_sign"},
+      {"a_exp", "a_exp"},
+      {"a_log", "a_log"},
+      {"a_sin", "a_sin"},
+      {"a_cos", "a_cos"},
+      {"a_tan", "a_tan"},
+      {"a_asin", "a_asin"},
+      {"a_acos", "a_acos"},
+      {"a_atan", "a_atan"},
+      {"a_atan2", "a_atan2"},
+      {"a_pow", "a_pow"},
+      {"a_min", "a_min"},
+      {"a_max", "a_max"},
   };
   return t;
 }
@@ -119,7 +224,8 @@ std::set<std::string> core_functions() {
   static const std::regex def(
       R"((?:ISOTRACE_HD|ISOTRACE_LIBM_FN) (?:static )?(?:inline )?(?:long long|[\w:<>&]+) (operator\S+?|\w+)\()");
   static const std::regex stamped(R"(\nISOTRACE_(?:CORE|LIBM)_FN1\((\w+),)");
-  for (const auto& entry : std::filesystem::directory_iterator(glsl_test::source_root() / "common/march")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(glsl_test::source_root() / "common/march")) {
     if (entry.path().extension() != ".h") continue;
     const std::string text = read_file(entry.path());
     for (std::sregex_iterator it(text.begin(), text.end(), def), end; it != end; ++it)
@@ -148,8 +254,8 @@ TEST(CoreTwins, EveryCoreFunctionHasItsGlslTwinAndEveryGlslFunctionIsATwin) {
   const std::set<std::string> core = core_functions();
   ASSERT_GE(core.size(), 30u) << "the core's functions were not found";
   for (const std::string& f : core)
-    EXPECT_TRUE(twin_table().count(f)) << "core function " << f
-                                       << " has no GLSL twin in the table: write one, add it";
+    EXPECT_TRUE(twin_table().count(f))
+        << "core function " << f << " has no GLSL twin in the table: write one, add it";
   std::set<std::string> twins = {"main"};  // the entry points
   for (const auto& [cpp, twin] : twin_table()) {
     EXPECT_TRUE(core.count(cpp)) << "the table names " << cpp << ", which the core no longer has";
@@ -179,8 +285,10 @@ TEST(CoreTwins, EveryMethodOfTheTablesHasItsRuleInTheCoreAndItsGlslTemplate) {
     EXPECT_FALSE(f.count("sample_at")) << name << ": samples come from sample_f*.glsl";
   }
   for (const std::string& name : refiner_names()) {
-    EXPECT_NE(refiners.find("struct RefinerRule<Refiner::" + name + ">"), std::string::npos) << name;
-    EXPECT_TRUE(template_functions(codegen::template_text("glsl/refine_" + name + ".glsl")).count("refine"))
+    EXPECT_NE(refiners.find("struct RefinerRule<Refiner::" + name + ">"), std::string::npos)
+        << name;
+    EXPECT_TRUE(
+        template_functions(codegen::template_text("glsl/refine_" + name + ".glsl")).count("refine"))
         << name;
   }
 }

@@ -59,10 +59,12 @@ inline void expect_driver_std140_offsets_are_the_hosts(
 inline size_t driver_std140_mismatches(codegen::Precision precision) {
   const Plan plan = plan_of("scenes/poster/torus.toml", 64, 36);
   const codegen::DataTypeRef block = torus_block(plan, precision);
-  glsl::GlProgram program(plan, glsl::Variant::compute,
-                          glsl::emit_shader(plan, glsl::Variant::compute, runtime_options(precision)));
+  glsl::GlProgram program(
+      plan, glsl::Variant::compute,
+      glsl::emit_shader(plan, glsl::Variant::compute, runtime_options(precision)));
   size_t mismatches = 0;
-  for (const codegen::LeafOffset& leaf : codegen::leaf_offsets(*block, codegen::LayoutRule::std140)) {
+  for (const codegen::LeafOffset& leaf :
+       codegen::leaf_offsets(*block, codegen::LayoutRule::std140)) {
     const GLint offset = program.uniform_offset(leaf.path.c_str());
     mismatches += offset >= 0 && size_t(offset) != leaf.offset;
   }

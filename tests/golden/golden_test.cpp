@@ -1,8 +1,8 @@
-// Golden-image regression: each poster scene and issue 18's two example scenes, rendered now, against the render stored in
-// tests/golden/ when it was last looked at and approved. The tolerances live beside the
-// goldens (tolerances.toml). On failure the heatmaps of the difference are written to
-// <build>/golden-failures/<scene>-<path>-{colour,depth,hitmask}.png with the render itself,
-// and the log names them.
+// Golden-image regression: each poster scene and issue 18's two example scenes, rendered now,
+// against the render stored in tests/golden/ when it was last looked at and approved. The
+// tolerances live beside the goldens (tolerances.toml). On failure the heatmaps of the difference
+// are written to <build>/golden-failures/<scene>-<path>-{colour,depth,hitmask}.png with the render
+// itself, and the log names them.
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -17,8 +17,8 @@
 #include "common/plan.h"
 #include "common/scene/scene_loader.h"
 #include "compare/harness/frame_diff.h"
-#include "compare/report/heatmap.h"
 #include "compare/paths/path_table.h"
+#include "compare/report/heatmap.h"
 #include "golden_cases.h"
 
 namespace isotrace::golden {

@@ -84,8 +84,8 @@ TEST(BlindSpots, ANanAtAStepEndIsSearchedAroundSoTheLayerBesideTheDomainYieldsIt
     for (IntervalTest test : {IntervalTest::sign, IntervalTest::taylor}) {
       for (Refiner refine : all_refiners()) {
         const Measured m = c.measure({test, refine, step, 0});
-        const std::string what = std::string(name_of(test)) + "+" +
-                                 std::string(name_of(refine)) + " step " + std::to_string(step);
+        const std::string what = std::string(name_of(test)) + "+" + std::string(name_of(refine)) +
+                                 " step " + std::to_string(step);
         EXPECT_LE(m.accuracy.missed_roots, roots / 200) << what;  // seen: 1 of 352
         EXPECT_EQ(m.accuracy.wrong_roots + m.accuracy.false_hits + m.accuracy.early_hits, 0u)
             << what;
@@ -123,8 +123,8 @@ TEST(BlindSpots, TheValidityVerdictIsTheSameAtEveryToleranceForEveryRefiner) {
           EXPECT_EQ(m.accuracy.invalid_shaded, 0u) << what << " tol " << tol;
           // Hits are on real roots at every tolerance, to that tolerance (or float's
           // resolution at t near 5, 5e-7, whichever is coarser).
-          EXPECT_EQ(m.accuracy.false_hits + m.accuracy.wrong_roots, base.accuracy.false_hits +
-                                                                        base.accuracy.wrong_roots)
+          EXPECT_EQ(m.accuracy.false_hits + m.accuracy.wrong_roots,
+                    base.accuracy.false_hits + base.accuracy.wrong_roots)
               << what << " tol " << tol;
           EXPECT_LE(m.accuracy.dt.p99, std::max(tol, 2e-6)) << what << " tol " << tol;
         }
@@ -145,7 +145,8 @@ TEST(BlindSpots, OnASmoothSurfaceNoRootIsJudgedInvalid) {
     int width, height;
   };
   for (const auto& [file, width, height] :
-       {Case{"scenes/hard/high-frequency.toml", 64, 36}, Case{"scenes/hard/high-frequency.toml", 128, 72},
+       {Case{"scenes/hard/high-frequency.toml", 64, 36},
+        Case{"scenes/hard/high-frequency.toml", 128, 72},
         Case{"scenes/poster/blobby.toml", 128, 72}, Case{"scenes/poster/torus.toml", 128, 72}}) {
     const HardCase c(file, width, height);
     for (IntervalTest test : {IntervalTest::sign, IntervalTest::taylor, IntervalTest::amp}) {

@@ -52,13 +52,15 @@ TEST(MultipleRoots, OnlyTheNeverMissingTestsFindATangentContactAndTheReferenceCa
         continue;
       }
       const double err = std::abs(double(m.frame.z[k]) - t);
-      if (err > 1e-3) ++back;  // the leaf search at the front gave up; the back was found
-      else dt.push_back(err);
+      if (err > 1e-3)
+        ++back;  // the leaf search at the front gave up; the back was found
+      else
+        dt.push_back(err);
     }
-    std::printf("  tangent-contact %s: %zu hits of %zu rays on the sphere, %zu off it, %zu on "
-                "its back; |dt| p50 %.3g p99 %.3g on the front\n",
-                name.c_str(), hits, on_sphere, off_sphere, back, percentile(dt, 0.5),
-                percentile(dt, 0.99));
+    std::printf(
+        "  tangent-contact %s: %zu hits of %zu rays on the sphere, %zu off it, %zu on "
+        "its back; |dt| p50 %.3g p99 %.3g on the front\n",
+        name.c_str(), hits, on_sphere, off_sphere, back, percentile(dt, 0.5), percentile(dt, 0.99));
     EXPECT_EQ(off_sphere, 0u) << name;
     if (traits_of(test).never_misses) {
       // Seen: 1528 of 1576 (interval, affine, descartes alike), 159 of them on the back where
@@ -94,7 +96,8 @@ TEST(MultipleRoots, ACloseClusterOfRootsHidesFromTheSignTestAndTheFirstRootNeeds
     EXPECT_EQ(fine.accuracy.missed_roots, 0u) << name_of(test);
     EXPECT_GT(fine.accuracy.wrong_roots, roots / 10) << name_of(test);
   }
-  for (IntervalTest test : {IntervalTest::interval, IntervalTest::affine, IntervalTest::descartes}) {
+  for (IntervalTest test :
+       {IntervalTest::interval, IntervalTest::affine, IntervalTest::descartes}) {
     // Never missed, but at six levels the first leaf that changes sign may hold three roots,
     // and its bracket's refinement may end on the third (seen: 473 of 3393, at most one leaf,
     // 0.0047, behind); at ten levels every leaf holds at most one root.

@@ -125,12 +125,12 @@ TEST(HardCase, DoublePrecisionOnTheCpuPathReachesTheToleranceEvenInTheScenesFram
   EXPECT_EQ(r.frame.metadata.at("march.frame"), "global");
   reference::ReferenceOptions ro;
   ro.threads = 2;
-  const AccuracyReport a = measure_accuracy(r.frame, far.reference(),
-                                            accuracy_options_for(far.plan()),
-                                            reference_probe(far.plan(), ro));
-  std::printf("  far-object in double, global frame: |dt| median %.3g p99 %.3g, %zu wrong+early, "
-              "%zu missed+false\n",
-              a.dt.median, a.dt.p99, a.wrong_roots + a.early_hits, a.missed_roots + a.false_hits);
+  const AccuracyReport a = measure_accuracy(
+      r.frame, far.reference(), accuracy_options_for(far.plan()), reference_probe(far.plan(), ro));
+  std::printf(
+      "  far-object in double, global frame: |dt| median %.3g p99 %.3g, %zu wrong+early, "
+      "%zu missed+false\n",
+      a.dt.median, a.dt.p99, a.wrong_roots + a.early_hits, a.missed_roots + a.false_hits);
   EXPECT_LE(a.dt.p99, far.scene().march.tolerance);
   EXPECT_EQ(a.wrong_roots + a.early_hits + a.missed_roots + a.false_hits, 0u);
   // And in float, the same frame is a hundred tolerances off (the test above).

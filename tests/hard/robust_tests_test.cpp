@@ -28,7 +28,8 @@ std::uint64_t uncertain_leaves(const Frame& f) {
 class NeverMissing : public ::testing::TestWithParam<std::filesystem::path> {};
 
 TEST_P(NeverMissing, IntervalAffineAndDescartesMissNoRootTheReferenceCertifies) {
-  const std::string file = std::filesystem::relative(GetParam(), test_support::source_root()).string();
+  const std::string file =
+      std::filesystem::relative(GetParam(), test_support::source_root()).string();
   // The heavy scenes at 48x27 (test_support::is_heavy_scene): the promise holds at any size.
   const bool heavy = test_support::is_heavy_scene(GetParam());
   const HardCase c(file, heavy ? 48 : 160, heavy ? 27 : 90);
@@ -48,9 +49,9 @@ TEST_P(NeverMissing, IntervalAffineAndDescartesMissNoRootTheReferenceCertifies) 
       // leaf; seen: 4 of 14400 pixels). Counted here, not excused elsewhere.
       const size_t allowed = GetParam().stem() == "nan-domain" ? 4 : 0;
       EXPECT_LE(missed, allowed) << file << " " << name_of(t) << "+" << name_of(r) << ": "
-                            << c.uncertain() << " pixels uncertain in the reference, "
-                            << uncertain_leaves(m.frame) << " uncertain leaves searched, "
-                            << rejected << " roots found and judged invalid";
+                                 << c.uncertain() << " pixels uncertain in the reference, "
+                                 << uncertain_leaves(m.frame) << " uncertain leaves searched, "
+                                 << rejected << " roots found and judged invalid";
       EXPECT_EQ(m.accuracy.invalid_shaded, 0u) << file << " " << name_of(t);
       // In the scene's frame float's f was noise near the roots at x = 1e4 and the check
       // rejected them; in the surface's own frame (docs/design.md "Local frames") none is.
@@ -136,8 +137,8 @@ TEST(SegmentTracing, WithoutAStatedBoundTheLocalBoundFindsTheRipples) {
 // --- Descartes' rule ---
 
 TEST(RayPolynomial, CoefficientsReproduceFAlongTheRay) {
-  const expr::SurfaceCode torus = expr::compile_surface(
-      "(x^2 + y^2 + z^2 + R^2 - r^2)^2 - 4*R^2*(x^2 + y^2)", {"R", "r"});
+  const expr::SurfaceCode torus =
+      expr::compile_surface("(x^2 + y^2 + z^2 + R^2 - r^2)^2 - 4*R^2*(x^2 + y^2)", {"R", "r"});
   ASSERT_EQ(torus.ray_degree, 4);
   expr::Evaluator<double> f(torus.f), poly(torus.ray_poly);
   const double params[2] = {1.0, 0.4};
@@ -172,7 +173,7 @@ TEST(DescartesRule, CountsSignVariationsOfTheBernsteinCoefficients) {
   p.t0 = 0;
   EXPECT_FALSE(core::descartes_may_have_root(p, 0.0, 0.5));
   EXPECT_TRUE(core::descartes_may_have_root(p, 0.5, 1.5));
-  EXPECT_TRUE(core::descartes_may_have_root(p, 0.0, 3.0));  // two roots, both ends positive
+  EXPECT_TRUE(core::descartes_may_have_root(p, 0.0, 3.0));   // two roots, both ends positive
   EXPECT_FALSE(core::descartes_may_have_root(p, 1.2, 1.8));  // p < 0 throughout
   EXPECT_FALSE(core::descartes_may_have_root(p, 2.5, 3.0));
   core::RayPoly<double> square{};  // (t - 1)^2: a double root, no sign change

@@ -20,8 +20,8 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 
 Frame full_frame() {
   Frame f(2, 2);
-  const float colour[16] = {0.0f, 0.25f, 0.5f, 1.0f,  1.5f, -0.5f, 0.999f, 1.0f,
-                            0.1f, 0.2f,  0.3f, 1.0f,  0.0f, 0.0f,  0.0f,   1.0f};
+  const float colour[16] = {0.0f, 0.25f, 0.5f, 1.0f, 1.5f, -0.5f, 0.999f, 1.0f,
+                            0.1f, 0.2f,  0.3f, 1.0f, 0.0f, 0.0f,  0.0f,   1.0f};
   f.rgba.assign(colour, colour + 16);
   f.z = {1.0f, 2.0f, 3.0f, kInf};
   f.steps = {4, 5, 6, 7};
@@ -58,8 +58,8 @@ TEST(ChannelSetFrames, AFullFrameCutToEachSetKeepsThatSetAlone) {
   keep_channel_set(display, ChannelSet::display);
   EXPECT_EQ(channel_set_of(display), ChannelSet::display);
   EXPECT_TRUE(display.z.empty() && display.steps.empty() && display.nx.empty());
-  EXPECT_EQ(display.rgba[4], 1.0f);    // 1.5 clamped
-  EXPECT_EQ(display.rgba[5], 0.0f);    // -0.5 clamped
+  EXPECT_EQ(display.rgba[4], 1.0f);  // 1.5 clamped
+  EXPECT_EQ(display.rgba[5], 0.0f);  // -0.5 clamped
   EXPECT_EQ(display.rgba[2], 128 / 255.0f);
   EXPECT_EQ(display.metadata.at("channels"), "display");
 

@@ -30,7 +30,10 @@ struct GrazingRay {
   template <class R>
   core::Hit<R> trace(const Plan& plan, unsigned& evals) const {
     const CpuTracer<R> tracer(plan);
-    const core::Ray<R> ray{{R(miss), R(0), R(-distance)}, {R(0), R(0), R(1)}, {}, R(0)};  // no lateral: placed by its origin
+    const core::Ray<R> ray{{R(miss), R(0), R(-distance)},
+                           {R(0), R(0), R(1)},
+                           {},
+                           R(0)};  // no lateral: placed by its origin
     return tracer.trace_ray(ray, core::infinity<R>(), evals);
   }
 };

@@ -156,8 +156,9 @@ TEST(Refiners, EveryRefinerStopsAtTheIterationCap) {
 TEST(Refiners, EveryRefinerKeepsTheSignChangeAndShrinksOntoAPole) {
   // 1/x across 0: every refiner closes on the pole and |f| at the ends grows (what the validity
   // check reads), while the bracket still changes sign.
-  const KnownRoot pole{"1/x", [](double x) { return 1.0 / x; },
-                       [](double x) { return -1.0 / (x * x); }, -0.3, 0.7, 0.0};
+  const KnownRoot pole{
+      "1/x", [](double x) { return 1.0 / x; }, [](double x) { return -1.0 / (x * x); }, -0.3, 0.7,
+      0.0};
   for (const std::string& name : refiner_names()) {
     const Outcome r = refine(*parse_refiner(name), pole, 1e-6, 200);
     EXPECT_LE(r.refined.bracket.hi - r.refined.bracket.lo, 1e-6) << name;

@@ -89,9 +89,9 @@ TEST(SampleCount, ASignTestRayThatMissesTakesSamplesOnlyAndOneThatHitsAlsoRefine
 // are not samples) and the refiner that reads the slope: the counting frame is the plain one
 // but for the steps, and the samples are a proper part of the evaluations.
 TEST(SampleCount, EveryTestAndRefinerCountsItsSamplesApartAndMarchesTheSame) {
-  for (IntervalTest test : {IntervalTest::sign, IntervalTest::taylor, IntervalTest::interval,
-                            IntervalTest::affine, IntervalTest::lipschitz, IntervalTest::amp,
-                            IntervalTest::descartes}) {
+  for (IntervalTest test :
+       {IntervalTest::sign, IntervalTest::taylor, IntervalTest::interval, IntervalTest::affine,
+        IntervalTest::lipschitz, IntervalTest::amp, IntervalTest::descartes}) {
     SCOPED_TRACE(std::string(name_of(test)));
     const Totals t = compare(plan_of("poster/torus", test, Refiner::ridders));
     EXPECT_GT(t.hits, 0u);

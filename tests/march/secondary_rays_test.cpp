@@ -48,7 +48,8 @@ TEST(SamplePattern, EveryRowAndColumnOfTheSubGridHoldsOneSampleAndTwoByTwoIsTheR
   // n = 2: offsets from the centre (-3/8, +1/8), (-1/8, -3/8), (1/8, 3/8), (3/8, -1/8) in x
   // right and y down, read back from the rays of a camera whose pixel is the unit square.
   core::CameraData<double> cam{{0, 0, 0}, {0, 0, -1}, {1, 0, 0}, {0, 1, 0}, 0.5};
-  const double expected[4][2] = {{-0.375, 0.125}, {-0.125, -0.375}, {0.125, 0.375}, {0.375, -0.125}};
+  const double expected[4][2] = {
+      {-0.375, 0.125}, {-0.125, -0.375}, {0.125, 0.375}, {0.375, -0.125}};
   for (int s = 0; s < 4; ++s) {
     const core::Ray<double> ray = core::sample_ray(cam, 1, 1, 0, 0, s, 2);
     // Pixel (0, 0) of a 1x1 image with tan(fov/2) = 0.5 spans [-0.5, 0.5] in both directions.
@@ -85,10 +86,11 @@ TEST(ExtraRays, OneSampleAndNoBounceIsRenderPixelToTheBit) {
   for (int j = 0; j < sc.height; ++j)
     for (int i = 0; i < sc.width; ++i) {
       const auto a = core::render_pixel<IntervalTest::taylor, Refiner::ridders>(sc, s, i, j);
-      const auto b = core::render_pixel_rays<IntervalTest::taylor, Refiner::ridders>(sc, xr, s, i, j);
-      differ += !(a.rgba[0] == b.rgba[0] && a.rgba[1] == b.rgba[1] && a.rgba[2] == b.rgba[2] &&
-                  a.t == b.t && a.evals == b.evals && a.invalid == b.invalid &&
-                  a.splits == b.splits);
+      const auto b =
+          core::render_pixel_rays<IntervalTest::taylor, Refiner::ridders>(sc, xr, s, i, j);
+      differ +=
+          !(a.rgba[0] == b.rgba[0] && a.rgba[1] == b.rgba[1] && a.rgba[2] == b.rgba[2] &&
+            a.t == b.t && a.evals == b.evals && a.invalid == b.invalid && a.splits == b.splits);
     }
   EXPECT_EQ(differ, 0u);
 }
@@ -107,14 +109,16 @@ TEST(ExtraRays, SamplesKeepTheCentresDepthAndNormalAndAddUpTheEvaluations) {
     double evals_one = 0, evals_many = 0;
     for (size_t k = 0; k < one.pixel_count(); ++k) {
       depth_differ += !(one.z[k] == many.z[k] || (std::isinf(one.z[k]) && std::isinf(many.z[k])));
-      normal_differ += !(one.nx[k] == many.nx[k] && one.ny[k] == many.ny[k] && one.nz[k] == many.nz[k]);
+      normal_differ +=
+          !(one.nx[k] == many.nx[k] && one.ny[k] == many.ny[k] && one.nz[k] == many.nz[k]);
       colour_differ += one.rgba[4 * k] != many.rgba[4 * k];
       evals_one += one.steps[k];
       evals_many += many.steps[k];
     }
-    std::printf("mirror-torus 80x45, %d samples: colour differs on %zu of %zu pixels, "
-                "evaluations %.0f against %.0f with one\n",
-                samples, colour_differ, one.pixel_count(), evals_many, evals_one);
+    std::printf(
+        "mirror-torus 80x45, %d samples: colour differs on %zu of %zu pixels, "
+        "evaluations %.0f against %.0f with one\n",
+        samples, colour_differ, one.pixel_count(), evals_many, evals_one);
     EXPECT_EQ(depth_differ, 0u) << samples;
     EXPECT_EQ(normal_differ, 0u) << samples;
     EXPECT_GT(colour_differ, one.pixel_count() / 10) << samples << ": the edges are smoothed";
@@ -182,7 +186,8 @@ MirrorDiff grazing_mirror_against_closed_form(double bias) {
     if (!(a.hit(k) && b.hit(k) && a.z[k] < 6.0f)) continue;  // the mirror, not the walls
     ++d.hits;
     double apart = 0;
-    for (int c = 0; c < 3; ++c) apart = std::max(apart, double(std::abs(a.rgba[4 * k + c] - b.rgba[4 * k + c])));
+    for (int c = 0; c < 3; ++c)
+      apart = std::max(apart, double(std::abs(a.rgba[4 * k + c] - b.rgba[4 * k + c])));
     d.colour_apart += apart > 0.05;
   }
   return d;
@@ -191,9 +196,10 @@ MirrorDiff grazing_mirror_against_closed_form(double bias) {
 TEST(GrazingMirror, ReflectedRaysLeaveTheMarchedMirrorAsTheyLeaveTheClosedFormOne) {
   const MirrorDiff ok = grazing_mirror_against_closed_form(1e-3);
   const MirrorDiff acne = grazing_mirror_against_closed_form(1e-9);
-  std::printf("grazing-mirror 160x90: %zu mirror pixels; colour apart (> 0.05) from the closed "
-              "form on %zu with bias 1e-3, on %zu with bias 1e-9\n",
-              ok.hits, ok.colour_apart, acne.colour_apart);
+  std::printf(
+      "grazing-mirror 160x90: %zu mirror pixels; colour apart (> 0.05) from the closed "
+      "form on %zu with bias 1e-3, on %zu with bias 1e-9\n",
+      ok.hits, ok.colour_apart, acne.colour_apart);
   ASSERT_GT(ok.hits, 2000u);
   EXPECT_LE(ok.colour_apart, ok.hits / 200);
   EXPECT_GT(acne.colour_apart, 20 * std::max<size_t>(ok.colour_apart, 1))
@@ -210,7 +216,8 @@ TEST(GrazingMirror, SecondaryRaysAreCountedInTheEvaluations) {
     with += mirror.steps[k];
     without += matte.steps[k];
   }
-  std::printf("grazing-mirror 96x54: %.0f evaluations with the mirror, %.0f without\n", with, without);
+  std::printf("grazing-mirror 96x54: %.0f evaluations with the mirror, %.0f without\n", with,
+              without);
   EXPECT_GT(with, without);
 }
 

@@ -10,11 +10,11 @@
 #include "common/cpu/cpu_render.h"
 #include "common/reference/reference_render.h"
 #include "common/scene/scene_loader.h"
+#include "compare/cli/commands.h"
 #include "compare/harness/accuracy.h"
 #include "compare/harness/accuracy_figures.h"
 #include "compare/harness/bench_matrix.h"
 #include "compare/report/bench_output.h"
-#include "compare/cli/commands.h"
 #include "compare/report/compare_report.h"
 #include "compare/report/poster_table.h"
 #include "tests/compare/fake_paths.h"
@@ -145,10 +145,13 @@ TEST(BenchCommand, ErrorColumnsAreOnByDefaultAndOffWithNoAccuracy) {
     args.output = scratch.file(accuracy ? "with" : "without");
     std::ostringstream out;
     ASSERT_EQ(run_bench(args, out, nullptr), 0);
-    const nlohmann::json j = nlohmann::json::parse(test_support::read_text_file(args.output + ".json"));
+    const nlohmann::json j =
+        nlohmann::json::parse(test_support::read_text_file(args.output + ".json"));
     const auto& acc = j.at("rows").at(0).at("accuracy");
     EXPECT_EQ(acc.contains("missed_roots"), accuracy);
-    EXPECT_EQ(test_support::read_text_file(args.output + ".csv").find("acc.dt.p99") != std::string::npos, accuracy);
+    EXPECT_EQ(
+        test_support::read_text_file(args.output + ".csv").find("acc.dt.p99") != std::string::npos,
+        accuracy);
   }
 }
 
@@ -188,7 +191,8 @@ TEST(CompareAccuracy, ReportAndSummaryGiveEveryPathsErrorsAgainstTheReference) {
   EXPECT_NE(md.find("## Accuracy against the reference"), std::string::npos);
   EXPECT_NE(md.find("| missed roots"), std::string::npos);
   EXPECT_NE(md.find("| invalid shaded"), std::string::npos);
-  const nlohmann::json j = nlohmann::json::parse(test_support::read_text_file(scratch.file("report/report.json")));
+  const nlohmann::json j =
+      nlohmann::json::parse(test_support::read_text_file(scratch.file("report/report.json")));
   bool found = false;
   for (const auto& p : j.at("paths"))
     found |= p.at("accuracy").contains("dt.median") && p.at("accuracy").contains("uncertain");

@@ -87,7 +87,7 @@ TEST(Pareto, FrontOfConstructedPointsKeepsExactlyTheUndominated) {
   std::vector<ParetoSeries> series = {
       {"cpu", "float", "sign", "bisection", {point(1, 10), point(2, 5), point(3, 5)}},
       {"cpu", "float", "taylor", "ridders", {point(4, 0), point(2, 6), point(1, 10)}},
-      {"gpu", "float", "sign", "ridders", {point(9, 9)}},  // another path: its own front
+      {"gpu", "float", "sign", "ridders", {point(9, 9)}},   // another path: its own front
       {"cpu", "double", "sign", "ridders", {point(9, 9)}},  // another scalar: its own front
   };
   mark_pareto_front(series);
@@ -164,7 +164,8 @@ TEST(Pareto, CommandWritesTheFigureAndItsTables) {
   const std::string csv = test_support::read_text_file(args.output + "/pareto.csv");
   EXPECT_EQ(count_of(csv, "\n"), 1u + 4u) << csv;
   EXPECT_NE(csv.find("missed_roots,false_hits,wrong_roots"), std::string::npos);
-  const nlohmann::json j = nlohmann::json::parse(test_support::read_text_file(args.output + "/pareto.json"));
+  const nlohmann::json j =
+      nlohmann::json::parse(test_support::read_text_file(args.output + "/pareto.json"));
   EXPECT_EQ(j.at("metric").at("name"), "wrong_pixels");
   ASSERT_EQ(j.at("series").size(), 2u);
   EXPECT_EQ(j.at("series").at(0).at("points").size(), 2u);

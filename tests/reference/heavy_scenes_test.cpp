@@ -36,10 +36,11 @@ TEST_P(HeavyScene, ChecksCleanAndRefusesDescartesByItsDegree) {
 TEST_P(HeavyScene, CpuPathMeetsTheReferenceWithinThePostersLimits) {
   const Plan plan = heavy_plan(GetParam(), 64, 36);
   const AccuracyReport r = test_support::cpu_against_reference(plan);
-  std::printf("%s 64x36: %zu correct, %zu missed, %zu false, %zu early, %zu wrong, %zu uncertain; "
-              "|dt| median %.3g p99 %.3g\n",
-              GetParam(), r.correct_hits, r.missed_roots, r.false_hits, r.early_hits,
-              r.wrong_roots, r.uncertain, r.dt.median, r.dt.p99);
+  std::printf(
+      "%s 64x36: %zu correct, %zu missed, %zu false, %zu early, %zu wrong, %zu uncertain; "
+      "|dt| median %.3g p99 %.3g\n",
+      GetParam(), r.correct_hits, r.missed_roots, r.false_hits, r.early_hits, r.wrong_roots,
+      r.uncertain, r.dt.median, r.dt.p99);
   EXPECT_GT(r.correct_hits, r.compared / 10) << "the surface fills the picture";
   EXPECT_EQ(r.invalid_shaded, 0u);
   EXPECT_LE(r.missed_roots + r.false_hits + r.wrong_roots + r.early_hits, r.compared / 1000);

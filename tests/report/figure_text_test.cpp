@@ -34,10 +34,11 @@ TEST(FigureText, TimeCdfKeepsEveryLabelOnTheCanvasForAnyNumberOfPathsAndNameLeng
                           i == 1 ? "llvmpipe runs the fragment work at the flush, after the GL "
                                    "timer query ends, so the GPU time does not bracket the frame"
                                  : ""});
-      const std::string svg =
-          svg_time_cdf("torus 1280x720: GPU time per frame", series, "GPU time per frame (ms)", "ms");
+      const std::string svg = svg_time_cdf("torus 1280x720: GPU time per frame", series,
+                                           "GPU time per frame (ms)", "ms");
       EXPECT_EQ(testing::xml_problem(svg), "");
-      EXPECT_EQ(testing::clipped_text(svg), "") << n << " paths, device " << device.size() << " chars";
+      EXPECT_EQ(testing::clipped_text(svg), "")
+          << n << " paths, device " << device.size() << " chars";
       for (const TimeSeries& s : series)
         EXPECT_NE(svg.find(">" + s.name + ": "), std::string::npos) << s.name;
     }
@@ -45,10 +46,10 @@ TEST(FigureText, TimeCdfKeepsEveryLabelOnTheCanvasForAnyNumberOfPathsAndNameLeng
 
 TEST(FigureText, TimeCdfOfDegenerateSamplesStillDrawsInsideItsCanvas) {
   const std::vector<std::vector<TimeSeries>> cases = {
-      {{"cpu", "host", {5.0}, ""}},                       // one frame
-      {{"cpu", "host", {2.0, 2.0, 2.0}, ""}},             // all equal
-      {{"cpu", "host", {}, ""}},                          // none
-      {{"glsl", "llvmpipe", {1.0}, "not bracketed"}},     // only an n/a path
+      {{"cpu", "host", {5.0}, ""}},                        // one frame
+      {{"cpu", "host", {2.0, 2.0, 2.0}, ""}},              // all equal
+      {{"cpu", "host", {}, ""}},                           // none
+      {{"glsl", "llvmpipe", {1.0}, "not bracketed"}},      // only an n/a path
       {{"cpu", "host", {12345.0, 23456.0, 99999.0}, ""}},  // wide tick labels
   };
   for (const auto& series : cases) {

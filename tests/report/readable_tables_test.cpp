@@ -30,11 +30,11 @@ TEST(ReadableTables, ReportMarkdownHoldsNoInternalKeyAndReportJsonKeepsThemAll) 
   std::ostringstream out;
   ASSERT_EQ(run_compare(args, out), 0);
   const std::string md = test_support::read_text_file(fs::path(args.output) / "report.md");
-  for (const char* key : {"dt.n", "dt.median", "reference.ms", "reference.uncertain",
-                          "threshold.absolute", "threshold.relative", "correct_hits",
-                          "reference_roots", "path_hits", "invalid_roots", "march.step",
-                          "march.test", "image.width", "camera.eye", "gl_workgroup", "cuda_math",
-                          "params.R", "surface[0]", "march.frame"})
+  for (const char* key :
+       {"dt.n", "dt.median", "reference.ms", "reference.uncertain", "threshold.absolute",
+        "threshold.relative", "correct_hits", "reference_roots", "path_hits", "invalid_roots",
+        "march.step", "march.test", "image.width", "camera.eye", "gl_workgroup", "cuda_math",
+        "params.R", "surface[0]", "march.frame"})
     EXPECT_EQ(md.find(key), std::string::npos) << key << " in report.md";
   EXPECT_NE(md.find("| correct hits |"), std::string::npos);
   EXPECT_NE(md.find("| marching step (--step) |"), std::string::npos);

@@ -43,8 +43,8 @@ inline SvgCanvas measure_svg(const std::string& svg) {
   if (std::regex_search(svg, m, std::regex(R"(viewBox="0 0 ([0-9.e+]+) ([0-9.e+]+)\")")))
     c.width = std::stod(m[1]), c.height = std::stod(m[2]);
   const std::regex text_re(R"(<text([^>]*)>([^<]*)</text>)");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text_re); it != std::sregex_iterator();
-       ++it) {
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text_re);
+       it != std::sregex_iterator(); ++it) {
     const std::string tag = (*it)[1], body = unescape_xml((*it)[2]);
     const double size = attribute(tag, "font-size", 16);
     const double w = text_width(body, size);
@@ -52,7 +52,8 @@ inline SvgCanvas measure_svg(const std::string& svg) {
     if (std::regex_search(tag, m, std::regex(R"(text-anchor="(\w+)\")"))) anchor = m[1];
     const double shift = anchor == "middle" ? w / 2 : anchor == "end" ? w : 0;
     TextBox b{body, 0, 0, 0, 0};
-    if (std::regex_search(tag, m, std::regex(R"(translate\(([-0-9.e+]+),([-0-9.e+]+)\) rotate\(-90\))"))) {
+    if (std::regex_search(tag, m,
+                          std::regex(R"(translate\(([-0-9.e+]+),([-0-9.e+]+)\) rotate\(-90\))"))) {
       // Rotated a quarter turn anticlockwise: the line runs upwards from (X, Y).
       const double x = std::stod(m[1]), y = std::stod(m[2]);
       b.x0 = x - text_ascent(size), b.x1 = x + text_descent(size);

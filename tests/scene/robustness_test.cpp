@@ -31,7 +31,8 @@ const char* kPosterScenes[] = {"torus.toml", "blobby.toml", "three-spheres.toml"
 
 TEST(SceneLoaderRobustness, EveryTruncationOfAPosterSceneLoadsOrFailsWithAnError) {
   for (const char* name : kPosterScenes) {
-    const std::string text = test_support::read_text_file(std::string(ISOTRACE_SOURCE_DIR) + "/scenes/poster/" + name);
+    const std::string text =
+        test_support::read_text_file(std::string(ISOTRACE_SOURCE_DIR) + "/scenes/poster/" + name);
     ASSERT_GT(text.size(), 100u) << name;
     int failed = 0;
     for (size_t n = 0; n < text.size(); ++n) failed += load_or_error(text.substr(0, n));
@@ -44,7 +45,8 @@ TEST(SceneLoaderRobustness, SingleByteCorruptionsLoadOrFailWithAnError) {
   std::mt19937 random(12345);
   const std::string alphabet = "[]{}=\",.'#\n 0123456789-+eEabcfxyz_";
   for (const char* name : kPosterScenes) {
-    const std::string text = test_support::read_text_file(std::string(ISOTRACE_SOURCE_DIR) + "/scenes/poster/" + name);
+    const std::string text =
+        test_support::read_text_file(std::string(ISOTRACE_SOURCE_DIR) + "/scenes/poster/" + name);
     int failed = 0;
     for (int trial = 0; trial < 1000; ++trial) {
       std::string mutant = text;

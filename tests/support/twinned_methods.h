@@ -11,8 +11,8 @@
 namespace isotrace::test_support {
 
 inline bool twinned_pair(IntervalTest test, Refiner refine) {
-  return refine == Refiner::bisection || refine == Refiner::ridders ||
-         test == IntervalTest::sign || test == IntervalTest::taylor;
+  return refine == Refiner::bisection || refine == Refiner::ridders || test == IntervalTest::sign ||
+         test == IntervalTest::taylor;
 }
 
 }  // namespace isotrace::test_support

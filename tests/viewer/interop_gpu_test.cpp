@@ -8,13 +8,13 @@
 #include <memory>
 
 #include "common/scene/scene_loader.h"
-#include "tests/support/scene_files.h"
 #include "compare/harness/frame_diff.h"
 #include "compare/paths/path_table.h"
 #include "compare/viewer/cuda_interop_source.h"
 #include "compare/viewer/view_source.h"
 #include "shader_path/gl_check.h"
 #include "shader_path/gl_context.h"
+#include "tests/support/scene_files.h"
 
 #ifdef ISOTRACE_HAVE_CUDA
 #include "cuda_path/cuda_path.h"

@@ -62,10 +62,9 @@ ViewerRun run_viewer(const std::string& scene, const std::string& flags, const s
   const fs::path png = dir / "view.png", log = dir / "log.txt";
   fs::remove(png);
   const std::string command =
-      launcher + "'" ISOTRACE_BINARY "' view '" +
-      std::string(ISOTRACE_SOURCE_DIR) + "/" + scene + "' --window " + std::to_string(kWidth) +
-      "x" + std::to_string(kHeight) + " " + flags + " --screenshot '" + png.string() +
-      "' --frames 4 > '" + log.string() + "' 2>&1";
+      launcher + "'" ISOTRACE_BINARY "' view '" + std::string(ISOTRACE_SOURCE_DIR) + "/" + scene +
+      "' --window " + std::to_string(kWidth) + "x" + std::to_string(kHeight) + " " + flags +
+      " --screenshot '" + png.string() + "' --frames 4 > '" + log.string() + "' 2>&1";
   const int status = std::system(command.c_str());
   ViewerRun run;
   run.log = test_support::read_text_file(log);
@@ -272,9 +271,9 @@ TEST(ViewerScreenshot, ASideThatCannotRenderFailsTheRunAndWritesNoScreenshot) {
   ASSERT_GT(max_texture, 0);
   const fs::path png = fs::temp_directory_path() / "isotrace-viewer-test-too-tall.png";
   fs::remove(png);
-  const CommandRun run = run_view_command("--offscreen --window 400x" +
-                                          std::to_string(max_texture + 200) + " --screenshot '" +
-                                          png.string() + "' --frames 1");
+  const CommandRun run =
+      run_view_command("--offscreen --window 400x" + std::to_string(max_texture + 200) +
+                       " --screenshot '" + png.string() + "' --frames 1");
   EXPECT_TRUE(run.failed) << run.text;
   EXPECT_NE(run.text.find("exceeds this GL's texture size limit"), std::string::npos) << run.text;
   EXPECT_NE(run.text.find("screenshot not written"), std::string::npos) << run.text;

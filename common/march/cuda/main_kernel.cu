@@ -29,9 +29,9 @@ static_assert(sizeof(FrameBuffers) == 72, "host and device disagree on FrameBuff
 // further: fewer registers, more warps to hide latency, perhaps spills (docs/design.md
 // "Occupancy").
 #ifdef ISOTRACE_MIN_BLOCKS
-#define ISOTRACE_KERNEL_BOUNDS __launch_bounds__(kBlockWidth * kBlockHeight, ISOTRACE_MIN_BLOCKS)
+#define ISOTRACE_KERNEL_BOUNDS __launch_bounds__(kBlockWidth* kBlockHeight, ISOTRACE_MIN_BLOCKS)
 #else
-#define ISOTRACE_KERNEL_BOUNDS __launch_bounds__(kBlockWidth * kBlockHeight)
+#define ISOTRACE_KERNEL_BOUNDS __launch_bounds__(kBlockWidth* kBlockHeight)
 #endif
 extern "C" __global__ void ISOTRACE_KERNEL_BOUNDS isotrace_render(FrameBuffers out) {
   const int i = int(blockIdx.x * blockDim.x + threadIdx.x);
@@ -44,8 +44,8 @@ extern "C" __global__ void ISOTRACE_KERNEL_BOUNDS isotrace_render(FrameBuffers o
   // @splice-end pixel_rays
   const unsigned idx = unsigned(j) * unsigned(sc.width) + unsigned(i);
   // @splice-begin frame_writes
-  out.rgba[idx] = make_float4(float(px.rgba[0]), float(px.rgba[1]), float(px.rgba[2]),
-                              float(px.rgba[3]));
+  out.rgba[idx] =
+      make_float4(float(px.rgba[0]), float(px.rgba[1]), float(px.rgba[2]), float(px.rgba[3]));
   out.z[idx] = float(px.t);
   out.nx[idx] = float(px.normal.x);
   out.ny[idx] = float(px.normal.y);
