@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "common/expr/ray_polynomial.h"
+#include "common/expr/text.h"
 #include "common/image/image_limits.h"
 #include "common/march/method_names.h"
 #include "common/scene/scene_sections.h"
@@ -25,7 +26,7 @@ std::string joined(const std::vector<std::string>& names) {
 }
 
 std::string vec3(const Vec3d& v) {
-  return "[" + number(v[0]) + ", " + number(v[1]) + ", " + number(v[2]) + "]";
+  return expr::cat({"[", number(v[0]), ", ", number(v[1]), ", ", number(v[2]), "]"});
 }
 
 // 0 means "keep the scene's"; anything else must be usable. NaN in particular compares false

@@ -41,7 +41,7 @@ std::string extension_operand(const expr::Program& p, int i, const Dialect& d,
       return point(e, substitute(d.param, "field", param_field(params[in.index])));
     }
     default:
-      return "v" + std::to_string(i);
+      return expr::cat({"v", std::to_string(i)});
   }
 }
 

@@ -13,6 +13,7 @@
 #include "common/codegen/program_data.h"
 #include "common/codegen/templates.h"
 #include "common/error.h"
+#include "common/expr/text.h"
 #include "common/march/method_names.h"
 #include "common/path_ids.h"
 
@@ -445,7 +446,8 @@ class Printer {
                 emit_extension_function(expr::slope_program(sf.surface->code), d_,
                                         "f_slope_range_" + n, p_.param_names, Extension::range);
       if (p_.core.ray_poly)
-        code += "\n" + emit_ray_poly_function(sf.surface->code, sf.index, d_, p_.param_names);
+        code.append("\n").append(
+            emit_ray_poly_function(sf.surface->code, sf.index, d_, p_.param_names));
       out_.append("\n" + code, "surface " + s.name, sf.index);
     }
   }
@@ -581,7 +583,7 @@ class Printer {
     std::vector<Splice> splices;
     if (!p_.core.extra_rays) return splices;
     for (const std::string& name : d_.extra_rays_templates)
-      splices.push_back({"extra_rays", "\n" + std::string(template_text(name)), name});
+      splices.push_back({"extra_rays", expr::cat({"\n", template_text(name)}), name});
     splices.push_back({"pixel_rays", d_.pixel_rays_call, "extra rays"});
     return splices;
   }

@@ -53,7 +53,7 @@ class Expander {
     while (c.size() > 1 && g_.is_constant(c.back(), 0.0)) c.pop_back();
     out.degree = static_cast<int>(c.size()) - 1;
     std::vector<std::string> names;
-    for (int i = 0; i <= out.degree; ++i) names.push_back("c" + std::to_string(i));
+    for (int i = 0; i <= out.degree; ++i) names.push_back(cat({"c", std::to_string(i)}));
     out.coefficients = lower(g_, c, names);
     return out;
   }

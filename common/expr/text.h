@@ -1,4 +1,4 @@
-// String building for messages. Internal to common/expr and common/codegen.
+// String building by appending, for messages, generated code and test inputs.
 #pragma once
 
 #include <initializer_list>

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/expr/text.h"
 #include "common/image/exr.h"
 #include "common/scene/scene_loader.h"
 #include "compare/cli/commands.h"
@@ -196,7 +197,8 @@ TEST_F(CompareReport, FrameTimeFiguresAreWellFormedSvgNamingEveryPath) {
     EXPECT_EQ(svg.rfind("<svg", 0), 0u) << name;
     // Each legend entry starts with the path's label.
     for (const json& p : report_.at("paths"))
-      EXPECT_NE(svg.find(">" + p.at("label").get<std::string>() + ": "), std::string::npos)
+      EXPECT_NE(svg.find(expr::cat({">", p.at("label").get<std::string>(), ": "})),
+                std::string::npos)
           << name << ": " << p.at("label");
   }
   EXPECT_NE(

@@ -8,6 +8,7 @@
 #include "common/expr/ast.h"
 #include "common/expr/graph.h"
 #include "common/expr/surface_code.h"
+#include "common/expr/text.h"
 #include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -37,7 +38,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                   std::to_string(g.size()) + " nodes");
 
   std::vector<std::string> names;
-  for (std::size_t k = 0; k < roots.size(); ++k) names.push_back("d" + std::to_string(k));
+  for (std::size_t k = 0; k < roots.size(); ++k)
+    names.push_back(expr::cat({"d", std::to_string(k)}));
   const Program program = lower(g, roots, names);
   for (std::size_t i = 0; i < program.code.size(); ++i) {
     const Instr& in = program.code[i];

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "common/expr/text.h"
 #include "common/scene/scene_limits.h"
 #include "common/scene/scene_loader.h"
 
@@ -119,7 +120,7 @@ TEST(SceneLimits, AFileJustUnderTheCapLoads) {
 
 TEST(SceneLimits, ParamsBeyondTheCapAreRefusedAtTheFirstOneTooMany) {
   std::string text = "[params]\n";
-  for (int i = 0; i <= kMaxParams; ++i) text += "p" + std::to_string(i) + " = 1.0\n";
+  for (int i = 0; i <= kMaxParams; ++i) text += expr::cat({"p", std::to_string(i), " = 1.0\n"});
   const Error e = error_of(text + kSphere);
   expect_at(e, kMaxParams + 2, 1, "at most 32 params are supported, [params] has 33");
   EXPECT_EQ(e.key(), "params.p32");
@@ -136,7 +137,7 @@ TEST(SceneLimits, AParamNameLongerThanTheCapIsRefusedWithTheCap) {
 TEST(SceneLimits, AMegabyteOfParamsFailsFast) {
   std::string text = "[params]\n";
   for (int i = 0; text.size() < kMaxSceneFileBytes - 100; ++i)
-    text += "p" + std::to_string(i) + "=1\n";
+    text += expr::cat({"p", std::to_string(i), "=1\n"});
   const auto start = std::chrono::steady_clock::now();
   const Error e = error_of(text);
   EXPECT_LT(seconds_since(start), 5.0);  // a few hundred ms, sanitizers included
