@@ -5,10 +5,11 @@
 #   scripts/fuzz.sh TARGET [SECONDS] [JOBS]   fuzz one target (or `all`, one after another) for
 #                                             SECONDS each (default 1800) in JOBS processes
 #   scripts/fuzz.sh --ci                      configure, build, and run CI's bounded slices
+#   scripts/fuzz.sh --build                   configure and build the targets only
 #   scripts/fuzz.sh --list                    the targets
 #
-# A session starts from the stored corpus (tests/fuzz/corpus/TARGET, plus the scene files for
-# scene_loader) and from what earlier sessions kept in build/fuzz/work/TARGET, which it grows.
+# A run starts from the stored corpus (tests/fuzz/corpus/TARGET, plus the scene files for
+# scene_loader) and from what earlier runs kept in build/fuzz/work/TARGET, which it grows.
 # Findings (crash-*, leak-*, timeout-*, oom-*) land in build/fuzz/findings/TARGET/ and the log
 # in build/fuzz/logs/; the last lines printed say how long it ran and what it found.
 set -euo pipefail
@@ -19,7 +20,7 @@ targets=(scene_loader expression derivative image_metadata emitters)
 build="$root/build/fuzz"
 
 usage() {
-  sed -n '5,8p' "${BASH_SOURCE[0]}" | sed 's/^# //' >&2
+  sed -n '5,9p' "${BASH_SOURCE[0]}" | sed 's/^# //' >&2
   exit 2
 }
 
@@ -76,7 +77,7 @@ run_target() {
 }
 
 # Everything runs from main, called on the last line: bash reads a script as it goes, and a
-# session lasts hours, so an edit to this file during one must not change what it runs next.
+# run lasts hours, so an edit to this file during one must not change what it runs next.
 main() {
   case "${1:-}" in
     --list) printf '%s\n' "${targets[@]}" ;;
@@ -84,6 +85,7 @@ main() {
       configure_and_build
       ctest --preset fuzz
       ;;
+    --build) configure_and_build ;;
     "" | -h | --help) usage ;;
     *)
       target="$1" seconds="${2:-1800}" jobs="${3:-1}"

@@ -27,6 +27,10 @@ function(isotrace_add_gtest name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ISOTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(ISOTRACE_SANITIZE)
+    # Sweeps on llvmpipe sample their scenes there (tests/support/scene_files.h).
+    target_compile_definitions(${name} PRIVATE ISOTRACE_SANITIZED_BUILD)
+  endif()
   gtest_discover_tests(${name}
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
     PROPERTIES LABELS "${T_LABEL}"

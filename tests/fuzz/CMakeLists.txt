@@ -4,7 +4,7 @@
 # With ISOTRACE_FUZZ (the `fuzz` preset, clang): a libFuzzer executable fuzz_<name> per target
 # and a CTest test `fuzz.<name>` that fuzzes it for a bounded slice, starting from the stored
 # corpus, so CI exercises every target. New inputs go to a scratch folder in the build tree; the
-# stored corpus is only read. scripts/fuzz.sh runs the longer sessions.
+# stored corpus is only read. scripts/fuzz.sh runs the longer campaigns.
 #
 # In every other build: the same target linked with replay_main.cpp, and a CTest test
 # `fuzz_replay.<name>` that runs the stored corpus through it once, so a fixed finding stays

@@ -81,7 +81,7 @@ TEST_P(DoubleOnLlvmpipe, EverySceneGlslHasInDoubleAgreesWithTheCpuPathInDouble) 
   GlslPath path(double_options(GetParam()));
   const codegen::Target target = glsl::target_of(GetParam());
   int agreed = 0, refused = 0;
-  for (const auto& file : glsl_test::scene_files()) {
+  for (const auto& file : test_support::sanitizer_sample(glsl_test::scene_files())) {
     Scene s = load_scene(file.string());
     s.image = {48, 27};
     const Plan plan = make_plan(s);
@@ -101,7 +101,7 @@ TEST_P(DoubleOnLlvmpipe, EverySceneGlslHasInDoubleAgreesWithTheCpuPathInDouble) 
     ++agreed;
   }
   std::printf("  %d scenes agree in double, %d refused on GLSL in double\n", agreed, refused);
-  EXPECT_GE(agreed, 10);
+  EXPECT_GE(agreed, test_support::kSanitizedBuild ? 3 : 10);  // a sample there
 }
 
 // tests/hard/precision_test.cpp's far object (a torus at x = 1e4) in the scene's frame: float

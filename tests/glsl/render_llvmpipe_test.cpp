@@ -119,7 +119,7 @@ TEST(GlslMirrorsTheCore, SpendsTheCpuPathsEvaluationsPixelForPixel) {
 // Beyond the poster: shadow rays (spliced in only for scenes that ask), box bounds, planes.
 TEST(GlslOnLlvmpipe, EverySceneUnderScenesAgreesWithTheCpuPathAtThumbnailSize) {
   int rendered = 0;
-  for (const auto& file : glsl_test::scene_files()) {
+  for (const auto& file : test_support::sanitizer_sample(glsl_test::scene_files())) {
     Scene s = load_scene(file.string());
     s.image = {128, 72};
     const Plan plan = make_plan(s);
@@ -168,7 +168,7 @@ TEST(GlslOnLlvmpipe, EverySceneUnderScenesAgreesWithTheCpuPathAtThumbnailSize) {
       ++rendered;
     }
   }
-  EXPECT_GE(rendered, 8);
+  EXPECT_GE(rendered, test_support::kSanitizedBuild ? 3 : 8);  // a sample there
 }
 
 TEST(GlslComputeGroups, AnyWorkGroupShapeCoversTheImageAndAgreesWithTheCpuPath) {

@@ -11,11 +11,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
 #include <set>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "common/codegen/templates.h"
 #include "common/march/method_names.h"
@@ -304,7 +308,54 @@ bool hits_nothing(const Frame& f) {
   return true;
 }
 
-TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
+// The (interval test, refiner) pairs the sweep runs on one scene at 64x36. The heavy scenes
+// (test_support::is_heavy_scene) and a scene with secondary rays run their own test and refiner
+// only. Secondary rays: with Mesa's shader cache cold, their programs under every method took
+// the sweep from 12 s to 625 s on CI's kind of machine (the three scenes with mirrors and
+// glass), and the twin compiled for the host holds them to every method, to the bit
+// (tests/codegen/glsl_twin_on_host_test.cpp).
+std::vector<std::pair<IntervalTest, Refiner>> twin_sweep_pairs(const Plan& compiled,
+                                                               const std::filesystem::path& file) {
+  std::vector<std::pair<IntervalTest, Refiner>> pairs;
+  const bool heavy = test_support::is_heavy_scene(file);
+  const bool own_methods_only = compiled.needs_secondary();
+  for (const std::string& test_name : interval_test_names()) {
+    const IntervalTest test = *parse_interval_test(test_name);
+    if (!test_applies(test, compiled)) continue;  // refused
+    for (const std::string& refine_name : refiner_names()) {
+      const Refiner refine = *parse_refiner(refine_name);
+      const bool own = test == compiled.march.test && refine == compiled.march.refine;
+      if ((heavy || own_methods_only) && !own) continue;
+      if (test_support::twinned_pair(test, refine)) pairs.emplace_back(test, refine);
+    }
+  }
+  return pairs;
+}
+
+Plan twin_sweep_plan(const std::filesystem::path& file) {
+  Scene scene = load_scene(file.string());
+  scene.image = {64, 36};
+  return make_plan(scene);
+}
+
+// The sweep as a whole stays a sweep: a change that quietly emptied it (a method table, the
+// twinned pairs, the scene list) fails here, without a GL context.
+TEST(CoreTwins, TheLlvmpipeSweepCoversEverySceneAndAtLeastEightyMethodPairs) {
+  std::size_t pairs = 0;
+  for (const auto& file : glsl_test::scene_files()) {
+    const std::size_t n = twin_sweep_pairs(twin_sweep_plan(file), file).size();
+    EXPECT_GE(n, 1u) << file;
+    pairs += n;
+  }
+  EXPECT_GE(pairs * 2, 80u);  // both specialisation policies
+}
+
+// One test per scene, so that CTest spreads the sweep over the cores (the whole sweep, in one
+// process, was the suite's longest test by minutes).
+class TwinOnLlvmpipe : public ::testing::TestWithParam<std::filesystem::path> {};
+
+TEST_P(TwinOnLlvmpipe, TheTwinAgreesWithTheCoreUnderEveryMethodAndPolicy) {
+  const std::filesystem::path& file = GetParam();
   struct Run {
     codegen::Specialization policy;
     std::unique_ptr<GlslPath> path;
@@ -322,124 +373,114 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
   limits.hit_mismatch_share = 1e-3;  // 2 of 2304 pixels
   limits.evaluations_rel = 0.05;     // grazing rays (hard/grazing-sphere) amplify an ulp
 
+  Scene scene = load_scene(file.string());
+  scene.image = {64, 36};
   int compared = 0;
-  for (const auto& file : glsl_test::scene_files()) {
-    Scene scene = load_scene(file.string());
-    scene.image = {64, 36};
-    const Plan compiled = make_plan(scene);
-    // The heavy scenes (test_support::is_heavy_scene) and a scene with secondary rays run their
-    // own test and refiner only. Secondary rays: with Mesa's shader cache cold, their programs
-    // under every method took this test from 12 s to 625 s on CI's kind of machine (issue 18's
-    // three scenes), and the twin compiled for the host holds them to every method, to the bit
-    // (tests/codegen/glsl_twin_on_host_test.cpp).
-    const bool heavy = test_support::is_heavy_scene(file);
-    const bool own_methods_only = compiled.needs_secondary();
-    for (const std::string& test_name : interval_test_names()) {
-      if (!test_applies(*parse_interval_test(test_name), compiled)) continue;  // refused
-      if (heavy && test_name != name_of(compiled.march.test)) continue;
-      for (const std::string& refine_name : refiner_names()) {
-        if (heavy && refine_name != name_of(compiled.march.refine)) continue;
-        const IntervalTest test = *parse_interval_test(test_name);
-        const Refiner refine = *parse_refiner(refine_name);
-        if (own_methods_only && (test != compiled.march.test || refine != compiled.march.refine))
-          continue;
-        if (!test_support::twinned_pair(test, refine)) continue;
-        scene.march.test = test;
-        scene.march.refine = refine;
-        const Plan plan = make_plan(scene);
-        const Frame cpu = glsl_test::cpu_frame(plan);
-        if (hits_nothing(cpu)) continue;  // a hard case that hides at this size: nothing to compare
-        for (const Run& run : runs) {
-          glsl_test::Limits these = limits;
-          // The far objects (far-object at 1e4, far-object-1e6) need no exception: in their
-          // own frames (docs/design.md "Local frames") their arithmetic is the torus's at the
-          // origin, under either policy (seen: PSNR over 130 dB, evaluations 0.2 % apart). In
-          // the scene's frame they needed PSNR 30 dB and 15 % here.
-          // The Roman surface's double lines, where grad f vanishes: a test that never misses
-          // accepts tangent roots on them (search_leaf), and the normal there is the rounding's.
-          // Since the march starts at the ray's entry (docs/design.md "Local frames") one of
-          // its 308 pixels is such a root, the same t on both, shaded from another normal
-          // (seen: PSNR 53 dB, RGB max 0.12, the hit masks and evaluations equal).
-          if (file.stem() == "roman" && traits_of(test).never_misses) these.psnr_db = 45.0;
-          // Grazing rays (hard/grazing-sphere) with Ridders' method, whose quotients llvmpipe
-          // divides as a * (1 / b): an ulp there costs or saves an iteration near the double
-          // root; since the march starts at the entry and refines in two stages, up to 11 % of
-          // evaluations apart (seen: taylor + ridders 11.2 %), every root and depth the same.
-          if (file.stem() == "grazing-sphere") these.evaluations_rel = 0.13;
-          // Ridders' method in two stages (the validity check's bracket at w0 / 256, then the
-          // tolerance): each stage ends on a width test that an ulp of llvmpipe's a * (1 / b)
-          // moves by one iteration, two evaluations (seen: sphere-implicit 7.9 %, 10.9 % with
-          // amp under `constants`, grazing-mirror 9.4 %, grazing-sphere 11.2 %; hits, depth and
-          // colour equal, and the host-compiled twin spends the core's evaluations on every
-          // pixel).
-          if (refine == Refiner::ridders)
-            these.evaluations_rel = std::max(these.evaluations_rel, 0.12);
-          // The degenerate gradients under `constants`: hard/flat-gradient's triple root, where
-          // grad f vanishes on the surface itself (|grad f| about 1e-9 at a hit, 0 where |p|^2 - 1
-          // rounds to 0), and hard/tangent-contact's double root. The folded arithmetic rounds
-          // that gradient otherwise, so the normal and the shading of a few pixels follow the
-          // rounding (seen: PSNR 36.1 and 60.3 dB; hit
-          // masks, evaluations and depth equal, max |dZ| 1.9e-6).
-          if ((file.stem() == "flat-gradient" || file.stem() == "tangent-contact") &&
-              run.policy == codegen::Specialization::constants)
-            these.psnr_db = std::min(these.psnr_db, 30.0);
-          // The tiny object (a sphere of radius 0.002 three units away, through a 0.2 degree
-          // lens) under `constants`: the same folding moves its silhouette rays by an ulp of
-          // t, and the interval test, which hits every one of its 180 pixels (taylor: 52),
-          // shades a few of those grazing hits with another normal (seen: PSNR 35 dB, the hit
-          // masks equal, max |dZ| 2e-6).
-          if (file.stem() == "tiny-object" && run.policy == codegen::Specialization::constants)
-            these.psnr_db = 30.0;
-          // Ripples of sin(60 x) sin(60 z) under `constants`: llvmpipe folds the known bounds
-          // into the sines and the splits of the never-missing tests end a few ulps apart
-          // (seen: PSNR 58 dB, max |dZ| 6e-5, the hit masks equal).
-          if (file.stem() == "steep-ripples" && run.policy == codegen::Specialization::constants)
-            these.psnr_db = 50.0;
-          // illinois divides for every chord, and GLSL lets the driver round a division to
-          // 2.5 ulp: its closing probes and its stall test then fire on other steps (seen:
-          // evaluations up to 7.3 % apart on high-frequency, rounded-cube-shadows and
-          // root-cluster, depth and hits as close as the other refiners'; on steep-ripples the
-          // estimates' shift within the tolerance shades a few normals otherwise: PSNR 87 dB).
-          if (refine == Refiner::illinois) {
-            these.evaluations_rel = std::max(these.evaluations_rel, 0.1);
-            these.psnr_db = std::min(these.psnr_db, 80.0);
-          }
-          // Grazing rays under amp, whose step reads f: since the validity check refines every
-          // bracket to w0 / 256, an ulp that moves a step moves more evaluations (seen: 7.8 %).
-          if (file.stem() == "grazing-sphere" && test == IntervalTest::amp)
-            these.evaluations_rel = 0.14;  // with ridders: 12.4 %
-          // The far object under `constants` with newton: the folded arithmetic near t = 1e4
-          // moves newton's slope-driven steps (seen: 11.9 % apart, the hit masks equal).
-          if (file.stem() == "far-object" && refine == Refiner::newton &&
-              run.policy == codegen::Specialization::constants)
-            these.evaluations_rel = 0.15;
-          // hard/cancellation: the expanded polynomial is known only to its rounding noise near
-          // its roots, and each compiler's rounding meets other noise crossings (seen in the
-          // fragment and compute shaders alike: median |dZ| 2.8e-5, evaluations 13 % apart).
-          // hard/root-cluster: the product of eight small factors, rounded otherwise by a
-          // driver, moves a few leaves' verdicts (seen: median |dZ| 6e-6, 2 invalid counts).
-          if (file.stem() == "cancellation") {
-            these.median_dz = 1e-4;
-            these.evaluations_rel = 0.2;
-            these.psnr_db = std::min(these.psnr_db, 60.0);
-          }
-          if (file.stem() == "root-cluster") {
-            these.median_dz = 2e-5;
-            these.invalid_mismatch_share = 1e-3;
-            these.psnr_db = std::min(these.psnr_db, 60.0);
-          }
-          glsl_test::expect_agreement(cpu, run.path->render(plan, {}).frame,
-                                      file.filename().string() + " " + std::string(name_of(test)) +
-                                          " + " + std::string(name_of(refine)) + " (" +
-                                          std::string(codegen::name_of(run.policy)) + ")",
-                                      these);
-          ++compared;
-        }
+  for (const auto& [test, refine] : twin_sweep_pairs(make_plan(scene), file)) {
+    scene.march.test = test;
+    scene.march.refine = refine;
+    const Plan plan = make_plan(scene);
+    const Frame cpu = glsl_test::cpu_frame(plan);
+    if (hits_nothing(cpu)) continue;  // a hard case that hides at this size: nothing to compare
+    for (const Run& run : runs) {
+      glsl_test::Limits these = limits;
+      // The far objects (far-object at 1e4, far-object-1e6) need no exception: in their
+      // own frames (docs/design.md "Local frames") their arithmetic is the torus's at the
+      // origin, under either policy (seen: PSNR over 130 dB, evaluations 0.2 % apart). In
+      // the scene's frame they needed PSNR 30 dB and 15 % here.
+      // The Roman surface's double lines, where grad f vanishes: a test that never misses
+      // accepts tangent roots on them (search_leaf), and the normal there is the rounding's.
+      // Since the march starts at the ray's entry (docs/design.md "Local frames") one of
+      // its 308 pixels is such a root, the same t on both, shaded from another normal
+      // (seen: PSNR 53 dB, RGB max 0.12, the hit masks and evaluations equal).
+      if (file.stem() == "roman" && traits_of(test).never_misses) these.psnr_db = 45.0;
+      // Grazing rays (hard/grazing-sphere) with Ridders' method, whose quotients llvmpipe
+      // divides as a * (1 / b): an ulp there costs or saves an iteration near the double
+      // root; since the march starts at the entry and refines in two stages, up to 11 % of
+      // evaluations apart (seen: taylor + ridders 11.2 %), every root and depth the same.
+      if (file.stem() == "grazing-sphere") these.evaluations_rel = 0.13;
+      // Ridders' method in two stages (the validity check's bracket at w0 / 256, then the
+      // tolerance): each stage ends on a width test that an ulp of llvmpipe's a * (1 / b)
+      // moves by one iteration, two evaluations (seen: sphere-implicit 7.9 %, 10.9 % with
+      // amp under `constants`, grazing-mirror 9.4 %, grazing-sphere 11.2 %; hits, depth and
+      // colour equal, and the host-compiled twin spends the core's evaluations on every
+      // pixel).
+      if (refine == Refiner::ridders) these.evaluations_rel = std::max(these.evaluations_rel, 0.12);
+      // The degenerate gradients under `constants`: hard/flat-gradient's triple root, where
+      // grad f vanishes on the surface itself (|grad f| about 1e-9 at a hit, 0 where |p|^2 - 1
+      // rounds to 0), and hard/tangent-contact's double root. The folded arithmetic rounds
+      // that gradient otherwise, so the normal and the shading of a few pixels follow the
+      // rounding (seen: PSNR 36.1 and 60.3 dB; hit
+      // masks, evaluations and depth equal, max |dZ| 1.9e-6).
+      if ((file.stem() == "flat-gradient" || file.stem() == "tangent-contact") &&
+          run.policy == codegen::Specialization::constants)
+        these.psnr_db = std::min(these.psnr_db, 30.0);
+      // The tiny object (a sphere of radius 0.002 three units away, through a 0.2 degree
+      // lens) under `constants`: the same folding moves its silhouette rays by an ulp of
+      // t, and the interval test, which hits every one of its 180 pixels (taylor: 52),
+      // shades a few of those grazing hits with another normal (seen: PSNR 35 dB, the hit
+      // masks equal, max |dZ| 2e-6).
+      if (file.stem() == "tiny-object" && run.policy == codegen::Specialization::constants)
+        these.psnr_db = 30.0;
+      // Ripples of sin(60 x) sin(60 z) under `constants`: llvmpipe folds the known bounds
+      // into the sines and the splits of the never-missing tests end a few ulps apart
+      // (seen: PSNR 58 dB, max |dZ| 6e-5, the hit masks equal).
+      if (file.stem() == "steep-ripples" && run.policy == codegen::Specialization::constants)
+        these.psnr_db = 50.0;
+      // illinois divides for every chord, and GLSL lets the driver round a division to
+      // 2.5 ulp: its closing probes and its stall test then fire on other steps (seen:
+      // evaluations up to 7.3 % apart on high-frequency, rounded-cube-shadows and
+      // root-cluster, depth and hits as close as the other refiners'; on steep-ripples the
+      // estimates' shift within the tolerance shades a few normals otherwise: PSNR 87 dB).
+      if (refine == Refiner::illinois) {
+        these.evaluations_rel = std::max(these.evaluations_rel, 0.1);
+        these.psnr_db = std::min(these.psnr_db, 80.0);
       }
+      // Grazing rays under amp, whose step reads f: since the validity check refines every
+      // bracket to w0 / 256, an ulp that moves a step moves more evaluations (seen: 7.8 %).
+      if (file.stem() == "grazing-sphere" && test == IntervalTest::amp)
+        these.evaluations_rel = 0.14;  // with ridders: 12.4 %
+      // The far object under `constants` with newton: the folded arithmetic near t = 1e4
+      // moves newton's slope-driven steps (seen: 11.9 % apart, the hit masks equal).
+      if (file.stem() == "far-object" && refine == Refiner::newton &&
+          run.policy == codegen::Specialization::constants)
+        these.evaluations_rel = 0.15;
+      // hard/cancellation: the expanded polynomial is known only to its rounding noise near
+      // its roots, and each compiler's rounding meets other noise crossings (seen in the
+      // fragment and compute shaders alike: median |dZ| 2.8e-5, evaluations 13 % apart).
+      // hard/root-cluster: the product of eight small factors, rounded otherwise by a
+      // driver, moves a few leaves' verdicts (seen: median |dZ| 6e-6, 2 invalid counts).
+      if (file.stem() == "cancellation") {
+        these.median_dz = 1e-4;
+        these.evaluations_rel = 0.2;
+        these.psnr_db = std::min(these.psnr_db, 60.0);
+      }
+      if (file.stem() == "root-cluster") {
+        these.median_dz = 2e-5;
+        these.invalid_mismatch_share = 1e-3;
+        these.psnr_db = std::min(these.psnr_db, 60.0);
+      }
+      glsl_test::expect_agreement(cpu, run.path->render(plan, {}).frame,
+                                  file.filename().string() + " " + std::string(name_of(test)) +
+                                      " + " + std::string(name_of(refine)) + " (" +
+                                      std::string(codegen::name_of(run.policy)) + ")",
+                                  these);
+      ++compared;
     }
   }
-  EXPECT_GE(compared, 80);
+  if (compared == 0) GTEST_SKIP() << file << " hits nothing at 64x36 under any method";
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, TwinOnLlvmpipe,
+    ::testing::ValuesIn(test_support::sanitizer_sample(glsl_test::scene_files())),
+    [](const ::testing::TestParamInfo<std::filesystem::path>& info) {
+      std::string n =
+          info.param.parent_path().filename().string() + "_" + info.param.stem().string();
+      for (char& c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return n;
+    });
 
 }  // namespace
 }  // namespace isotrace

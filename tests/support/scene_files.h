@@ -32,6 +32,28 @@ inline std::vector<std::filesystem::path> scene_files() {
   return files;
 }
 
+// The scenes of a sweep over every scene on llvmpipe: all of them, except in the sanitizer
+// build (the asan preset defines ISOTRACE_SANITIZED_BUILD), which takes the poster's scenes and
+// every fourth of the others. Such a sweep's time is Mesa's compiler and rasteriser, which the
+// sanitizers do not instrument, while our side of each frame (plan, generated source, read-back,
+// comparison) is the same code on every scene; the default build runs every scene.
+#ifdef ISOTRACE_SANITIZED_BUILD
+inline constexpr bool kSanitizedBuild = true;
+#else
+inline constexpr bool kSanitizedBuild = false;
+#endif
+inline std::vector<std::filesystem::path> sanitizer_sample(
+    std::vector<std::filesystem::path> files) {
+#ifdef ISOTRACE_SANITIZED_BUILD
+  std::vector<std::filesystem::path> sample;
+  for (std::size_t i = 0; i < files.size(); ++i)
+    if (i % 4 == 0 || files[i].parent_path().filename() == "poster") sample.push_back(files[i]);
+  return sample;
+#else
+  return files;
+#endif
+}
+
 // The heavy scenes (scenes/heavy/: 75 exponentials, a polynomial of degree 50, eight sines).
 // The sweeps over every method run them in their own configuration only, and the never-missing
 // sweep at a smaller size: every method of them costs the host compiler, llvmpipe or the cpu
