@@ -1,10 +1,8 @@
 #!/usr/bin/env bash
-# Why is glsl-compute slower than cuda on Hopper? Experiments in one call, each a frame-time
-# table of glsl-compute on the poster scenes at 1920x1080, with cuda in every row as the
+# glsl-compute's frame time against cuda's, per work-group shape and per split-stack depth: each
+# a frame-time table of glsl-compute on the poster scenes, with cuda in every row as the
 # reference for the time and the picture (hit mismatches against it):
-#   shapes    each work-group shape in WORKGROUP_SHAPES (--gl-workgroup), after every earlier
-#             build carried as .carry/isotrace-NAME at 8x8 (2026-12-12: "original", the split
-#             stack of 17 entries of 7 words; "sized", 7 entries of 7 words), in the same call
+#   shapes    each work-group shape in WORKGROUP_SHAPES (--gl-workgroup) at 1920x1080
 #   depths    the taylor test on three-spheres and the torus with max_split set to each of
 #             SPLIT_DEPTHS (the split stack holds max_split + 1 entries), at 1920x1080 and
 #             320x180: does the time follow the stack's size, and is it a per-dispatch cost?
@@ -56,17 +54,6 @@ PY
 
 # --- shapes ---
 tags=()
-# Earlier builds carried as .carry/isotrace-NAME run first, at 8x8, each under the bundle's
-# wrapper pointed at it.
-for bin in .carry/isotrace-*; do
-  [[ -f "$bin" ]] || continue
-  name="${bin#.carry/isotrace-}"
-  install -m 755 "$bin" "bundle/bin/isotrace-$name"
-  sed "s|bin/isotrace\"|bin/isotrace-$name\"|" bundle/isotrace >"bundle/isotrace-$name"
-  chmod +x "bundle/isotrace-$name"
-  bench "$name-8x8" "bundle/isotrace-$name" "${poster[@]}" --tests sign taylor --sizes 1920x1080
-  tags+=("$name-8x8")
-done
 for g in $shapes; do
   bench "$g" bundle/isotrace "${poster[@]}" --tests sign taylor --sizes 1920x1080 --gl-workgroup "$g"
   tags+=("$g")
