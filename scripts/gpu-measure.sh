@@ -40,7 +40,7 @@ PY
 nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.mem --format=csv >"$res/device.txt" 2>&1
 stage_done "device" <"$res/device.txt"
 
-bundle/gpu-run.sh --no-bench --out "$res/gpu-run" >/dev/null 2>&1
+bundle/gpu-run.sh --out "$res/gpu-run" >/dev/null 2>&1
 gpu_rc=$?
 stage_done "gpu tests and memcheck" <"$res/gpu-run/summary.txt"
 

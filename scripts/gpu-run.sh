@@ -1,27 +1,24 @@
 #!/usr/bin/env bash
-# Runs ON the GPU host, in one command: the gpu-labelled tests, compute-sanitizer memcheck of the
-# cuda kernel, and the GPU benchmarks; prints a short table last.
+# Runs ON the GPU host, in one command: the gpu-labelled tests and compute-sanitizer memcheck of
+# the cuda kernel; prints a short table last (frame times are `isotrace bench`'s).
 #
 #   bundle/gpu-run.sh                 from a bundle made by scripts/make-bundle.sh (any folder)
 #   scripts/gpu-run.sh --build DIR    from a repository with a build (CTest's gpu label)
 #
-# options: --out DIR      logs, bench.tsv and summary.txt (default: $OUT if set, else ./gpu-run-out)
-#          --quick        benchmarks at 1920x1080 only, fewer frames
-#          --no-memcheck  --no-bench  --no-tests
+# options: --out DIR      logs and summary.txt (default: $OUT if set, else ./gpu-run-out)
+#          --no-memcheck  --no-tests
 # Exit status: 0 when no test failed and memcheck found nothing, else 1.
 set -uo pipefail
 
 here="$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")" && pwd)"
 out="${OUT:-$PWD/gpu-run-out}"
 build=""
-quick=0 memcheck=1 bench=1 tests=1
+memcheck=1 tests=1
 while (($#)); do
   case "$1" in
     --out) out="$2"; shift 2 ;;
     --build) build="$(realpath "$2")"; shift 2 ;;
-    --quick) quick=1; shift ;;
     --no-memcheck) memcheck=0; shift ;;
-    --no-bench) bench=0; shift ;;
     --no-tests) tests=0; shift ;;
     -h | --help) sed -n '2,/^set -uo/p' "$0" | sed '$d'; exit 0 ;;
     *) echo "gpu-run: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -62,9 +59,7 @@ fi
 find_exe() {  # a target name -> its path in the bundle or the build
   if [[ -x "$bin/$1" ]]; then echo "$bin/$1"; else find "$bin" -type f -name "$1" -perm -u+x -not -path '*/CMakeFiles/*' 2>/dev/null | head -n1; fi
 }
-isotrace="$(find_exe isotrace)"
 gpu_tests_bin="$(find_exe isotrace_cuda_gpu_tests)"
-bench_bin="$(find_exe isotrace_gpu_bench)"
 
 device="$(nvidia-smi --query-gpu=name,driver_version --format=csv,noheader 2>/dev/null | head -n1)"
 say "device: ${device:-unknown (nvidia-smi not found)}; results in $out"
@@ -124,46 +119,7 @@ if ((memcheck)); then
   fi
 fi
 
-# --- 3. Benchmarks: `isotrace bench` once it exists, else the stand-in, else `isotrace render` ---
-bench_table=""
-if ((bench)); then
-  sizes="1920x1080,3840x2160" frames=30 warmup=5
-  ((quick)) && sizes="1920x1080" frames=10 warmup=3
-  # A subcommand is listed in the CLI's own help (`bench --help` alone would print the main
-  # help and succeed even where no bench exists).
-  if [[ -n "$isotrace" ]] && "$isotrace" --help 2>/dev/null | grep -qE '^[[:space:]]+bench([[:space:]]|$)'; then
-    say "benchmarks: isotrace bench ${ISOTRACE_BENCH_ARGS:-}"
-    # shellcheck disable=SC2086
-    (cd "$root" && "$isotrace" bench ${ISOTRACE_BENCH_ARGS:-}) 2>&1 | tee "$out/bench.txt" >>"$log"
-    bench_table="$(tail -n 30 "$out/bench.txt")"
-  elif [[ -n "$bench_bin" ]]; then
-    say "benchmarks: isotrace_gpu_bench --sizes $sizes --frames $frames --warmup $warmup"
-    (cd "$root" && timeout 600 "$bench_bin" --sizes "$sizes" --frames "$frames" --warmup "$warmup" \
-      --tsv "$out/bench.tsv") >>"$log" 2>&1
-    bench_table="$(awk -F'\t' 'NR == 1 {printf "%-14s %-10s %-15s %8s %8s %8s %9s  %s\n", "scene", "size", "path", "gpu p50", "gpu std", "gpu p95", "wall p50", "status"; next}
-      {printf "%-14s %-10s %-15s %8s %8s %8s %9s  %s\n", $1, $2, $3, $6, $7, $8, $9, substr($11, 1, 60)}' "$out/bench.tsv")"
-  elif [[ -n "$isotrace" ]]; then
-    say "benchmarks: isotrace render (last frame's wall time only)"
-    bench_table="$(printf '%-14s %-10s %-15s %s\n' scene size path 'last frame wall ms')"
-    for scene in "$root"/scenes/poster/*.toml; do
-      for size in ${sizes//,/ }; do
-        for p in cuda "cuda --fast-math" glsl glsl-compute; do
-          # shellcheck disable=SC2086
-          line="$(cd "$root" && "$isotrace" render "$scene" --path $p --size "$size" --warmup "$warmup" \
-            --frames "$frames" -o "$out/.frame.exr" 2>&1 | tail -n1)"
-          echo "$line" >>"$log"
-          ms="$(sed -nE 's/.*last frame ([0-9.]+) ms.*/\1/p' <<<"$line")"
-          bench_table+=$'\n'"$(printf '%-14s %-10s %-15s %s' "$(basename "$scene" .toml)" "$size" "${p// /}" "${ms:-${line:0:60}}")"
-        done
-      done
-    done
-    rm -f "$out/.frame.exr"
-  else
-    bench_table="(no isotrace binary found)"
-  fi
-fi
-
-# --- 4. The table, last ---
+# --- 3. The table, last ---
 {
   echo
   echo "=== isotrace GPU run: ${device:-unknown device} ==="
@@ -176,9 +132,5 @@ fi
     for a in "${agreement[@]}"; do echo "  $a"; done
   fi
   echo "memcheck: $memcheck_result"
-  if ((bench)); then
-    echo "frame times, ms (median, std; wall includes readback):"
-    sed 's/^/  /' <<<"$bench_table"
-  fi
 } | tee "$out/summary.txt" | tee -a "$log"
 ((failed == 0 && memcheck_failed == 0))

@@ -6,7 +6,7 @@
 #   scripts/gpu-session.sh [STAGE...]      default: tests robust specialize
 #
 # Stages (each a script of its own; this one only orders them, limits them and packs them):
-#   tests       bundle/gpu-run.sh --no-bench: the gpu-labelled tests and compute-sanitizer memcheck
+#   tests       bundle/gpu-run.sh: the gpu-labelled tests and compute-sanitizer memcheck
 #   robust      scripts/gpu-robust-tests.sh: bench --poster with every interval test (methods.md)
 #   specialize  scripts/gpu-specialize.sh: runtime against constants (design.md "Specialisation")
 #   any NAME    scripts/gpu-NAME.sh, where it exists (precision, floors, secondary, refiners)
@@ -34,7 +34,7 @@ for i in "${!stages[@]}"; do
   name="${stages[$i]}"
   stage_out="$(mktemp -d)"
   case "$name" in
-    tests) script=bundle/gpu-run.sh cmd=(bundle/gpu-run.sh --no-bench --out "$stage_out") ;;
+    tests) script=bundle/gpu-run.sh cmd=(bundle/gpu-run.sh --out "$stage_out") ;;
     robust) script=scripts/gpu-robust-tests.sh cmd=(bash "$script") ;;
     *) script="scripts/gpu-$name.sh" cmd=(bash "$script") ;;
   esac

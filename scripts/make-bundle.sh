@@ -3,11 +3,11 @@
 # with CUDA 13 and the NVIDIA driver, from any directory (docs/design.md "GPU runs"):
 #
 #   bundle/isotrace          the CLI (a wrapper that sets up the library path, then bin/isotrace)
-#   bundle/gpu-run.sh        runs the gpu-labelled tests and the GPU benchmarks, prints a table
-#   bundle/bin/              isotrace, the test binaries holding gpu-labelled tests, the benchmark
+#   bundle/gpu-run.sh        runs the gpu-labelled tests and compute-sanitizer, prints a table
+#   bundle/bin/              isotrace and the test binaries holding gpu-labelled tests
 #   bundle/lib/              every shared library those need that such a host lacks
 #   bundle/gpu-tests.txt     the gpu-labelled tests, one per line: name, binary, arguments
-#   bundle/scenes/           the scene files (tests and benchmarks read them)
+#   bundle/scenes/           the scene files (the tests and `isotrace bench` read them)
 #   bundle/MANIFEST.txt      what was packed, from where
 #
 # usage: scripts/make-bundle.sh [--out DIR] [--build DIR] [--jobs N] [--with-nvrtc] [--carry]
@@ -59,7 +59,7 @@ esac
 command -v patchelf >/dev/null || { echo "make-bundle: patchelf missing (bash scripts/setup.sh)" >&2; exit 1; }
 say() { echo "make-bundle: $*"; }
 
-# --- 1. Build: the CLI, the benchmark, and every test binary that holds gpu-labelled tests ---
+# --- 1. Build: the CLI and every test binary that holds gpu-labelled tests ---
 say "configuring $build (Release)"
 mkdir -p "$build"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >"$build/configure.log" 2>&1 ||
@@ -68,7 +68,7 @@ mapfile -t gpu_targets < <(grep -hoE 'isotrace_add_gtest\([[:space:]]*[A-Za-z0-9
   "$root"/tests/*/CMakeLists.txt | sed -E 's/isotrace_add_gtest\([[:space:]]*([A-Za-z0-9_]+).*/\1/' | sort -u)
 known_targets="$(cmake --build "$build" --target help 2>/dev/null | sed -E 's/^([^:]+):.*/\1/')"
 targets=()
-for t in isotrace isotrace_gpu_bench "${gpu_targets[@]}"; do
+for t in isotrace "${gpu_targets[@]}"; do
   if grep -qx "$t" <<<"$known_targets"; then targets+=("$t"); else say "no target $t in this build, skipped"; fi
 done
 say "building ${targets[*]} (-j$jobs)"

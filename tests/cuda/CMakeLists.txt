@@ -25,12 +25,6 @@ isotrace_add_gtest(isotrace_cuda_gpu_tests LABEL gpu
   SOURCES cuda_vs_cpu_test.cpp
   LIBS isotrace_cuda isotrace_common)
 
-# Not a test: frame-time distributions of the GPU paths, run on the GPU host by
-# scripts/gpu-run.sh (a stand-in until `isotrace bench` exists).
-add_executable(isotrace_gpu_bench gpu_bench.cpp)
-target_link_libraries(isotrace_gpu_bench PRIVATE isotrace_cuda isotrace_compare)
-target_compile_definitions(isotrace_gpu_bench PRIVATE ISOTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
 # A stand-in libcuda.so.1 (no GPU behind it) so that CI runs the path's driver-side code. It is
 # not named libcuda.so.1: NVRTC looks for a loaded library of that name and calls into it
 # (segfaulting on the stand-in), so the tests point ISOTRACE_LIBCUDA at this file instead.
