@@ -88,7 +88,7 @@ else()
   add_subdirectory(tests)
 endif()
 
-# --- Install and package (issue 15, item 6) ---
+# --- Install and package ---
 # `cmake --install build/default [--prefix P]` puts isotrace in P/bin, its scenes in
 # P/share/isotrace/scenes (where the binary finds them from any folder) and the README and
 # docs in P/share/doc/isotrace; `cpack` (in the build folder) makes a .deb of the same.

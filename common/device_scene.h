@@ -1,6 +1,7 @@
 // Builds the marching core's fixed-size scene description (core::SceneData, march_core.h) from a
-// Plan. Every path that runs the core (cpu now, cuda next) fills it here, so that the camera
-// basis, the march constants and the surface data are derived once, the same way for all.
+// Plan. Every path fills it here (the cpu path and the reference directly, the GPU paths through
+// the generated program's data), so that the camera basis, the march constants and the surface
+// data are derived once, the same way for all.
 #pragma once
 
 #include "common/march/extra_rays.h"

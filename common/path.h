@@ -15,7 +15,7 @@ namespace isotrace {
 
 // Times of the measured frames (warm-up dropped), in milliseconds.
 struct FrameTimes {
-  std::vector<double> gpu_ms;   // device time per frame (GL timer queries, CUDA events);
+  std::vector<double> gpu_ms;   // GPU time per frame (GL timer queries, CUDA events);
                                 // for cpu paths, the render loop's own time
   std::vector<double> wall_ms;  // host wall time per frame, readback included
   // The GPU paths: the same frames issued back to back between one pair of events (or GL

@@ -1,4 +1,4 @@
-// Where the scenes are when isotrace runs from an install (issue 15, item 6): the data folder
+// Where the scenes are when isotrace runs from an install: the data folder
 // beside the executable's own, <prefix>/share/isotrace, found from /proc/self/exe, so that
 // the same binary finds them under /usr, /usr/local or a DESTDIR, from any working folder.
 #pragma once

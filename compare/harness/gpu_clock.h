@@ -1,4 +1,4 @@
-// Whether a path's GPU time is the cost of its frame (issue 15, item 3): a figure that means
+// Whether a path's GPU time is the cost of its frame: a figure that means
 // nothing is printed as "n/a" with this reason, and the wall time is read instead. One rule,
 // read by compare's summary, report.md, report.html and report.json, and by bench's rows.
 #pragma once

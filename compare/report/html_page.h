@@ -1,4 +1,4 @@
-// report.html (issue 15, item 1): the report's Markdown, which holds every table, note and
+// report.html: the report's Markdown, which holds every table, note and
 // picture, rendered as one HTML page that opens from the file system with no server and no
 // network. Pictures are inside the page: PNGs as data: URIs, SVG figures inline (so that a
 // browser test can measure their text); links to other files (the EXRs) stay relative. Rendering

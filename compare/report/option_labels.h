@@ -1,4 +1,4 @@
-// The names a reader sees for a run's options (issue 15, item 4): report.md and report.html
+// The names a reader sees for a run's options: report.md and report.html
 // print "marching step (--step)", never the internal key "march.step", which stays in
 // report.json. One table, so that every report names an option alike.
 #pragma once

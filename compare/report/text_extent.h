@@ -1,5 +1,5 @@
 // How wide a line of figure text is, so that the SVG figures can size their canvas to their
-// labels and a test can prove that no label leaves it (issue 15, item 2). Widths are DejaVu
+// labels and a test can prove that no label leaves it. Widths are DejaVu
 // Sans's advance widths (the font the figures ask for first, and the Debian default sans-serif),
 // read from DejaVuSans.ttf 2.37; a character outside ASCII counts as a full em, wider than any
 // glyph of the text we print. The browser test of report.html checks the same extents with the
