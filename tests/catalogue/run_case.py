@@ -2,8 +2,9 @@
 """Runs one case of the bad-input catalogue (tests/catalogue/cases/*.toml) against the isotrace
 binary and checks its exit status and its message; docs/fuzzing.md, "The catalogue", says how
 the cases are written. Exit 0: the case behaves as the catalogue says. Exit 77 (CTest's skip):
-the case is marked `fix = "17.N"` and still behaves wrongly, or it cannot be staged here. Exit
-1: a failure, including a marked case that now behaves rightly (its mark must go)."""
+the case is marked `fix = "..."` (the behaviour it still lacks, in a few words) and still
+behaves wrongly, or it cannot be staged here. Exit 1: a failure, including a marked case that now
+behaves rightly (its mark must go)."""
 
 import argparse
 import os
@@ -53,8 +54,9 @@ def check_well_formed(paths, minimum):
             except re.error as e:
                 problems.append(f"{path}: {name}: message is not a regex: {e}")
             if "fix" in case:
-                if not re.fullmatch(r"17\.[1-7]", case["fix"]) or "why" not in case:
-                    problems.append(f"{path}: {name}: a `fix` names an item 17.N and says `why`")
+                if not str(case["fix"]).strip() or "why" not in case:
+                    problems.append(f"{path}: {name}: a `fix` names the missing behaviour and "
+                                    f"says `why`")
                 marked.append(f"{name} ({case['fix']})")
     if len(names) < minimum:
         problems.append(f"only {len(names)} cases; the catalogue promises at least {minimum}")
@@ -192,7 +194,7 @@ def main():
     wrong = verdict(case, code, out, cpu, work, inputs)
     if "fix" in case:
         if wrong:
-            print(f"KNOWN: expected to be fixed by issue {case['fix']}: {case['why']}")
+            print(f"KNOWN: still to be fixed ({case['fix']}): {case['why']}")
             for w in wrong:
                 print("  still: " + w)
             return SKIP

@@ -127,7 +127,7 @@ TEST(Interrupt, ARenderTerminatedWhileRenderingExits143AndWritesNothing) {
   EXPECT_EQ(entries(scratch.path()), std::vector<std::string>{});
 }
 
-// Issue 19's case: a compare stopped while it writes its report into the folder of an earlier
+// A compare stopped while it writes its report into the folder of an earlier
 // one. The folder must still hold the earlier report, whole, and nothing of the new run.
 TEST(Interrupt, ACompareInterruptedWhileWritingItsReportKeepsTheEarlierReportWhole) {
   testing::ScratchDir scratch("fault-compare-int");

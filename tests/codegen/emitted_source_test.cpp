@@ -1,5 +1,5 @@
 // A scene that asks for neither secondary rays nor supersampling compiles to the program it
-// compiled to before they existed (issue 18): the text of every target, byte for byte, against
+// compiled to before they existed: the text of every target, byte for byte, against
 // tests/golden/emitted/, which the isotrace of commit 277858b (the last without them) printed
 // with `isotrace check SCENE --emit PATH --specialize POLICY`, regenerated since by the changes
 // meant to change every program (local frames; --precision, which spells the float programs'

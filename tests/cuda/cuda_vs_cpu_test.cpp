@@ -124,7 +124,7 @@ std::vector<Case> poster_cases() {
   return cases;
 }
 
-// Issue 18's example scenes (secondary rays; the mirror torus with 4 samples per pixel): the hit
+// The secondary-ray example scenes (the mirror torus with 4 samples per pixel): the hit
 // mask and depth as above, and the colour within 40 dB PSNR, the limit the poster scenes'
 // colour is held to on the NVIDIA GLSL paths (tests/glsl/glsl_agreement.h).
 class CudaExtraRaysVsCpu : public ::testing::TestWithParam<Case> {};
@@ -315,8 +315,8 @@ TEST(CudaPathOnGpu, TheCountingKernelCountsTheCpuPathsSamples) {
 // --precision double: the kernel in double against the cpu path in double, on every poster
 // scene (blobby's sin and cos included: CUDA has them in double), in every math mode. Both march
 // the same core with R = double and store float channels, so they should agree at least as
-// well as the float pair; the limits are the float test's until the GPU host measures them
-// (scripts/gpu-precision.sh). Skips here, without a driver, saying why.
+// well as the float pair, so the limits are the float test's (`scripts/gpu.sh precision`
+// measures the double rows' error on the GPU host). Skips here, without a driver, saying why.
 class CudaDoubleVsCpuDouble : public ::testing::TestWithParam<Case> {};
 
 TEST_P(CudaDoubleVsCpuDouble, HitMaskAndDepthAgreeAt320x180) {

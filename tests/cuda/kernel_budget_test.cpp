@@ -1,5 +1,5 @@
 // The register budget of the poster and heavy scenes' CUDA kernels for sm_90, in every math mode
-// (issue 16: a generated kernel of 80 registers runs 24 of 64 warps per SM). NVRTC compiles each
+// (a generated kernel of 80 registers runs 24 of 64 warps per SM). NVRTC compiles each
 // kernel to a CUBIN with -Xptxas=-v, which needs no GPU and no driver, and ptxas's report is read
 // as the bench reads it (kernel_resources.h). Each case prints one row of the table in
 // docs/design.md "Kernel specialisation"; the poster scenes must stay within the stated bound

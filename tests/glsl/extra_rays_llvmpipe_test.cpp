@@ -1,5 +1,5 @@
 // Secondary rays and supersampling on both GLSL variants (Mesa's llvmpipe through EGL) against
-// the cpu path (issue 18): the example scenes at 320x180 agree within the limits the poster
+// the cpu path: the example scenes at 320x180 agree within the limits the poster
 // scenes are held to there (glsl_agreement.h: hit mask, median |dZ|, colour PSNR, invalid roots,
 // evaluations), under both specialisation policies, and with an odd sample grid as well as the
 // scene's own. The GPU host holds the NVIDIA driver and the cuda path to the same scenes
@@ -44,7 +44,7 @@ TEST_P(ExtraRaysOnLlvmpipe, AgreesWithTheCpuPathAt320x180) {
   }
   const RenderResult r = path->render(plan, {});
   glsl_test::Limits limits = glsl_test::llvmpipe_limits();
-  // glass-blobby's refracted rays graze the inner surface; since issue 14's entry ray and
+  // glass-blobby's refracted rays graze the inner surface; since the entry ray and the
   // two-stage refinement its counts sit at the edge of the 1 % (seen: 1.002 % with one sample,
   // 1.019 % with nine; hit masks equal, median |dZ| 0, PSNR over 106 dB).
   limits.evaluations_rel = 0.015;

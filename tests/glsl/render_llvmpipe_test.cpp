@@ -151,8 +151,8 @@ TEST(GlslOnLlvmpipe, EverySceneUnderScenesAgreesWithTheCpuPathAtThumbnailSize) {
         limits.median_dz = 2e-5;
         limits.invalid_mismatch_share = 1e-3;
       }
-      // With the two-stage refinement and the rest-of-step search on top of the entry ray
-      // (issue 14), the grazing sphere's chords differ more in their splits and refinements on
+      // With the two-stage refinement and the rest-of-step search on top of the entry ray,
+      // the grazing sphere's chords differ more in their splits and refinements on
       // llvmpipe (seen at 96x48: grazing-sphere 11.2 %, grazing-mirror, which holds the same
       // sphere, 9.4 %, on 3127 pixels; hit masks equal, median |dZ| 0, PSNR over 144 dB), and
       // one thin-sheet pixel counts an invalid root the cpu path does not (max |dZ| 0.037 on

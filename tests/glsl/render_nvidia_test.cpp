@@ -127,7 +127,7 @@ std::vector<Case> agreement_cases() {
 INSTANTIATE_TEST_SUITE_P(PosterScenes, GlslOnNvidia, ::testing::ValuesIn(agreement_cases()),
                          case_name);
 
-// Issue 18's example scenes (secondary rays; the mirror torus with 4 samples per pixel) at
+// The secondary-ray example scenes (the mirror torus with 4 samples per pixel) at
 // 320x180, held to the same limits.
 class ExtraRaysOnNvidia : public ::testing::TestWithParam<Case> {};
 

@@ -329,9 +329,9 @@ TEST(CoreTwins, OnLlvmpipeTheTwinAgreesWithTheCoreOnEverySceneMethodAndPolicy) {
     const Plan compiled = make_plan(scene);
     // The heavy scenes (test_support::is_heavy_scene) and a scene with secondary rays run their
     // own test and refiner only. Secondary rays: with Mesa's shader cache cold, their programs
-    // under every method took this test from 12 s to 625 s on CI's kind of machine (issue 18's
-    // three scenes), and the twin compiled for the host holds them to every method, to the bit
-    // (tests/codegen/glsl_twin_on_host_test.cpp).
+    // under every method took this test from 12 s to 625 s on CI's kind of machine (the three
+    // secondary-ray scenes), and the twin compiled for the host holds them to every method, to the
+    // bit (tests/codegen/glsl_twin_on_host_test.cpp).
     const bool heavy = test_support::is_heavy_scene(file);
     const bool own_methods_only = compiled.needs_secondary();
     for (const std::string& test_name : interval_test_names()) {

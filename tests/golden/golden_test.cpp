@@ -1,5 +1,5 @@
-// Golden-image regression: each poster scene and issue 18's two example scenes, rendered now,
-// against the render stored in tests/golden/ when it was last looked at and approved. The
+// Golden-image regression: each poster scene and the two secondary-ray example scenes, rendered
+// now, against the render stored in tests/golden/ when it was last looked at and approved. The
 // tolerances live beside the goldens (tolerances.toml). On failure the heatmaps of the difference
 // are written to <build>/golden-failures/<scene>-<path>-{colour,depth,hitmask}.png with the render
 // itself, and the log names them.

@@ -1,4 +1,4 @@
-// The blind spots of issue 14, item 5, each closed and held closed on a hard case: the rest of a
+// The march's blind spots, each closed and held closed on a hard case: the rest of a
 // step is searched after an invalid root, a NaN at a step end is searched around, and the
 // validity check's verdict is the same at every tolerance. Every refiner, on the cpu path
 // against the certified reference; the other paths run the same core (the GLSL twin bit for bit

@@ -1,4 +1,4 @@
-// The hard cases of issue 14, item 6, where roots are multiple, crowded or badly computed: a
+// The hard cases where roots are multiple, crowded or badly computed: a
 // tangent contact (a double root without a sign change), a cluster of eight simple roots 1e-3
 // apart, catastrophic cancellation in an expanded polynomial, and a triple root, whose gradient
 // vanishes at the hit. What every interval test and refiner does on each, on the cpu path

@@ -1,4 +1,4 @@
-// The tests added after the poster (issue 13): interval and affine never miss a root, sphere
+// The interval tests added after the poster: interval and affine never miss a root, sphere
 // tracing never passes the first root while its bound holds and counts the steps where it does
 // not, descartes counts roots on polynomial surfaces, and a test that does not apply to a
 // surface is refused. Each measured on the cpu path against the certified reference; the other

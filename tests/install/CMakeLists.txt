@@ -1,4 +1,4 @@
-# Installed like the tools users already have (issue 15, item 6): `cmake --install` into a
+# Installed like the tools users already have: `cmake --install` into a
 # DESTDIR and the .deb from CPack, each run from an unrelated folder.
 add_test(NAME install.InstalledBinaryRunsCheckRenderAndCompareFromAnUnrelatedFolder
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh" "${PROJECT_BINARY_DIR}"

@@ -1,4 +1,4 @@
-# What a reader of the reports sees (issue 15): no GPU figure where the GPU clock does not
+# What a reader of the reports sees: no GPU figure where the GPU clock does not
 # bracket the work, tables under readable names, figure text inside its canvas, report.html
 # self-contained; and, where Chromium is installed, the page opened in a real browser.
 # Everything renders through the cpu path or fakes at toy sizes: seconds on 2 cores.

@@ -1,4 +1,4 @@
-// Issue 15, item 2: the figures are drawn by the project's own SVG writer (no plotting
+// The figures are drawn by the project's own SVG writer (no plotting
 // dependency for the installed binary), so this test holds it to what a plotting library
 // would give for free: every label inside the canvas, measured with the font's metrics, at any
 // number of series and any length of name; and each series named by its path.

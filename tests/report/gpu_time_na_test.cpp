@@ -1,4 +1,4 @@
-// Issue 15, item 3: where a path's GPU clock does not bracket its work (glsl on llvmpipe), its
+// Where a path's GPU clock does not bracket its work (glsl on llvmpipe), its
 // GPU figures and every GPU-time ratio with it are "n/a" with the reason, and the wall-time
 // ratio is given instead: in the summary, report.md and report.json alike.
 #include <gtest/gtest.h>

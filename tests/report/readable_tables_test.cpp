@@ -1,4 +1,4 @@
-// Issue 15, item 4: report.md's tables name what they show in words; internal keys
+// report.md's tables name what they show in words; internal keys
 // ("dt.n", "reference.ms", "threshold.absolute", "correct_hits", "march.step") stay in
 // report.json, where scripts read them.
 #include <gtest/gtest.h>

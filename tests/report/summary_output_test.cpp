@@ -1,4 +1,4 @@
-// Issue 15, item 7: a progress bar with the time left only on a terminal, nothing in a log; and
+// A progress bar with the time left only on a terminal, nothing in a log; and
 // --json, the summary as one JSON object that a script can read.
 #include <gtest/gtest.h>
 
