@@ -3,7 +3,8 @@
 # with CUDA 13 and the NVIDIA driver, from any directory (docs/design.md "GPU runs"):
 #
 #   bundle/isotrace          the CLI (a wrapper that sets up the library path, then bin/isotrace)
-#   bundle/gpu-run.sh        runs the gpu-labelled tests and compute-sanitizer, prints a table
+#   bundle/gpu-tests.sh      runs the gpu-labelled tests and compute-sanitizer, prints a table
+#                            (scripts/gpu/tests.sh: the tests stage of scripts/gpu.sh)
 #   bundle/bin/              isotrace and the test binaries holding gpu-labelled tests
 #   bundle/lib/              every shared library those need that such a host lacks
 #   bundle/gpu-tests.txt     the gpu-labelled tests, one per line: name, binary, arguments
@@ -11,9 +12,12 @@
 #   bundle/MANIFEST.txt      what was packed, from where
 #
 # usage: scripts/make-bundle.sh [--out DIR] [--build DIR] [--jobs N] [--with-nvrtc] [--carry]
-#   --carry: also pack the bundle as .carry/bundle.tar.xz (about 5 MB), for a device call that
-#            carries [".carry", ".gl"] (and ".xpack" for scripts/gpu-viewer.sh) and unpacks it
-#            with `tar -xJf .carry/bundle.tar.xz`: the raw folder is 26 MB of the 64 MiB.
+#   --carry: also pack the bundle as .carry/bundle.tar.xz (about 5 MB against the raw folder's
+#            26 MB), for a GPU host that gets a copy of the repository with .carry/ (and .gl/,
+#            and .xpack/ for the viewer stage): scripts/gpu.sh unpacks it there.
+#
+# The bundle must stay under 60 MB: it travels to the GPU host inside that copy, which holds
+# 64 MiB at most.
 #
 # Which libraries travel, and why:
 # - Not glibc (libc, libm, libpthread, libdl, librt, ld-linux): a binary must use the host's.
@@ -24,7 +28,7 @@
 # - Not the driver's own (libcuda, libnvidia-*): they must match the kernel module.
 # - glvnd's libEGL.so.1, libOpenGL.so.0 and libGLdispatch.so.0 always: the GPU hosts lack them
 #   (docs/platform-notes.md "The GPU hosts"), and the NVIDIA EGL vendor library needs them to be found.
-# - Not libnvrtc (109 MB, over the 60 MB budget): the host has CUDA 13 (docs/platform-notes.md "Where CUDA comes from"), and the
+# - Not libnvrtc (109 MB, over the 60 MB limit): the host has CUDA 13 (docs/platform-notes.md "Where CUDA comes from"), and the
 #   wrapper finds it ($CUDA_HOME, /usr/local/cuda*, ldconfig, pip's nvidia/cu13). --with-nvrtc
 #   packs xz-compressed copies of libnvrtc and libnvrtc-builtins (about 32 MB) that the wrapper
 #   unpacks into the user's cache only where no host copy is found.
@@ -82,7 +86,7 @@ python3 - "$out/.tests.json" "$out/gpu-tests.txt" <<'PY'
 import json, os, sys
 tests = json.load(open(sys.argv[1])).get("tests", [])
 with open(sys.argv[2], "w") as out:
-    out.write("# name<TAB>binary<TAB>arguments...: the gpu-labelled tests (run by gpu-run.sh)\n")
+    out.write("# name<TAB>binary<TAB>arguments...: the gpu-labelled tests (run by gpu-tests.sh)\n")
     for t in tests:
         cmd = t.get("command") or []
         if not cmd:
@@ -177,7 +181,7 @@ fi
 
 # --- 5. Data, wrappers, runner ---
 cp -r "$root/scenes" "$out/scenes"
-cp "$root/scripts/gpu-run.sh" "$out/gpu-run.sh"
+cp "$root/scripts/gpu/tests.sh" "$out/gpu-tests.sh"
 cat >"$out/env.sh" <<'SH'
 # Sourced by the bundle's wrappers: puts the packed libraries and the host's NVRTC on the
 # library path and points the tests at the bundle's scenes/.
@@ -226,19 +230,19 @@ here="$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")" && pwd)"
 source "$here/env.sh"
 exec "$here/bin/isotrace" "$@"
 SH
-chmod +x "$out/isotrace" "$out/gpu-run.sh"
+chmod +x "$out/isotrace" "$out/gpu-tests.sh"
 
 # --- 6. Size, and a smoke test of the packed binaries here ---
 bytes="$(du -sb "$out" | awk '{print $1}')"
 echo "size: $bytes bytes" >>"$manifest"
 if ((bytes >= limit_bytes)); then
-  echo "make-bundle: $out is $((bytes / 1000000)) MB, over the 60 MB budget" >&2
+  echo "make-bundle: $out is $((bytes / 1000000)) MB, over the 60 MB limit" >&2
   du -sh "$out"/bin/* "$out"/lib/* | sort -h | tail -n 8 >&2
   exit 1
 fi
 (cd / && "$out/isotrace" --help >/dev/null) || { echo "make-bundle: the packed isotrace does not start" >&2; exit 1; }
 say "$out: $((bytes / 1000000)) MB, $(ls "$out/lib" | grep -c '\.so') libraries, $(grep -vc '^#' "$out/gpu-tests.txt") gpu tests"
-say "on the GPU host: $(basename "$out")/gpu-run.sh"
+say "on the GPU host: $(basename "$out")/gpu-tests.sh, or scripts/gpu.sh from the repository"
 if ((carry)); then
   mkdir -p "$root/.carry"
   tar -C "$(dirname "$out")" -cJf "$root/.carry/bundle.tar.xz" "$(basename "$out")"

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The table scripts/gpu-profile.sh prints, from Nsight Compute's CSVs (--page raw: a header line
+"""The table the profile stage (scripts/gpu/profile.sh) prints, from Nsight Compute's CSVs (--page raw: a header line
 of metric names, a line of units, a line of values; one file a kernel, named after it).
 
 usage: ncu-table.py FOLDER   (every FOLDER/*.csv but *.details.csv)

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Packs Xvfb, xkbcomp, the xkb data and Mesa's software GL (the DRI driver Xvfb's GLX extension
-# loads, with LLVM) from Debian 12's packages into .xpack/xslim.tar.xz (about 50 MB), for
-# scripts/gpu-viewer.sh on a GPU host that has no X server. Unpacked there into /tmp/xslim and
-# used through LD_LIBRARY_PATH and LIBGL_DRIVERS_PATH: nothing of it goes into /.
+# loads, with LLVM) from Debian 12's packages into .xpack/xslim.tar.xz (about 50 MB), for the
+# viewer stage (scripts/gpu/viewer.sh) on a GPU host that has no X server. Unpacked there into
+# /tmp/xslim and used through LD_LIBRARY_PATH and LIBGL_DRIVERS_PATH: nothing of it goes into /.
 # usage: scripts/pack-xvfb.sh   (needs apt-get and network; takes about 3 minutes on 2 cores)
 set -euo pipefail
 

@@ -8,7 +8,7 @@ peak (the floor's, docs/design.md "Floors") is every one of those slots an FFMA,
 operations. So a stream whose slots hold N instructions and F floor operations (FFMA 2; FADD,
 FMUL, FMNMX 1; comparisons, selects, integer, control, moves and memory 0) reaches at most
 F / 2N of the FP32 peak however well its latency is hidden: the issue ceiling. It is static: a
-loop's share of the run time is not known here (scripts/gpu-profile.sh measures on a GPU).
+loop's share of the run time is not known here (`scripts/gpu.sh profile` measures it on a GPU).
 Loops are the ranges closed by a backward branch; nested loops are listed apiece.
 """
 import collections

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""scripts/ncu-table.py on the torus kernel's Nsight Compute CSV from the H200 (2026-12-24, the
-metrics gpu-profile.sh asks for, other columns dropped), and on the same with the older unit
+"""scripts/ncu-table.py on the torus kernel's Nsight Compute CSV from an H200 (the metrics
+scripts/gpu/profile.sh asks for, other columns dropped), and on the same with the older unit
 names.
 
 usage: ncu_table_test.py PATH/TO/ncu-table.py PATH/TO/ncu-torus-fmad-h200.csv

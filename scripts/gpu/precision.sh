@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# On the GPU host, from the repository root with bundle/ beside it (docs/gpu-host.md), issue 14's
-# arithmetic figures, each row with the reference's error columns:
+# precision: float against double, the cuda math modes, large coordinates, with the error columns
+#
+# The arithmetic figures, each row with the reference's error columns:
 #   1. float against double (--precisions float,double) at 1920x1080 on cuda (fmad),
 #      glsl-compute and glsl, the poster scenes (taylor + ridders, their own step), timed as
 #      every GPU row is, each row with the reference's error; the GLSL paths in double where
@@ -11,15 +12,15 @@
 #      path in double, one frame (its error columns only);
 #   3. the large-coordinate hard cases (far-object at 1e4, far-object-1e6, far-camera at 1e5) at
 #      640x360 on cuda and glsl-compute, in the surfaces' own frames (the default) and with
-#      --frame global (the behaviour before local frames), in float and in double.
+#      --frame global (every surface in the world's frame), in float and in double.
 # Prints one table last: scene, path, cuda math, precision, frame, GPU p50 ms, evaluations per
 # pixel, missed and wrong roots, |dt| median and p99 against the reference. Logs, CSVs and JSON
-# go to $OUT/precision.tgz. About 4 minutes (9 with GPU_PRECISION_FULL=1), most of it the host's
-# reference renders. GPU_PRECISION_PARTS picks among 1-3 ("double modes far", the default).
+# go to $OUT. About 4 minutes (9 with GPU_PRECISION_FULL=1), most of it the host's reference
+# renders. GPU_PRECISION_PARTS picks among 1-3 ("double modes far", the default).
 set -uo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
-out="${OUT:-$PWD/gpu-precision-out}"
-res="$(mktemp -d)"
+cd "$(dirname "${BASH_SOURCE[0]}")/../.." || exit 2
+out="${OUT:-$PWD/gpu-out/precision}"
+res="$out"
 iso="${ISOTRACE:-bundle/isotrace}"
 frames="${GPU_PRECISION_FRAMES:-20}"
 limit="${GPU_PRECISION_TIMEOUT:-150}"
@@ -35,7 +36,6 @@ run() {  # $1 name, then isotrace bench arguments
   shift
   timeout "$limit" "$iso" bench "$@" -o "$res/$name" >"$res/$name.log" 2>&1 ||
     { echo "$name: bench failed or timed out:"; tail -n 3 "$res/$name.log"; }
-  tar czf "$out/precision.tgz" -C "$res" .  # what was measured survives a lease that runs out
 }
 
 # Each run certifies its reference at 1920x1080 on the host (about 20 s a scene on 16 cores),
@@ -62,7 +62,6 @@ want far && for frame in local global; do
     --precisions float,double --tests taylor --refiners ridders --sizes 640x360 --warmup 5 \
     --frames "$frames"
 done
-tar czf "$out/precision.tgz" -C "$res" .
 
 python3 - "$res" <<'PY' | tee "$res/table.txt"
 import csv, glob, os, sys
@@ -70,7 +69,7 @@ rows = []
 for f in sorted(glob.glob(os.path.join(sys.argv[1], "*.csv"))):
     rows += list(csv.DictReader(open(f)))
 if not rows:
-    sys.exit("no CSV: every bench failed (see the logs in precision.tgz)")
+    sys.exit("no CSV: every bench failed (see the logs)")
 def num(r, k):
     try: return float(r.get(k, "") or "nan")
     except ValueError: return float("nan")
@@ -89,4 +88,3 @@ for log in sorted(glob.glob(os.path.join(sys.argv[1], "*.log"))):
 for line in sorted(refused):
     print("refused:", line)
 PY
-tar czf "$out/precision.tgz" -C "$res" .

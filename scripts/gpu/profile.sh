@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# On the GPU host, from the repository root with bundle/ unpacked (docs/gpu-host.md): why the
-# cuda kernel does not reach its floor (issue 16, docs/design.md "Floors"), measured with Nsight
+# profile: Nsight Compute counters of the cuda kernel, one frame a scene and math mode
+#
+# Why the cuda kernel does not reach its floor (docs/design.md "Floors"), measured with Nsight
 # Compute (ncu, on the host with the CUDA toolkit) rather than guessed. For each scene one frame
 # of `isotrace render --path cuda` at 1920x1080 in the display set, after two warm-up frames, is
 # profiled for the counters that tell the candidate causes apart:
@@ -17,18 +18,19 @@
 # the scenes, PROFILE_MATH the cuda math modes (default fmad fmad-outline fast), PROFILE_SIZE
 # the size.
 set -uo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
-out="${OUT:-$PWD/gpu-profile-out}"
+cd "$(dirname "${BASH_SOURCE[0]}")/../.." || exit 2
+out="${OUT:-$PWD/gpu-out/profile}"
 mkdir -p "$out"
+# shellcheck source=/dev/null  # the bundle's (scripts/make-bundle.sh writes it)
 source bundle/env.sh
-export ISOTRACE_CACHE_DIR="$(mktemp -d)"
+ISOTRACE_CACHE_DIR="$(mktemp -d)"
+export ISOTRACE_CACHE_DIR
 ncu="$(command -v ncu || ls /usr/local/cuda*/bin/ncu 2>/dev/null | head -n 1)"
-[[ -x "$ncu" ]] || { echo "gpu-profile: no ncu on this host"; exit 1; }
+[[ -x "$ncu" ]] || { echo "profile: no ncu on this host"; exit 1; }
 size="${PROFILE_SIZE:-1920x1080}"
 read -r -a scenes <<<"${PROFILE_SCENES:-scenes/poster/three-spheres.toml scenes/poster/torus.toml scenes/poster/blobby.toml scenes/heavy/chmutov-50.toml scenes/heavy/ripples-8.toml scenes/heavy/blobby-75.toml}"
-# fast beside fmad: how much of fmad's cost on the transcendental scenes is instruction fetch
-# (the H200's run of 2026-12-24 profiled fmad alone); MODE-outline is MODE with --cuda-libm
-# outline (docs/design.md "Out-of-line libm").
+# fast beside fmad: how much of fmad's cost on the transcendental scenes is instruction fetch;
+# MODE-outline is MODE with --cuda-libm outline (docs/design.md "Out-of-line libm").
 read -r -a maths <<<"${PROFILE_MATH:-fmad fmad-outline fast}"
 
 stalls=(long_scoreboard short_scoreboard wait math_pipe_throttle mio_throttle lg_throttle

@@ -1,17 +1,16 @@
 #!/usr/bin/env bash
-# On the GPU host, from the repository root with a bundle in bundle/ (scripts/make-bundle.sh):
-# the standard measurements of the GPU host, in one command that fits a device lease.
-#   1. the gpu-labelled tests and compute-sanitizer memcheck (bundle/gpu-run.sh)
-#   2. frame times of cuda (precise and fast-math), glsl and glsl-compute on the poster scenes
+# measure: the standard tables: poster frame times in both math modes, compare, the poster table
+#
+#   1. frame times of cuda (precise and fast-math), glsl and glsl-compute on the poster scenes
 #      at 1920x1080 and 3840x2160, diffed against cpu
+#   2. `isotrace compare` on the default scene with every path (the README's main job)
 #   3. `isotrace bench --poster` at 1920x1080, 300 frames a row (the poster's table)
-#   4. `isotrace compare` on the default scene with every path (the README's main job)
-# Each stage appends its table to $OUT/summary.txt and refreshes $OUT/results.tgz as soon as it
-# ends, so a lease that runs out still returns what was measured.
+# Each part appends its table to $OUT/summary.txt as soon as it ends; the CSVs, logs and images
+# go beside it. (The gpu-labelled tests and memcheck are the tests stage.)
 set -uo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
-out="${OUT:-$PWD/gpu-measure-out}"
-res="$(mktemp -d)"
+cd "$(dirname "${BASH_SOURCE[0]}")/../.." || exit 2
+out="${OUT:-$PWD/gpu-out/measure}"
+res="$out"
 iso=bundle/isotrace
 frames="${GPU_MEASURE_FRAMES:-30}"
 poster_frames="${GPU_MEASURE_POSTER_FRAMES:-300}"
@@ -19,11 +18,8 @@ mkdir -p "$out"
 summary="$out/summary.txt"
 : >"$summary"
 
-stage_done() {  # $1: title; stdin: the stage's table
+stage_done() {  # $1: title; stdin: the part's table
   { echo; echo "=== $1 ==="; cat; } | tee -a "$summary"
-  # Without the EXR images (full float, every channel; the PNGs beside them stay): with them the
-  # archive came to more than the 16 MiB a file may have to come back from a device call.
-  tar czf "$out/results.tgz" --exclude='*.exr' -C "$res" .
 }
 
 csv_table() {  # $1: a bench CSV -> the columns worth reading
@@ -39,10 +35,6 @@ PY
 
 nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.mem --format=csv >"$res/device.txt" 2>&1
 stage_done "device" <"$res/device.txt"
-
-bundle/gpu-run.sh --out "$res/gpu-run" >/dev/null 2>&1
-gpu_rc=$?
-stage_done "gpu tests and memcheck" <"$res/gpu-run/summary.txt"
 
 for mode in precise fast; do
   flags="" paths="cuda,glsl,glsl-compute"
@@ -60,4 +52,5 @@ tail -n 25 "$res/compare.log" | stage_done "compare, default scene, every path"
 timeout 300 $iso bench --poster --paths cuda,glsl,glsl-compute --sizes 1920x1080 \
   --frames "$poster_frames" -o "$res/poster" >"$res/poster.log" 2>&1
 { cat "$res/poster.md" 2>/dev/null || tail -n 5 "$res/poster.log"; } | stage_done "poster table"
-exit $gpu_rc
+# Exit status: 1 when a part left no table.
+[[ -f "$res/frames-precise.csv" && -f "$res/frames-fast.csv" && -f "$res/poster.md" ]]

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# On the GPU host, from the repository root with bundle/ beside it (docs/gpu-host.md): the floor
-# of issue 16 against the measured frame times. The poster's three scenes and the heavy ones
-# (scenes/heavy/), each in its own configuration, without the reference (times only), in the
-# order that matters most, each bench under its own limit and packed as it ends:
+# floors: each scene's arithmetic floor against its measured frame times (docs/design.md "Floors")
+#
+# The poster's three scenes and the heavy ones (scenes/heavy/), each in its own configuration,
+# without the reference (times only), in the order that matters most, each bench under its own
+# limit:
 #   1. --channels full at 1920x1080 on cuda, glsl-compute and glsl (every path: the README's
 #      heavy-scene times);
 #   2. --channels display at 1920x1080 and 3840x2160 on cuda and glsl-compute;
@@ -14,13 +15,14 @@
 # bytes; the card's peaks read from the device), the lanes busy in the cuda block's warps and
 # the lockstep floor (counted_work.h), the share of the evaluations that were the test's
 # samples (priced at f with df/dt under taylor), each path's median GPU ms and the share of the
-# floor it reaches, the share of the lockstep floor (cuda, glsl-compute), cuda over glsl-compute in both math modes, the back-to-back per-frame time,
-# the empty-kernel overhead, and the cuda kernel's registers and occupancy from ptxas.
-# CSV, JSON, Markdown and logs go to $OUT/floors.tgz.
+# floor it reaches, the share of the lockstep floor (cuda, glsl-compute), cuda over
+# glsl-compute in both math modes, the back-to-back per-frame time, the empty-kernel overhead,
+# and the cuda kernel's registers and occupancy from ptxas. CSV, JSON, Markdown and logs go to
+# $OUT. GPU_FLOORS_PARTS chooses the benches (default: full display fast full4k cov).
 set -uo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
-out="${OUT:-$PWD/gpu-floors-out}"
-res="$(mktemp -d)"
+cd "$(dirname "${BASH_SOURCE[0]}")/../.." || exit 2
+out="${OUT:-$PWD/gpu-out/floors}"
+res="$out"
 iso="${ISOTRACE:-bundle/isotrace}"
 frames="${GPU_FLOORS_FRAMES:-20}"
 sizes="${GPU_FLOORS_SIZES:-1920x1080,3840x2160}"
@@ -36,7 +38,6 @@ bench() {  # $1 name, $2 limit in seconds, then isotrace bench arguments
   timeout "$limit" "$iso" bench "${scenes[@]}" --no-accuracy --baseline cuda --warmup 5 \
     --frames "$frames" --quiet -o "$res/$name" "$@" >"$res/$name.log" 2>&1 ||
     tail -n 5 "$res/$name.log"
-  tar czf "$out/floors.tgz" -C "$res" .  # what was measured survives a lease that runs out
 }
 # GPU_FLOORS_PARTS chooses the benches (default: all, in this order).
 want() { [[ " ${GPU_FLOORS_PARTS:-full display fast full4k cov} " == *" $1 "* ]]; }
@@ -50,13 +51,12 @@ want fast && bench floors-fast "${GPU_FLOORS_FAST_TIMEOUT:-60}" --paths cuda --c
 # a second each: left out).
 want full4k && bench floors-full-4k "${GPU_FLOORS_FULL4K_TIMEOUT:-90}" --paths cuda,glsl-compute \
   --sizes 3840x2160 --channels full
-# Frame-time stability (issue 16's target: coefficient of variation at most 2 % over 1000
+# Frame-time stability (the target: a coefficient of variation of at most 2 % over 1000
 # frames): every scene at 1920x1080, 1000 frames each on cuda and glsl-compute.
 want cov && { timeout "${GPU_FLOORS_COV_TIMEOUT:-90}" "$iso" bench "${scenes[@]}" \
   --paths cuda,glsl-compute --sizes 1920x1080 --channels display --no-accuracy --baseline cuda \
   --warmup 20 --frames "${GPU_FLOORS_COV_FRAMES:-1000}" --quiet -o "$res/cov" >"$res/cov.log" 2>&1 ||
   tail -n 5 "$res/cov.log"; }
-tar czf "$out/floors.tgz" -C "$res" .
 python3 - "$res/cov.csv" <<'PY' | tee "$res/cov.txt"
 import csv, sys
 try:
@@ -73,7 +73,6 @@ for r in rows:
         continue
     print(f'{r["scene"]:14} {r["path"]:13} {r["gpu_n"]:>6} {mean:11.4f} {std:10.4f} {100 * std / mean:6.2f} {p95 / p50:7.3f}')
 PY
-tar czf "$out/floors.tgz" -C "$res" .
 python3 - "$res" <<'PY' | tee "$res/table.txt"
 import csv, pathlib, sys
 res = pathlib.Path(sys.argv[1])
@@ -120,4 +119,3 @@ for (scene, size, channels), by_path in sorted(table.items()):
     line += f'{c.get("registers", "-") or "-":>4} {c.get("occupancy", "-") or "-":18}'
     print(line)
 PY
-tar czf "$out/floors.tgz" -C "$res" .

@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# On the GPU host, from the repository root with bundle/ beside it (docs/gpu-host.md): the
-# poster's table with every interval test (sign, taylor and those added since: interval,
+# robust: the poster's table with every interval test, each against Taylor's time and roots
+#
+# The poster's table with every interval test (sign, taylor and those added since: interval,
 # affine, lipschitz, amp, descartes) at 1920x1080 on cuda, glsl-compute and glsl, with the
 # reference's error columns; then, from its rows, each test's GPU time against Taylor's with
 # the same refiner, and its missed roots. The target of docs/methods.md: interval at most 3x
-# Taylor's time with 0 missed roots. Logs, CSV, JSON and Markdown go to $OUT/robust.tgz.
+# Taylor's time with 0 missed roots. Logs, CSV, JSON and Markdown go to $OUT.
 set -uo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
-out="${OUT:-$PWD/gpu-robust-out}"
-res="$(mktemp -d)"
+cd "$(dirname "${BASH_SOURCE[0]}")/../.." || exit 2
+out="${OUT:-$PWD/gpu-out/robust}"
+res="$out"
 iso="${ISOTRACE:-bundle/isotrace}"
 frames="${GPU_ROBUST_FRAMES:-20}"
 mkdir -p "$out"
@@ -16,7 +17,6 @@ nvidia-smi --query-gpu=name,driver_version --format=csv,noheader >"$res/device.t
 timeout "${GPU_ROBUST_TIMEOUT:-200}" "$iso" bench --poster --paths cuda,glsl-compute,glsl \
   --sizes 1920x1080 --warmup 5 --frames "$frames" -o "$res/poster" >"$res/poster.log" 2>&1 ||
   tail -n 5 "$res/poster.log"
-tar czf "$out/robust.tgz" -C "$res" .
 python3 - "$res/poster.csv" <<'PY' | tee "$res/ratios.txt"
 import csv, sys
 try:
@@ -35,4 +35,3 @@ for (scene, path, test, refine), r in sorted(t.items()):
     print(f'{scene:14} {path:13} {test + "+" + refine:22} {ms:10.3f} {ratio:8.2f} {num(r, "evals_per_pixel"):9.1f} '
           f'{num(r, "splits_per_pixel"):9.2f} {r.get("acc.missed_roots", "-"):>7} {r.get("acc.wrong_roots", "-"):>6}')
 PY
-tar czf "$out/robust.tgz" -C "$res" .

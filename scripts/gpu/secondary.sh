@@ -1,17 +1,18 @@
 #!/usr/bin/env bash
-# On the GPU host, from the repository root with bundle/ beside it (docs/gpu-host.md): issue
-# 18's frame times. For each example scene with secondary rays (scenes/examples/mirror-torus,
-# glass-blobby) at 1920x1080, `isotrace compare` on every GPU path (cuda, glsl-compute, glsl;
-# --no-accuracy, the cpu and the reference would outlast the lease at that size) with
-# --samples 1 and --samples 4, and once more for cuda with --fast-math. Each run's JSON
-# summary gives per path the median GPU and wall milliseconds and per pair of paths the
-# hit-mask mismatches and colour PSNR, which say whether the paths still agree at that size.
+# secondary: frame times and agreement of the secondary-ray examples on every GPU path, 1080p
+#
+# For each example scene with secondary rays (scenes/examples/mirror-torus, glass-blobby) at
+# 1920x1080, `isotrace compare` on every GPU path (cuda, glsl-compute, glsl; --no-accuracy: the
+# cpu path and the reference take minutes at that size) with --samples 1 and --samples 4, and
+# once more for cuda with --fast-math. Each run's JSON summary gives per path the median GPU and
+# wall milliseconds and per pair of paths the hit-mask mismatches and colour PSNR, which say
+# whether the paths still agree at that size.
 # Prints one table last: scene, samples, path, median GPU ms, median wall ms, and the hit
-# mismatches and PSNR of that path against cuda. Logs and JSON go to $OUT/secondary.tgz.
+# mismatches and PSNR of that path against cuda. Logs and JSON go to $OUT.
 set -uo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
-out="${OUT:-$PWD/gpu-secondary-out}"
-res="$(mktemp -d)"
+cd "$(dirname "${BASH_SOURCE[0]}")/../.." || exit 2
+out="${OUT:-$PWD/gpu-out/secondary}"
+res="$out"
 iso="${ISOTRACE:-bundle/isotrace}"
 frames="${GPU_SECONDARY_FRAMES:-30}"
 mkdir -p "$out"
@@ -21,12 +22,11 @@ for scene in mirror-torus glass-blobby; do
   for samples in 1 4; do
     for math in precise fast; do
       name="$scene-s$samples-$math"
-      if [[ "$math" == fast ]]; then flags=(--paths cuda --fast-math); else flags=(--paths cuda,glsl-compute,glsl); fi
+      if [[ "$math" == fast ]]; then flags=(--paths cuda --fast-math); else flags=(--paths "cuda,glsl-compute,glsl"); fi
       timeout "${GPU_SECONDARY_TIMEOUT:-150}" "$iso" compare "scenes/examples/$scene.toml" "${flags[@]}" \
         --size 1920x1080 --samples "$samples" --warmup 3 --frames "$frames" --no-accuracy --quiet \
         --json -o "$res/$name" >"$res/$name.json" 2>"$res/$name.log" ||
         { echo "$name failed:"; tail -n 5 "$res/$name.log"; }
-      tar czf "$out/secondary.tgz" --exclude='*.exr' -C "$res" .
     done
   done
 done
@@ -54,4 +54,3 @@ for scene in ("mirror-torus", "glass-blobby"):
                 psnr = f"{psnr:.1f}" if isinstance(psnr, (int, float)) else str(psnr)
                 print(f'{scene:13} {samples:>7} {label:18} {gpu:>10} {p["wall_p50_ms"]:11.3f} {mism:>12} {psnr:>12}')
 PY
-tar czf "$out/secondary.tgz" --exclude='*.exr' -C "$res" .

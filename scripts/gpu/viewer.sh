@@ -1,32 +1,32 @@
 #!/usr/bin/env bash
-# The viewer on the GPU host: runs `isotrace view` on the poster scenes by every route the host
-# allows, and prints what ran. The host has no display, so the window routes go through a carried
-# Xvfb (+ Mesa, which Xvfb's GLX extension needs):
+# viewer: `isotrace view` on the poster scenes by every window route and offscreen, screenshots
+#
+# Runs the viewer by every route the host allows and prints what ran. The GPU host has no
+# display, so the window routes go through an Xvfb of our own packing (with Mesa, which Xvfb's
+# GLX extension needs):
 #
 #   glx-nvidia   a GLFW window, GLX through NVIDIA's vendor library (__GLX_VENDOR_LIBRARY_NAME)
 #   egl-window   a GLFW window, its context through EGL (--gl-api egl)
 #   glx-mesa     a GLFW window, GLX through Mesa (llvmpipe: the window works, the GPU is not used)
 #   offscreen    no window: an EGL pbuffer on the headless NVIDIA device (--offscreen)
 #
-# Each run is a screenshot run (--screenshot --frames N), bounded by `timeout`. What comes back
-# in $OUT: viewer.log (every run's output, Xvfb's log, the summary), viewer-shots.tar (every
-# screenshot) and six of the screenshots on their own.
+# Each run is a screenshot run (--screenshot --frames N), bounded by `timeout`. In $OUT:
+# viewer.log (every run's output, Xvfb's log, the summary) and shots/ (every screenshot).
 #
-# Needs, in the repository root: .carry/bundle.tar.xz (scripts/make-bundle.sh, then
-# `tar -cJf .carry/bundle.tar.xz bundle`) and .xpack/xslim.tar.xz (scripts/pack-xvfb.sh, from
-# Debian 12's packages); carry [".carry", ".xpack", ".gl"].
-# usage (on the GPU host, after the glvnd debs are unpacked): bash scripts/gpu-viewer.sh
+# Needs, in the repository root: the bundle (bundle/, or .carry/bundle.tar.xz from
+# `scripts/make-bundle.sh --carry`) and .xpack/xslim.tar.xz (scripts/pack-xvfb.sh, from
+# Debian 12's packages); glvnd's libraries unpacked (scripts/gpu.sh does both).
 #   VIEW_FRAMES=N, VIEW_WINDOW=WxH: a smaller trial elsewhere (default 60 frames, 1920x1080)
 set -uo pipefail
 
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-out="${OUT:-$root/out/gpu-viewer}"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+out="${OUT:-$root/gpu-out/viewer}"
 mkdir -p "$out/shots"
 log="$out/viewer.log"
 : >"$log"
-say() { echo "gpu-viewer: $*" | tee -a "$log"; }
+say() { echo "viewer: $*" | tee -a "$log"; }
 
-cd "$root"
+cd "$root" || exit 2
 [[ -x bundle/isotrace ]] || tar -xJf .carry/bundle.tar.xz || { say "no bundle"; exit 1; }
 x=/tmp/xslim
 [[ -x $x/bin/Xvfb ]] || tar -C /tmp -xJf .xpack/xslim.tar.xz || { say "no Xvfb pack"; exit 1; }
@@ -85,10 +85,10 @@ done
 DISPLAY=$display __GLX_VENDOR_LIBRARY_NAME=mesa LD_LIBRARY_PATH="$x/lib" run_view glx-mesa torus --frames 4
 # No display at all.
 for scene in "${scenes[@]}"; do
-  DISPLAY= run_view offscreen "$scene" --offscreen --frames "$frames"
+  DISPLAY="" run_view offscreen "$scene" --offscreen --frames "$frames"
 done
-DISPLAY= run_view offscreen-difference torus --offscreen --mode difference --frames 10
-DISPLAY= run_view offscreen-hitmask blobby --offscreen --mode hit-mask --frames 10
+DISPLAY="" run_view offscreen-difference torus --offscreen --mode difference --frames 10
+DISPLAY="" run_view offscreen-hitmask blobby --offscreen --mode hit-mask --frames 10
 
 # What each run drew into, and the two sides, from the log.
 {
@@ -108,11 +108,10 @@ DISPLAY= run_view offscreen-hitmask blobby --offscreen --mode hit-mask --frames 
   cat /tmp/viewer-summary.txt
 } >>"$log"
 
-# At most 8 files come back: the log, every screenshot in one tar, six of them on their own.
-tar -C "$out" -cf "$out/viewer-shots.tar" shots
-for name in glx-nvidia-torus egl-window-torus glx-mesa-torus offscreen-torus \
-  offscreen-difference-torus offscreen-hitmask-blobby; do
-  [[ -s "$out/shots/$name.png" ]] && cp "$out/shots/$name.png" "$out/"
-done
-rm -rf "$out/shots"
 cat /tmp/viewer-summary.txt
+# Exit status: 1 when a route that uses the GPU failed on a scene.
+rc=0
+for key in "${!result[@]}"; do
+  [[ "$key" == glx-mesa/* || "${result[$key]}" != failed* ]] || rc=1
+done
+exit $rc

@@ -1,17 +1,21 @@
 #!/usr/bin/env bash
-# Runs ON the GPU host, in one command: the gpu-labelled tests and compute-sanitizer memcheck of
-# the cuda kernel; prints a short table last (frame times are `isotrace bench`'s).
+# tests: the gpu-labelled tests, one process each, and compute-sanitizer memcheck of the cuda kernel
 #
-#   bundle/gpu-run.sh                 from a bundle made by scripts/make-bundle.sh (any folder)
-#   scripts/gpu-run.sh --build DIR    from a repository with a build (CTest's gpu label)
+# Prints a short table last: the tests' totals and failures, the cuda-against-cpu agreement
+# lines, memcheck's verdict (frame times are `isotrace bench`'s: the other stages).
 #
-# options: --out DIR      logs and summary.txt (default: $OUT if set, else ./gpu-run-out)
+#   scripts/gpu/tests.sh              with a bundle in bundle/ (scripts/make-bundle.sh), as
+#                                     scripts/gpu.sh runs it
+#   bundle/gpu-tests.sh               the same, the copy inside a bundle (any folder)
+#   scripts/gpu/tests.sh --build DIR  from a repository with a build (CTest's gpu label)
+#
+# options: --out DIR      logs and summary.txt (default: $OUT if set, else ./gpu-tests-out)
 #          --no-memcheck  --no-tests
 # Exit status: 0 when no test failed and memcheck found nothing, else 1.
 set -uo pipefail
 
 here="$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")" && pwd)"
-out="${OUT:-$PWD/gpu-run-out}"
+out="${OUT:-$PWD/gpu-tests-out}"
 build=""
 memcheck=1 tests=1
 while (($#)); do
@@ -21,33 +25,40 @@ while (($#)); do
     --no-memcheck) memcheck=0; shift ;;
     --no-tests) tests=0; shift ;;
     -h | --help) sed -n '2,/^set -uo/p' "$0" | sed '$d'; exit 0 ;;
-    *) echo "gpu-run: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+    *) echo "gpu-tests: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
-log="$out/gpu-run.log"
+log="$out/run.log"
 : >"$log"
-say() { echo "gpu-run: $*" | tee -a "$log"; }
+say() { echo "gpu-tests: $*" | tee -a "$log"; }
 
-# Modules compiled by NVRTC are cached; a private cache, outside $out (whose files the device
-# tool carries back, eight at most), leaves the user's alone and starts empty.
-scratch="$(mktemp -d "${TMPDIR:-/tmp}/isotrace-gpu-run.XXXXXX")"
+# Modules compiled by NVRTC are cached; a private cache, outside $out (which holds the results
+# alone), leaves the user's alone and starts empty, so every run compiles what it times.
+scratch="$(mktemp -d "${TMPDIR:-/tmp}/isotrace-gpu-tests.XXXXXX")"
 trap 'rm -rf "$scratch"' EXIT
 export ISOTRACE_CACHE_DIR="$scratch/module-cache"
 
-# --- Where things are: a bundle, or a repository build ---
+# --- Where things are: this bundle, the repository's bundle/, or a repository build ---
+bundle=""
 if [[ -x "$here/bin/isotrace" && -f "$here/gpu-tests.txt" ]]; then
-  root="$here"
-  bin="$here/bin"
-  source "$here/env.sh"
-  test_list="$here/gpu-tests.txt"
+  bundle="$here"
+elif [[ -z "$build" && -x "$here/../../bundle/bin/isotrace" && -f "$here/../../bundle/gpu-tests.txt" ]]; then
+  bundle="$(cd "$here/../../bundle" && pwd)"
+fi
+if [[ -n "$bundle" ]]; then
+  root="$bundle"
+  bin="$bundle/bin"
+  # shellcheck source=/dev/null  # the bundle's (scripts/make-bundle.sh writes it)
+  source "$bundle/env.sh"
+  test_list="$bundle/gpu-tests.txt"
 else
-  root="$(cd "$here/.." && pwd)"
+  root="$(cd "$here/../.." && pwd)"
   if [[ -z "$build" ]]; then
     for b in "$root/build/bundle" "$root/build/default"; do [[ -d "$b" ]] && { build="$b"; break; }; done
   fi
-  [[ -d "$build" ]] || { echo "gpu-run: no bundle here and no build (give --build DIR)" >&2; exit 2; }
+  [[ -d "$build" ]] || { echo "gpu-tests: no bundle and no build (give --build DIR)" >&2; exit 2; }
   bin="$build"
   export ISOTRACE_SOURCE_DIR="$root"
   test_list="$scratch/gpu-tests.txt"

@@ -1,20 +1,23 @@
 #!/usr/bin/env bash
-# On the GPU host, from the repository root with bundle/ unpacked (docs/gpu-host.md): every
-# gpu-labelled test in three processes, one a test binary, run side by side, instead of one
-# process a test as bundle/gpu-run.sh does (which also runs compute-sanitizer and the
-# agreement summary). For a lease too short for gpu-run.sh; the same tests, no memcheck.
-# Prints each binary's failures and its totals. The logs are written straight into $OUT, so a
-# caller that cuts this script off (gpu-session.sh's stage limit) still packs what ran;
-# QUICK_TIMEOUT (default 150 s) bounds each binary and must sit below that limit.
+# quick: every gpu-labelled test in three processes side by side, one a binary; no memcheck
+#
+# The same tests as the tests stage, one process a test binary instead of one a test, run side by
+# side, without compute-sanitizer and the agreement summary: the tests in the least time.
+# Prints each binary's failures and its totals, and the slowest tests. The logs are written
+# straight into $OUT, so that a run cut off at its bound (scripts/gpu.sh's share) still keeps
+# what ran; QUICK_TIMEOUT (default 150 s) bounds each binary and must sit below that share.
 set -uo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
-out="${OUT:-$PWD/gpu-quick-out}"
+cd "$(dirname "${BASH_SOURCE[0]}")/../.." || exit 2
+out="${OUT:-$PWD/gpu-out/quick}"
 mkdir -p "$out"
+# shellcheck source=/dev/null  # the bundle's (scripts/make-bundle.sh writes it)
 source bundle/env.sh
-export ISOTRACE_CACHE_DIR="$(mktemp -d)"
+ISOTRACE_CACHE_DIR="$(mktemp -d)"
+export ISOTRACE_CACHE_DIR
 limit="${QUICK_TIMEOUT:-150}"
-# The tests that decide the GL double uniform block (issue 14) first, alone, so that they report
-# even when the whole run does not fit.
+# The tests that decide the GL path's double uniform block (where the driver places a double
+# member, shader_path/uniform_block.h) first, alone, so that they report even when the whole run
+# does not fit its bound.
 timeout 60 bundle/bin/isotrace_glsl_gpu_tests --gtest_filter='Std140Probe*:UniformBlock*:*GlslDouble*' \
   >"$out/first.log" 2>&1
 echo "== first: Std140Probe*:UniformBlock*:*GlslDouble*"
@@ -35,3 +38,5 @@ done
 echo "== slowest"
 cat "$out"/isotrace_*.log | grep -E '^\[       OK \] .* \([0-9]+ ms\)$' |
   sed -E 's/^\[       OK \] (.*) \(([0-9]+) ms\)$/\2 \1/' | sort -rn | head -n 6
+# Exit status: 1 when a test failed.
+! grep -q '^\[  FAILED  \]' "$out/first.log" "$out"/isotrace_*.log

@@ -1,24 +1,25 @@
 #!/usr/bin/env bash
-# On the GPU host, from the repository root with bundle/ beside it (docs/gpu-host.md): the
-# GLSL-against-CUDA figure under both specialisation policies (docs/design.md "Specialisation").
+# specialize: GLSL against CUDA under both specialisation policies, runtime data and constants
+#
+# The GLSL-against-CUDA figure under both specialisation policies (docs/design.md
+# "Specialisation"):
 #   1. `isotrace bench` of the poster scenes at 1920x1080 and 3840x2160: cuda (precise and
 #      fast-math) and glsl-compute, once with --specialize runtime, once with constants; every
 #      row diffed against cuda of the same policy (hit mismatches, |dZ|), no reference (a 4K
-#      reference on the host's CPU would outlast the lease).
+#      reference on the host's CPU takes minutes a scene).
 #   2. `isotrace compare scenes/default.toml` with every path under each policy (report.json
 #      says which ran).
 # Prints the table: per scene and size, each policy's median GPU ms of cuda precise, cuda
 # fast-math and glsl-compute, and glsl-compute / cuda in each math mode. Logs and CSVs go to
-# $OUT; results.tgz is refreshed after each stage.
+# $OUT.
 set -uo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
-out="${OUT:-$PWD/gpu-specialize-out}"
-res="$(mktemp -d)"
+cd "$(dirname "${BASH_SOURCE[0]}")/../.." || exit 2
+out="${OUT:-$PWD/gpu-out/specialize}"
+res="$out"
 iso="${ISOTRACE:-bundle/isotrace}"
 frames="${GPU_SPECIALIZE_FRAMES:-200}"
 mkdir -p "$out"
 scenes=(scenes/poster/three-spheres.toml scenes/poster/torus.toml scenes/poster/blobby.toml)
-pack() { tar czf "$out/results.tgz" --exclude='*.exr' -C "$res" . ; }
 
 nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.mem --format=csv >"$res/device.txt" 2>&1
 cat "$res/device.txt"
@@ -31,7 +32,6 @@ for policy in runtime constants; do
     --sizes 1920x1080 3840x2160 --warmup 10 --frames "$frames" --no-accuracy \
     --specialize "$policy" -o "$res/bench-$policy-fast" >"$res/bench-$policy-fast.log" 2>&1 ||
     tail -n 5 "$res/bench-$policy-fast.log"
-  pack
 done
 for policy in runtime constants; do
   timeout 120 "$iso" compare scenes/default.toml --paths all --no-accuracy --specialize "$policy" \
@@ -39,7 +39,6 @@ for policy in runtime constants; do
   echo "--- compare, default scene, --specialize $policy"
   tail -n 12 "$res/compare-$policy.log"
   grep -o '"specialize": "[a-z]*"' "$res/compare-$policy/report.json" | sort | uniq -c
-  pack
 done
 
 python3 - "$res" <<'PY' | tee "$res/table.txt"
@@ -67,4 +66,3 @@ for key in sorted(t):
     mism = row.get("glsl-compute", ("", "", ""))[1]
     print(f"{key[0]:14} {key[1]:10} {key[2]:10} {fmt(c):>9} {fmt(f):>10} {fmt(g):>10} {ratio(g, c):>8} {ratio(g, f):>8} {mism:>8}")
 PY
-pack
