@@ -1,7 +1,7 @@
 // What ptxas gave a kernel: registers per thread, stack frame and spills, read from NVRTC's
 // log (the path compiles with -Xptxas=-v), and the occupancy those registers allow for the
-// kernel's block on its architecture. The issue behind it: a generated kernel of 80 registers
-// runs 24 of 64 warps per SM, where 56 registers would allow 32.
+// kernel's block on its architecture. Why it matters: a generated kernel of 80 registers runs
+// 24 of 64 warps per SM, where 56 registers would allow 32.
 #pragma once
 
 #include <optional>

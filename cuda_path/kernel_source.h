@@ -28,7 +28,7 @@ inline constexpr unsigned long long kHoldNanoseconds = 50000;
 // The default thread block (--cuda-block): 8 x 8 threads, so that each warp covers an 8 x 4
 // tile of pixels, whose rays march alike (fewer lanes idle at divergent loop exits than with a
 // 32 x 1 row). A larger block launches fewer blocks: the launch of 32 400 blocks of 64 is about
-// 25 us of an H100's 1080p frame (docs/design.md "The floor table").
+// 25 us of an H100's 1080p frame (docs/results/2026-12-15-h100-floors.md).
 inline constexpr int kBlockWidth = 8;
 inline constexpr int kBlockHeight = 8;
 

@@ -23,9 +23,9 @@ namespace isotrace::cuda {
 namespace {
 
 // The bound for the poster scenes under the default policy: at most 64 registers keeps 8 x 8
-// blocks at 32 of 64 warps per SM or more (80, the figure, allowed 24). Measured
-// 2027-01 with NVRTC 13.0: torus 61 / 60 / 54 (precise / fmad / fast), blobby 48 / 48 / 56,
-// three-spheres 38 / 38 / 32; docs/design.md "Kernel specialisation" has the table.
+// blocks at 32 of 64 warps per SM or more (80, as generated kernels once had, allowed 24).
+// Measured with NVRTC 13.0: torus 61 / 60 / 54 (precise / fmad / fast), blobby 48 / 48 / 56,
+// three-spheres 38 / 38 / 32 (docs/results/2026-12-15-sm90-kernel-specialisation.md).
 constexpr int kPosterRegisterBound = 64;
 // Nothing spilled, except blobby in precise and fmad (at most 16 bytes stored, counting the
 // out-of-line functions', since the programs' order keeps few values live,
@@ -247,8 +247,9 @@ TEST(KernelLibm, OutlineLeavesExpInline) {
 // --cuda-occupancy: the warps an SM should hold become __launch_bounds__'s minimum of resident
 // blocks (min_blocks_for), and ptxas caps the registers to fit them, spilling what does not fit.
 // torus at fmad keeps 60 registers (32 of 64 warps); asked for 48 warps, the 8 x 8 block's 2
-// warps make 24 blocks, 40 registers, 50 warps. (blobby-75, docs/design.md "Occupancy": 168 ->
-// 128 registers for 16 warps, 80 for 24, with 100 and 494 bytes spilled.)
+// warps make 24 blocks, 40 registers, 50 warps. (blobby-75,
+// docs/results/2026-12-24-sm90-codegen-registers.md: 168 -> 128 registers for 16 warps, 80 for 24,
+// with 100 and 494 bytes spilled.)
 TEST(KernelOccupancy, TheWarpsAskedForCapTheRegisters) {
   EXPECT_EQ(min_blocks_for(0, 8, 8), 0);
   EXPECT_EQ(min_blocks_for(48, 8, 8), 24);

@@ -66,7 +66,7 @@ TEST(KernelResources, CalledFunctionsAddTheirSpillsButNotTheirFrames) {
 
 TEST(KernelResources, OccupancyOfAnEightByEightBlockOnSm90MatchesTheHandCount) {
   // 80 registers: 2560 a warp, 5120 a block of two warps, 65536 / 5120 = 12 blocks: 24 warps
-  // (the figure for the generated kernels).
+  // (what the generated kernels of 80 registers ran at).
   KernelResources r;
   r.registers = 80;
   ASSERT_TRUE(add_occupancy(r, "sm_90", 64));

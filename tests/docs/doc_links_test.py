@@ -12,8 +12,9 @@ tree), it checks that
      comma) names an existing heading of that doc: the heading itself, or its first words
      (the cited text followed in the heading by a space or a bracket);
   3. no tracked path lies under notes/;
-  4. README.md and docs/ say nothing of how the work was organised (issue numbers, sessions,
-     leases, device time, closing notes, machines lent).
+  4. no tracked text (docs, code, scripts, CMake, scenes) says anything of how the work was
+     organised: issue numbers, sessions, leases, device time, closing notes, machines lent.
+     A bare "#N" counts in README.md and docs/ only: code has colours and counts spelled so.
 Every problem is printed with its file and line; the exit status is 1 if there is any.
 """
 
@@ -24,12 +25,12 @@ import sys
 
 SKIP_DIRS = {".git", "build", "out", "bundle", ".carry", ".gl", ".xpack", "__pycache__"}
 
+BARE_NUMBER = r"(?<![\w/&#])#\d+\b"
 ORGANISATIONAL = [
     (re.compile(r"\bissues? #?\d+", re.I), "an issue number"),
-    (re.compile(r"(?<![\w/&#])#\d+\b"), "an issue number"),
-    # a word, not part of a file or identifier name such as a script's
-    (re.compile(r"(?<![\w./-])sessions?(?![\w-]|\.\w)", re.I), "sessions"),
-    (re.compile(r"(?<![\w./-])leases?(?![\w-]|\.\w)", re.I), "leases"),
+    (re.compile(BARE_NUMBER), "an issue number"),
+    (re.compile(r"\bsessions?\b", re.I), "sessions"),
+    (re.compile(r"\bleases?\b", re.I), "leases"),
     (re.compile(r"\bdevice[ -]time\b", re.I), "device time"),
     (re.compile(r"\bclosing[ -]notes?\b", re.I), "closing notes"),
     (re.compile(r"\blent\b", re.I), "machines lent"),
@@ -211,14 +212,19 @@ def main():
         if path.startswith("notes/"):
             problems.append(f"{path}: notes/ is not part of the tree")
 
-    # 4. words about how the work was organised
-    for doc in docs:
-        text = text_of(doc) or ""
+    # 4. words about how the work was organised, in every tracked text but this test's own
+    this = os.path.relpath(os.path.abspath(__file__), root).replace(os.sep, "/")
+    for path in files:
+        text = text_of(path)
+        if text is None or path == this:
+            continue
+        patterns = ORGANISATIONAL if path in docs else [
+            (pattern, what) for pattern, what in ORGANISATIONAL if pattern.pattern != BARE_NUMBER]
         for number, line in enumerate(text.split("\n"), 1):
-            for pattern, what in ORGANISATIONAL:
+            for pattern, what in patterns:
                 hit = pattern.search(line)
                 if hit:
-                    problems.append(f"{doc}:{number}: speaks of {what}: '{hit.group(0)}'")
+                    problems.append(f"{path}:{number}: speaks of {what}: '{hit.group(0)}'")
 
     for p in problems:
         print(p)

@@ -89,11 +89,11 @@ class Browser:
         message, self._buffer = self._buffer.split(b"\0", 1)
         return json.loads(message)
 
-    def call(self, method, params=None, session=None, timeout=60):
+    def call(self, method, params=None, cdp_session=None, timeout=60):
         self._next_id += 1
         message = {"id": self._next_id, "method": method, "params": params or {}}
-        if session:
-            message["sessionId"] = session
+        if cdp_session:
+            message["sessionId"] = cdp_session
         os.write(self._to_browser, json.dumps(message).encode() + b"\0")
         deadline = time.time() + timeout
         while True:
@@ -176,24 +176,24 @@ def main():
         browser = Browser(chromium, profile)
         try:
             target = browser.call("Target.createTarget", {"url": "about:blank"})["targetId"]
-            session = browser.call("Target.attachToTarget",
+            cdp_session = browser.call("Target.attachToTarget",
                                    {"targetId": target, "flatten": True})["sessionId"]
             for domain in ("Runtime", "Log", "Page", "Network"):
-                browser.call(domain + ".enable", session=session)
+                browser.call(domain + ".enable", cdp_session=cdp_session)
             browser.call("Emulation.setDeviceMetricsOverride",
                          {"width": 1280, "height": 900, "deviceScaleFactor": 1, "mobile": False},
-                         session=session)
-            browser.call("Page.navigate", {"url": url}, session=session)
+                         cdp_session=cdp_session)
+            browser.call("Page.navigate", {"url": url}, cdp_session=cdp_session)
             browser.wait_for("Page.loadEventFired")
             result = json.loads(browser.call("Runtime.evaluate",
                                              {"expression": CHECK_PAGE, "returnByValue": True},
-                                             session=session)["result"]["value"])
-            size = browser.call("Page.getLayoutMetrics", session=session)["cssContentSize"]
+                                             cdp_session=cdp_session)["result"]["value"])
+            size = browser.call("Page.getLayoutMetrics", cdp_session=cdp_session)["cssContentSize"]
             shot = browser.call("Page.captureScreenshot",
                                 {"format": "png", "captureBeyondViewport": True,
                                  "clip": {"x": 0, "y": 0, "width": size["width"],
                                           "height": size["height"], "scale": 1}},
-                                session=session)["data"]
+                                cdp_session=cdp_session)["data"]
             with open(args.screenshot, "wb") as f:
                 f.write(base64.b64decode(shot))
             problems = problems_in(browser, result, args)
