@@ -32,10 +32,10 @@ stage() {
 stage setup bash scripts/setup.sh
 
 # The sanitizer suite: a build of its own (build/asan) and the cpu-labelled tests. The
-# gpu-labelled tests are left out: without a GPU they only skip. The sweeps over every scene on
-# llvmpipe take a sample of the scenes there (tests/support/scene_files.h, "sanitizer_sample"):
-# their time is Mesa's, which the sanitizers do not instrument. Leaks are checked against
-# tests/sanitizers/lsan.supp (GL drivers only).
+# gpu-labelled tests are left out: without a GPU they only skip. The sweeps over every scene
+# whose time is Mesa's or the host compiler's, which the sanitizers do not instrument, take a
+# sample of the scenes there (tests/support/scene_files.h, sanitizer_sample). Leaks are checked
+# against tests/sanitizers/lsan.supp (GL drivers only).
 sanitizer_suite() {
   stage "asan configure" cmake --preset asan
   stage "asan build" cmake --build --preset asan -j "$jobs"

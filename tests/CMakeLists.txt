@@ -20,11 +20,19 @@ if(ISOTRACE_SANITIZE)
       "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()
 
-# isotrace_add_gtest(NAME LABEL cpu|gpu SOURCES ... [LIBS ...])
+# isotrace_add_gtest(NAME LABEL cpu|gpu [OPTIMIZED] SOURCES ... [LIBS ...])
 # Every test binary runs from the source tree so tests can read scenes/ and tests/ data.
+# A test's own code is compiled at -O0 in every build type: it calls the libraries, which keep
+# the build type's optimisation, and at -O3 GoogleTest's expansions cost twice the compile time
+# for nothing (a test file: 16 s at -O3, 6.5 s at -O0). OPTIMIZED keeps the build type's level
+# for a binary whose own code does the computing (the marching core's templates, instantiated
+# in the test).
 function(isotrace_add_gtest name)
-  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "OPTIMIZED" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  if(NOT T_OPTIMIZED)
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ISOTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(ISOTRACE_SANITIZE)

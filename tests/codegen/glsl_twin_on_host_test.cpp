@@ -224,15 +224,16 @@ TEST_P(GlslTwinOnTheHost, SpendsTheCoresEvaluationsAndFindsItsRootsOnEveryPixelW
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, GlslTwinOnTheHost,
-                         ::testing::ValuesIn(test_support::scene_files()),
-                         [](const ::testing::TestParamInfo<std::filesystem::path>& info) {
-                           std::string n = info.param.parent_path().filename().string() + "_" +
-                                           info.param.stem().string();
-                           for (char& c : n)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, GlslTwinOnTheHost,
+    ::testing::ValuesIn(test_support::sanitizer_sample(test_support::scene_files())),
+    [](const ::testing::TestParamInfo<std::filesystem::path>& info) {
+      std::string n =
+          info.param.parent_path().filename().string() + "_" + info.param.stem().string();
+      for (char& c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return n;
+    });
 
 }  // namespace
 }  // namespace isotrace::codegen

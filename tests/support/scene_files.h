@@ -32,11 +32,12 @@ inline std::vector<std::filesystem::path> scene_files() {
   return files;
 }
 
-// The scenes of a sweep over every scene on llvmpipe: all of them, except in the sanitizer
-// build (the asan preset defines ISOTRACE_SANITIZED_BUILD), which takes the poster's scenes and
-// every fourth of the others. Such a sweep's time is Mesa's compiler and rasteriser, which the
-// sanitizers do not instrument, while our side of each frame (plan, generated source, read-back,
-// comparison) is the same code on every scene; the default build runs every scene.
+// The scenes of a sweep whose time goes to code the sanitizers do not instrument (Mesa's
+// compiler and rasteriser on llvmpipe, a program the host compiler builds at test time): all of
+// them, except in the sanitizer build (the asan preset defines ISOTRACE_SANITIZED_BUILD), which
+// takes the poster's scenes and every fourth of the others. Our side of each frame (plan,
+// generated source, read-back, comparison) is the same code on every scene; the default build
+// runs every scene.
 #ifdef ISOTRACE_SANITIZED_BUILD
 inline constexpr bool kSanitizedBuild = true;
 #else
