@@ -40,7 +40,7 @@ struct ReferenceTracer::Implicit {
 };
 
 ReferenceTracer::ReferenceTracer(const Plan& plan, const ReferenceOptions& options)
-    : plan_(plan), options_(options), scene_(make_scene_data<double>(plan)) {
+    : options_(options), scene_(make_scene_data<double>(plan)) {
   for (const Param& p : plan.params) params_.push_back(p.value);
   implicit_.resize(plan.surfaces.size());
   for (size_t k = 0; k < plan.surfaces.size(); ++k) {

@@ -61,7 +61,6 @@ class ReferenceTracer {
  private:
   struct Implicit;
 
-  const Plan& plan_;
   ReferenceOptions options_;
   core::SceneData<double> scene_;
   std::vector<double> params_;

@@ -4,7 +4,9 @@ isotrace_add_gtest(interval_test LABEL cpu
   SOURCES interval_ops_test.cpp interval_evaluator_test.cpp
   LIBS isotrace_interval)
 
-isotrace_add_gtest(reference_test LABEL cpu
+# OPTIMIZED: the root search's templates are instantiated and run in the test (8x slower at
+# -O0).
+isotrace_add_gtest(reference_test LABEL cpu OPTIMIZED
   SOURCES root_search_test.cpp reference_render_test.cpp
   LIBS isotrace_reference)
 
