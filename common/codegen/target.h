@@ -55,7 +55,7 @@ const std::vector<std::string>& cuda_math_names();
 //            The small ones (exp, log, atan, asin, acos) stay inline.
 // Under --cuda-math fast the functions are SFU intrinsics, the same either way.
 enum class CudaLibm { inline_calls, outline };
-// outline, by measurement on an H100 (docs/design.md "Out-of-line libm").
+// outline, by measurement on an H100 (docs/cuda-kernel.md "Out-of-line libm").
 inline constexpr CudaLibm kDefaultCudaLibm = CudaLibm::outline;
 
 std::string_view name_of(CudaLibm l);  // "inline", "outline"

@@ -4,9 +4,9 @@
 // program of several outputs printed in that order computes every sub-expression of f before
 // the derivative needs it again, so each one stays live across the rest of f: blobby-75's
 // f_dfdt held its 75 exponentials at once, and ptxas gave the kernel 255 registers and 8 warps
-// of 64 (docs/design.md "Instruction order"). No compiler in the chain reorders a straight line
-// of this length for register pressure (NVVM keeps the order; ptxas schedules for latency within
-// it), so the program comes in an order that needs few registers.
+// of 64 (docs/cuda-kernel.md "Instruction order"). No compiler in the chain reorders a straight
+// line of this length for register pressure (NVVM keeps the order; ptxas schedules for latency
+// within it), so the program comes in an order that needs few registers.
 //
 // A greedy list scheduler: of the instructions whose operands are computed, take the one whose
 // operands most often have no use after it (each such operand frees its register), ties to the

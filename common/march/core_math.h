@@ -26,14 +26,14 @@ namespace isotrace::core {
 // sqrt(x) must still get CUDA's ::sqrt without an ambiguous overload (seen with nvcc, whose
 // math_functions.hpp calls sqrt unqualified).
 #if defined(__CUDA_ARCH__)
-// --cuda-libm (docs/design.md "Out-of-line libm"): CUDA's precise functions are inlined at every
-// call, and sin, cos and tan bring Payne-Hanek's argument reduction each: a scene of many calls
-// makes a kernel larger than the instruction caches (ripples-8: 214 KB at fmad, stalled on
+// --cuda-libm (docs/cuda-kernel.md "Out-of-line libm"): CUDA's precise functions are inlined at
+// every call, and sin, cos and tan bring Payne-Hanek's argument reduction each: a scene of many
+// calls makes a kernel larger than the instruction caches (ripples-8: 214 KB at fmad, stalled on
 // instruction fetch on an H200). ISOTRACE_OUTLINE_LIBM, which the cuda path defines for
 // `--cuda-libm outline`, makes each of the large ones (sin, cos, tan, sincos, pow, atan2: 100 to
-// 150 SASS instructions inlined, sm_90) one out-of-line copy that every call site calls. exp,
-// log, atan, asin and acos (10 to 30) stay inline: a call costs more than their body (blobby-75,
-// 75 exponentials an evaluation, ran 1.4x slower with expf called on an H100). Fast math needs
+// 150 SASS instructions inlined, sm_90) one out-of-line copy that every call site calls. exp, log,
+// atan, asin and acos (10 to 30) stay inline: a call costs more than their body (blobby-75, 75
+// exponentials an evaluation, ran 1.4x slower with expf called on an H100). Fast math needs
 // neither: its functions are a few SFU instructions.
 #if defined(ISOTRACE_OUTLINE_LIBM)
 #define ISOTRACE_LIBM_FN ISOTRACE_HD __noinline__

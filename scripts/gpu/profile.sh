@@ -30,7 +30,7 @@ ncu="$(command -v ncu || ls /usr/local/cuda*/bin/ncu 2>/dev/null | head -n 1)"
 size="${PROFILE_SIZE:-1920x1080}"
 read -r -a scenes <<<"${PROFILE_SCENES:-scenes/poster/three-spheres.toml scenes/poster/torus.toml scenes/poster/blobby.toml scenes/heavy/chmutov-50.toml scenes/heavy/ripples-8.toml scenes/heavy/blobby-75.toml}"
 # fast beside fmad: how much of fmad's cost on the transcendental scenes is instruction fetch;
-# MODE-outline is MODE with --cuda-libm outline (docs/design.md "Out-of-line libm").
+# MODE-outline is MODE with --cuda-libm outline (docs/cuda-kernel.md "Out-of-line libm").
 read -r -a maths <<<"${PROFILE_MATH:-fmad fmad-outline fast}"
 
 stalls=(long_scoreboard short_scoreboard wait math_pipe_throttle mio_throttle lg_throttle

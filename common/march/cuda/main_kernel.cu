@@ -26,7 +26,7 @@ static_assert(sizeof(FrameBuffers) == 72, "host and device disagree on FrameBuff
 
 // The block's thread count bounds the registers ptxas may give a thread; --cuda-occupancy adds
 // the blocks an SM should hold (ISOTRACE_MIN_BLOCKS, nvrtc_compiler.cpp), which bounds them
-// further: fewer registers, more warps to hide latency, perhaps spills (docs/design.md
+// further: fewer registers, more warps to hide latency, perhaps spills (docs/cuda-kernel.md
 // "Occupancy").
 #ifdef ISOTRACE_MIN_BLOCKS
 #define ISOTRACE_KERNEL_BOUNDS __launch_bounds__(kBlockWidth* kBlockHeight, ISOTRACE_MIN_BLOCKS)
