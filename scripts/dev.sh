@@ -5,8 +5,8 @@
 # its part of CI's log ends in the sanitizer run's CTest summary. `sanitize`: set up, run the
 # sanitizer part alone.
 #
-# Where ISOTRACE_STAGE_TIMES names a file, each part appends "NAME<TAB>SECONDS" to it as it ends
-# (.ci/run prints them).
+# Where ISOTRACE_STAGE_TIMES names a file, each part appends "COMMAND: PART<TAB>SECONDS" to it
+# as it ends (.ci/run prints them).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -25,7 +25,7 @@ stage() {
   shift
   "$@"
   if [[ -n "${ISOTRACE_STAGE_TIMES:-}" ]]; then
-    printf '%s\t%s\n' "$name" "$((SECONDS - start))" >>"$ISOTRACE_STAGE_TIMES"
+    printf '%s: %s\t%s\n' "$what" "$name" "$((SECONDS - start))" >>"$ISOTRACE_STAGE_TIMES"
   fi
 }
 
