@@ -20,6 +20,12 @@ endif()
 if(ISOTRACE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's -Wmaybe-uninitialized reads the sanitizers' instrumentation as uses: at -O1 with ASan
+  # it reports std::regex's own std::function members (libstdc++ 12) in every file that builds
+  # a regex. The release build keeps the warning on the same code, where it is not confused.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-maybe-uninitialized>)
+  endif()
 endif()
 if(ISOTRACE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
