@@ -36,7 +36,8 @@ void write_bench_result(const BenchResult& result, const std::string& prefix, bo
   write_text_file(prefix + ".md", md);
   const std::filesystem::path path(prefix);
   const std::string dir = path.has_parent_path() ? path.parent_path().string() : ".";
-  write_html_report(result.poster ? "The poster's experiment" : "isotrace bench", md, dir,
+  // The tables embed no picture: the page reads no file at all.
+  write_html_report(result.poster ? "The poster's experiment" : "isotrace bench", md, dir, {},
                     path.filename().string() + ".html");
   if (json) {
     out << bench_summary_json(result, {files[0], files[1], prefix + ".md", prefix + ".html"});

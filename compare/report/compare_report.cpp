@@ -31,6 +31,15 @@ ReportFiles report_file_names(const Comparison& c) {
   return f;
 }
 
+std::vector<std::string> ReportFiles::pictures() const {
+  std::vector<std::string> names;
+  for (const Images& r : runs) names.push_back(r.png);
+  for (const HeatmapFiles& h : pairs) names.insert(names.end(), {h.colour, h.depth, h.hit_mask});
+  names.push_back(frame_times);
+  names.push_back(wall_times);
+  return names;
+}
+
 std::vector<std::string> comparison_notes(const Comparison& c) {
   std::vector<std::string> notes;
   std::vector<DeviceRun> devices;
@@ -102,7 +111,8 @@ ReportFiles write_compare_report(const Comparison& c, const std::string& dir) {
   const std::string date = utc_timestamp();
   const std::string markdown = report_markdown(c, files, date);
   write_text_file((root / files.markdown).string(), markdown);
-  write_html_report("isotrace compare: " + c.plan.scene_name, markdown, root.string(), files.html);
+  write_html_report("isotrace compare: " + c.plan.scene_name, markdown, root.string(),
+                    files.pictures(), files.html);
   write_text_file((root / files.json).string(), report_json(c, files, date));
   staged.commit(earlier);
   return files;

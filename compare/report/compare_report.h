@@ -23,6 +23,9 @@ struct ReportFiles {
   std::string json = "report.json";
   std::string markdown = "report.md";
   std::string html = "report.html";  // report.md as one self-contained page (html_page.h)
+
+  // The pictures and figures by name: the only files report.html embeds (page_sources.h).
+  std::vector<std::string> pictures() const;
 };
 
 ReportFiles report_file_names(const Comparison& c);

@@ -1,11 +1,10 @@
 #include "compare/report/html_page.h"
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
-#include "common/error.h"
+#include "compare/report/page_sources.h"
 #include "compare/report/svg_parts.h"
 #include "compare/report/text_file.h"
 
@@ -32,21 +31,14 @@ img, svg { max-width: 100%; height: auto; vertical-align: top; margin: 0.2em 0.4
 // XML's escaping serves HTML text and attributes alike.
 using svg::escape;
 
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("report.html: cannot read the picture " + path.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 bool ends_with(const std::string& s, const std::string& end) {
   return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
 
 class Inline {
  public:
-  explicit Inline(const std::string& dir) : dir_(dir) {}
+  Inline(const std::string& dir, const std::vector<std::string>& own_files)
+      : dir_(dir), own_files_(own_files) {}
 
   // Inline markup of one line (or table cell) as HTML.
   std::string operator()(const std::string& s) const {
@@ -81,8 +73,7 @@ class Inline {
         }
         const std::string text = s.substr(open + 1, close - open - 1);
         const std::string target = s.substr(close + 2, end - close - 2);
-        out += image ? picture(text, target)
-                     : "<a href=\"" + escape(target) + "\">" + escape(text) + "</a>";
+        out += image ? picture(text, target) : link(text, target);
         i = end + 1;
       } else {
         out += escape(std::string(1, s[i]));
@@ -93,19 +84,29 @@ class Inline {
   }
 
  private:
+  // Only the report's own files are read (page_sources.h); any other picture is its alt text.
   std::string picture(const std::string& alt, const std::string& file) const {
-    const std::string bytes = read_file(std::filesystem::path(dir_) / file);
+    const PagePicture p = page_picture(dir_, file, own_files_);
+    if (p.kind == PagePicture::Kind::foreign) return escape(alt);
+    if (p.kind == PagePicture::Kind::linked) return link(alt, file);
     if (ends_with(file, ".svg")) {
       // Inline, with its title for screen readers; our SVGs carry no prolog and no ids.
       return "<span class=\"figure\" role=\"img\" aria-label=\"" + escape(alt) + "\" data-file=\"" +
-             escape(file) + "\">" + bytes + "</span>";
+             escape(file) + "\">" + p.bytes + "</span>";
     }
     const std::string type = ends_with(file, ".png") ? "image/png" : "application/octet-stream";
     return "<img alt=\"" + escape(alt) + "\" title=\"" + escape(file) + "\" data-file=\"" +
-           escape(file) + "\" src=\"data:" + type + ";base64," + base64(bytes) + "\">";
+           escape(file) + "\" src=\"data:" + type + ";base64," + base64(p.bytes) + "\">";
+  }
+
+  // A link whose target could run or fetch something (javascript:, data:, file:) is its text.
+  static std::string link(const std::string& text, const std::string& target) {
+    if (!is_safe_link(target)) return escape(text);
+    return "<a href=\"" + escape(target) + "\">" + escape(text) + "</a>";
   }
 
   std::string dir_;
+  std::vector<std::string> own_files_;
 };
 
 std::vector<std::string> table_cells(const std::string& line) {
@@ -177,9 +178,9 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-std::string html_page(const std::string& title, const std::string& markdown,
-                      const std::string& dir) {
-  const Inline in(dir);
+std::string html_page(const std::string& title, const std::string& markdown, const std::string& dir,
+                      const std::vector<std::string>& own_files) {
+  const Inline in(dir, own_files);
   std::vector<std::string> lines;
   {
     std::istringstream s(markdown);
@@ -224,8 +225,10 @@ std::string html_page(const std::string& title, const std::string& markdown,
 }
 
 std::string write_html_report(const std::string& title, const std::string& markdown,
-                              const std::string& dir, const std::string& name) {
-  write_text_file((std::filesystem::path(dir) / name).string(), html_page(title, markdown, dir));
+                              const std::string& dir, const std::vector<std::string>& own_files,
+                              const std::string& name) {
+  write_text_file((std::filesystem::path(dir) / name).string(),
+                  html_page(title, markdown, dir, own_files));
   return name;
 }
 

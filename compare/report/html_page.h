@@ -6,22 +6,26 @@
 // saying the same thing.
 //
 // The Markdown is the reports' own subset: '#' headings, paragraphs, "> " notes, "- " lists,
-// pipe tables (alignment row, "\|" inside cells), and inline `code`, **bold**, ![alt](file)
-// and [text](file).
+// pipe tables (alignment row, "\|" inside cells), and inline `code`, **bold**, ![alt](file),
+// [text](file). Pictures are read only from the report's own files and links kept only to
+// relative files and http(s) (page_sources.h).
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace isotrace {
 
-// The page for `markdown`, whose pictures are files named relative to `dir`. Throws
-// isotrace::Error when a picture is missing: a page with a broken image is not written.
-std::string html_page(const std::string& title, const std::string& markdown,
-                      const std::string& dir);
+// The page for `markdown`, whose pictures are the files `own_files` names in `dir`, those the
+// report wrote; any other picture is shown as its alt text and never read. Throws
+// isotrace::Error when an own picture is missing: a page with a broken image is not written.
+std::string html_page(const std::string& title, const std::string& markdown, const std::string& dir,
+                      const std::vector<std::string>& own_files);
 
 // Writes html_page(...) to `dir`/report.html (atomically) and returns its name.
 std::string write_html_report(const std::string& title, const std::string& markdown,
-                              const std::string& dir, const std::string& name = "report.html");
+                              const std::string& dir, const std::vector<std::string>& own_files,
+                              const std::string& name = "report.html");
 
 // RFC 4648 base64, for data: URIs.
 std::string base64(const std::string& bytes);

@@ -150,7 +150,8 @@ std::vector<std::string> write_pareto_files(const ParetoResult& r, const std::st
   write_text_file((s / "pareto.json").string(), pareto_json(r, date));
   const std::string md = pareto_markdown(r, "pareto.svg", date);
   write_text_file((s / "report.md").string(), md);
-  const std::string html = write_html_report("isotrace pareto: " + r.scene, md, s.string());
+  const std::string html =
+      write_html_report("isotrace pareto: " + r.scene, md, s.string(), {"pareto.svg"});
   staged.commit({"pareto.svg", "pareto.csv", "pareto.json", "report.md", html});
   return {(d / "pareto.svg").string(), (d / "pareto.csv").string(), (d / "pareto.json").string(),
           (d / "report.md").string(), (d / html).string()};

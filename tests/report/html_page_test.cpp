@@ -1,6 +1,6 @@
 // report.html (html_page.h): one page that needs nothing beside it. Pictures are inside it
 // (PNG as data: URIs, SVG inline), tables and notes come from the same Markdown as report.md,
-// and a missing picture is an error rather than a broken page.
+// and a missing picture of the report's own is an error rather than a broken page.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -31,7 +31,7 @@ TEST(HtmlPage, RendersTheReportsMarkdownWithTablesNotesAndEscapedCells) {
   const std::string md =
       "# Title `x`\n\n> **Note.** a <b> note\n\nText with `code` and [a link](a.exr).\n\n"
       "| a | \\|dt\\| |\n| --- | ---: |\n| `cpu` | 1 |\n\n- one\n- two\n";
-  const std::string html = html_page("t", md, scratch.path().string());
+  const std::string html = html_page("t", md, scratch.path().string(), {});
   EXPECT_NE(html.find("<h1>Title <code>x</code></h1>"), std::string::npos) << html;
   EXPECT_NE(html.find("<blockquote><strong>Note.</strong> a &lt;b&gt; note"), std::string::npos);
   EXPECT_NE(html.find("<th class=\"r\">|dt|</th>"), std::string::npos) << html;
@@ -42,7 +42,8 @@ TEST(HtmlPage, RendersTheReportsMarkdownWithTablesNotesAndEscapedCells) {
 
 TEST(HtmlPage, AMissingPictureIsAnErrorNotABrokenPage) {
   testing::ScratchDir scratch("html-missing");
-  EXPECT_THROW(html_page("t", "![x](nothing.png)\n", scratch.path().string()), Error);
+  EXPECT_THROW(html_page("t", "![x](nothing.png)\n", scratch.path().string(), {"nothing.png"}),
+               Error);
 }
 
 TEST(HtmlPage, CompareWritesAPageThatHoldsEveryPictureAndFetchesNothing) {
