@@ -6,6 +6,7 @@
 #include "compare/harness/device_notes.h"
 #include "compare/report/build_info.h"
 #include "compare/report/html_page.h"
+#include "compare/report/markdown_escape.h"
 #include "compare/report/number_text.h"
 #include "compare/report/staged_folder.h"
 #include "compare/report/stale_report_files.h"
@@ -79,8 +80,9 @@ std::string frame_time_svg(const Comparison& c, FrameClock clock) {
                       gpu ? r.gpu_time_na : ""});
   const std::string size =
       std::to_string(c.plan.image.width) + "x" + std::to_string(c.plan.image.height);
+  // The scene's name is the user's: no control or bidi character reaches the figure.
   return svg_time_cdf(
-      c.plan.scene_name + " " + size +
+      visible_text(c.plan.scene_name) + " " + size +
           (gpu ? ": GPU time per frame" : ": wall time per frame, issue to readback"),
       series, gpu ? "GPU time per frame (ms)" : "wall time per frame (ms)", "ms");
 }
@@ -111,7 +113,7 @@ ReportFiles write_compare_report(const Comparison& c, const std::string& dir) {
   const std::string date = utc_timestamp();
   const std::string markdown = report_markdown(c, files, date);
   write_text_file((root / files.markdown).string(), markdown);
-  write_html_report("isotrace compare: " + c.plan.scene_name, markdown, root.string(),
+  write_html_report("isotrace compare: " + visible_text(c.plan.scene_name), markdown, root.string(),
                     files.pictures(), files.html);
   write_text_file((root / files.json).string(), report_json(c, files, date));
   staged.commit(earlier);

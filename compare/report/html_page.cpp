@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "compare/report/page_sources.h"
@@ -35,6 +36,38 @@ bool ends_with(const std::string& s, const std::string& end) {
   return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
 
+// CommonMark's backslash escapes: a backslash before ASCII punctuation stands for that
+// character (markdown_escape.h writes them); before anything else it is itself.
+bool is_escapable(char c) {
+  return c != '\0' &&
+         std::string_view("!\"#$%&'()*+,-./:;<=>?@[\\]^_`{|}~").find(c) != std::string_view::npos;
+}
+
+bool is_escape_at(const std::string& s, size_t i) {
+  return s[i] == '\\' && i + 1 < s.size() && is_escapable(s[i + 1]);
+}
+
+// Where `pattern` first starts at or after `from` outside a backslash escape.
+size_t find_unescaped(const std::string& s, const std::string& pattern, size_t from) {
+  for (size_t i = from; i < s.size(); ++i) {
+    if (is_escape_at(s, i))
+      ++i;
+    else if (s.compare(i, pattern.size(), pattern) == 0)
+      return i;
+  }
+  return std::string::npos;
+}
+
+// `s` with its backslash escapes resolved: the text of an alt or a link target.
+std::string unescaped(const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (is_escape_at(s, i)) ++i;
+    out += s[i];
+  }
+  return out;
+}
+
 class Inline {
  public:
   Inline(const std::string& dir, const std::vector<std::string>& own_files)
@@ -44,8 +77,7 @@ class Inline {
   std::string operator()(const std::string& s) const {
     std::string out;
     for (size_t i = 0; i < s.size();) {
-      if (s[i] == '\\' && i + 1 < s.size() &&
-          (s[i + 1] == '|' || s[i + 1] == '*' || s[i + 1] == '`')) {
+      if (is_escape_at(s, i)) {
         out += escape(std::string(1, s[i + 1]));
         i += 2;
       } else if (s[i] == '`') {
@@ -57,22 +89,23 @@ class Inline {
         }
         out += "<code>" + escape(s.substr(i + 1, end - i - 1)) + "</code>";
         i = end + 1;
-      } else if (s.compare(i, 2, "**") == 0 && s.find("**", i + 2) != std::string::npos) {
-        const size_t end = s.find("**", i + 2);
+      } else if (s.compare(i, 2, "**") == 0 &&
+                 find_unescaped(s, "**", i + 2) != std::string::npos) {
+        const size_t end = find_unescaped(s, "**", i + 2);
         out += "<strong>" + (*this)(s.substr(i + 2, end - i - 2)) + "</strong>";
         i = end + 2;
       } else if ((s[i] == '!' && s.compare(i, 2, "![") == 0) || s[i] == '[') {
         const bool image = s[i] == '!';
         const size_t open = i + (image ? 1 : 0);
-        const size_t close = s.find("](", open);
-        const size_t end = close == std::string::npos ? close : s.find(')', close);
+        const size_t close = find_unescaped(s, "](", open);
+        const size_t end = close == std::string::npos ? close : find_unescaped(s, ")", close);
         if (end == std::string::npos) {
           out += escape(std::string(1, s[i]));
           ++i;
           continue;
         }
-        const std::string text = s.substr(open + 1, close - open - 1);
-        const std::string target = s.substr(close + 2, end - close - 2);
+        const std::string text = unescaped(s.substr(open + 1, close - open - 1));
+        const std::string target = unescaped(s.substr(close + 2, end - close - 2));
         out += image ? picture(text, target) : link(text, target);
         i = end + 1;
       } else {
@@ -112,11 +145,15 @@ class Inline {
 std::vector<std::string> table_cells(const std::string& line) {
   std::vector<std::string> cells;
   std::string cell;
-  // Between the outer pipes; "\|" stays inside a cell (Inline unescapes it).
+  // Between the outer pipes. "\|" is a '|' inside the cell, as GFM reads it, code spans
+  // included; any other backslash escape stays for Inline, so that "\\|" ends the cell.
   const size_t last = line.rfind('|');
   for (size_t i = 1; i < last; ++i) {
     if (line[i] == '\\' && i + 1 < last && line[i + 1] == '|') {
-      cell += "\\|";
+      cell += '|';
+      ++i;
+    } else if (line[i] == '\\' && i + 1 < last && is_escapable(line[i + 1])) {
+      cell += line.substr(i, 2);
       ++i;
     } else if (line[i] == '|') {
       cells.push_back(cell);

@@ -7,8 +7,8 @@
 //
 // The Markdown is the reports' own subset: '#' headings, paragraphs, "> " notes, "- " lists,
 // pipe tables (alignment row, "\|" inside cells), and inline `code`, **bold**, ![alt](file),
-// [text](file). Pictures are read only from the report's own files and links kept only to
-// relative files and http(s) (page_sources.h).
+// [text](file) and backslash escapes (markdown_escape.h). Pictures are read only from the
+// report's own files and links kept only to relative files and http(s) (page_sources.h).
 #pragma once
 
 #include <string>

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "compare/report/build_info.h"
+#include "compare/report/markdown_escape.h"
 #include "compare/report/markdown_table.h"
 #include "compare/report/number_text.h"
 #include "compare/report/pareto_output.h"
@@ -19,7 +20,8 @@ MarkdownTable points_table(const ParetoResult& r, bool front_only) {
       if (front_only && !p.optimal) continue;
       const BenchRow& row = r.bench.rows[p.row];
       const bool gpu = row.gpu_time_na.empty();
-      t.add({s.path, row.device, s.test + " + " + s.refine, sig(p.step), sig_cell(p.error),
+      t.add({markdown_text(s.path), markdown_text(row.device),
+             markdown_text(s.test + " + " + s.refine), sig(p.step), sig_cell(p.error),
              sig_cell(p.cost), gpu ? fixed(row.gpu_ms.p50, 3) : "n/a", fixed(row.wall_ms.p50, 3),
              fixed(row.evals_per_pixel, 1), p.optimal ? "yes" : "no"});
     }
@@ -31,7 +33,8 @@ MarkdownTable points_table(const ParetoResult& r, bool front_only) {
 std::string pareto_markdown(const ParetoResult& r, const std::string& svg_file,
                             const std::string& date) {
   std::ostringstream md;
-  md << "# isotrace pareto: " << r.scene << "\n\n"
+  // The scene's name, the devices and the errors are outside text (markdown_escape.h).
+  md << "# isotrace pareto: " << markdown_text(r.scene) << "\n\n"
      << r.width << "x" << r.height << "; " << r.metric.label << " against " << cost_label(r.cost)
      << "; " << r.bench.request.frames << " frames timed after " << r.bench.request.warmup
      << " warm-up frames per point. " << date << ", isotrace " << isotrace_version() << " (git "
@@ -48,9 +51,9 @@ std::string pareto_markdown(const ParetoResult& r, const std::string& svg_file,
   if (failed || !r.bench.skipped.empty()) md << "Not run:\n\n";
   for (const BenchRow& row : r.bench.rows)
     if (!row.ok())
-      md << "- " << row.path << " " << row.configuration() << " step " << sig(row.step) << ": "
-         << row.error << "\n";
-  for (const SkippedPath& s : r.bench.skipped) md << "- " << skipped_line(s) << "\n";
+      md << "- " << markdown_text(row.path) << " " << markdown_text(row.configuration()) << " step "
+         << sig(row.step) << ": " << markdown_text(row.error) << "\n";
+  for (const SkippedPath& s : r.bench.skipped) md << "- " << markdown_text(skipped_line(s)) << "\n";
   return md.str();
 }
 

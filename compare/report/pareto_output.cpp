@@ -8,6 +8,7 @@
 #include "compare/report/build_info.h"
 #include "compare/report/html_page.h"
 #include "compare/report/json_figures.h"
+#include "compare/report/markdown_escape.h"
 #include "compare/report/number_text.h"
 #include "compare/report/staged_folder.h"
 #include "compare/report/svg_plot.h"
@@ -57,7 +58,9 @@ std::string pareto_svg(const ParetoResult& r) {
     curves.push_back(std::move(c));
   }
   Axes axes{x_label(r), cost_label(r.cost), positive_x, true, true};
-  std::string title = r.scene + " " + std::to_string(r.width) + "x" + std::to_string(r.height);
+  // The scene's name is the user's: no control or bidi character reaches the figure.
+  std::string title =
+      visible_text(r.scene) + " " + std::to_string(r.width) + "x" + std::to_string(r.height);
   for (size_t i = 0; i < paths.size(); ++i) title += (i ? ", " : " on ") + paths[i];
   title += ": labels are the step, * on the Pareto front";
   return svg_curves(title, curves, axes);
@@ -150,8 +153,8 @@ std::vector<std::string> write_pareto_files(const ParetoResult& r, const std::st
   write_text_file((s / "pareto.json").string(), pareto_json(r, date));
   const std::string md = pareto_markdown(r, "pareto.svg", date);
   write_text_file((s / "report.md").string(), md);
-  const std::string html =
-      write_html_report("isotrace pareto: " + r.scene, md, s.string(), {"pareto.svg"});
+  const std::string html = write_html_report("isotrace pareto: " + visible_text(r.scene), md,
+                                             s.string(), {"pareto.svg"});
   staged.commit({"pareto.svg", "pareto.csv", "pareto.json", "report.md", html});
   return {(d / "pareto.svg").string(), (d / "pareto.csv").string(), (d / "pareto.json").string(),
           (d / "report.md").string(), (d / html).string()};

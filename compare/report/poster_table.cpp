@@ -6,6 +6,7 @@
 #include "compare/harness/accuracy_figures.h"
 #include "compare/harness/device_notes.h"
 #include "compare/report/floor_markdown.h"
+#include "compare/report/markdown_escape.h"
 #include "compare/report/markdown_table.h"
 #include "compare/report/number_text.h"
 
@@ -32,6 +33,8 @@ const char* const kPosterFigures[] = {"missed_roots",   "wrong_roots", "dt.media
                                       "dt.p99",         "dt.max",      "invalid_flagged",
                                       "invalid_shaded", "uncertain"};
 
+// Every text of a row is escaped (markdown_escape.h): a merged bench reads its rows from slice
+// files, so a scene, a path, a device or an error can be anyone's text.
 MarkdownTable path_table(const BenchResult& result, const std::string& path) {
   std::vector<std::string> header = {"scene",
                                      "configuration",
@@ -42,8 +45,8 @@ MarkdownTable path_table(const BenchResult& result, const std::string& path) {
                                      "wall p50 ms",
                                      "evaluations / pixel",
                                      "splits / pixel",
-                                     "hit mismatches vs " + result.baseline,
-                                     "median abs dZ vs " + result.baseline};
+                                     "hit mismatches vs " + markdown_text(result.baseline),
+                                     "median abs dZ vs " + markdown_text(result.baseline)};
   std::string align = "llrrrrrrrrr";
   const bool accuracy = has_accuracy(result);
   if (accuracy)
@@ -56,13 +59,23 @@ MarkdownTable path_table(const BenchResult& result, const std::string& path) {
     if (r.path != path) continue;
     std::vector<std::string> cells;
     if (!r.ok()) {
-      cells = {r.scene, r.configuration(), "failed", "-", "-", "-", "-", "-", "-", "-", r.error};
+      cells = {markdown_text(r.scene),
+               markdown_text(r.configuration()),
+               "failed",
+               "-",
+               "-",
+               "-",
+               "-",
+               "-",
+               "-",
+               "-",
+               markdown_text(r.error)};
     } else {
       const bool diffed = r.diff.has_value();
       // A GPU clock that does not bracket the work gives no frame rate (gpu_clock.h).
       const bool gpu = r.gpu_time_na.empty();
-      cells = {r.scene,
-               r.configuration(),
+      cells = {markdown_text(r.scene),
+               markdown_text(r.configuration()),
                gpu ? fixed(r.fps_mean, 1) : "n/a",
                gpu ? fixed(r.fps_std, 1) : "n/a",
                gpu ? fixed(r.gpu_ms.p50, 3) : "n/a",
@@ -95,7 +108,7 @@ std::string poster_markdown(const BenchResult& result) {
     for (const auto& p : paths) seen |= p == r.path;
     if (!seen) {
       paths.push_back(r.path);
-      devices.push_back({r.path, r.device});
+      devices.push_back({r.path, markdown_text(r.device)});
     }
   }
   std::ostringstream md;
@@ -116,18 +129,18 @@ std::string poster_markdown(const BenchResult& result) {
   for (size_t i = 0; i < paths.size(); ++i) {
     std::string math;
     for (const BenchRow& r : result.rows)
-      if (r.path == paths[i] && !r.cuda_math.empty()) math = r.cuda_math;
+      if (r.path == paths[i] && !r.cuda_math.empty()) math = markdown_text(r.cuda_math);
     std::string na;
     for (const BenchRow& r : result.rows)
-      if (r.path == paths[i] && !r.gpu_time_na.empty()) na = r.gpu_time_na;
-    md << "## " << paths[i] << " on " << devices[i].device
+      if (r.path == paths[i] && !r.gpu_time_na.empty()) na = markdown_text(r.gpu_time_na);
+    md << "## " << markdown_text(paths[i]) << " on " << devices[i].device
        << (math.empty() ? "" : " (CUDA " + math + ")") << "\n\n";
     if (!na.empty()) md << "GPU time and fps n/a: " << na << ".\n\n";
     md << path_table(result, paths[i]).str() << "\n";
   }
   md << floor_markdown(result);
-  for (const SkippedPath& s : result.skipped) md << "- " << skipped_line(s) << "\n";
-  for (const std::string& line : result.refused) md << "- " << line << "\n";
+  for (const SkippedPath& s : result.skipped) md << "- " << markdown_text(skipped_line(s)) << "\n";
+  for (const std::string& line : result.refused) md << "- " << markdown_text(line) << "\n";
   return md.str();
 }
 

@@ -10,6 +10,7 @@
 #include "compare/harness/device_notes.h"
 #include "compare/report/build_info.h"
 #include "compare/report/compare_report.h"
+#include "compare/report/markdown_escape.h"
 #include "compare/report/markdown_table.h"
 #include "compare/report/number_text.h"
 #include "compare/report/option_labels.h"
@@ -24,11 +25,13 @@ std::string code(const std::string& s) {
   return "`" + s + "`";
 }
 
+// The scene's name and file name are the user's text: escaped (markdown_escape.h), they can
+// be no picture, link or terminal escape in report.md or report.html.
 void header(const Comparison& c, const std::string& date, std::ostream& md) {
   const Plan& p = c.plan;
   const auto options = p.options();
-  md << "# isotrace compare: " << p.scene_name << "\n\n"
-     << "Scene " << code(p.scene_path.empty() ? p.scene_name : p.scene_path) << ", "
+  md << "# isotrace compare: " << markdown_text(p.scene_name) << "\n\n"
+     << "Scene " << markdown_code(p.scene_path.empty() ? p.scene_name : p.scene_path) << ", "
      << p.image.width << "x" << p.image.height << ", test " << code(options.at("march.test"))
      << ", refiner " << code(options.at("march.refine")) << ", step " << options.at("march.step")
      << ", tolerance " << options.at("march.tolerance") << ". " << c.request.frames
@@ -63,8 +66,9 @@ void paths_table(const Comparison& c, std::ostream& md) {
         "included.\n\n"
      << t.str() << "\n";
   if (c.skipped.empty()) return;
+  // A path's failure can quote the scene's file or its expressions: outside text.
   md << "Not run:\n\n";
-  for (const SkippedPath& s : c.skipped) md << "- " << skipped_line(s) << "\n";
+  for (const SkippedPath& s : c.skipped) md << "- " << markdown_text(skipped_line(s)) << "\n";
   md << "\n";
 }
 
@@ -196,20 +200,23 @@ void pictures(const Comparison& c, const ReportFiles& f, std::ostream& md) {
   }
 }
 
+// Every value is escaped: the scene's name, file name, parameter names and expressions are the
+// user's text ("f = x*x" would read as emphasis), and the escapes leave numbers as they are.
 void options_table(const Comparison& c, std::ostream& md) {
   MarkdownTable t({"option", "value"});
-  for (const auto& [key, value] : c.plan.options()) t.add({option_label(key), value});
+  for (const auto& [key, value] : c.plan.options())
+    t.add({markdown_text(option_label(key)), markdown_text(value)});
   t.add({option_label("frames"), std::to_string(c.request.frames)});
   t.add({option_label("warmup"), std::to_string(c.request.warmup)});
-  t.add({option_label("gl"), c.path_options.gl});
+  t.add({option_label("gl"), markdown_text(c.path_options.gl)});
   t.add({option_label("cuda_math"), std::string(codegen::name_of(c.path_options.cuda_math))});
   t.add({option_label("cuda_libm"), std::string(codegen::name_of(c.path_options.cuda_libm))});
   t.add({option_label("cuda_occupancy"), cuda_occupancy_text(c.path_options.cuda_occupancy)});
   t.add({option_label("precision"), std::string(codegen::name_of(c.path_options.precision))});
   t.add({option_label("specialize"), std::string(codegen::name_of(c.path_options.specialize))});
   t.add({option_label("channels"), std::string(name_of(c.path_options.channels))});
-  t.add({option_label("gl_workgroup"), c.path_options.gl_workgroup});
-  t.add({option_label("cuda_block"), c.path_options.cuda_block});
+  t.add({option_label("gl_workgroup"), markdown_text(c.path_options.gl_workgroup)});
+  t.add({option_label("cuda_block"), markdown_text(c.path_options.cuda_block)});
   md << "## Options\n\n" << t.str();
 }
 
