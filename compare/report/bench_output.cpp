@@ -7,19 +7,13 @@
 #include <sstream>
 
 #include "compare/report/build_info.h"
+#include "compare/report/csv_cell.h"
 #include "compare/report/json_figures.h"
 #include "compare/report/number_text.h"
 #include "compare/report/text_file.h"
 
 namespace isotrace {
 namespace {
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 const std::vector<std::string> kFloorColumns = {"fp32_ops",
                                                 "sfu_ops",
@@ -49,7 +43,7 @@ const std::vector<std::string> kFloorColumns = {"fp32_ops",
 
 std::string kernel_field(const BenchRow& r, const char* key) {
   auto it = r.kernel.find(key);
-  return it == r.kernel.end() ? "" : it->second;
+  return it == r.kernel.end() ? "" : csv_text(it->second);
 }
 
 std::set<std::string> accuracy_keys(const BenchResult& result) {
@@ -61,6 +55,7 @@ std::set<std::string> accuracy_keys(const BenchResult& result) {
 
 // The counted work, the card's peaks and the floor (counted_work.h), in the order of
 // kFloorColumns; empty where the row has no work (it failed) or no floor (floor_na says why).
+// The texts among them pass csv_text(): a merged bench reads them from slice files.
 std::vector<std::string> floor_cells(const BenchRow& r) {
   std::vector<std::string> cells(kFloorColumns.size());
   if (!r.ok() || !r.work) return cells;
@@ -75,7 +70,7 @@ std::vector<std::string> floor_cells(const BenchRow& r) {
     cells[7] = sig(r.floor->sfu_ms);
     cells[8] = sig(r.floor->bytes_ms);
     cells[9] = sig(r.floor->floor_ms);
-    cells[10] = r.floor->binds;
+    cells[10] = csv_text(r.floor->binds);
     cells[11] = sig(r.percent_of_floor);
   }
   // The warps' divergence is the frame's, known with or without a card; its floor is not.
@@ -85,10 +80,10 @@ std::vector<std::string> floor_cells(const BenchRow& r) {
   }
   if (r.floor && r.peaks) {
     cells[14] = sig(r.floor->lockstep_ms);
-    cells[15] = r.floor->lockstep_binds;
+    cells[15] = csv_text(r.floor->lockstep_binds);
     cells[16] = sig(r.percent_of_lockstep_floor);
   }
-  cells[17] = r.floor_na;
+  cells[17] = csv_text(r.floor_na);
   cells[18] = sig(r.back_to_back_ms);
   cells[19] = sig(r.empty_kernel_ms);
   for (size_t k = 0; k < std::size(kKernelResourceKeys); ++k)
@@ -98,6 +93,8 @@ std::vector<std::string> floor_cells(const BenchRow& r) {
   return cells;
 }
 
+// Text cells pass csv_text() (csv_cell.h): the scene's name is the user's, and a merged bench
+// reads every text from slice files. Numbers are the tool's and are left as they are.
 std::vector<std::string> csv_cells(const BenchRow& r) {
   const bool ok = r.ok();
   auto num = [&](double v) { return ok ? sig(v) : std::string(); };
@@ -105,24 +102,24 @@ std::vector<std::string> csv_cells(const BenchRow& r) {
   auto gpu_num = [&](double v) { return r.gpu_time_na.empty() ? num(v) : std::string(); };
   const bool diffed = ok && r.diff;
   std::vector<std::string> cells = {
-      r.scene,
-      r.path,
-      r.device,
-      r.test,
-      r.refine,
+      csv_text(r.scene),
+      csv_text(r.path),
+      csv_text(r.device),
+      csv_text(r.test),
+      csv_text(r.refine),
       sig(r.step),
       std::to_string(r.width),
       std::to_string(r.height),
       std::to_string(r.samples),
       std::to_string(r.warmup),
       std::to_string(r.frames),
-      r.cuda_math,
-      r.gl_work_group,
-      r.cuda_block,
-      r.specialize,
-      r.precision,
-      r.frame,
-      r.channels,
+      csv_text(r.cuda_math),
+      csv_text(r.gl_work_group),
+      csv_text(r.cuda_block),
+      csv_text(r.specialize),
+      csv_text(r.precision),
+      csv_text(r.frame),
+      csv_text(r.channels),
       ok ? std::to_string(r.gpu_ms.n) : "",
       gpu_num(r.gpu_ms.mean),
       gpu_num(r.gpu_ms.std),
@@ -137,7 +134,7 @@ std::vector<std::string> csv_cells(const BenchRow& r) {
       gpu_num(r.fps_std),
       num(r.evals_per_pixel),
       num(r.splits_per_pixel),
-      r.baseline,
+      csv_text(r.baseline),
       diffed ? (r.diff->has_depth() ? std::to_string(r.diff->hit_mismatches) : "n/a") : "",
       diffed ? (r.diff->has_depth() ? sig(r.diff->abs_dz.p50) : "n/a") : "",
       diffed
@@ -146,8 +143,8 @@ std::vector<std::string> csv_cells(const BenchRow& r) {
       diffed ? (r.diff->has_colour() ? sig(r.diff->rgb_rmse) : "n/a") : ""};
   const std::vector<std::string> floor = floor_cells(r);
   cells.insert(cells.end(), floor.begin(), floor.end());
-  cells.push_back(r.gpu_time_na);
-  cells.push_back(r.error);
+  cells.push_back(csv_text(r.gpu_time_na));
+  cells.push_back(csv_text(r.error));
   return cells;
 }
 

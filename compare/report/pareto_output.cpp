@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "compare/report/build_info.h"
+#include "compare/report/csv_cell.h"
 #include "compare/report/html_page.h"
 #include "compare/report/json_figures.h"
 #include "compare/report/markdown_escape.h"
@@ -76,11 +77,14 @@ std::string pareto_csv(const ParetoResult& r) {
   for (const ParetoSeries& s : r.series)
     for (const ParetoPoint& p : s.points) {
       const BenchRow& row = r.bench.rows[p.row];
-      csv << row.scene << "," << row.path << "," << s.precision << "," << row.frame << ","
-          << row.test << "," << row.refine << "," << sig(row.step) << "," << row.width << ","
-          << row.height << "," << sig(row.gpu_ms.p50) << "," << sig(row.gpu_ms.p95) << ","
-          << sig(row.wall_ms.p50) << "," << sig(row.evals_per_pixel) << "," << r.metric.metric
-          << "," << sig(p.error) << "," << (p.optimal ? "yes" : "no");
+      // The texts quoted and kept from reading as formulas (csv_cell.h); numbers as written.
+      auto text = [](const std::string& t) { return csv_field(csv_text(t)); };
+      csv << text(row.scene) << "," << text(row.path) << "," << text(s.precision) << ","
+          << text(row.frame) << "," << text(row.test) << "," << text(row.refine) << ","
+          << sig(row.step) << "," << row.width << "," << row.height << "," << sig(row.gpu_ms.p50)
+          << "," << sig(row.gpu_ms.p95) << "," << sig(row.wall_ms.p50) << ","
+          << sig(row.evals_per_pixel) << "," << r.metric.metric << "," << sig(p.error) << ","
+          << (p.optimal ? "yes" : "no");
       for (const AccuracyFigure& f : accuracy_figures()) csv << "," << sig(figure(row, f.field));
       csv << "," << sig(figure(row, "compared")) << "," << sig(figure(row, "reference_roots"))
           << "\n";
