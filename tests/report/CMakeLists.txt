@@ -4,7 +4,8 @@
 # Everything renders through the cpu path or fakes at toy sizes: seconds on 2 cores.
 isotrace_add_gtest(isotrace_report_tests LABEL cpu
   SOURCES gpu_time_na_test.cpp readable_tables_test.cpp figure_text_test.cpp html_page_test.cpp summary_output_test.cpp
-          page_sources_test.cpp markdown_escape_test.cpp csv_cell_test.cpp
+          markdown_escape_test.cpp csv_cell_test.cpp page_sources_test.cpp
+          outside_text_report_test.cpp
           "${PROJECT_SOURCE_DIR}/tests/compare/fake_paths.cpp"
   LIBS isotrace_compare nlohmann_json::nlohmann_json)
 
