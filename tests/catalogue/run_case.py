@@ -20,7 +20,7 @@ import tomllib
 SKIP = 77
 REQUIRED = ("name", "args", "exit", "message")
 OPTIONAL = ("absent", "files", "generate", "fix", "why", "leaves_nothing", "max_cpu_seconds", "signal",
-            "file_size_limit", "needs_non_root", "mkdir", "chmod")
+            "file_size_limit", "needs_non_root", "mkdir", "chmod", "written")
 
 
 def load_cases(path):
@@ -51,6 +51,9 @@ def check_well_formed(paths, minimum):
             try:
                 re.compile(case.get("message", ""))
                 re.compile(case.get("absent", ""))
+                for want in case.get("written", {}).values():
+                    re.compile(want.get("message", ""))
+                    re.compile(want.get("absent", ""))
             except re.error as e:
                 problems.append(f"{path}: {name}: message is not a regex: {e}")
             if "fix" in case:
@@ -143,6 +146,19 @@ def verdict(case, code, out, cpu, work, inputs):
         wrong.append(f"the output matches /{case['absent']}/, which it must not")
     if "max_cpu_seconds" in case and cpu > case["max_cpu_seconds"]:
         wrong.append(f"took {cpu:.2f} s of CPU, more than {case['max_cpu_seconds']} s")
+    # What a written file holds, for the inputs whose harm is in the output (a report that
+    # embeds a file of the machine) rather than in the message.
+    for rel, want in case.get("written", {}).items():
+        try:
+            with open(os.path.join(work, rel), "rb") as f:
+                text = f.read().decode("utf-8", "replace")
+        except OSError as e:
+            wrong.append(f"{rel}: not written ({e.strerror})")
+            continue
+        if "message" in want and not re.search(want["message"], text, re.MULTILINE):
+            wrong.append(f"{rel} does not match /{want['message']}/")
+        if "absent" in want and re.search(want["absent"], text, re.MULTILINE):
+            wrong.append(f"{rel} matches /{want['absent']}/, which it must not")
     if case.get("leaves_nothing"):
         left = []
         for root, dirs, files in os.walk(work):
