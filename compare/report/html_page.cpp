@@ -1,11 +1,11 @@
 #include "compare/report/html_page.h"
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
-#include "common/error.h"
+#include "compare/report/page_sources.h"
 #include "compare/report/svg_parts.h"
 #include "compare/report/text_file.h"
 
@@ -32,28 +32,52 @@ img, svg { max-width: 100%; height: auto; vertical-align: top; margin: 0.2em 0.4
 // XML's escaping serves HTML text and attributes alike.
 using svg::escape;
 
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("report.html: cannot read the picture " + path.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 bool ends_with(const std::string& s, const std::string& end) {
   return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
 
+// CommonMark's backslash escapes: a backslash before ASCII punctuation stands for that
+// character (markdown_escape.h writes them); before anything else it is itself.
+bool is_escapable(char c) {
+  return c != '\0' &&
+         std::string_view("!\"#$%&'()*+,-./:;<=>?@[\\]^_`{|}~").find(c) != std::string_view::npos;
+}
+
+bool is_escape_at(const std::string& s, size_t i) {
+  return s[i] == '\\' && i + 1 < s.size() && is_escapable(s[i + 1]);
+}
+
+// Where `pattern` first starts at or after `from` outside a backslash escape.
+size_t find_unescaped(const std::string& s, const std::string& pattern, size_t from) {
+  for (size_t i = from; i < s.size(); ++i) {
+    if (is_escape_at(s, i))
+      ++i;
+    else if (s.compare(i, pattern.size(), pattern) == 0)
+      return i;
+  }
+  return std::string::npos;
+}
+
+// `s` with its backslash escapes resolved: the text of an alt or a link target.
+std::string unescaped(const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (is_escape_at(s, i)) ++i;
+    out += s[i];
+  }
+  return out;
+}
+
 class Inline {
  public:
-  explicit Inline(const std::string& dir) : dir_(dir) {}
+  Inline(const std::string& dir, const std::vector<std::string>& own_files)
+      : dir_(dir), own_files_(own_files) {}
 
   // Inline markup of one line (or table cell) as HTML.
   std::string operator()(const std::string& s) const {
     std::string out;
     for (size_t i = 0; i < s.size();) {
-      if (s[i] == '\\' && i + 1 < s.size() &&
-          (s[i + 1] == '|' || s[i + 1] == '*' || s[i + 1] == '`')) {
+      if (is_escape_at(s, i)) {
         out += escape(std::string(1, s[i + 1]));
         i += 2;
       } else if (s[i] == '`') {
@@ -65,24 +89,24 @@ class Inline {
         }
         out += "<code>" + escape(s.substr(i + 1, end - i - 1)) + "</code>";
         i = end + 1;
-      } else if (s.compare(i, 2, "**") == 0 && s.find("**", i + 2) != std::string::npos) {
-        const size_t end = s.find("**", i + 2);
+      } else if (s.compare(i, 2, "**") == 0 &&
+                 find_unescaped(s, "**", i + 2) != std::string::npos) {
+        const size_t end = find_unescaped(s, "**", i + 2);
         out += "<strong>" + (*this)(s.substr(i + 2, end - i - 2)) + "</strong>";
         i = end + 2;
       } else if ((s[i] == '!' && s.compare(i, 2, "![") == 0) || s[i] == '[') {
         const bool image = s[i] == '!';
         const size_t open = i + (image ? 1 : 0);
-        const size_t close = s.find("](", open);
-        const size_t end = close == std::string::npos ? close : s.find(')', close);
+        const size_t close = find_unescaped(s, "](", open);
+        const size_t end = close == std::string::npos ? close : find_unescaped(s, ")", close);
         if (end == std::string::npos) {
           out += escape(std::string(1, s[i]));
           ++i;
           continue;
         }
-        const std::string text = s.substr(open + 1, close - open - 1);
-        const std::string target = s.substr(close + 2, end - close - 2);
-        out += image ? picture(text, target)
-                     : "<a href=\"" + escape(target) + "\">" + escape(text) + "</a>";
+        const std::string text = unescaped(s.substr(open + 1, close - open - 1));
+        const std::string target = unescaped(s.substr(close + 2, end - close - 2));
+        out += image ? picture(text, target) : link(text, target);
         i = end + 1;
       } else {
         out += escape(std::string(1, s[i]));
@@ -93,29 +117,43 @@ class Inline {
   }
 
  private:
+  // Only the report's own files are read (page_sources.h); any other picture is its alt text.
   std::string picture(const std::string& alt, const std::string& file) const {
-    const std::string bytes = read_file(std::filesystem::path(dir_) / file);
+    const PagePicture p = page_picture(dir_, file, own_files_);
+    if (p.kind == PagePicture::Kind::foreign) return escape(alt);
+    if (p.kind == PagePicture::Kind::linked) return link(alt, file);
     if (ends_with(file, ".svg")) {
       // Inline, with its title for screen readers; our SVGs carry no prolog and no ids.
       return "<span class=\"figure\" role=\"img\" aria-label=\"" + escape(alt) + "\" data-file=\"" +
-             escape(file) + "\">" + bytes + "</span>";
+             escape(file) + "\">" + p.bytes + "</span>";
     }
     const std::string type = ends_with(file, ".png") ? "image/png" : "application/octet-stream";
     return "<img alt=\"" + escape(alt) + "\" title=\"" + escape(file) + "\" data-file=\"" +
-           escape(file) + "\" src=\"data:" + type + ";base64," + base64(bytes) + "\">";
+           escape(file) + "\" src=\"data:" + type + ";base64," + base64(p.bytes) + "\">";
+  }
+
+  // A link whose target could run or fetch something (javascript:, data:, file:) is its text.
+  static std::string link(const std::string& text, const std::string& target) {
+    if (!is_safe_link(target)) return escape(text);
+    return "<a href=\"" + escape(target) + "\">" + escape(text) + "</a>";
   }
 
   std::string dir_;
+  std::vector<std::string> own_files_;
 };
 
 std::vector<std::string> table_cells(const std::string& line) {
   std::vector<std::string> cells;
   std::string cell;
-  // Between the outer pipes; "\|" stays inside a cell (Inline unescapes it).
+  // Between the outer pipes. "\|" is a '|' inside the cell, as GFM reads it, code spans
+  // included; any other backslash escape stays for Inline, so that "\\|" ends the cell.
   const size_t last = line.rfind('|');
   for (size_t i = 1; i < last; ++i) {
     if (line[i] == '\\' && i + 1 < last && line[i + 1] == '|') {
-      cell += "\\|";
+      cell += '|';
+      ++i;
+    } else if (line[i] == '\\' && i + 1 < last && is_escapable(line[i + 1])) {
+      cell += line.substr(i, 2);
       ++i;
     } else if (line[i] == '|') {
       cells.push_back(cell);
@@ -177,9 +215,9 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-std::string html_page(const std::string& title, const std::string& markdown,
-                      const std::string& dir) {
-  const Inline in(dir);
+std::string html_page(const std::string& title, const std::string& markdown, const std::string& dir,
+                      const std::vector<std::string>& own_files) {
+  const Inline in(dir, own_files);
   std::vector<std::string> lines;
   {
     std::istringstream s(markdown);
@@ -224,8 +262,10 @@ std::string html_page(const std::string& title, const std::string& markdown,
 }
 
 std::string write_html_report(const std::string& title, const std::string& markdown,
-                              const std::string& dir, const std::string& name) {
-  write_text_file((std::filesystem::path(dir) / name).string(), html_page(title, markdown, dir));
+                              const std::string& dir, const std::vector<std::string>& own_files,
+                              const std::string& name) {
+  write_text_file((std::filesystem::path(dir) / name).string(),
+                  html_page(title, markdown, dir, own_files));
   return name;
 }
 

@@ -6,8 +6,10 @@
 
 #include "common/error.h"
 #include "compare/report/build_info.h"
+#include "compare/report/csv_cell.h"
 #include "compare/report/html_page.h"
 #include "compare/report/json_figures.h"
+#include "compare/report/markdown_escape.h"
 #include "compare/report/number_text.h"
 #include "compare/report/staged_folder.h"
 #include "compare/report/svg_plot.h"
@@ -57,7 +59,9 @@ std::string pareto_svg(const ParetoResult& r) {
     curves.push_back(std::move(c));
   }
   Axes axes{x_label(r), cost_label(r.cost), positive_x, true, true};
-  std::string title = r.scene + " " + std::to_string(r.width) + "x" + std::to_string(r.height);
+  // The scene's name is the user's: no control or bidi character reaches the figure.
+  std::string title =
+      visible_text(r.scene) + " " + std::to_string(r.width) + "x" + std::to_string(r.height);
   for (size_t i = 0; i < paths.size(); ++i) title += (i ? ", " : " on ") + paths[i];
   title += ": labels are the step, * on the Pareto front";
   return svg_curves(title, curves, axes);
@@ -73,11 +77,14 @@ std::string pareto_csv(const ParetoResult& r) {
   for (const ParetoSeries& s : r.series)
     for (const ParetoPoint& p : s.points) {
       const BenchRow& row = r.bench.rows[p.row];
-      csv << row.scene << "," << row.path << "," << s.precision << "," << row.frame << ","
-          << row.test << "," << row.refine << "," << sig(row.step) << "," << row.width << ","
-          << row.height << "," << sig(row.gpu_ms.p50) << "," << sig(row.gpu_ms.p95) << ","
-          << sig(row.wall_ms.p50) << "," << sig(row.evals_per_pixel) << "," << r.metric.metric
-          << "," << sig(p.error) << "," << (p.optimal ? "yes" : "no");
+      // The texts quoted and kept from reading as formulas (csv_cell.h); numbers as written.
+      auto text = [](const std::string& t) { return csv_field(csv_text(t)); };
+      csv << text(row.scene) << "," << text(row.path) << "," << text(s.precision) << ","
+          << text(row.frame) << "," << text(row.test) << "," << text(row.refine) << ","
+          << sig(row.step) << "," << row.width << "," << row.height << "," << sig(row.gpu_ms.p50)
+          << "," << sig(row.gpu_ms.p95) << "," << sig(row.wall_ms.p50) << ","
+          << sig(row.evals_per_pixel) << "," << r.metric.metric << "," << sig(p.error) << ","
+          << (p.optimal ? "yes" : "no");
       for (const AccuracyFigure& f : accuracy_figures()) csv << "," << sig(figure(row, f.field));
       csv << "," << sig(figure(row, "compared")) << "," << sig(figure(row, "reference_roots"))
           << "\n";
@@ -150,7 +157,8 @@ std::vector<std::string> write_pareto_files(const ParetoResult& r, const std::st
   write_text_file((s / "pareto.json").string(), pareto_json(r, date));
   const std::string md = pareto_markdown(r, "pareto.svg", date);
   write_text_file((s / "report.md").string(), md);
-  const std::string html = write_html_report("isotrace pareto: " + r.scene, md, s.string());
+  const std::string html = write_html_report("isotrace pareto: " + visible_text(r.scene), md,
+                                             s.string(), {"pareto.svg"});
   staged.commit({"pareto.svg", "pareto.csv", "pareto.json", "report.md", html});
   return {(d / "pareto.svg").string(), (d / "pareto.csv").string(), (d / "pareto.json").string(),
           (d / "report.md").string(), (d / html).string()};
