@@ -45,6 +45,8 @@ void write_bench_result(const BenchResult& result, const std::string& prefix, bo
   out << result.rows.size() << " rows -> " << printable_text(files[0]) << ", "
       << printable_text(files[1]) << ", " << printable_text(prefix) << ".md, "
       << printable_text(prefix) << ".html\n";
+  // Which path the hit-mask column is against, and why: a default a reader cannot see otherwise.
+  out << "baseline: " << printable_text(baseline_text(result)) << "\n";
   if (result.poster) out << "\n" << md;
 }
 
@@ -147,7 +149,7 @@ Subcommand add_bench_command(CLI::App& app) {
       ->delimiter(',')
       ->check(whole_number_from(1));
   cmd->add_option("--baseline", args->baseline,
-                  "path every row is diffed against (default: cpu when it can run)");
+                  "path every row is diffed against (default: the first of --paths)");
   add_frame_flags(*cmd, args->warmup, args->frames);
   add_path_flags(*cmd, args->path_options);
   add_arithmetic_flags(*cmd, args->precisions, args->frame);

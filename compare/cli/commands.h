@@ -60,7 +60,7 @@ struct BenchArgs {
   std::vector<double> steps;                 // empty: each scene's own
   std::vector<std::string> sizes;            // WIDTHxHEIGHT; empty: each scene's own
   std::vector<int> samples;                  // --samples: rays per pixel, a matrix dimension
-  std::string baseline;                      // empty: cpu when it can run
+  std::string baseline;                      // empty: the first of --paths
   std::string output;                        // FILE_PREFIX: .csv, .json (and .md for --poster)
   bool poster = false;                       // the poster's experiment (bench_matrix.h)
   std::string poster_scenes = "scenes/poster";

@@ -84,16 +84,19 @@ std::vector<Cell> plan_cells(const BenchSpec& spec, std::vector<std::string>& re
   return cells;
 }
 
-std::string choose_baseline(const BenchSpec& spec, const PathSelection& selection) {
+// Sets the result's baseline and why. Only a path asked for renders: the one --baseline names,
+// else the first of --paths that can run.
+void choose_baseline(const BenchSpec& spec, const PathSelection& selection, BenchResult& result) {
   if (!spec.baseline.empty()) {
     if (auto why = spec.registry.unavailable(spec.baseline, spec.path_options))
       throw Error("the baseline path cannot run here: " + spec.baseline + ": " + *why, {},
                   "--baseline");
-    return spec.baseline;
+    result.baseline = spec.baseline;
+    result.baseline_from = kBaselineNamed;
+    return;
   }
-  const std::string cpu = path_name(PathId::cpu);
-  if (!spec.registry.unavailable(cpu, spec.path_options)) return cpu;
-  return selection.runnable.empty() ? "" : selection.runnable.front().path;
+  result.baseline = selection.runnable.front().path;
+  result.baseline_from = kBaselineFirstPath;
 }
 
 // Why the path named `name` cannot run `plan` in the options' precision (its generated program
@@ -247,6 +250,11 @@ double splits_per_pixel(const Frame& frame) {
   return sum / double(frame.splits.size());
 }
 
+std::string baseline_text(const BenchResult& result) {
+  return result.baseline_from.empty() ? result.baseline
+                                      : result.baseline + " (" + result.baseline_from + ")";
+}
+
 std::string floor_not_applicable(const BenchRow& row, const DevicePeaksOrWhy& peaks) {
   if (!peaks.peaks) return peaks.why_not;
   const std::string& card = peaks.peaks->name;
@@ -324,6 +332,7 @@ BenchResult run_bench_matrix(const BenchSpec& spec) {
     if (all.rows.empty() && all.skipped.empty()) {
       all.refused = r.refused;
       all.baseline = r.baseline;
+      all.baseline_from = r.baseline_from;
       all.request = r.request;
       all.path_options = r.path_options;
     }
@@ -377,8 +386,8 @@ BenchResult run_one_precision(const BenchSpec& spec) {
   if (spec.log)
     for (const SkippedPath& s : result.skipped) *spec.log << skipped_line(s) << "\n";
   if (selection.runnable.empty()) throw Error("no path can run here", {}, "--paths");
-  result.baseline = choose_baseline(spec, selection);
-  if (spec.log) *spec.log << "baseline: " << result.baseline << "\n";
+  choose_baseline(spec, selection, result);
+  if (spec.log) *spec.log << "baseline: " << baseline_text(result) << "\n";
 
   // The baseline renders first in each cell, so its frame is at hand for the others' diffs.
   std::vector<std::string> order;

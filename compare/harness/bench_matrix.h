@@ -52,8 +52,9 @@ struct BenchSpec {
   // rows in that order, each row saying which. Empty: path_options.precision alone.
   std::vector<codegen::Precision> precisions;
   std::string frame;  // "local" | "global" (--frame); empty: each scene's march.frame
-  // The path every row is diffed against, rendered at the same configuration. Empty: cpu when
-  // it can run here, else the first path that can. Named but unable to run: isotrace::Error.
+  // The path every row is diffed against, rendered at the same configuration. Empty: the first
+  // of `paths` that can run here, so that no path renders that was not asked for (the cpu path
+  // at 1920x1080 costs minutes on a GPU host). Named but unable to run: isotrace::Error.
   std::string baseline;
   AccuracyHook accuracy;  // extra columns per row; empty: none
   PathRegistry registry;
@@ -138,6 +139,9 @@ struct BenchResult {
   // left is refused as the test's own error.
   std::vector<std::string> refused;
   std::string baseline;
+  // Why it is the baseline: kBaselineNamed or kBaselineFirstPath; empty in files written before
+  // the bench said.
+  std::string baseline_from;
   RenderRequest request;
   PathOptions path_options;
   DevicePeaksOrWhy peaks;  // the card of --device, for the rows' floors
@@ -150,6 +154,13 @@ struct BenchResult {
   size_t matrix_cells = 0;
   std::string matrix_key;
 };
+
+// BenchResult::baseline_from: named by --baseline, or the default.
+inline constexpr const char* kBaselineNamed = "--baseline";
+inline constexpr const char* kBaselineFirstPath = "the first of --paths";
+
+// "glsl-compute (the first of --paths)": the baseline and why, as the summary and reports say it.
+std::string baseline_text(const BenchResult& result);
 
 // Whether a row ran on the card `peaks` describes: a cuda row names it, a GL row on it gives
 // its renderer as the name and the bus ("NVIDIA H100 80GB HBM3/PCIe/SSE2"). Empty when it did,

@@ -76,11 +76,8 @@ ParetoResult run_pareto(const ParetoSpec& spec) {
   // geometry) and shared by every row.
   bench.accuracy = reference_accuracy_hook(spec.reference);
   bench.registry = spec.registry;
-  // The figure reads no diff against a baseline: let the first path be its own, so that no
-  // other path (cpu at 1920x1080, on a GPU host) renders every cell just to be diffed against.
-  if (!spec.paths.empty() && spec.paths.front() != "all" &&
-      !spec.registry.unavailable(spec.paths.front(), spec.path_options))
-    bench.baseline = spec.paths.front();
+  // The figure reads no diff against a baseline; the bench's own, the first path asked for,
+  // renders nothing that was not asked for.
   bench.log = spec.log;
   bench.progress = spec.progress;
 

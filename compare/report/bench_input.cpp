@@ -263,6 +263,8 @@ BenchResult bench_result_from_json(const std::string& text, const std::string& f
     const Reader r(doc, file, "");
     BenchResult result;
     result.baseline = r.text("baseline");
+    // Files written before the bench said why its baseline was the baseline.
+    result.baseline_from = r.text_or("baseline_from", "");
     const Reader request = r.child("request");
     result.request.warmup = request.whole<int>("warmup");
     result.request.frames = request.whole<int>("frames");

@@ -73,7 +73,8 @@ std::string bench_markdown(const BenchResult& result, const std::string& date) {
         "mean over the frames. Evaluations per pixel: calls of f a pixel cost on average, the "
         "same on every device. Wrong pixels: missed, false, early or wrong roots against the "
         "certified reference; |dt| in scene units over the correct hits; invalid shaded must "
-        "be 0.\n\n";
+        "be 0. Hit mismatches are against the baseline, "
+     << baseline_text(result) << ".\n\n";
   if (const std::string note = hopper_note(devices); !note.empty())
     md << "> **Note.** " << note << "\n\n";
   for (const std::string& p : paths) md << path_section(result, p);

@@ -307,6 +307,7 @@ std::string bench_json(const BenchResult& result, const std::string& date) {
       {"isotrace", json_build()},
       {"date", date},
       {"baseline", result.baseline},
+      {"baseline_from", result.baseline_from},
       {"request",
        {{"warmup", result.request.warmup},
         {"frames", result.request.frames},

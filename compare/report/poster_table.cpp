@@ -110,6 +110,7 @@ std::string poster_markdown(const BenchResult& result) {
              ? " Error figures against the certified reference (counts in pixels, |dt| in "
                "scene units over the correct hits; invalid shaded must be 0)."
              : "")
+     << " Hit mismatches and |dZ| are against the baseline, " << baseline_text(result) << "."
      << "\n\n";
   if (const std::string note = hopper_note(devices); !note.empty())
     md << "> **Note.** " << note << "\n\n";

@@ -82,7 +82,12 @@ std::string bench_summary_json(const BenchResult& result, const std::vector<std:
     }
     rows.push_back(std::move(j));
   }
-  return nlohmann::json({{"files", files}, {"rows", rows}}).dump(2) + "\n";
+  return nlohmann::json({{"files", files},
+                         {"baseline", result.baseline},
+                         {"baseline_from", result.baseline_from},
+                         {"rows", rows}})
+             .dump(2) +
+         "\n";
 }
 
 std::string pareto_summary_json(const ParetoResult& result, const std::vector<std::string>& files) {

@@ -85,6 +85,7 @@ TEST(BenchMatrix, OneRowPerCellInCsvAndJsonWithItsFrameStatisticsAndDiff) {
   EXPECT_EQ(progress_calls, expected);
   EXPECT_EQ(last_total, expected);
   EXPECT_EQ(result.baseline, "cpu");
+  EXPECT_EQ(result.baseline_from, kBaselineFirstPath);
 
   std::set<std::tuple<std::string, std::string, std::string, double, int>> cells;
   for (const BenchRow& r : result.rows) {
@@ -122,6 +123,7 @@ TEST(BenchMatrix, OneRowPerCellInCsvAndJsonWithItsFrameStatisticsAndDiff) {
   const nlohmann::json j = nlohmann::json::parse(bench_json(result, "d"));
   ASSERT_EQ(j.at("rows").size(), expected);
   EXPECT_EQ(j.at("baseline"), "cpu");
+  EXPECT_EQ(j.at("baseline_from"), "the first of --paths");
   for (const auto& row : j.at("rows")) {
     EXPECT_EQ(row.at("gpu_ms").at("n"), 2);
     EXPECT_TRUE(std::isfinite(row.at("gpu_ms").at("p95").get<double>()));
@@ -241,9 +243,11 @@ TEST(BenchMatrix, BaselineOutsideThePathListIsRenderedForTheDiffButIsNoRow) {
   const PathRegistry registry = testing::fake_registry({{"twin", {"Fake twin", {}, false}}});
   BenchSpec spec = tiny_matrix(registry);
   spec.paths = {"twin"};
+  spec.baseline = "cpu";
   spec.scenes = {"scenes/default.toml"};
   spec.steps = {};
   const BenchResult result = run_bench_matrix(spec);
+  EXPECT_EQ(result.baseline_from, kBaselineNamed);
   ASSERT_EQ(result.rows.size(), 2u);
   for (const BenchRow& r : result.rows) {
     EXPECT_EQ(r.path, "twin");
