@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
-#include <cstdio>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -56,11 +55,12 @@ struct RowCounter {
   }
 };
 
-// Waits for the workers to finish the rows, printing "cpu: 45% ..." with a carriage return
-// once the frame has taken more than a second (short renders stay quiet).
-void watch_progress(RowCounter& rows_done, int rows, bool enabled) {
+// Waits for the workers to finish the rows, telling `progress` of each change once the frame has
+// taken more than a second (short renders stay quiet), and of the last row if it told any.
+void watch_progress(RowCounter& rows_done, int rows,
+                    const std::function<void(size_t, size_t)>& progress) {
   const auto start = Clock::now();
-  int shown = -1;  // the percentage on the line, -1 before the first
+  int shown = -1;  // the rows last reported, -1 before the first
   while (rows_done.done.load() < rows) {
     {
       std::unique_lock<std::mutex> lock(rows_done.mutex);
@@ -69,16 +69,12 @@ void watch_progress(RowCounter& rows_done, int rows, bool enabled) {
     }
     const double s = std::chrono::duration<double>(Clock::now() - start).count();
     const int done = rows_done.done.load();
-    const int percent = 100 * done / rows;
-    if (enabled && s > 1.0 && percent != shown) {
-      std::fprintf(stderr, "\rcpu: %3d%% (%d/%d rows, %.1f s)", percent, done, rows, s);
-      shown = percent;
+    if (progress && s > 1.0 && done != shown) {
+      progress(size_t(done), size_t(rows));
+      shown = done;
     }
   }
-  if (shown >= 0) {
-    const double s = std::chrono::duration<double>(Clock::now() - start).count();
-    std::fprintf(stderr, "\rcpu: 100%% (%d/%d rows, %.1f s)\n", rows, rows, s);
-  }
+  if (shown >= 0 && shown < rows) progress(size_t(rows), size_t(rows));
 }
 
 }  // namespace

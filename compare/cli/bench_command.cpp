@@ -105,10 +105,14 @@ int run_bench(const BenchArgs& args, std::ostream& out, std::ostream* progress, 
 
   const std::unique_ptr<ProgressBar> bar = attach_progress_bar(progress, spec.progress);
   reference::ReferenceOptions reference;
-  if (bar)
+  if (bar) {
     reference.progress = [rows = spec.progress](size_t done, size_t total) {
       rows(done, total, "certifying the reference, rows");
     };
+    spec.path_options.row_progress = [rows = spec.progress](size_t done, size_t total) {
+      rows(done, total, kFrameRows);
+    };
+  }
   if (args.accuracy) spec.accuracy = reference_accuracy_hook(reference);
   BenchResult result = run_bench_matrix(spec);
   result.poster = args.poster;

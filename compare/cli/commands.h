@@ -35,6 +35,7 @@ struct RenderArgs {
   int warmup = 0;
   int frames = 1;
   bool strict = false;
+  std::ostream* progress = nullptr;  // the progress bar's stream (stderr from the CLI), or none
 };
 
 struct CompareArgs {

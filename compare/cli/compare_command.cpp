@@ -39,10 +39,14 @@ int run_compare(const CompareArgs& args, std::ostream& out, std::ostream& err) {
   const std::unique_ptr<ProgressBar> bar = attach_progress_bar(args.progress, progress);
   spec.progress = progress;
   reference::ReferenceOptions reference;
-  if (bar)
+  if (bar) {
     reference.progress = [progress](size_t rows_done, size_t rows) {
       progress(rows_done, rows, "certifying the reference, rows");
     };
+    spec.path_options.row_progress = [progress](size_t rows_done, size_t rows) {
+      progress(rows_done, rows, kFrameRows);
+    };
+  }
   if (args.accuracy) spec.accuracy = reference_accuracy_hook(reference);
   const Comparison c = run_comparison(plan, spec);
   if (bar) bar->finish();

@@ -49,10 +49,14 @@ int run_pareto_command(const ParetoArgs& args, std::ostream& out, std::ostream* 
   if (warnings.stop("nothing was rendered")) return WarningReport::exit_code();
 
   const std::unique_ptr<ProgressBar> bar = attach_progress_bar(progress, spec.progress);
-  if (bar)
+  if (bar) {
     spec.reference.progress = [rows = spec.progress](size_t done, size_t total) {
       rows(done, total, "certifying the reference, rows");
     };
+    spec.path_options.row_progress = [rows = spec.progress](size_t done, size_t total) {
+      rows(done, total, kFrameRows);
+    };
+  }
   const ParetoResult result = run_pareto(spec);
   if (bar) bar->finish();
 

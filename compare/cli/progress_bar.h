@@ -36,6 +36,9 @@ std::string time_left_text(double seconds);
 // True when stderr is a terminal.
 bool stderr_is_terminal();
 
+// The bar's label while a path renders one frame row by row (PathOptions::row_progress).
+inline constexpr const char* kFrameRows = "rendering the frame, rows";
+
 using ProgressCallback = std::function<void(size_t done, size_t total, const std::string& row)>;
 
 // A bar on `progress` when it is a terminal's stderr (none otherwise, or when it is null), and

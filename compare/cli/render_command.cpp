@@ -7,6 +7,7 @@
 #include "common/image/output_check.h"
 #include "common/text/printable_text.h"
 #include "compare/cli/commands.h"
+#include "compare/cli/progress_bar.h"
 #include "compare/cli/warnings.h"
 
 namespace isotrace {
@@ -22,11 +23,20 @@ int run_render(const RenderArgs& args, std::ostream& out, std::ostream& err) {
   WarningReport warnings(err, args.strict);
   warnings.add(plan_warnings(plan));
   if (warnings.stop("nothing was rendered")) return WarningReport::exit_code();
-  std::unique_ptr<Path> path = make_path(args.path, args.path_options);
+  // A frame of the cpu path at 1920x1080 takes seconds: its rows on the bar, on a terminal.
+  ProgressCallback progress;
+  const std::unique_ptr<ProgressBar> bar = attach_progress_bar(args.progress, progress);
+  PathOptions options = args.path_options;
+  if (bar)
+    options.row_progress = [progress](size_t done, size_t total) {
+      progress(done, total, kFrameRows);
+    };
+  std::unique_ptr<Path> path = make_path(args.path, options);
   RenderRequest request;
   request.warmup = args.warmup;
   request.frames = args.frames;
   RenderResult result = path->render(plan, request);
+  if (bar) bar->finish();
   result.frame.metadata["path"] = path->name();
   result.frame.metadata["device"] = path->device();
   warnings.add(frame_warnings(plan, result.frame, path->name()));
@@ -66,8 +76,12 @@ Subcommand add_render_command(CLI::App& app) {
   add_path_flags(*cmd, s->args.path_options);
   add_march_flags(*cmd, s->march);
   add_strict_flag(*cmd, s->args.strict);
-  return {cmd, [s] {
+  auto quiet = std::make_shared<bool>(false);
+  cmd->add_flag("-q,--quiet", *quiet,
+                "no progress bar (there is none either when stderr is not a terminal)");
+  return {cmd, [s, quiet] {
             s->args.overrides = s->march.resolved();
+            s->args.progress = *quiet ? nullptr : &std::cerr;
             return run_render(s->args, std::cout);
           }};
 }

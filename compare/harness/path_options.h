@@ -2,6 +2,8 @@
 // (compare/paths/path_table.h) reads its part of. The harness passes them through untouched.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <utility>
 
@@ -41,6 +43,10 @@ struct PathOptions {
   // beside the counted one, so that the floor prices samples at the program they run
   // (counted_work.h). The march and every other channel are the same.
   bool count_samples_only = false;
+  // Paths whose frames take seconds (the cpu path): called with (rows done, rows) while a frame
+  // renders. Not a user's option: the CLI's progress bar, the one thing that prints progress
+  // (only on a terminal, never with --quiet). Empty: nothing is said.
+  std::function<void(size_t rows_done, size_t rows)> row_progress;
 };
 
 // --cuda-occupancy as a report says it: "16 warps an SM", or "ptxas's choice" for 0.

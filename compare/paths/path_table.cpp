@@ -48,6 +48,7 @@ std::unique_ptr<Path> make_cpu(const PathOptions& options) {
   o.double_precision = options.precision == codegen::Precision::f64;
   o.channels = options.channels;
   o.count_samples_only = options.count_samples_only;
+  o.progress = options.row_progress;
   return std::make_unique<CpuPath>(o);
 }
 

@@ -2,7 +2,7 @@
 # and how it fails (signals, a full disk, a GPU that goes away). Each test runs the real
 # binary as a child process (tests/support/child_process.h), on the cpu path at toy sizes.
 isotrace_add_gtest(isotrace_cli_tests LABEL cpu
-  SOURCES refusals_test.cpp output_checks_test.cpp
+  SOURCES refusals_test.cpp output_checks_test.cpp progress_test.cpp
   LIBS isotrace_compare nlohmann_json::nlohmann_json)
 target_compile_definitions(isotrace_cli_tests PRIVATE ISOTRACE_BINARY="$<TARGET_FILE:isotrace>")
 add_dependencies(isotrace_cli_tests isotrace)

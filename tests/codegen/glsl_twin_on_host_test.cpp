@@ -206,7 +206,6 @@ TEST_P(GlslTwinOnTheHost, SpendsTheCoresEvaluationsAndFindsItsRootsOnEveryPixelW
       twin.render(sc.data(), params.data(), rays.data(), plan.image.width, plan.image.height,
                   t.data(), counts.data());
       CpuRenderOptions cpu_options;
-      cpu_options.progress = false;
       const Frame cpu = CpuPath(cpu_options).render(plan, {}).frame;
       size_t steps_differ = 0, t_differ = 0, counts_differ = 0;
       for (size_t k = 0; k < n; ++k) {

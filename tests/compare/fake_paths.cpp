@@ -11,7 +11,7 @@ namespace {
 // The cpu path's options for a run of `options`: the counting frame's, as the real paths
 // honour it (the bench prices samples by it); every other option is the real paths' business.
 CpuRenderOptions cpu_options(const PathOptions& options) {
-  CpuRenderOptions o{0, false, false};
+  CpuRenderOptions o;
   o.count_samples_only = options.count_samples_only;
   return o;
 }

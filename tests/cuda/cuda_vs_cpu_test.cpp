@@ -32,7 +32,6 @@ Plan poster_plan(const std::string& name, int width, int height) {
 
 Frame cpu_frame(const Plan& plan) {
   CpuRenderOptions options;
-  options.progress = false;
   return CpuPath(options).render(plan, {}).frame;
 }
 
@@ -295,7 +294,6 @@ TEST(CudaPathOnGpu, TheCountingKernelCountsTheCpuPathsSamples) {
   const Frame counting = CudaPath(options).render(plan, {}).frame;
   EXPECT_EQ(counting.metadata.at(kStepsKey), kStepsOfSamples);
   CpuRenderOptions cpu_options;
-  cpu_options.progress = false;
   cpu_options.count_samples_only = true;
   const Frame cpu = CpuPath(cpu_options).render(plan, {}).frame;
   double samples_gpu = 0, samples_cpu = 0;
@@ -323,7 +321,6 @@ TEST_P(CudaDoubleVsCpuDouble, HitMaskAndDepthAgreeAt320x180) {
   ISOTRACE_SKIP_WITHOUT_GPU();
   const Plan plan = poster_plan(GetParam().scene, 320, 180);
   CpuRenderOptions cpu_options;
-  cpu_options.progress = false;
   cpu_options.double_precision = true;
   const Frame cpu = CpuPath(cpu_options).render(plan, {}).frame;
   CudaOptions options;

@@ -148,7 +148,6 @@ TEST_P(EmulatedKernel, RunOnTheHostMatchesTheCpuPath) {
 
   const Frame kernel = run(plan, program, k);
   CpuRenderOptions options;
-  options.progress = false;
   options.double_precision = f64;  // the double kernel against the cpu path in double
   const Frame cpu = CpuPath(options).render(plan, {}).frame;
 
@@ -246,7 +245,6 @@ TEST_P(EmulatedCountingKernel, CountsTheCpuPathsSamples) {
   const Frame kernel = run(plan, program, k);
 
   CpuRenderOptions cpu_options;
-  cpu_options.progress = false;
   const Frame plain = CpuPath(cpu_options).render(plan, {}).frame;
   cpu_options.count_samples_only = true;
   const Frame counting = CpuPath(cpu_options).render(plan, {}).frame;

@@ -21,7 +21,6 @@ using Causes = std::vector<std::string>;
 
 Frame render(const Plan& plan) {
   CpuRenderOptions options;
-  options.progress = false;
   return render_frame<float>(plan, options);
 }
 

@@ -26,7 +26,6 @@ Plan small_plan(const std::string& name) {
 
 Frame cpu_frame(const Plan& plan, ChannelSet set) {
   CpuRenderOptions o;
-  o.progress = false;
   o.threads = 2;
   o.channels = set;
   return CpuPath(o).render(plan, {}).frame;

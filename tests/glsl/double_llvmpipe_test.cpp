@@ -33,7 +33,6 @@ GlslPathOptions double_options(Variant variant, codegen::Precision p = codegen::
 
 Frame cpu_double_frame(const Plan& plan) {
   CpuRenderOptions options;
-  options.progress = false;
   options.threads = 2;
   options.double_precision = true;
   return CpuPath(options).render(plan, {}).frame;

@@ -22,7 +22,6 @@ using test_support::source_root;
 
 inline Frame cpu_frame(const Plan& plan) {
   CpuRenderOptions options;
-  options.progress = false;
   return CpuPath(options).render(plan, {}).frame;
 }
 

@@ -246,7 +246,6 @@ TEST(GlslValidity, InvalidRootsOfAJumpAreFlaggedAndHighlightedAsOnTheCpuPath) {
   scene.image = {96, 54};
   const Plan plan = make_plan(scene);
   CpuRenderOptions cpu_options;
-  cpu_options.progress = false;
   cpu_options.highlight_invalid = true;
   const Frame cpu = CpuPath(cpu_options).render(plan, {}).frame;
   for (Variant variant : {Variant::fragment, Variant::compute}) {

@@ -200,7 +200,6 @@ TEST_P(GlslDoubleOnNvidia, AgreesWithTheCpuPathInDouble) {
                 r.frame.metadata.at("gl.uniform_block").c_str());
     EXPECT_EQ(r.frame.metadata.at("precision"), "double");
     CpuRenderOptions cpu;
-    cpu.progress = false;
     cpu.double_precision = true;
     glsl_test::expect_agreement(
         CpuPath(cpu).render(plan, {}).frame, r.frame,

@@ -27,7 +27,6 @@ Plan small_plan(const std::string& scene, IntervalTest test) {
 
 Frame cpu_counting_frame(const Plan& plan) {
   CpuRenderOptions o;
-  o.progress = false;
   o.threads = 2;
   o.count_samples_only = true;
   return CpuPath(o).render(plan, {}).frame;

@@ -107,7 +107,6 @@ class HardCase {
     const Plan plan = make_plan(scene);
     CpuRenderOptions cpu;
     cpu.threads = 2;
-    cpu.progress = false;
     Measured out;
     out.frame = render_frame<float>(plan, cpu);
     out.accuracy = measure_accuracy(out.frame, reference_, accuracy_options_for(plan),

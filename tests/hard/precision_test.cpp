@@ -118,7 +118,6 @@ TEST(HardCase, DoublePrecisionOnTheCpuPathReachesTheToleranceEvenInTheScenesFram
   const HardCase far(in_frame(load_hard("far-object.toml"), SurfaceFrame::global), kWidth, kHeight);
   CpuRenderOptions options;
   options.threads = 2;
-  options.progress = false;
   options.double_precision = true;
   const RenderResult r = CpuPath(options).render(far.plan(), {});
   EXPECT_EQ(r.frame.metadata.at("precision"), "double");

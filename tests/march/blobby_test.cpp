@@ -67,7 +67,7 @@ TEST(Blobby, TaylorRiddersAtStepHalfShadesNoInvalidRootAndSignBisectionIsReporte
   fine.march.tolerance = 1e-9;
   fine.march.max_refine = 100;
   const Plan fine_plan = make_plan(fine);
-  const Frame reference = render_frame<double>(fine_plan, {.progress = false});
+  const Frame reference = render_frame<double>(fine_plan, {});
 
   const struct {
     const char* name;
@@ -77,7 +77,7 @@ TEST(Blobby, TaylorRiddersAtStepHalfShadesNoInvalidRootAndSignBisectionIsReporte
                  {"sign + bisection", IntervalTest::sign, Refiner::bisection}};
   for (const auto& c : configs) {
     const Plan plan = make_plan(test::with_methods(scene, c.test, c.refine));
-    const Frame frame = render_frame<float>(plan, {.progress = false});
+    const Frame frame = render_frame<float>(plan, {});
     Tally t = tally(frame, reference);
     const ExprSurfaces<double> surfaces(plan);
     const CpuTracer<double> tracer(plan);

@@ -12,7 +12,7 @@ namespace {
 
 TEST(CpuPath, TimesEveryMeasuredFrameAndNamesItsOptions) {
   const Plan plan = make_plan(test::poster_scene("torus", 64, 36));
-  CpuPath path({.progress = false});
+  CpuPath path;
   const RenderResult r = path.render(plan, {.warmup = 1, .frames = 3});
   EXPECT_EQ(r.times.gpu_ms.size(), 3u);
   EXPECT_EQ(r.times.wall_ms.size(), 3u);
@@ -31,9 +31,7 @@ TEST(CpuPath, TimesEveryMeasuredFrameAndNamesItsOptions) {
 TEST(CpuPath, AllFourConfigurationsRunAndSignHitsAreTaylorHits) {
   const Scene scene = test::poster_scene("torus", 64, 36);
   auto render = [&](IntervalTest test, Refiner refine) {
-    return CpuPath({.progress = false})
-        .render(make_plan(test::with_methods(scene, test, refine)), {})
-        .frame;
+    return CpuPath().render(make_plan(test::with_methods(scene, test, refine)), {}).frame;
   };
   for (Refiner refine : {Refiner::bisection, Refiner::ridders}) {
     const Frame sign = render(IntervalTest::sign, refine);
@@ -64,7 +62,7 @@ TEST(CpuPath, HighlightInvalidFromThePlanPaintsMagenta) {
   Scene scene = test::box_scene("floor(x) - 0.5", {-3.0, -1.0, -1.0}, {3.0, 1.0, 1.0},
                                 {6.0, 2.0, 2.5}, 48, 27);
   scene.shading.highlight_invalid = true;
-  const Frame f = CpuPath({.progress = false}).render(make_plan(scene), {}).frame;
+  const Frame f = CpuPath().render(make_plan(scene), {}).frame;
   long magenta = 0, invalid = 0;
   for (size_t k = 0; k < f.pixel_count(); ++k) {
     invalid += f.invalid[k] > 0;

@@ -26,7 +26,6 @@ Plan plan_of(const std::string& scene, IntervalTest test, Refiner refine) {
 
 Frame render(const Plan& plan, bool count_samples_only) {
   CpuRenderOptions o;
-  o.progress = false;
   o.threads = 2;
   o.count_samples_only = count_samples_only;
   return CpuPath(o).render(plan, {}).frame;

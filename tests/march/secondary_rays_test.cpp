@@ -29,7 +29,6 @@ Scene scene_at(const std::string& relative, int width, int height) {
 
 Frame cpu_frame(const Plan& plan) {
   CpuRenderOptions options;
-  options.progress = false;
   return CpuPath(options).render(plan, {}).frame;
 }
 

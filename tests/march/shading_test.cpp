@@ -15,8 +15,8 @@ TEST(Shading, ShadowRaysRunOnlyWhenAskedAndOnlyDarken) {
   scene.shading.shadows = true;
   const Plan shadowed = make_plan(scene);
 
-  const Frame a = render_frame<float>(plain, {.progress = false});
-  const Frame b = render_frame<float>(shadowed, {.progress = false});
+  const Frame a = render_frame<float>(plain, {});
+  const Frame b = render_frame<float>(shadowed, {});
   const CpuTracer<float> tracer(plain);
   long more_evals = 0, darker = 0, brighter = 0, background_off = 0;
   for (int j = 0; j < a.height; ++j) {

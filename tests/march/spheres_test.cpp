@@ -43,7 +43,7 @@ struct Agreement {
 
 template <class R>
 Agreement compare_with_quadratic(const Plan& plan) {
-  const Frame frame = render_frame<R>(plan, {.progress = false});
+  const Frame frame = render_frame<R>(plan, {});
   const CpuTracer<R> tracer(plan);
   Agreement a;
   for (int j = 0; j < frame.height; ++j) {

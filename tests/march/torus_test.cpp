@@ -38,7 +38,7 @@ TEST(Torus, CpuRenderAgreesWithTheFirstRootOfEachRaysQuartic) {
     const double R = plan.params.at(0).name == "R" ? plan.params[0].value : plan.params[1].value;
     const double r = plan.params.at(0).name == "r" ? plan.params[0].value : plan.params[1].value;
 
-    const Frame frame = render_frame<float>(plan, {.progress = false});
+    const Frame frame = render_frame<float>(plan, {});
     const CpuTracer<float> tracer(plan);
     const core::SurfaceData<float>& s = tracer.scene().surfaces[0];
     long hits = 0, mask_mismatches = 0, far = 0;

@@ -47,7 +47,7 @@ TEST(Validity, EveryTanPoleIsFlaggedInvalidAndEveryHitIsOnARealRoot) {
   const double root0 = std::atan(2.0), pole0 = kPi / 2;
   for (const Methods& m : kAllMethods) {
     const Plan plan = make_plan(test::with_methods(tan_scene(), m.test, m.refine));
-    const Frame frame = render_frame<float>(plan, {.progress = false});
+    const Frame frame = render_frame<float>(plan, {});
     const CpuTracer<float> tracer(plan);
     const core::SurfaceData<float>& box = tracer.scene().surfaces[0];
     long hits = 0, poles = 0, wrong_counts = 0, wrong_roots = 0, passes = 0;
@@ -97,7 +97,9 @@ TEST(Validity, FloorJumpGivesInvalidRootsOnlyAndIsHighlighted) {
         make_plan(test::with_methods(test::box_scene("floor(x) - 0.5", {-3.0, -1.0, -1.0},
                                                      {3.0, 1.0, 1.0}, {6.0, 2.0, 2.5}, 160, 90),
                                      m.test, m.refine));
-    const Frame frame = render_frame<float>(plan, {.progress = false, .highlight_invalid = true});
+    CpuRenderOptions highlighted;
+    highlighted.highlight_invalid = true;
+    const Frame frame = render_frame<float>(plan, highlighted);
     const CpuTracer<float> tracer(plan);
     const core::SurfaceData<float>& box = tracer.scene().surfaces[0];
     long hits = 0, invalid = 0, wrong_counts = 0, not_magenta = 0;

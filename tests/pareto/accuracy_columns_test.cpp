@@ -41,7 +41,6 @@ BenchSpec two_sizes() {
 TEST(ReferenceAccuracyHook, KeepsTheReferencesOfSeveralSizesUpToItsPixelBudget) {
   Scene scene = load_scene("scenes/poster/torus.toml");
   CpuRenderOptions cpu;
-  cpu.progress = false;
   auto plan_at = [&](int w, int h) {
     scene.image = {w, h};
     return make_plan(scene);
@@ -110,7 +109,6 @@ TEST(BenchAccuracy, ErrorColumnsAreTheReferencesFiguresForTheRowsFrame) {
   apply_overrides(scene, o);
   const Plan plan = make_plan(scene);
   CpuRenderOptions cpu;
-  cpu.progress = false;
   const Frame frame = render_frame<float>(plan, cpu);
   const AccuracyReport direct = measure_accuracy(frame, render_reference(plan, {1e-10, 100000, 2}),
                                                  accuracy_options_for(plan), reference_probe(plan));

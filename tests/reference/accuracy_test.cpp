@@ -163,7 +163,6 @@ TEST(Accuracy, HookRendersTheReferenceOnceForAllMarchOptionsOfAScene) {
   const ReferenceAccuracyHook hook = reference_accuracy_hook({1e-10, 100000, 2});
   CpuRenderOptions cpu;
   cpu.threads = 2;
-  cpu.progress = false;
   const Frame frame = render_frame<float>(plan, cpu);
   const auto first = hook(plan, frame);
   EXPECT_GT(first.at("reference.ms"), 0.0);

@@ -12,7 +12,6 @@ inline AccuracyReport cpu_against_reference(const Plan& plan) {
   const ReferenceImage ref = render_reference(plan, {1e-10, 100000, 2});
   CpuRenderOptions cpu;
   cpu.threads = 2;
-  cpu.progress = false;
   const Frame frame = render_frame<float>(plan, cpu);
   return measure_accuracy(frame, ref, accuracy_options_for(plan), reference_probe(plan));
 }
