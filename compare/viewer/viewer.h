@@ -54,7 +54,8 @@ inline std::vector<std::string> viewer_right_names() {
 // Opens the window on `scene` (the command line loads it and applies args.overrides: the
 // viewer links no command-line code) and runs until it is closed, or until a screenshot run
 // has saved its picture. Prints the frame-time summary of both paths at the end. Throws
-// isotrace::Error (no display, no GL 4.5, a scene the paths refuse).
+// isotrace::Error (no display, no GL 4.5, a scene the paths refuse; a refused --type-expression
+// once the run is over, its picture of the last good plan saved).
 int run_view(Scene scene, const ViewArgs& args, std::ostream& out);
 
 }  // namespace isotrace

@@ -79,11 +79,13 @@ int Viewer::run(std::ostream& out) {
         return 1;
       }
       out << "screenshot -> " << printable_text(args_.screenshot) << "\n";
+      refuse_scripted_edit();
       return 0;
     }
   }
   collect_times();
   report(out);
+  refuse_scripted_edit();
   return 0;
 }
 

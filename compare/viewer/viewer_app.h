@@ -38,6 +38,8 @@ class Viewer {
   void apply(const PanelActions& actions);
   void try_plan(const std::function<Plan()>& make);
   void type_expression();  // --type-expression: the scripted edit, once
+  // After a run's report: throws the scripted edit's refusal, if it had one (exit status 1).
+  void refuse_scripted_edit() const;
   void make_right();
   void collect_times();  // the times still held by the sides (GL queries read late)
   PanelInfo panel_info() const;
@@ -64,6 +66,8 @@ class Viewer {
   PanelControls controls_;
   RedrawPolicy policy_;
   std::string build_error_, left_error_, right_error_;
+  // --type-expression's refusal as the panel shows it (the expression, a caret at the column).
+  std::string scripted_refusal_;
   std::optional<FrameDiff> figures_;
   int picture_width_ = 0, picture_height_ = 0;
 };

@@ -76,6 +76,13 @@ void Viewer::type_expression() {
     apply(enter);
   }
   args_.type_expression.clear();  // once
+  // The scripted edit stands for the user's typing, but no one reads the panel of a screenshot
+  // run: its refusal also ends the run in an error, on stderr and in the exit status.
+  scripted_refusal_ = build_error_;
+}
+
+void Viewer::refuse_scripted_edit() const {
+  if (!scripted_refusal_.empty()) throw Error(scripted_refusal_, {}, "--type-expression");
 }
 
 void Viewer::try_plan(const std::function<Plan()>& make) {

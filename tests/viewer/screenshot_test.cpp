@@ -36,6 +36,7 @@ bool have_xvfb_run() {
 struct ViewerRun {
   Rgb8Image image;  // the screenshot (empty when none was written)
   std::string log;  // what the viewer printed: the expression in effect, times, build errors
+  std::string err;  // stderr alone (the end of `log`)
 };
 
 // An EGL device that gives GL 4.5 core: what --offscreen needs (empty), or why there is none.
@@ -54,21 +55,23 @@ constexpr const char* kUnderXvfb = "xvfb-run -a -s '-screen 0 1280x720x24' ";
 constexpr const char* kNoDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY ";
 
 // Runs the viewer on `scene` with `flags` (arguments already quoted for the shell), under
-// `launcher` (Xvfb, or no display for --offscreen runs).
+// `launcher` (Xvfb, or no display for --offscreen runs); it must exit with `exit_code`.
 ViewerRun run_viewer(const std::string& scene, const std::string& flags, const std::string& tag,
-                     const std::string& launcher = kUnderXvfb) {
+                     const std::string& launcher = kUnderXvfb, int exit_code = 0) {
   const fs::path dir = fs::temp_directory_path() / ("isotrace-viewer-test-" + tag);
   fs::create_directories(dir);
-  const fs::path png = dir / "view.png", log = dir / "log.txt";
+  const fs::path png = dir / "view.png", log = dir / "log.txt", err = dir / "err.txt";
   fs::remove(png);
-  const std::string command =
-      launcher + "'" ISOTRACE_BINARY "' view '" + std::string(ISOTRACE_SOURCE_DIR) + "/" + scene +
-      "' --window " + std::to_string(kWidth) + "x" + std::to_string(kHeight) + " " + flags +
-      " --screenshot '" + png.string() + "' --frames 4 > '" + log.string() + "' 2>&1";
+  const std::string command = launcher + "'" ISOTRACE_BINARY "' view '" +
+                              std::string(ISOTRACE_SOURCE_DIR) + "/" + scene + "' --window " +
+                              std::to_string(kWidth) + "x" + std::to_string(kHeight) + " " + flags +
+                              " --screenshot '" + png.string() + "' --frames 4 > '" + log.string() +
+                              "' 2> '" + err.string() + "'";
   const int status = std::system(command.c_str());
   ViewerRun run;
-  run.log = test_support::read_text_file(log);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command << "\n" << run.log;
+  run.err = test_support::read_text_file(err);
+  run.log = test_support::read_text_file(log) + run.err;
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == exit_code) << command << "\n" << run.log;
   EXPECT_TRUE(fs::exists(png)) << run.log;
   std::cout << run.log;
   if (fs::exists(png)) run.image = read_png_rgb8(png.string());
@@ -171,11 +174,36 @@ TEST(ViewerScreenshot, ABadExpressionShowsItsErrorAndKeepsTheLastGoodPicture) {
   if (!have_xvfb_run()) GTEST_SKIP() << kNoXvfb;
   const double torus = expect_halves_show_the_surface_and_agree(
       run_viewer(kTorus, "", "torus-before-bad-edit"), kTorus, "torus-before-bad-edit");
-  const ViewerRun run = run_viewer(kTorus, "--type-expression 'x^2 + * y'", "bad-edit");
+  const ViewerRun run =
+      run_viewer(kTorus, "--type-expression 'x^2 + * y'", "bad-edit", kUnderXvfb, /*exit=*/1);
   EXPECT_NE(run.log.find("build error"), std::string::npos) << run.log;
   EXPECT_NE(run.log.find("x^2 + * y\n        ^"), std::string::npos) << run.log;
   EXPECT_NE(run.log.find("f = (x^2+y^2+z^2+R^2-r^2)^2"), std::string::npos) << run.log;
   const double kept = expect_halves_show_the_surface_and_agree(run, kTorus, "bad-edit");
+  EXPECT_NEAR(kept, torus, 1e-9);  // the very same picture
+}
+
+// Without a window no one sees the panel: the refusal reaches stderr as the panel shows it, with
+// the caret under its column, and the exit status says the edit was refused (docs/failures.md:
+// 1); the screenshot is still written, of the last good picture.
+TEST(ViewerScreenshot, ARefusedExpressionOffscreenIsOnStderrAndTheExitStatusButKeepsThePicture) {
+  const std::string why = no_egl_device();
+  if (!why.empty()) GTEST_SKIP() << why;
+  const double torus = expect_halves_show_the_surface_and_agree(
+      run_viewer(kTorus, "--offscreen", "torus-offscreen-before-bad-edit", kNoDisplay), kTorus,
+      "torus-offscreen-before-bad-edit");
+  const ViewerRun run = run_viewer(kTorus, "--offscreen --type-expression 'x^2 + * y'",
+                                   "bad-edit-offscreen", kNoDisplay, /*exit=*/1);
+  EXPECT_EQ(run.err.rfind("isotrace: --type-expression: ", 0), 0u) << run.err;
+  EXPECT_NE(run.err.find("x^2 + * y\n        ^"), std::string::npos) << run.err;
+  // The very text of the panel's build error, which the report prints.
+  const std::string shown = "build error (the last good plan stays): ";
+  const size_t at = run.log.find(shown);
+  ASSERT_NE(at, std::string::npos) << run.log;
+  const std::string panel =
+      run.log.substr(at + shown.size(), run.log.find("\n        ^", at) - at - shown.size());
+  EXPECT_NE(run.err.find(panel), std::string::npos) << panel << "\n" << run.err;
+  const double kept = expect_halves_show_the_surface_and_agree(run, kTorus, "bad-edit-offscreen");
   EXPECT_NEAR(kept, torus, 1e-9);  // the very same picture
 }
 
