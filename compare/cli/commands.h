@@ -35,6 +35,7 @@ struct RenderArgs {
   int warmup = 0;
   int frames = 1;
   bool strict = false;
+  std::ostream* progress = nullptr;  // the progress bar's stream (stderr from the CLI), or none
 };
 
 struct CompareArgs {
@@ -60,7 +61,7 @@ struct BenchArgs {
   std::vector<double> steps;                 // empty: each scene's own
   std::vector<std::string> sizes;            // WIDTHxHEIGHT; empty: each scene's own
   std::vector<int> samples;                  // --samples: rays per pixel, a matrix dimension
-  std::string baseline;                      // empty: cpu when it can run
+  std::string baseline;                      // empty: the first of --paths
   std::string output;                        // FILE_PREFIX: .csv, .json (and .md for --poster)
   bool poster = false;                       // the poster's experiment (bench_matrix.h)
   std::string poster_scenes = "scenes/poster";
