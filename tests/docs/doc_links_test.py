@@ -13,7 +13,7 @@ tree), it checks that
      (the cited text followed in the heading by a space or a bracket);
   3. no tracked path lies under notes/;
   4. no tracked text (docs, code, scripts, CMake, scenes) says anything of how the work was
-     organised: issue numbers, sessions, leases, device time, closing notes, machines lent.
+     organised (the patterns of ORGANISATIONAL below).
      A bare "#N" counts in README.md and docs/ only: code has colours and counts spelled so.
 Every problem is printed with its file and line; the exit status is 1 if there is any.
 """

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -53,6 +54,15 @@ inline std::vector<std::filesystem::path> sanitizer_sample(
 #else
   return files;
 #endif
+}
+
+// A test name for a scene file, "FOLDER_STEM" with every other character '_' (GoogleTest
+// accepts letters, digits and '_' only), for the sweeps parameterised over scene_files().
+inline std::string scene_param_name(const std::filesystem::path& file) {
+  std::string n = file.parent_path().filename().string() + "_" + file.stem().string();
+  for (char& c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return n;
 }
 
 // The heavy scenes (scenes/heavy/: 75 exponentials, a polynomial of degree 50, eight sines).
